@@ -1,0 +1,55 @@
+#include "cli/cli_support.hpp"
+
+#include <QJsonValue>
+#include <cmath>
+#include <cstdio>
+
+namespace ulel::app {
+
+double parseDouble(const QString& text, const QString& option) {
+  bool ok = false;
+  const double v = text.trimmed().toDouble(&ok);
+  if (!ok || !std::isfinite(v))
+    throw UsageError(QStringLiteral("--%1 expects a number, got '%2'").arg(option, text).toStdString());
+  return v;
+}
+
+long long parseInteger(const QString& text, const QString& option) {
+  bool ok = false;
+  const long long v = text.trimmed().toLongLong(&ok);
+  if (!ok) throw UsageError(QStringLiteral("--%1 expects an integer, got '%2'").arg(option, text).toStdString());
+  return v;
+}
+
+Vec3 parseVec3(const QString& text, const QString& option) {
+  const QStringList parts = text.split(QLatin1Char(','));
+  if (parts.size() != kJoints)
+    throw UsageError(
+        QStringLiteral("--%1 expects three comma-separated numbers (shoulder,elbow,wrist), got '%2'")
+            .arg(option, text)
+            .toStdString());
+  Vec3 v;
+  for (int i = 0; i < kJoints; ++i) v[i] = parseDouble(parts[i], option);
+  return v;
+}
+
+QJsonArray toJson(const Vec3& v) { return QJsonArray{v[0], v[1], v[2]}; }
+
+QJsonArray toJson(const Mat3& m) {
+  QJsonArray rows;
+  for (int i = 0; i < 3; ++i) rows.append(QJsonArray{m(i, 0), m(i, 1), m(i, 2)});
+  return rows;
+}
+
+void printOut(const QString& text) {
+  const QByteArray bytes = text.toUtf8();
+  std::fwrite(bytes.constData(), 1, static_cast<size_t>(bytes.size()), stdout);
+  std::fflush(stdout);
+}
+
+void printErr(const QString& text) {
+  const QByteArray bytes = text.toUtf8();
+  std::fwrite(bytes.constData(), 1, static_cast<size_t>(bytes.size()), stderr);
+}
+
+}  // namespace ulel::app

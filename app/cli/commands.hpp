@@ -1,0 +1,12 @@
+#pragma once
+// The `ulel` subcommands. Each takes its own arguments (argv without the
+// program and subcommand names), returns the process exit code, and throws
+// UsageError for bad input (main prints it and exits with 2).
+#include <QStringList>
+
+namespace ulel::app {
+
+int runModelCommand(const QStringList& args);
+int runSimulateCommand(const QStringList& args);
+
+}  // namespace ulel::app

@@ -1,0 +1,158 @@
+#include "ulel/hardware/device_config_file.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+namespace ulel::hardware {
+namespace {
+using nlohmann::json;
+constexpr const char* kFormat = "ulel-device-config";
+constexpr int kVersion = 1;
+
+void rejectUnknown(const json& obj, const std::set<std::string>& known, const std::string& where) {
+  for (const auto& [key, _] : obj.items()) {
+    if (!known.count(key)) throw DeviceConfigError("unknown field '" + where + key + "'");
+  }
+}
+
+void readNumber(const json& obj, const char* key, const std::string& where, double& out) {
+  if (!obj.contains(key)) return;
+  const json& v = obj.at(key);
+  if (!v.is_number()) throw DeviceConfigError("field '" + where + key + "' must be a number");
+  out = v.get<double>();
+}
+
+struct JointField {
+  const char* name;
+  double model::JointSpec::*member;
+};
+constexpr JointField kJointFields[] = {
+    {"q_min_rad", &model::JointSpec::q_min_rad},
+    {"q_max_rad", &model::JointSpec::q_max_rad},
+    {"transmission_ratio", &model::JointSpec::transmission_ratio},
+    {"nominal_speed_radps", &model::JointSpec::nominal_speed_radps},
+    {"nominal_torque_Nm", &model::JointSpec::nominal_torque_Nm},
+    {"peak_torque_Nm", &model::JointSpec::peak_torque_Nm},
+    {"motor_inertia_kgm2", &model::JointSpec::motor_inertia_kgm2},
+    {"torque_constant_NmpA", &model::JointSpec::torque_constant_NmpA},
+};
+
+struct GeometryField {
+  const char* name;
+  double model::Geometry::*member;
+};
+constexpr GeometryField kGeometryFields[] = {
+    {"l1_m", &model::Geometry::l1_m}, {"l2_m", &model::Geometry::l2_m},
+    {"r3_m", &model::Geometry::r3_m}, {"l3_m", &model::Geometry::l3_m},
+    {"l4_m", &model::Geometry::l4_m}, {"gravity_mps2", &model::Geometry::gravity_mps2},
+};
+}  // namespace
+
+model::DeviceConfig parseDeviceConfig(const std::string& text) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw DeviceConfigError(std::string("malformed JSON: ") + e.what());
+  }
+  if (!doc.is_object()) throw DeviceConfigError("the device configuration must be a JSON object");
+  rejectUnknown(doc, {"format", "version", "geometry", "chi", "joints", "nominal_model_includes_reflected_inertia"}, "");
+  if (!doc.contains("format") || doc.at("format") != kFormat)
+    throw DeviceConfigError(std::string("field 'format' must be \"") + kFormat + "\"");
+  if (!doc.contains("version") || !doc.at("version").is_number_integer())
+    throw DeviceConfigError("field 'version' must be an integer");
+  if (doc.at("version").get<int>() != kVersion)
+    throw DeviceConfigError("unsupported device configuration version " + doc.at("version").dump() +
+                            " (this build reads version " + std::to_string(kVersion) + ")");
+
+  model::DeviceConfig c = model::defaultDeviceConfig();
+  if (doc.contains("geometry")) {
+    const json& g = doc.at("geometry");
+    if (!g.is_object()) throw DeviceConfigError("field 'geometry' must be an object");
+    std::set<std::string> known;
+    for (const auto& f : kGeometryFields) {
+      known.insert(f.name);
+      readNumber(g, f.name, "geometry.", c.geometry.*(f.member));
+    }
+    rejectUnknown(g, known, "geometry.");
+  }
+  if (doc.contains("chi")) {
+    const json& chi = doc.at("chi");
+    if (!chi.is_object()) throw DeviceConfigError("field 'chi' must be an object of the 19 named base parameters");
+    std::set<std::string> known;
+    for (int i = 0; i < kParams; ++i) {
+      const char* name = model::chiNames()[static_cast<size_t>(i)];
+      known.insert(name);
+      readNumber(chi, name, "chi.", c.chi[i]);
+    }
+    rejectUnknown(chi, known, "chi.");
+  }
+  if (doc.contains("joints")) {
+    const json& joints = doc.at("joints");
+    if (!joints.is_array() || joints.size() != kJoints)
+      throw DeviceConfigError("field 'joints' must be an array of exactly 3 objects (shoulder, elbow, wrist)");
+    for (size_t j = 0; j < kJoints; ++j) {
+      const std::string where = "joints[" + std::to_string(j) + "].";
+      if (!joints[j].is_object()) throw DeviceConfigError("field '" + where.substr(0, where.size() - 1) + "' must be an object");
+      std::set<std::string> known;
+      for (const auto& f : kJointFields) {
+        known.insert(f.name);
+        readNumber(joints[j], f.name, where, c.joints[j].*(f.member));
+      }
+      rejectUnknown(joints[j], known, where);
+    }
+  }
+  if (doc.contains("nominal_model_includes_reflected_inertia")) {
+    const json& b = doc.at("nominal_model_includes_reflected_inertia");
+    if (!b.is_boolean()) throw DeviceConfigError("field 'nominal_model_includes_reflected_inertia' must be true or false");
+    c.nominal_model_includes_reflected_inertia = b.get<bool>();
+  }
+  if (auto problem = model::validate(c)) throw DeviceConfigError("invalid device configuration: " + *problem);
+  return c;
+}
+
+model::DeviceConfig loadDeviceConfig(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw DeviceConfigError("cannot read device configuration '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    return parseDeviceConfig(ss.str());
+  } catch (const DeviceConfigError& e) {
+    throw DeviceConfigError(path + ": " + e.what());
+  }
+}
+
+std::string serializeDeviceConfig(const model::DeviceConfig& c) {
+  json doc;
+  doc["format"] = kFormat;
+  doc["version"] = kVersion;
+  for (const auto& f : kGeometryFields) doc["geometry"][f.name] = c.geometry.*(f.member);
+  for (int i = 0; i < kParams; ++i) doc["chi"][model::chiNames()[static_cast<size_t>(i)]] = c.chi[i];
+  doc["joints"] = json::array();
+  for (const auto& spec : c.joints) {
+    json j;
+    for (const auto& f : kJointFields) j[f.name] = spec.*(f.member);
+    doc["joints"].push_back(j);
+  }
+  doc["nominal_model_includes_reflected_inertia"] = c.nominal_model_includes_reflected_inertia;
+  return doc.dump(2) + "\n";
+}
+
+void saveDeviceConfig(const model::DeviceConfig& c, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    if (!out) throw DeviceConfigError("cannot write device configuration '" + tmp + "'");
+    out << serializeDeviceConfig(c);
+    out.flush();
+    if (!out) throw DeviceConfigError("failed writing device configuration '" + tmp + "'");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw DeviceConfigError("cannot move '" + tmp + "' to '" + path + "'");
+}
+
+}  // namespace ulel::hardware
