@@ -1,0 +1,89 @@
+#pragma once
+// What leaves the real-time thread: fixed-size, trivially copyable records that
+// travel through the SPSC ring to the recorder thread (and later the GUI), and
+// the sink interface that storage implements (database/ implements it with
+// SQLite). The sink is only ever called from the recorder thread, never from
+// the RT thread, so implementations may allocate, lock and do I/O.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "ulel/types.hpp"
+
+namespace ulel::session {
+
+/// Session phases of the state machine (pre-checks -> ramp-in -> exercise -> ramp-out -> completed).
+enum class Phase : std::uint8_t { Idle, PreChecks, RampIn, Exercise, Paused, RampOut, Completed, Stopping, Stopped, Faulted };
+[[nodiscard]] const char* toString(Phase p) noexcept;
+
+/// How a session ended (stored in sessions.status).
+enum class SessionStatus : std::uint8_t { Running, Completed, Stopped, Faulted, Interrupted };
+[[nodiscard]] const char* toString(SessionStatus s) noexcept;
+
+/// One control cycle. Plain doubles so the struct is trivially copyable.
+struct TelemetrySample {
+  std::uint64_t cycle = 0;        ///< cycle index since session start
+  double t_s = 0.0;               ///< session time
+  Phase phase = Phase::Idle;
+  std::array<double, kJoints> q_rad{};        ///< measured position
+  std::array<double, kJoints> qd_rad{};       ///< reference position
+  std::array<double, kJoints> dq_radps{};     ///< velocity used by the controller
+  std::array<double, kJoints> u_Nm{};         ///< torque command after the safety supervisor
+  std::array<double, kJoints> tau_h_hat_Nm{}; ///< observer's interaction-torque estimate (0 without observer)
+  std::uint32_t safety_flags = 0;             ///< bit set of active SafetyRule (see safety_supervisor.hpp)
+};
+static_assert(std::is_trivially_copyable_v<TelemetrySample>);
+
+enum class EventKind : std::uint8_t { Transition, SafetyTrip, Alarm, Command, Info };
+[[nodiscard]] const char* toString(EventKind k) noexcept;
+
+/// A discrete event. Message is a fixed buffer (no allocation on the RT side).
+struct SessionEvent {
+  double t_s = 0.0;
+  EventKind kind = EventKind::Info;
+  std::int8_t joint = -1;          ///< -1: not joint-specific
+  double value = 0.0;              ///< the offending value, if any (SI)
+  double limit = 0.0;              ///< the bound it broke, if any (SI)
+  std::array<char, 112> message{}; ///< NUL-terminated English text, e.g. "exercise -> ramp-out: completed"
+};
+static_assert(std::is_trivially_copyable_v<SessionEvent>);
+
+/// Wake-up latency and compute-time statistics of one session (wall-clock mode;
+/// in lockstep only compute time is meaningful).
+struct TimingStatistics {
+  double latency_p50_us = 0, latency_p99_us = 0, latency_p999_us = 0, latency_max_us = 0;
+  double compute_p50_us = 0, compute_p99_us = 0, compute_max_us = 0;
+  std::uint64_t cycles = 0, overruns = 0;
+  std::uint64_t dropped_samples = 0;  ///< telemetry the full ring had to drop
+  bool realtime_scheduling = false;   ///< SCHED_FIFO obtained
+  bool memory_locked = false;         ///< mlockall succeeded
+};
+
+/// Per-joint results of a session, computed over the exercise phase.
+struct SessionSummary {
+  SessionStatus status = SessionStatus::Completed;
+  double duration_s = 0.0;
+  Vec3 rte_percent = Vec3::Zero();
+  Vec3 mcv_Nm = Vec3::Zero();
+  Vec3 tau_h_rms_Nm = Vec3::Zero();
+  Vec3 tau_h_peak_Nm = Vec3::Zero();
+  std::uint64_t samples = 0;  ///< telemetry samples produced
+  TimingStatistics timing{};
+};
+
+/// Storage of a running session, called from the recorder thread only.
+class SessionSink {
+ public:
+  virtual ~SessionSink() = default;
+  /// A batch of consecutive samples (at the 1 kHz cycle rate; the sink decimates if configured).
+  virtual void writeSamples(const TelemetrySample* samples, std::size_t count) = 0;
+  virtual void writeEvent(const SessionEvent& event) = 0;
+  /// Makes everything written so far durable. The recorder calls it at least every 200 ms.
+  virtual void commit() = 0;
+  /// Final results; the sink marks the session ended with summary.status.
+  virtual void finish(const SessionSummary& summary) = 0;
+};
+
+}  // namespace ulel::session
