@@ -1,1 +1,1 @@
-target_sources(ulel_core PRIVATE thesis_trajectories.cpp)
+target_sources(ulel_core PRIVATE quintic.cpp thesis_trajectories.cpp)
