@@ -1,0 +1,2 @@
+target_sources(ulel_core PRIVATE
+  adaptive_controller.cpp)
