@@ -12,7 +12,7 @@ if(ULEL_CHECK_RT_MALLOC)
 endif()
 
 # Each area lists its own sources in src/<area>/CMakeLists.txt.
-foreach(area model trajectory sim control observe identify metrics session)
+foreach(area model trajectory sim control observe identify metrics session experiments)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/CMakeLists.txt)
     add_subdirectory(src/${area})
   endif()
