@@ -14,3 +14,10 @@ endforeach()
 
 add_executable(ulel main.cpp)
 target_link_libraries(ulel PRIVATE ulel::app ulel::project_options)
+
+# Qt Linguist translations (English, French), compiled by CMake and embedded at :/i18n.
+# `cmake --build <dir> --target update_translations` refreshes the .ts files from the sources.
+find_package(Qt6 REQUIRED COMPONENTS LinguistTools)
+qt_add_translations(ulel TS_FILES ${PROJECT_SOURCE_DIR}/translations/ulel_en.ts
+                                  ${PROJECT_SOURCE_DIR}/translations/ulel_fr.ts
+                         LUPDATE_OPTIONS -no-obsolete)

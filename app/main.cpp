@@ -1,5 +1,7 @@
 // `ulel`: the ULEL therapy station's command line.
 #include <QCoreApplication>
+#include <QLocale>
+#include <QTranslator>
 #include <QString>
 #include <array>
 #include <exception>
@@ -16,18 +18,23 @@ struct Subcommand {
 };
 
 constexpr std::array kSubcommands{
-    Subcommand{"model", "Evaluate the dynamic model (tau, M, C, G) at one state, as JSON.",
+    Subcommand{"model", QT_TRANSLATE_NOOP("ulel", "Evaluate the dynamic model (tau, M, C, G) at one state, as JSON."),
                &ulel::app::runModelCommand},
-    Subcommand{"simulate", "Run the simulated plant closed-loop in lockstep and print tracking figures.",
+    Subcommand{"simulate",
+               QT_TRANSLATE_NOOP("ulel", "Run the simulated plant closed-loop in lockstep and print tracking figures."),
                &ulel::app::runSimulateCommand},
 };
 
 QString usage() {
-  QString text = QStringLiteral(
-      "Usage: ulel <command> [options]\n\n"
-      "The ULEL upper-limb exoskeleton therapy station.\n\nCommands:\n");
-  for (const auto& c : kSubcommands) text += QStringLiteral("  %1  %2\n").arg(QString::fromLatin1(c.name), -10).arg(QString::fromLatin1(c.summary));
-  text += QStringLiteral("\nRun 'ulel <command> --help' for a command's options.\n");
+  QString text = QCoreApplication::translate("ulel", "Usage: ulel <command> [options]") + QStringLiteral("\n\n") +
+                 QCoreApplication::translate("ulel", "The ULEL upper-limb exoskeleton therapy station.") +
+                 QStringLiteral("\n\n") + QCoreApplication::translate("ulel", "Commands:") + QStringLiteral("\n");
+  for (const auto& c : kSubcommands)
+    text += QStringLiteral("  %1  %2\n")
+                .arg(QString::fromLatin1(c.name), -10)
+                .arg(QCoreApplication::translate("ulel", c.summary));
+  text += QStringLiteral("\n") + QCoreApplication::translate("ulel", "Run 'ulel <command> --help' for a command's options.") +
+          QStringLiteral("\n");
   return text;
 }
 
@@ -37,6 +44,10 @@ int main(int argc, char** argv) {
   QCoreApplication app(argc, argv);
   QCoreApplication::setApplicationName(QStringLiteral("ulel"));
   QCoreApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  // User-facing text follows the locale (LANG/LC_ALL); translations are embedded at :/i18n.
+  QTranslator translator;
+  if (translator.load(QLocale(), QStringLiteral("ulel"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+    QCoreApplication::installTranslator(&translator);
   QStringList args = QCoreApplication::arguments();
   args.removeFirst();
   if (args.isEmpty() || args.first() == QLatin1String("--help") || args.first() == QLatin1String("-h") ||
@@ -57,6 +68,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  ulel::app::printErr(QStringLiteral("ulel: unknown command '%1'\n\n").arg(name) + usage());
+  ulel::app::printErr(QCoreApplication::translate("ulel", "ulel: unknown command '%1'").arg(name) +
+                      QStringLiteral("\n\n") + usage());
   return 2;
 }

@@ -1,7 +1,5 @@
-// `ulel simulate` (placeholder until the plant lands).
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
-
 namespace ulel::app {
 int runSimulateCommand(const QStringList&) { throw UsageError("not available yet"); }
 }  // namespace ulel::app
