@@ -25,8 +25,8 @@ struct ClosedLoopOptions {
 };
 
 struct ClosedLoopResult {
-  metrics::TrackingSummary tracking;   ///< over the metrics window
-  Vec3 tau_h_rms_error_Nm = Vec3::Zero();   ///< observer error vs the plant's true tau_h (window); 0 without observer
+  metrics::TrackingSummary tracking;       ///< over the metrics window
+  Vec3 tau_h_rms_error_Nm = Vec3::Zero();  ///< observer error vs the plant's true tau_h (window); 0 without observer
   Vec3 tau_h_peak_error_Nm = Vec3::Zero();
   long cycles = 0;
 };

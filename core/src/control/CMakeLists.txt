@@ -1,0 +1,2 @@
+target_sources(ulel_core PRIVATE
+  pd_gravity.cpp)

@@ -1,0 +1,4 @@
+target_sources(ulel_core PRIVATE
+  closed_loop.cpp
+  human_arm.cpp
+  plant.cpp)
