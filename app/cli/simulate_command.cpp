@@ -1,5 +1,123 @@
+// `ulel simulate`: closed-loop lockstep simulation on the simulated plant.
+#include <QCommandLineParser>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <cmath>
+#include <numbers>
+
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/controller_factory.hpp"
+#include "ulel/hardware/device_config_file.hpp"
+#include "ulel/sim/closed_loop.hpp"
+#include "ulel/sim/plant.hpp"
+#include "ulel/trajectory/thesis_trajectories.hpp"
+
 namespace ulel::app {
-int runSimulateCommand(const QStringList&) { throw UsageError("not available yet"); }
+namespace {
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+QString formatTable(const sim::ClosedLoopResult& r, const QString& header) {
+  QString t = header + QStringLiteral("\n\n%1 %2 %3 %4 %5\n")
+                           .arg(QStringLiteral("joint"), -10)
+                           .arg(QStringLiteral("RTE (%)"), 10)
+                           .arg(QStringLiteral("MCV (N·m)"), 11)
+                           .arg(QStringLiteral("max |e| (°)"), 12)
+                           .arg(QStringLiteral("RMS e (°)"), 10);
+  const char* names[] = {"shoulder", "elbow", "wrist"};
+  for (int i = 0; i < kJoints; ++i) {
+    t += QStringLiteral("%1 %2 %3 %4 %5\n")
+             .arg(QString::fromLatin1(names[i]), -10)
+             .arg(r.tracking.rte_percent[i], 10, 'f', 3)
+             .arg(r.tracking.mcv_Nm[i], 11, 'f', 2)
+             .arg(r.tracking.max_abs_error_rad[i] * kRadToDeg, 12, 'f', 3)
+             .arg(r.tracking.rms_error_rad[i] * kRadToDeg, 10, 'f', 3);
+  }
+  return t;
+}
+}  // namespace
+
+int runSimulateCommand(const QStringList& args) {
+  QCommandLineParser p;
+  p.setApplicationDescription(
+      "Run the simulated exoskeleton-plus-arm plant closed-loop in lockstep (1 ms control period,\n"
+      "deterministic) and print per-joint tracking figures: RTE and MCV as thesis Table 4.1 defines\n"
+      "them, over the metrics window.");
+  p.addHelpOption();
+  p.addOption({"duration", "Simulated duration, s.", "S", "60"});
+  p.addOption({"trajectory", "Reference: thesis-4.29 (eq. 4.29, from q(0) = [0, 90°, 0]).", "NAME", "thesis-4.29"});
+  p.addOption({"controller", "Controller: pd.", "NAME", "pd"});
+  p.addOption({"subject", "Simulated arm: none, A (1.71 m, 74 kg), B (1.69 m, 70 kg) or H,M (m, kg).", "S", "none"});
+  p.addOption({"seed", "Random seed of the plant (noise, parameter perturbation).", "N", "1"});
+  p.addOption({"snr-db", "Additive white noise on the measured positions at this SNR, dB (default: none).", "DB"});
+  p.addOption({"perturbation", "Relative 1-sigma perturbation of the plant's true parameters.", "FRACTION", "0"});
+  p.addOption({"metrics-from", "Start of the metrics window, s.", "T0", "10"});
+  p.addOption({"metrics-to", "End of the metrics window, s (default: the end).", "T1"});
+  p.addOption({"config", "Device configuration file (JSON).", "FILE"});
+  p.addOption({"json", "Print JSON instead of a table."});
+  p.process(QStringList{"ulel simulate"} + args);
+
+  sim::PlantConfig pc;
+  if (p.isSet("config")) {
+    try {
+      pc.device = hardware::loadDeviceConfig(p.value("config").toStdString());
+    } catch (const hardware::DeviceConfigError& e) {
+      throw UsageError(e.what());
+    }
+  }
+  const double duration = parseDouble(p.value("duration"), "duration");
+  if (duration <= 0.0 || duration > 24 * 3600.0) throw UsageError("--duration must be in (0, 86400] s");
+  if (p.value("trajectory") != QLatin1String("thesis-4.29"))
+    throw UsageError("unknown trajectory '" + p.value("trajectory").toStdString() + "' (valid: thesis-4.29)");
+  const long long seed = parseInteger(p.value("seed"), "seed");
+  if (seed < 0) throw UsageError("--seed must not be negative");
+  pc.seed = static_cast<std::uint64_t>(seed);
+  try {
+    pc.arm = sim::parseSubject(p.value("subject").toStdString());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--subject: ") + e.what());
+  }
+  if (p.isSet("snr-db")) pc.position_snr_db = parseDouble(p.value("snr-db"), "snr-db");
+  pc.parameter_perturbation = parseDouble(p.value("perturbation"), "perturbation");
+  if (pc.parameter_perturbation < 0.0 || pc.parameter_perturbation > 0.5)
+    throw UsageError("--perturbation must be in [0, 0.5]");
+
+  sim::ClosedLoopOptions opt;
+  opt.duration_s = duration;
+  opt.metrics_from_s = parseDouble(p.value("metrics-from"), "metrics-from");
+  opt.metrics_to_s = p.isSet("metrics-to") ? parseDouble(p.value("metrics-to"), "metrics-to") : duration;
+  if (opt.metrics_from_s < 0.0 || opt.metrics_to_s <= opt.metrics_from_s || opt.metrics_from_s >= duration)
+    throw UsageError("the metrics window must satisfy 0 <= --metrics-from < --metrics-to and start before the end");
+
+  const model::NominalModel nominal = model::NominalModel::fromDevice(pc.device);
+  auto controller = makeController(p.value("controller").toStdString(), nominal);
+  sim::Plant plant(pc);
+  plant.reset(Vec3(0.0, std::numbers::pi / 2.0, 0.0));
+  controller->reset(plant.measurement().q_rad);
+  const trajectory::Thesis429Trajectory reference;
+  const sim::ClosedLoopResult r = sim::runClosedLoop(plant, *controller, reference, nullptr, opt);
+
+  if (p.isSet("json")) {
+    QJsonObject out;
+    out["controller"] = QString::fromLatin1(controller->name());
+    out["trajectory"] = p.value("trajectory");
+    out["subject"] = p.value("subject");
+    out["duration_s"] = duration;
+    out["metrics_window_s"] = QJsonArray{opt.metrics_from_s, opt.metrics_to_s};
+    out["rte_percent"] = toJson(r.tracking.rte_percent);
+    out["mcv_Nm"] = toJson(r.tracking.mcv_Nm);
+    out["max_abs_error_rad"] = toJson(r.tracking.max_abs_error_rad);
+    out["rms_error_rad"] = toJson(r.tracking.rms_error_rad);
+    out["cycles"] = static_cast<double>(r.cycles);
+    printOut(QString::fromUtf8(QJsonDocument(out).toJson(QJsonDocument::Indented)));
+  } else {
+    printOut(formatTable(r, QStringLiteral("Simulated %1 s of %2 with controller %3, subject %4; metrics over %5–%6 s.")
+                                .arg(duration)
+                                .arg(p.value("trajectory"), QString::fromLatin1(controller->name()), p.value("subject"))
+                                .arg(opt.metrics_from_s)
+                                .arg(opt.metrics_to_s)));
+  }
+  return 0;
+}
+
 }  // namespace ulel::app
