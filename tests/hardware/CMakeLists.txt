@@ -1,0 +1,1 @@
+ulel_add_test_suite(hardware_tests LABEL unit LIBS ulel::hardware)
