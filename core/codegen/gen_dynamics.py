@@ -57,15 +57,45 @@ def friction():
     return sp.Matrix([Fc[i] * sgn[i] + Fv[i] * dq[i] for i in range(3)])
 
 
+# Trigonometry of the joint angles only: every sin/cos of a sum or multiple
+# (sin(q1 + q2), cos(2*q3), ...) is expanded by the angle-sum identities into
+# products of sq_i = sin(q_i), cq_i = cos(q_i), so each function evaluates at
+# most three sin/cos pairs (which the compiler fuses into sincos calls).
+SQ = sp.symbols("sq1 sq2 sq3", real=True)
+CQ = sp.symbols("cq1 cq2 cq3", real=True)
+
+
+def to_joint_sincos(e):
+    e = sp.expand_trig(e)
+    e = e.subs({sp.sin(q[i]): SQ[i] for i in range(3)}).subs({sp.cos(q[i]): CQ[i] for i in range(3)})
+    assert not e.has(sp.sin) and not e.has(sp.cos), e
+    return e
+
+
+def sincos_unpack(body):
+    """sin/cos of the joint angles the body uses."""
+    lines = []
+    for i in range(3):
+        for sym, fn in ((SQ[i], "sin"), (CQ[i], "cos")):
+            if re.search(rf"\b{sym.name}\b", body):
+                lines.append(f"  const double {sym.name} = {fn}(q{i + 1});")
+    return "\n".join(lines)
+
+
+def ccode(e):
+    """C code with squares as products (pow(x, 2) -> (x*x))."""
+    return re.sub(r"pow\((\w+), 2\)", r"(\1*\1)", sp.ccode(e))
+
+
 def emit(name, signature, outputs, comment):
     """outputs: list of (c_lvalue, sympy_expr)."""
-    exprs = [e for _, e in outputs]
+    exprs = [to_joint_sincos(e) for _, e in outputs]
     repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("x"), optimizations="basic")
     lines = [f"// {comment}", f"void {name}({signature}) noexcept {{"]
     for s, e in repl:
-        lines.append(f"  const double {s} = {sp.ccode(e)};")
+        lines.append(f"  const double {s} = {ccode(e)};")
     for (lhs, _), e in zip(outputs, reduced):
-        lines.append(f"  {lhs} = {sp.ccode(e)};")
+        lines.append(f"  {lhs} = {ccode(e)};")
     lines.append("}")
     return "\n".join(lines)
 
@@ -115,6 +145,7 @@ def main():
             prefix += sgn_line
         if need_chi:
             prefix += chi_unpack(rest) + "\n"
+        prefix += sincos_unpack(rest) + "\n"
         prefix = prefix.replace("  const double ", "  [[maybe_unused]] const double ")
         return head + "{\n" + prefix + rest
 
