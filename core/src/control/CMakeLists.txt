@@ -1,0 +1,1 @@
+target_sources(ulel_core PRIVATE aitsmc.cpp)
