@@ -38,7 +38,30 @@ struct ExactPlant {
   }
 };
 
-/// Noisy position and low-pass-filtered difference velocity (sensor model for the drift test).
+/// Additive white noise on position and velocity, each at a given SNR with respect to
+/// a signal RMS (the thesis's "40 dB SNR noise on positions and velocities", §5.6).
+struct WhiteNoiseSensor {
+  Vec3 sigma_q_rad = Vec3::Zero();
+  Vec3 sigma_dq_radps = Vec3::Zero();
+  std::mt19937_64 rng{20261213};
+  std::normal_distribution<double> normal{0.0, 1.0};
+
+  static WhiteNoiseSensor atSnr(double snr_db, const Vec3& q_rms, const Vec3& dq_rms) {
+    WhiteNoiseSensor s;
+    const double k = std::pow(10.0, -snr_db / 20.0);
+    s.sigma_q_rad = k * q_rms;
+    s.sigma_dq_radps = k * dq_rms;
+    return s;
+  }
+  void measure(const Vec3& q, const Vec3& dq, Vec3& q_meas, Vec3& dq_meas) {
+    for (int i = 0; i < 3; ++i) {
+      q_meas[i] = q[i] + sigma_q_rad[i] * normal(rng);
+      dq_meas[i] = dq[i] + sigma_dq_radps[i] * normal(rng);
+    }
+  }
+};
+
+/// Noisy position and low-pass-filtered difference velocity.
 struct NoisySensor {
   Vec3 sigma_rad = Vec3::Zero();
   double cutoff_hz = 50.0;
