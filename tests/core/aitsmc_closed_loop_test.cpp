@@ -143,14 +143,14 @@ TEST(AitsmcControlLaw, ProjectionCapsTheAdaptiveBounds) {
   // A_hat grows by dt Gamma psi (|s| + mu) per cycle; with a_hat_max it stops there.
   AitsmcGains g;
   g.a_hat_max = 0.5;
-  AitsmcController capped(nominalModel(false), g), free(nominalModel(false));
+  AitsmcController capped(nominalModel(false), g), uncapped(nominalModel(false));
   const auto in = inputAt(1.0, Vec3(0.0, 1.5, 0.0), Vec3(2.0, -2.0, 2.0));
   for (int k = 0; k < 2000; ++k) {
     (void)capped.update(in);
-    (void)free.update(in);
+    (void)uncapped.update(in);
   }
   EXPECT_EQ(capped.adaptiveBounds(), AitsmcVec::Constant(0.5));
-  EXPECT_GT(free.adaptiveBounds().minCoeff(), 10.0);  // >= 2000 * 1e-3 * 100 * 1 * (|s| + mu)
+  EXPECT_GT(uncapped.adaptiveBounds().minCoeff(), 10.0);  // >= 2000 * 1e-3 * 100 * 1 * (|s| + mu)
 }
 
 struct RunRecord {

@@ -1,1 +1,1 @@
-target_sources(ulel_core PRIVATE aitsmc.cpp)
+target_sources(ulel_core PRIVATE aitsmc.cpp thesis_e2.cpp)
