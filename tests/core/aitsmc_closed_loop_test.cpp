@@ -83,6 +83,28 @@ TEST(AitsmcControlLaw, FirstCycleEqualsInverseDynamicsOfTheDesiredAcceleration) 
   EXPECT_NEAR((c.adaptiveBounds() - (g.a_hat0 + kDt * 100.0 * chi * psi)).norm(), 0.0, 1e-14);
 }
 
+TEST(AitsmcControlLaw, SurfaceIntegralIsTheRectangleSumAtEachGivenPeriod) {
+  // s_k = de_k + sum_{j <= k} dt_j (alpha de_j^g + beta e_j^g'), with dt varying per call.
+  AitsmcGains g;
+  g.alpha = Vec3(3.0, 2.0, 1.0);
+  g.beta = Vec3(1.0, 0.5, 2.0);
+  AitsmcController c(nominalModel(false), g);
+  Vec3 sum = Vec3::Zero();
+  for (int k = 0; k < 50; ++k) {
+    const double t = 0.37 * k;
+    auto in =
+        inputAt(t, Vec3(0.2 * std::sin(t), 1.0 + 0.3 * std::cos(t), -0.2), Vec3(0.3 * std::cos(2 * t), -0.1, 0.2));
+    in.dt_s = 1e-3 * (1 + k % 3);
+    (void)c.update(in);
+    const Vec3 e = in.ref.q_rad - in.q_rad, de = in.ref.dq_radps - in.dq_radps;
+    for (int i = 0; i < 3; ++i)
+      sum[i] += in.dt_s * (g.alpha[i] * std::copysign(std::pow(std::abs(de[i]), 7.0 / 9.0), de[i]) +
+                           g.beta[i] * std::copysign(std::pow(std::abs(e[i]), 7.0 / 11.0), e[i]));
+    ASSERT_NEAR((c.surfaceIntegral() - sum).norm(), 0.0, 1e-13) << k;
+    ASSERT_NEAR((c.surface() - (de + sum)).norm(), 0.0, 1e-13) << k;
+  }
+}
+
 TEST(AitsmcControlLaw, ReflectedInertiaInTheModelAddsDiagIaTimesV) {
   AitsmcGains g;
   g.friction_sign_width_radps = 0.0;
