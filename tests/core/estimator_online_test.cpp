@@ -9,6 +9,7 @@
 #include <random>
 
 #include "exact_model_sim.hpp"
+#include "ulel/identify/filtered_regressor.hpp"
 #include "ulel/identify/online_estimator.hpp"
 #include "ulel/identify/state_variable_filter.hpp"
 #include "ulel/model/device_config.hpp"
@@ -47,26 +48,24 @@ TEST(EstimatorOnline, ConvergesToTrueChiOnExactNoiseFreeExcitingTrajectory) {
   EXPECT_LT(err.norm() / chi.norm(), 1e-4);
 }
 
-TEST(EstimatorOnline, ConvergesWithFilteredAccelerationInsteadOfTrueOne) {
-  // Same trajectory, but W and tau both pass through the SVF: ddq is never read.
+TEST(EstimatorOnline, ConvergesWithFilteredRegressorInsteadOfTrueAcceleration) {
+  // Same trajectory, but W and tau come from identify::FilteredRegressor: ddq is never read.
   const model::Geometry geo{};
   const Chi chi = model::nominalChi();
   OnlineEstimatorConfig cfg;
   cfg.alpha_per_s = 0.5;
   OnlineEstimator est(cfg, Chi::Zero());
-  identify::StateVariableFilter fq(20.0), ft(20.0);
+  identify::FilteredRegressor freg(8.0);
   chsim::SumOfSines traj;
   const double dt = 1e-3;
   Vec3 q, dq, ddq;
   traj.sample(0.0, q, dq, ddq);
-  fq.reset(q);
-  ft.reset(model::inverseDynamics(geo, chi, q, dq, ddq));
+  freg.reset(q, model::inverseDynamics(geo, chi, q, dq, ddq));
   double num = 0.0, den = 0.0;
   for (int k = 1; k < 60000; ++k) {
     traj.sample(k * dt, q, dq, ddq);
-    fq.update(q, dt);
-    ft.update(model::inverseDynamics(geo, chi, q, dq, ddq), dt);
-    est.update(model::regressor(geo, fq.value(), fq.rate(), fq.acceleration()), ft.value(), dt);
+    freg.update(geo, q, dq, model::inverseDynamics(geo, chi, q, dq, ddq), dt);
+    est.update(freg.regressor(), freg.torque(), dt);
     if (k > 50000) {
       const Vec3 tau_true = model::inverseDynamics(geo, chi, q, dq, ddq);
       num += (tau_true - model::regressor(geo, q, dq, ddq) * est.chi()).squaredNorm();
@@ -74,9 +73,9 @@ TEST(EstimatorOnline, ConvergesWithFilteredAccelerationInsteadOfTrueOne) {
     }
   }
   // Relative torque error with true states; thesis reports < 0.2 % at convergence.
-  EXPECT_LT(std::sqrt(num / den), 0.01);
+  EXPECT_LT(std::sqrt(num / den), 0.005);
   for (int i : {0, 1, 3, 4, 5, 13, 14, 16, 17})  // the well-excited large parameters
-    EXPECT_NEAR(est.chi()[i], chi[i], 0.05 * std::abs(chi[i])) << model::chiNames()[static_cast<size_t>(i)];
+    EXPECT_NEAR(est.chi()[i], chi[i], 0.03 * std::abs(chi[i])) << model::chiNames()[static_cast<size_t>(i)];
 }
 
 TEST(EstimatorOnline, GainStaysSymmetricPositiveDefiniteAndBoundedWithoutExcitation) {
@@ -192,9 +191,10 @@ TEST(EstimatorStateVariableFilter, DerivativesOfSlowSineMatchClosedForm) {
   f.reset(Vec3::Zero());
   for (int k = 1; k <= 10000; ++k) f.update(Vec3::Constant(std::sin(w * k * dt)), dt);
   const double t = 10.0;
-  // H(jw) for w << wc: gain ~1, phase lag ~ 2 zeta w / wc (closed form below).
+  // H(jw) = wc/(jw + wc) * wc^2/(wc^2 - w^2 + 2 j zeta wc w), steady state.
   const double wc = 2.0 * std::numbers::pi * 8.0, z = std::sqrt(0.5);
-  const std::complex<double> H = wc * wc / std::complex<double>(wc * wc - w * w, 2.0 * z * wc * w);
+  const std::complex<double> H =
+      wc * wc / std::complex<double>(wc * wc - w * w, 2.0 * z * wc * w) * wc / std::complex<double>(wc, w);
   const double ph = std::arg(H), g = std::abs(H);
   EXPECT_NEAR(f.value()[0], g * std::sin(w * t + ph), 1e-4);
   EXPECT_NEAR(f.rate()[0], g * w * std::cos(w * t + ph), 1e-3);

@@ -21,7 +21,7 @@ AdaptiveControllerConfig thesisE1AdaptiveConfig(const model::NominalModel& model
 }
 
 AdaptiveController::AdaptiveController(const AdaptiveControllerConfig& c)
-    : config_(c), estimator_(c.estimator, c.chi0), q_filter_(c.filter_cutoff_hz), tau_filter_(c.filter_cutoff_hz) {
+    : config_(c), estimator_(c.estimator, c.chi0), filtered_(c.filter_cutoff_hz, c.model.reflected_inertia_kgm2) {
   require(std::isfinite(c.lambda_per_s) && c.lambda_per_s > 0.0, "lambda_per_s", "must be positive and finite");
   require(c.kv_Nmsprad.allFinite() && (c.kv_Nmsprad.array() > 0.0).all(), "kv_Nmsprad", "must be positive and finite");
   require(std::isfinite(c.ka) && c.ka > 0.0, "ka", "must be positive and finite");
@@ -36,8 +36,7 @@ AdaptiveController::AdaptiveController(const AdaptiveControllerConfig& c)
 void AdaptiveController::reset(const Vec3& q0) noexcept {
   chi_a_ = config_.chi0;
   estimator_.reset(config_.chi0);
-  q_filter_.reset(q0);
-  tau_filter_.reset(Vec3::Zero());
+  filtered_.reset(q0, Vec3::Zero());
   tau_prev_.setZero();
   first_ = true;
 }
@@ -63,13 +62,11 @@ Vec3 AdaptiveController::update(const ControlInput& in) noexcept {
   if (config_.gamma > 0.0) {
     // Estimator loop (3.11) on filtered signals; tau is the previous command.
     if (first_) {
-      q_filter_.reset(in.q_rad);
+      filtered_.reset(in.q_rad, Vec3::Zero());
       first_ = false;
     } else {
-      q_filter_.update(in.q_rad, dt);
-      tau_filter_.update(tau_prev_, dt);
-      const Regressor Wf = model::regressor(geo, q_filter_.value(), q_filter_.rate(), q_filter_.acceleration());
-      estimator_.update(Wf, tau_filter_.value() - Ia.cwiseProduct(q_filter_.acceleration()), dt);
+      filtered_.update(geo, in.q_rad, in.dq_radps, tau_prev_, dt);
+      estimator_.update(filtered_.regressor(), filtered_.torque(), dt);
     }
   }
   // Adaptation law (3.11), explicit Euler.

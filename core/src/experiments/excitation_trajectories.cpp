@@ -70,8 +70,8 @@ E1Trajectory::E1Trajectory(double move_s, double hold_s, const Vec3& amp) {
   for (int m = 0; m < kMoves; ++m) {
     // Extension through the full +-amplitude of the wrist takes twice as long.
     const double T = (m == 5) ? 2.0 * move_s : move_s;
-    moves_[static_cast<size_t>(m)] = trajectory::QuinticMove(legs[static_cast<size_t>(m)].first,
-                                                             legs[static_cast<size_t>(m)].second, T);
+    moves_[static_cast<size_t>(m)] =
+        trajectory::QuinticMove(legs[static_cast<size_t>(m)].first, legs[static_cast<size_t>(m)].second, T);
     start_s_[static_cast<size_t>(m)] = t;
     t += T;
     if (m == 1 || m == 3) t += hold_s;  // pause between joints

@@ -6,6 +6,7 @@
 
 #include "ulel/control/pd_gravity.hpp"
 #include "ulel/experiments/excitation_trajectories.hpp"
+#include "ulel/identify/filtered_regressor.hpp"
 #include "ulel/identify/identified_device.hpp"
 #include "ulel/identify/online_estimator.hpp"
 #include "ulel/identify/state_variable_filter.hpp"
@@ -54,6 +55,8 @@ identify::FrictionFit frictionFromSweeps(const IdentificationOptions& o, int j) 
       plant.reset(from);
       control::PdGravityController pd(cad);
       pd.reset(plant.measurement().q_rad);
+      identify::StateVariableFilter fv(o.pd_velocity_filter_hz);
+      fv.reset(plant.measurement().q_rad);
       const double dt = plant.config().control_period_s;
       const double band_lo = lo + 0.3 * (hi - lo), band_hi = hi - 0.3 * (hi - lo);
       double sum_t = 0.0, sum_v = 0.0;
@@ -64,7 +67,8 @@ identify::FrictionFit frictionFromSweeps(const IdentificationOptions& o, int j) 
         in.t_s = static_cast<double>(k) * dt;
         in.dt_s = dt;
         in.q_rad = plant.measurement().q_rad;
-        in.dq_radps = plant.measurement().dq_radps;
+        if (k > 0) fv.update(in.q_rad, dt);
+        in.dq_radps = fv.rate();
         in.ref = sweep.sample(in.t_s);
         const Vec3 u = pd.update(in);
         const bool cruising = in.t_s > sweep.cruiseStart() && in.t_s < sweep.cruiseEnd();
@@ -95,7 +99,8 @@ IdentificationMethod parseIdentificationMethod(const std::string& text) {
 IdentificationResult runIdentification(const IdentificationOptions& o) {
   if (!(o.duration_s > kWarmup_s + o.evaluation_window_s) || !(o.evaluation_window_s > 0.0))
     throw std::invalid_argument("IdentificationOptions.duration_s must exceed evaluation_window_s + 1 s warm-up");
-  if (const auto problem = model::validate(o.device)) throw std::invalid_argument("IdentificationOptions.device: " + *problem);
+  if (const auto problem = model::validate(o.device))
+    throw std::invalid_argument("IdentificationOptions.device: " + *problem);
 
   IdentificationResult r;
   r.method = o.method;
@@ -130,7 +135,9 @@ IdentificationResult runIdentification(const IdentificationOptions& o) {
   ecfg.integral_term = true;
   identify::OnlineEstimator est(ecfg, Chi::Zero());
   identify::LeastSquaresAccumulator acc;
-  identify::StateVariableFilter fq(o.filter_cutoff_hz), ft(o.filter_cutoff_hz);
+  identify::FilteredRegressor freg(o.filter_cutoff_hz, Ia);
+  identify::StateVariableFilter fv(o.pd_velocity_filter_hz);
+  fv.reset(plant.measurement().q_rad);
 
   struct Row {
     Regressor Wf, Wtrue;
@@ -147,19 +154,17 @@ IdentificationResult runIdentification(const IdentificationOptions& o) {
     in.t_s = t;
     in.dt_s = dt;
     in.q_rad = plant.measurement().q_rad;
-    in.dq_radps = plant.measurement().dq_radps;
+    if (k > 0) fv.update(in.q_rad, dt);
+    in.dq_radps = k > 0 ? fv.rate() : r0.dq_radps;
     in.ref = traj.sample(t);
     const Vec3 u = pd.update(in);
-    if (k == 0) {
-      fq.reset(in.q_rad);
-      ft.reset(u);
-    } else {
-      fq.update(in.q_rad, dt);
-      ft.update(u_prev, dt);
-    }
+    if (k == 0)
+      freg.reset(in.q_rad, u);
+    else
+      freg.update(cad.geometry, in.q_rad, in.dq_radps, u_prev, dt);
     if (t >= kWarmup_s) {
-      const Regressor Wf = model::regressor(cad.geometry, fq.value(), fq.rate(), fq.acceleration());
-      const Vec3 tau_id = ft.value() - Ia.cwiseProduct(fq.acceleration());
+      const Regressor& Wf = freg.regressor();
+      const Vec3& tau_id = freg.torque();
       if (o.method == IdentificationMethod::Online)
         est.update(Wf, tau_id, dt);
       else
@@ -181,14 +186,16 @@ IdentificationResult runIdentification(const IdentificationOptions& o) {
     r.chi_estimated = identify::boundedLeastSquares(acc, box, prior, o.ls_ridge).chi;
   }
 
-  double num = 0.0, den = 0.0, mnum = 0.0, mden = 0.0;
+  double num = 0.0, den = 0.0, mnum = 0.0, mden = 0.0, tnum = 0.0;
   for (const Row& row : window) {
+    tnum += (row.tau - row.Wf * r.chi_true).squaredNorm();
     num += (row.tau - row.Wf * r.chi_estimated).squaredNorm();
     den += row.tau.squaredNorm();
     mnum += (row.Wtrue * (r.chi_true - r.chi_estimated)).squaredNorm();
     mden += (row.Wtrue * r.chi_true).squaredNorm();
   }
   r.relative_torque_error = den > 0.0 ? std::sqrt(num / den) : 0.0;
+  r.relative_torque_error_true_chi = den > 0.0 ? std::sqrt(tnum / den) : 0.0;
   r.relative_model_error = mden > 0.0 ? std::sqrt(mnum / mden) : 0.0;
   r.abs_error = (r.chi_estimated - r.chi_true).cwiseAbs();
   for (int i = 0; i < kParams; ++i)

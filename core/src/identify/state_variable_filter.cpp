@@ -19,6 +19,8 @@ void StateVariableFilter::reset(const Vec3& x0) noexcept {
   x2_.setZero();
   x3_.setZero();
   u_prev_ = x0;
+  y_ = x0;
+  x_prev_ = x0;
 }
 
 void StateVariableFilter::prepare(double dt) noexcept {
@@ -40,18 +42,23 @@ void StateVariableFilter::prepare(double dt) noexcept {
   // B = [0, w2]; Bd = M^{-1} h B (applied to u + u+).
   b1_ = i12 * h * w2;
   b2_ = i22 * h * w2;
+  // Pre-stage y' = wc (x - y), Tustin.
+  p_a_ = (1.0 - h * wc_) / (1.0 + h * wc_);
+  p_b_ = h * wc_ / (1.0 + h * wc_);
 }
 
 void StateVariableFilter::update(const Vec3& x, double dt) noexcept {
   if (!(dt > 0.0)) return;
   prepare(dt);
-  const Vec3 u = x + u_prev_;
+  y_ = p_a_ * y_ + p_b_ * (x + x_prev_);
+  x_prev_ = x;
+  const Vec3 u = y_ + u_prev_;
   const Vec3 n1 = a11_ * x1_ + a12_ * x2_ + b1_ * u;
   const Vec3 n2 = a21_ * x1_ + a22_ * x2_ + b2_ * u;
   x1_ = n1;
   x2_ = n2;
-  x3_ = wc_ * wc_ * (x - x1_) - 2.0 * zeta_ * wc_ * x2_;
-  u_prev_ = x;
+  x3_ = wc_ * wc_ * (y_ - x1_) - 2.0 * zeta_ * wc_ * x2_;
+  u_prev_ = y_;
 }
 
 }  // namespace ulel::identify

@@ -11,9 +11,10 @@
 // the estimator loop is then skipped since it cannot influence tau.
 //
 // Choices (documented):
-//  * W needs ddq, which is not measured: the estimator sees W(q_f, dq_f, ddq_f)
-//    and tau_f, both through the same identify::StateVariableFilter
-//    (filter_cutoff_hz); tau is the controller's own previous command.
+//  * W needs ddq, which is not measured: the estimator sees identify::FilteredRegressor
+//    output, W(q_f, dq_f, ddq_f) and tau_f through the same third-order SVF
+//    (filter_cutoff_hz), Coulomb columns from the input velocity; tau is the
+//    controller's own previous command.
 //  * Erratum 6: by default 16 parameters adapt (K_a = 0.5 I16, K_i(0) = 20 I16 of
 //    §3.5.2); XZ3, YZ3, MY3 stay at their initial value (0 in chi_nom).
 //  * The reflected motor inertia Ia (not in chi, model card) is a known
@@ -23,8 +24,8 @@
 //    (information form, K_i <= k_max I); chi_a uses an explicit Euler step.
 // update() is RT-safe: fixed-size 19x19 Eigen, no heap, no exceptions.
 #include "ulel/control/controller.hpp"
+#include "ulel/identify/filtered_regressor.hpp"
 #include "ulel/identify/online_estimator.hpp"
-#include "ulel/identify/state_variable_filter.hpp"
 #include "ulel/model/nominal_model.hpp"
 
 namespace ulel::control {
@@ -66,7 +67,7 @@ class AdaptiveController final : public Controller {
   Chi mask_ = Chi::Ones();
   Chi chi_a_ = Chi::Zero();
   identify::OnlineEstimator estimator_;
-  identify::StateVariableFilter q_filter_, tau_filter_;
+  identify::FilteredRegressor filtered_;
   Vec3 tau_prev_ = Vec3::Zero();
   bool first_ = true;
 };

@@ -36,32 +36,38 @@ enum class IdentificationMethod { Online, LeastSquares };
 
 struct IdentificationOptions {
   IdentificationMethod method = IdentificationMethod::Online;
-  std::optional<sim::HumanArmConfig> subject;   ///< nullopt: exoskeleton alone
-  std::optional<double> position_snr_db = 40.0;  ///< nullopt: no noise
+  std::optional<sim::HumanArmConfig> subject;                 ///< nullopt: exoskeleton alone
+  std::optional<double> position_snr_db = 40.0;               ///< nullopt: no noise
   model::DeviceConfig device = model::defaultDeviceConfig();  ///< CAD values (prior, G compensation)
-  double parameter_perturbation = 0.1;  ///< plant truth = CAD perturbed by this relative 1-sigma
+  double parameter_perturbation = 0.1;                        ///< plant truth = CAD perturbed by this relative 1-sigma
   std::uint64_t seed = 1;
-  double duration_s = 120.0;            ///< exciting run
-  double evaluation_window_s = 20.0;    ///< figures over the last part of the exciting run
+  double duration_s = 120.0;          ///< exciting run
+  double evaluation_window_s = 20.0;  ///< figures over the last part of the exciting run
   double excitation_period_s = 10.0;
-  double filter_cutoff_hz = 4.0;        ///< SVF for ddq and tau
+  double filter_cutoff_hz = 4.0;  ///< SVF for ddq and tau
+  /// The PD's velocity: rate of a second-order SVF of the measured position at this
+  /// cutoff (40 dB position noise makes a first-order-filtered difference far too noisy).
+  double pd_velocity_filter_hz = 15.0;
   // online
-  double online_alpha_per_s = 0.05;     ///< forgetting (thesis alpha = 2 belongs to the controller loop)
+  double online_alpha_per_s = 0.05;  ///< forgetting (thesis alpha = 2 belongs to the controller loop)
   double online_k0 = 20.0;
   double online_k_max = 20.0;
   // ls
-  double ls_ridge = 1e-6;               ///< relative ridge towards the CAD values
-  double ls_min_half_width = 0.05;      ///< box half-width floor (zero CAD entries, arm-added inertia)
+  double ls_ridge = 1e-6;           ///< relative ridge towards the CAD values
+  double ls_min_half_width = 0.05;  ///< box half-width floor (zero CAD entries, arm-added inertia)
 };
 
 struct IdentificationResult {
   IdentificationMethod method = IdentificationMethod::Online;
   Chi chi_estimated = Chi::Zero();
-  Chi chi_true = Chi::Zero();       ///< trueExoskeletonChi + armChi
-  Chi abs_error = Chi::Zero();      ///< |chi_hat - chi_true|
-  Chi rel_error = Chi::Zero();      ///< abs_error / |chi_true| (NaN where chi_true = 0)
+  Chi chi_true = Chi::Zero();   ///< trueExoskeletonChi + armChi
+  Chi abs_error = Chi::Zero();  ///< |chi_hat - chi_true|
+  Chi rel_error = Chi::Zero();  ///< abs_error / |chi_true| (NaN where chi_true = 0)
   double relative_torque_error = 0.0;
   double relative_model_error = 0.0;
+  /// The same ratio as relative_torque_error with chi_true in place of chi_hat:
+  /// the floor set by noise, filtering and unmodelled plant effects.
+  double relative_torque_error_true_chi = 0.0;
   std::optional<std::array<identify::FrictionFit, kJoints>> friction;  ///< ls only
   /// options.device with chi_estimated, ready for hardware::saveDeviceConfig;
   /// nullopt (with device_problem) if the estimate is not physically valid.

@@ -1,12 +1,17 @@
 #pragma once
-// Second-order state-variable filter (SVF), one per joint:
-//   H(s) = wc^2 / (s^2 + 2 zeta wc s + wc^2),
+// Third-order state-variable filter (SVF), one per joint:
+//   H(s) = wc / (s + wc) * wc^2 / (s^2 + 2 zeta wc s + wc^2),
 // fed with a measured signal x (position, or torque). It returns the filtered
 // value x_f and its exact first and second derivatives dx_f, ddx_f, so
 // W(q_f, dq_f, ddq_f) can be formed without ever measuring the acceleration.
 // Applying the SAME filter to the torque keeps tau_f and W_f consistent (the
 // filter commutes with the linear part of the dynamics; the residual mismatch
 // from the nonlinear terms is of order (motion bandwidth / wc)^2).
+// Why third order: with a second-order SVF the acceleration output
+// wc^2 (x - x_f) - 2 zeta wc dx_f feeds the input straight through, so white
+// position noise (40 dB SNR: ~6 mrad) reaches ddq_f amplified by wc^2 and, through
+// M ddq_f, biases least squares (errors in variables). The first-order
+// pre-stage makes ddq_f strictly proper (noise rolled off above wc).
 //
 // How the ch. 3 identifier gets ddq: the plant's true acceleration is not
 // measurable, so the estimator and the adaptive controller feed the measured
@@ -41,6 +46,8 @@ class StateVariableFilter {
   double dt_cached_ = -1.0;
   // x+ = Ad x + Bd (u + u+) / 2 for the state [x1, x2].
   double a11_ = 1, a12_ = 0, a21_ = 0, a22_ = 1, b1_ = 0, b2_ = 0;
+  double p_a_ = 1.0, p_b_ = 0.0;  ///< pre-stage: y+ = p_a y + p_b (x + x_prev)
+  Vec3 y_ = Vec3::Zero(), x_prev_ = Vec3::Zero();
   Vec3 x1_ = Vec3::Zero(), x2_ = Vec3::Zero(), x3_ = Vec3::Zero(), u_prev_ = Vec3::Zero();
 };
 

@@ -1,0 +1,22 @@
+// Experiment E1 (Table 3.1) on the simulated plant.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "ulel/experiments/thesis_e1.hpp"
+
+using namespace ulel;
+
+TEST(SlowAdaptiveThesisE1, EstimatorBetterThanWithoutOnEveryJoint) {
+  const auto r = experiments::runThesisE1();
+  const auto row = [](const char* l, const experiments::ThesisE1Column& c) {
+    std::printf("%-16s rte %.3f %.3f %.3f %%  max|tau| %.2f %.2f %.2f Nm  max|e| %.4f %.4f %.4f rad\n", l,
+                c.rte_percent[0], c.rte_percent[1], c.rte_percent[2], c.max_tau_Nm[0], c.max_tau_Nm[1], c.max_tau_Nm[2],
+                c.max_abs_error_rad[0], c.max_abs_error_rad[1], c.max_abs_error_rad[2]);
+  };
+  row("ours without", r.without_estimator);
+  row("ours with", r.with_estimator);
+  row("thesis without", r.thesis_without_estimator);
+  row("thesis with", r.thesis_with_estimator);
+  EXPECT_TRUE(r.estimator_better_on_every_joint);
+}
