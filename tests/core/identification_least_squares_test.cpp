@@ -140,7 +140,7 @@ TEST(IdentificationLeastSquares, BoxConstrainedSolutionSatisfiesKktAndMatchesPro
 TEST(IdentificationLeastSquares, CadBoundsFollowThesisRangesAndBadInputIsRefused) {
   const Chi cad = model::nominalChi();
   const auto b = identify::cadBounds(cad, 0.01);
-  EXPECT_DOUBLE_EQ(b.lower[0], 0.0);  // ZZ1R in [0, 2x]
+  EXPECT_DOUBLE_EQ(b.lower[0], 1e-6);  // ZZ1R in (0, 2x]
   EXPECT_DOUBLE_EQ(b.upper[0], 2.0 * cad[0]);
   EXPECT_DOUBLE_EQ(b.lower[1], cad[1] - 2.0 * cad[1]);  // MX1R +- 2|x|
   EXPECT_DOUBLE_EQ(b.upper[2], cad[2] + 2.0 * std::abs(cad[2]));

@@ -10,6 +10,9 @@
 #include "ulel/model/device_config.hpp"
 
 namespace ulel::identify {
+namespace {
+constexpr double kMinAxisInertia_kgm2 = 1e-6;
+}  // namespace
 
 FrictionFit fitFriction(const std::vector<double>& v, const std::vector<double>& tau) {
   if (v.size() != tau.size())
@@ -46,8 +49,8 @@ ParameterBounds cadBounds(const Chi& cad, double min_half_width, double friction
   ParameterBounds b;
   for (int i = 0; i < kParams; ++i) {
     const double x = cad[i];
-    if (i == 0 || i == 3 || i == 10) {  // ZZ1R, ZZ2R, ZZ3
-      b.lower[i] = 0.0;
+    if (i == 0 || i == 3 || i == 10) {    // ZZ1R, ZZ2R, ZZ3
+      b.lower[i] = kMinAxisInertia_kgm2;  // "0": strictly positive, as model::validate requires
       b.upper[i] = std::max(2.0 * x, min_half_width);
     } else if (i >= 13) {  // Fc, Fv
       b.lower[i] = std::max(0.0, x - friction_fraction * std::abs(x));

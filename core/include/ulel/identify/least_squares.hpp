@@ -36,7 +36,8 @@ struct ParameterBounds {
 };
 
 /// Thesis §2.6.2 ranges around the CAD values chi_cad:
-///  * moments of inertia about the joint axes (ZZ1R, ZZ2R, ZZ3): [0, 2 x];
+///  * moments of inertia about the joint axes (ZZ1R, ZZ2R, ZZ3): [1e-6, 2 x] (0 excluded:
+///    model::validate requires them positive);
 ///  * first moments, products of inertia and XX3R: x +- 2 |x|, widened to at least
 ///    +- min_half_width (a zero CAD value would otherwise be pinned at 0);
 ///  * friction (Fc, Fv): x +- friction_fraction x (identified beforehand by ramps).
