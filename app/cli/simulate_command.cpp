@@ -46,7 +46,7 @@ int runSimulateCommand(const QStringList& args) {
   p.addHelpOption();
   p.addOption({"duration", "Simulated duration, s.", "S", "60"});
   p.addOption({"trajectory", "Reference: thesis-4.29 (eq. 4.29, from q(0) = [0, 90°, 0]).", "NAME", "thesis-4.29"});
-  p.addOption({"controller", "Controller: pd.", "NAME", "pd"});
+  p.addOption({"controller", "Controller: aitsmc (thesis ch. 4) or pd (PD + gravity baseline).", "NAME", "pd"});
   p.addOption({"subject", "Simulated arm: none, A (1.71 m, 74 kg), B (1.69 m, 70 kg) or H,M (m, kg).", "S", "none"});
   p.addOption({"seed", "Random seed of the plant (noise, parameter perturbation).", "N", "1"});
   p.addOption({"snr-db", "Additive white noise on the measured positions at this SNR, dB (default: none).", "DB"});
