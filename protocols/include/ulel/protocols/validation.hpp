@@ -1,0 +1,60 @@
+#pragma once
+// Checks a prescription against the device (range of motion of Table 2.2 shrunk
+// by a safety margin, nominal speeds of Table 2.1 and a lower clinical speed
+// cap), the patient's own prescribed range, and plain nonsense (model card
+// erratum 7: a clinical protocol is never accepted outside the range of motion).
+// Every problem is reported, one issue per violation, each naming the joint and
+// the bound, e.g. "elbow: minimum 6.0° is below the device limit 15.0° (10.0° + 5.0° margin)".
+#include <array>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ulel/model/device_config.hpp"
+#include "ulel/protocols/prescription.hpp"
+
+namespace ulel::protocols {
+
+/// A patient's prescribed range for one joint (rad), set by the therapist.
+struct JointRange {
+  double min_rad = 0.0;
+  double max_rad = 0.0;
+};
+
+/// Per joint (shoulder, elbow, wrist) an optional range; nullopt = no patient limit.
+struct PatientRange {
+  std::array<std::optional<JointRange>, kJoints> joints{};
+};
+
+struct ValidationLimits {
+  /// Kept clear of each limit switch (rad). Default 5°.
+  double range_margin_rad = 5.0 * std::numbers::pi / 180.0;
+  /// Clinical cap on every joint's peak speed (rad/s), applied below the device's nominal
+  /// speed. Default 45°/s: well above the 16°/s peak of the thesis's passive exercise
+  /// (eq. 4.29), well below the nominal 110°/s of the shoulder drive (Table 2.1).
+  double clinical_speed_cap_radps = 45.0 * std::numbers::pi / 180.0;
+};
+
+struct ValidationIssue {
+  std::string field;    ///< the prescription field, e.g. "joints.elbow.min_rad"
+  std::string message;  ///< human-readable, names joint and bound
+};
+
+/// The band a joint may be commanded in: device range shrunk by the margin,
+/// intersected with the patient's range if any (rad).
+[[nodiscard]] JointRange allowedRange(const model::DeviceConfig& device, const PatientRange& patient,
+                                      const ValidationLimits& limits, int joint_index);
+/// The speed cap of a joint: min(nominal speed, clinical cap) (rad/s).
+[[nodiscard]] double allowedSpeed(const model::DeviceConfig& device, const ValidationLimits& limits, int joint_index);
+
+/// All problems found; empty means valid.
+[[nodiscard]] std::vector<ValidationIssue> validate(const Prescription& prescription, const model::DeviceConfig& device,
+                                                    const PatientRange& patient = {},
+                                                    const ValidationLimits& limits = {});
+
+/// Throws ProtocolError whose message lists every issue ("; "-separated) if any.
+void validateOrThrow(const Prescription& prescription, const model::DeviceConfig& device,
+                     const PatientRange& patient = {}, const ValidationLimits& limits = {});
+
+}  // namespace ulel::protocols

@@ -1,0 +1,80 @@
+#include "json_object_reader.hpp"
+
+namespace ulel::protocols::detail {
+using nlohmann::json;
+
+JsonObjectReader::JsonObjectReader(const json& object, std::string path) : object_(object), path_(std::move(path)) {}
+
+bool JsonObjectReader::has(const std::string& key) {
+  known_.insert(key);
+  return object_.contains(key);
+}
+
+void JsonObjectReader::fail(const std::string& key, const std::string& what) const {
+  throw ProtocolError("field '" + field(key) + "' " + what);
+}
+
+const json& JsonObjectReader::required(const std::string& key) {
+  if (!has(key)) fail(key, "is missing");
+  return object_.at(key);
+}
+
+std::optional<double> JsonObjectReader::optionalNumber(const std::string& key) {
+  if (!has(key)) return std::nullopt;
+  const json& v = object_.at(key);
+  if (!v.is_number()) fail(key, "must be a number");
+  return v.get<double>();
+}
+
+double JsonObjectReader::number(const std::string& key) {
+  if (!has(key)) fail(key, "is missing");
+  return *optionalNumber(key);
+}
+
+std::optional<int> JsonObjectReader::optionalInteger(const std::string& key) {
+  if (!has(key)) return std::nullopt;
+  const json& v = object_.at(key);
+  if (!v.is_number_integer()) fail(key, "must be an integer");
+  const auto x = v.get<long long>();
+  if (x < -1000000 || x > 1000000) fail(key, "is out of range");
+  return static_cast<int>(x);
+}
+
+int JsonObjectReader::integer(const std::string& key) {
+  if (!has(key)) fail(key, "is missing");
+  return *optionalInteger(key);
+}
+
+std::optional<std::string> JsonObjectReader::optionalString(const std::string& key) {
+  if (!has(key)) return std::nullopt;
+  const json& v = object_.at(key);
+  if (!v.is_string()) fail(key, "must be a string");
+  return v.get<std::string>();
+}
+
+std::string JsonObjectReader::string(const std::string& key) {
+  if (!has(key)) fail(key, "is missing");
+  return *optionalString(key);
+}
+
+const json* JsonObjectReader::optionalObject(const std::string& key) {
+  if (!has(key)) return nullptr;
+  const json& v = object_.at(key);
+  if (!v.is_object()) fail(key, "must be an object");
+  return &v;
+}
+
+const json* JsonObjectReader::optionalArray(const std::string& key) {
+  if (!has(key)) return nullptr;
+  const json& v = object_.at(key);
+  if (!v.is_array()) fail(key, "must be an array");
+  return &v;
+}
+
+void JsonObjectReader::finish() const {
+  for (const auto& [key, _] : object_.items()) {
+    if (!known_.count(key)) throw ProtocolError("unknown field '" + field(key) + "'");
+  }
+}
+
+}  // namespace ulel::protocols::detail
