@@ -10,6 +10,7 @@
 namespace ulel::protocols {
 namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kNegligible_rad = 1e-12;  // displacements below this need no ramp
 
 std::string deg(double rad) {
   char buf[32];
@@ -97,8 +98,9 @@ class ProtocolTrajectory::Builder {
       const double c = 0.5 * k / p_.progressive->cycles;
       f = p_.progressive->start_fraction + (1.0 - p_.progressive->start_fraction) * std::min(c, 1.0);
     }
-    const double a = f * m.amplitude_rad();
-    return (k % 2 == 0) ? m.centre_rad() - a : m.centre_rad() + a;
+    // Inset from the prescribed turning point, so that the full range is exactly min/max.
+    const double inset = (1.0 - f) * m.amplitude_rad();
+    return (k % 2 == 0) ? m.min_rad + inset : m.max_rad - inset;
   }
 
   // repetitions cycles of joint i from time t; returns the end time.
@@ -121,7 +123,10 @@ class ProtocolTrajectory::Builder {
     }
     const double T =
         std::max(r.min_duration_s, trajectory::QuinticMove::minimumRestToRestDuration(target - q_, vmax, amax));
-    if (T <= 0.0) return;
+    if (T <= 0.0 || ((target - q_).cwiseAbs().maxCoeff() <= kNegligible_rad && r.min_duration_s <= 0.0)) {
+      q_ = target;  // already there (to rounding): no ramp
+      return;
+    }
     for (int i = 0; i < kJoints; ++i) move(i, t_, T, target[i]);
     t_ += T;
   }
