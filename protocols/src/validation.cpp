@@ -194,9 +194,11 @@ std::vector<ValidationIssue> validate(const Prescription& p, const model::Device
     c.add("controller", "unknown controller \"" + p.controller + "\" (known: " + joinNames(knownControllers()) + ")");
   if (!contains(knownObservers(), p.observer))
     c.add("observer", "unknown observer \"" + p.observer + "\" (known: " + joinNames(knownObservers()) + ")");
-  if (p.repetitions < 1)
-    c.add("repetitions", "repetitions must be at least 1 (got " + std::to_string(p.repetitions) + ")");
-  if (p.sets < 1) c.add("sets", "sets must be at least 1 (got " + std::to_string(p.sets) + ")");
+  if (p.repetitions < 1 || p.repetitions > kMaxRepetitions)
+    c.add("repetitions", "repetitions must be between 1 and " + std::to_string(kMaxRepetitions) + " (got " +
+                             std::to_string(p.repetitions) + ")");
+  if (p.sets < 1 || p.sets > kMaxSets)
+    c.add("sets", "sets must be between 1 and " + std::to_string(kMaxSets) + " (got " + std::to_string(p.sets) + ")");
   if (!finite(p.rest_between_sets_s) || p.rest_between_sets_s < 0.0)
     c.add("rest_between_sets_s", "rest between sets must be a finite, non-negative duration");
   if (std::none_of(p.joints.begin(), p.joints.end(), [](const auto& m) { return m.has_value(); }))

@@ -131,6 +131,15 @@ TEST(ProtocolValidation, NonsenseIsRefusedAndAllProblemsReported) {
   }
 }
 
+TEST(ProtocolValidation, AbsurdSessionLengthsAreRefused) {
+  Prescription p = test::elbowOnly();
+  p.repetitions = 1001;
+  p.sets = 101;
+  EXPECT_THAT(messages(validate(p, device())),
+              ::testing::UnorderedElementsAre("repetitions must be between 1 and 1000 (got 1001)",
+                                              "sets must be between 1 and 100 (got 101)"));
+}
+
 TEST(ProtocolValidation, ZeroAmplitudeNoJointNonFiniteAndPaceAmbiguity) {
   Prescription p = test::elbowOnly();
   p.joints[1]->max_rad = p.joints[1]->min_rad;

@@ -36,6 +36,11 @@ struct ValidationLimits {
   double clinical_speed_cap_radps = 45.0 * std::numbers::pi / 180.0;
 };
 
+/// Upper bounds against absurd sessions (and absurd segment tables): a session has at most
+/// kMaxSets sets of at most kMaxRepetitions cycles.
+inline constexpr int kMaxRepetitions = 1000;
+inline constexpr int kMaxSets = 100;
+
 struct ValidationIssue {
   std::string field;    ///< the prescription field, e.g. "joints.elbow.min_rad"
   std::string message;  ///< human-readable, names joint and bound
