@@ -67,9 +67,14 @@ TEST(ModelProperties, InertiaMatrixDoesNotDependOnShoulderAngle) {
   }
 }
 
-/// dM/dt along dq by a central difference of M(q + s dq) in s (step h).
+/// dM/dt along dq: central differences of M(q + s dq) in s with Richardson
+/// extrapolation (steps h and h/2), truncation error O(h^4).
 Mat3 inertiaRate(const model::Geometry& geo, const Chi& chi, const Vec3& q, const Vec3& dq, double h) {
-  return (model::inertiaMatrix(geo, chi, q + h * dq) - model::inertiaMatrix(geo, chi, q - h * dq)) / (2.0 * h);
+  auto central = [&](double step) -> Mat3 {
+    return (model::inertiaMatrix(geo, chi, q + step * dq) - model::inertiaMatrix(geo, chi, q - step * dq)) /
+           (2.0 * step);
+  };
+  return (4.0 * central(h / 2.0) - central(h)) / 3.0;
 }
 
 TEST(ModelProperties, InertiaRateMinusTwoCoriolisIsSkewSymmetric) {
@@ -77,14 +82,14 @@ TEST(ModelProperties, InertiaRateMinusTwoCoriolisIsSkewSymmetric) {
   ulel::test::StateSampler sampler(3);
   double max_sym = 0.0, max_rate = 0.0;
   for (const auto& s : sampler.mixed(config, 1000)) {
-    const Mat3 Mdot = inertiaRate(config.geometry, config.chi, s.q, s.dq, 1e-5);
+    const Mat3 Mdot = inertiaRate(config.geometry, config.chi, s.q, s.dq, 2e-3);
     const Mat3 N = Mdot - 2.0 * model::coriolisMatrix(config.geometry, config.chi, s.q, s.dq);
     max_sym = std::max(max_sym, (N + N.transpose()).cwiseAbs().maxCoeff());
     max_rate = std::max(max_rate, Mdot.cwiseAbs().maxCoeff());
   }
   std::cout << "[ skew ] max |N + N^T| = " << max_sym << " (max |dM/dt| = " << max_rate << ")\n";
-  EXPECT_GT(max_rate, 0.5);  // the test is not vacuous
-  EXPECT_LT(max_sym, 1e-8);
+  EXPECT_GT(max_rate, 0.5);   // the test is not vacuous
+  EXPECT_LT(max_sym, 3e-10);  // observed ~5e-11 (finite-difference error)
 }
 
 TEST(ModelProperties, CoriolisMatrixIsTheChristoffelForm) {
