@@ -1,11 +1,12 @@
 # ulel::app -> all modules + Qt 6: the `ulel` command line and the Widgets GUI.
 # This is the only place that wires backends, recorder and engine together.
-find_package(Qt6 REQUIRED COMPONENTS Core)
-file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Charts)
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp)
 add_library(ulel_app STATIC ${app_sources})
 add_library(ulel::app ALIAS ulel_app)
 target_include_directories(ulel_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ulel_app PUBLIC ulel::core ulel::hardware Qt6::Core PRIVATE ulel::project_options)
+target_link_libraries(ulel_app PUBLIC ulel::core ulel::hardware Qt6::Core Qt6::Widgets Qt6::Charts
+                               PRIVATE ulel::project_options)
 foreach(optional_module protocols database)
   if(TARGET ulel_${optional_module})
     target_link_libraries(ulel_app PUBLIC ulel::${optional_module})

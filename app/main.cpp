@@ -1,10 +1,12 @@
 // `ulel`: the ULEL therapy station's command line.
+#include <QApplication>
 #include <QCoreApplication>
 #include <QLocale>
 #include <QTranslator>
 #include <QString>
 #include <array>
 #include <exception>
+#include <memory>
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
@@ -23,6 +25,9 @@ constexpr std::array kSubcommands{
     Subcommand{"simulate",
                QT_TRANSLATE_NOOP("ulel", "Run the simulated plant closed-loop in lockstep and print tracking figures."),
                &ulel::app::runSimulateCommand},
+    Subcommand{"experiments",
+               QT_TRANSLATE_NOOP("ulel", "Reproduce the thesis's experiments in simulation, beside the thesis's numbers."),
+               &ulel::app::runExperimentsCommand},
 };
 
 QString usage() {
@@ -31,7 +36,7 @@ QString usage() {
                  QStringLiteral("\n\n") + QCoreApplication::translate("ulel", "Commands:") + QStringLiteral("\n");
   for (const auto& c : kSubcommands)
     text += QStringLiteral("  %1  %2\n")
-                .arg(QString::fromLatin1(c.name), -10)
+                .arg(QString::fromLatin1(c.name), -12)
                 .arg(QCoreApplication::translate("ulel", c.summary));
   text += QStringLiteral("\n") + QCoreApplication::translate("ulel", "Run 'ulel <command> --help' for a command's options.") +
           QStringLiteral("\n");
@@ -41,7 +46,13 @@ QString usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  QCoreApplication app(argc, argv);
+  // Commands that draw plots need a QApplication (Qt Charts); it renders offscreen, so
+  // no display is required. Everything else runs on a QCoreApplication.
+  bool draws_plots = false;
+  for (int i = 1; i < argc; ++i) draws_plots = draws_plots || QLatin1String(argv[i]) == QLatin1String("--plots");
+  if (draws_plots && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  std::unique_ptr<QCoreApplication> app = draws_plots ? std::make_unique<QApplication>(argc, argv)
+                                                      : std::make_unique<QCoreApplication>(argc, argv);
   QCoreApplication::setApplicationName(QStringLiteral("ulel"));
   QCoreApplication::setApplicationVersion(QStringLiteral("0.1.0"));
   // User-facing text follows the locale (LANG/LC_ALL); translations are embedded at :/i18n.

@@ -8,5 +8,6 @@ namespace ulel::app {
 
 int runModelCommand(const QStringList& args);
 int runSimulateCommand(const QStringList& args);
+int runExperimentsCommand(const QStringList& args);
 
 }  // namespace ulel::app

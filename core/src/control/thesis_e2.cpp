@@ -62,6 +62,7 @@ ThesisE2Row runThesisE2Trial(E2Subject subject, const ThesisE2Options& options) 
   lo.duration_s = options.duration_s;
   lo.metrics_from_s = options.metrics_from_s;
   lo.metrics_to_s = options.metrics_to_s;
+  lo.on_cycle = options.on_cycle;
   const sim::ClosedLoopResult res = sim::runClosedLoop(plant, controller, reference, nullptr, lo);
 
   ThesisE2Row row = thesisTable41(subject);

@@ -16,6 +16,7 @@
 #include <array>
 
 #include "ulel/control/aitsmc.hpp"
+#include "ulel/sim/closed_loop.hpp"
 #include "ulel/sim/plant.hpp"
 #include "ulel/types.hpp"
 
@@ -30,6 +31,8 @@ struct ThesisE2Options {
   double duration_s = 60.0;
   double metrics_from_s = 10.0;
   double metrics_to_s = 50.0;
+  /// Optional per-cycle observer of the run (plots); see sim::ClosedLoopOptions::on_cycle.
+  decltype(sim::ClosedLoopOptions::on_cycle) on_cycle;
 };
 
 /// One row group of Table 4.1: ours beside the thesis's.

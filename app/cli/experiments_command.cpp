@@ -1,0 +1,46 @@
+// `ulel experiments thesis`: the thesis's experiments in lockstep simulation,
+// each table beside the thesis's numbers.
+#include <QCommandLineParser>
+#include <QDir>
+#include <QJsonDocument>
+
+#include "cli/cli_support.hpp"
+#include "cli/commands.hpp"
+#include "cli/experiments_command.hpp"
+
+namespace ulel::app {
+
+int runExperimentsCommand(const QStringList& args) {
+  QCommandLineParser p;
+  p.setApplicationDescription(
+      "Reproduce the thesis's results in lockstep simulation and print each table beside the\n"
+      "thesis's numbers: E2 (Table 4.1, AITSMC).");
+  p.addHelpOption();
+  p.addPositionalArgument("suite", "Which experiments: thesis.");
+  p.addOption({"json", "Print JSON (keys E2, ...) instead of tables."});
+  p.addOption({"plots", "Also draw PNG plots into DIR (created if missing).", "DIR"});
+  p.addOption({"only", "Run only these experiments, comma-separated (E2).", "LIST", "E2"});
+  p.process(QStringList{"ulel experiments"} + args);
+  if (p.positionalArguments() != QStringList{QStringLiteral("thesis")})
+    throw UsageError("expected exactly one suite: thesis");
+  const QStringList only = p.value("only").split(QLatin1Char(','), Qt::SkipEmptyParts);
+  for (const QString& e : only)
+    if (e != QLatin1String("E2")) throw UsageError("unknown experiment '" + e.toStdString() + "' in --only (valid: E2)");
+  QString plot_dir;
+  if (p.isSet("plots")) {
+    plot_dir = p.value("plots");
+    if (!QDir().mkpath(plot_dir)) throw UsageError("cannot create plot directory '" + plot_dir.toStdString() + "'");
+  }
+
+  QJsonObject json;
+  QString tables;
+  auto add = [&](const ExperimentOutput& o) {
+    for (auto it = o.json.begin(); it != o.json.end(); ++it) json.insert(it.key(), it.value());
+    tables += o.table + QStringLiteral("\n");
+  };
+  if (only.contains(QStringLiteral("E2"))) add(runExperimentE2(plot_dir));
+  printOut(p.isSet("json") ? QString::fromUtf8(QJsonDocument(json).toJson(QJsonDocument::Indented)) : tables);
+  return 0;
+}
+
+}  // namespace ulel::app

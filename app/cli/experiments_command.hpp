@@ -1,0 +1,17 @@
+#pragma once
+// Pieces of `ulel experiments thesis`: each experiment prints its table beside
+// the thesis's numbers, fills its JSON section and optionally draws its plots.
+#include <QJsonObject>
+#include <QString>
+
+namespace ulel::app {
+
+struct ExperimentOutput {
+  QString table;      ///< human-readable, ours beside the thesis's
+  QJsonObject json;   ///< keys as the acceptance checks name them
+};
+
+/// E2, Table 4.1: AITSMC with no subject, subject A and subject B. plot_dir empty: no plots.
+[[nodiscard]] ExperimentOutput runExperimentE2(const QString& plot_dir);
+
+}  // namespace ulel::app
