@@ -1,0 +1,45 @@
+#pragma once
+// Exceptions thrown by ulel::database. Every message names what was wrong
+// (field, bound, identifier) and, for SQLite failures, carries SQLite's own
+// message and extended result code.
+#include <stdexcept>
+#include <string>
+
+namespace ulel::database {
+
+/// Any storage failure. code() is SQLite's extended result code (0 if the error is not from SQLite).
+class DatabaseError : public std::runtime_error {
+ public:
+  explicit DatabaseError(const std::string& message, int sqlite_code = 0)
+      : std::runtime_error(message), code_(sqlite_code) {}
+  [[nodiscard]] int code() const noexcept { return code_; }
+
+ private:
+  int code_;
+};
+
+/// The file's schema (PRAGMA user_version) is newer than this build knows; the file was not modified.
+class SchemaVersionError : public DatabaseError {
+ public:
+  using DatabaseError::DatabaseError;
+};
+
+/// A row looked up by id / identifier / username does not exist.
+class NotFoundError : public DatabaseError {
+ public:
+  using DatabaseError::DatabaseError;
+};
+
+/// A UNIQUE or FOREIGN KEY constraint refused the write (duplicate identifier, unknown patient, ...).
+class ConstraintError : public DatabaseError {
+ public:
+  using DatabaseError::DatabaseError;
+};
+
+/// Input refused before anything was written (negative height, NaN, empty name, ...).
+class ValidationError : public DatabaseError {
+ public:
+  using DatabaseError::DatabaseError;
+};
+
+}  // namespace ulel::database

@@ -1,0 +1,98 @@
+#pragma once
+// Therapy sessions: creation (status 'running'), per-joint results, events,
+// timing, and listing a patient's sessions in date order. The time series is
+// written by SqliteSessionSink and read back by sample_reader.hpp.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ulel/database/sample_encoding.hpp"
+#include "ulel/session/telemetry.hpp"
+
+namespace ulel::database {
+
+class Database;
+
+struct NewSession {
+  std::int64_t patient_id = 0;
+  std::optional<std::int64_t> therapist_id;
+  std::string protocol_id;
+  std::string backend = "simulation";     ///< e.g. "simulation", "hardware"
+  std::string device_config_json = "{}";  ///< device configuration used (JSON object)
+  std::string controller;                 ///< e.g. "computed-torque"
+  std::string observer;                   ///< e.g. "momentum", "" for none
+  double sample_rate_hz = 1000.0;         ///< control cycle rate
+  double stored_rate_hz = 100.0;          ///< time-series rate on disk; must divide sample_rate_hz (1000: lossless)
+  SampleEncoding encoding = SampleEncoding::Float32;
+  std::optional<std::string> started_at;  ///< ISO-8601 UTC; nullopt: now
+};
+
+/// Per-joint results; nullopt where not computed (e.g. no observer, no identification).
+struct JointResult {
+  std::optional<double> rte_percent;
+  std::optional<double> mcv_Nm;
+  std::optional<double> tau_h_rms_Nm;
+  std::optional<double> tau_h_peak_Nm;
+  std::optional<double> stiffness_Nm_per_rad;   ///< identified passive stiffness
+  std::optional<double> viscosity_Nms_per_rad;  ///< identified passive viscosity
+};
+
+struct SessionRecord {
+  std::int64_t id = 0;
+  std::int64_t patient_id = 0;
+  std::optional<std::int64_t> therapist_id;
+  std::string protocol_id;
+  std::string protocol_name;
+  std::string backend;
+  std::string started_at;
+  std::optional<std::string> ended_at;
+  session::SessionStatus status = session::SessionStatus::Running;
+  std::optional<double> duration_s;
+  std::string device_config_json;
+  std::string controller;
+  std::string observer;
+  double sample_rate_hz = 0.0;
+  double stored_rate_hz = 0.0;
+  SampleEncoding encoding = SampleEncoding::Float32;
+  std::int64_t samples_stored = 0;               ///< committed time-series samples
+  std::optional<std::int64_t> samples_produced;  ///< engine's count (from the summary)
+  std::optional<double> last_sample_t_s;
+  std::array<JointResult, kJoints> joints{};
+};
+
+struct StoredEvent {
+  double t_s = 0.0;
+  session::EventKind kind = session::EventKind::Info;
+  int joint = -1;
+  double value = 0.0;
+  double limit = 0.0;
+  std::string message;
+};
+
+class SessionRepository {
+ public:
+  explicit SessionRepository(Database& db) : db_(db) {}
+
+  /// New session with status 'running'. Throws ValidationError (rates, JSON), NotFoundError /
+  /// ConstraintError (unknown patient, therapist or protocol).
+  std::int64_t create(const NewSession& s);
+  [[nodiscard]] SessionRecord get(std::int64_t id) const;
+  /// A patient's sessions, oldest first, each with its per-joint results.
+  [[nodiscard]] std::vector<SessionRecord> listByPatient(std::int64_t patient_id) const;
+
+  /// Writes all fields of one joint's results (insert or replace).
+  void saveJointResult(std::int64_t session_id, int joint, const JointResult& r);
+  /// Sets only the identified passive properties of one joint, keeping the other results.
+  void setPassiveProperties(std::int64_t session_id, int joint, double stiffness_Nm_per_rad,
+                            double viscosity_Nms_per_rad);
+
+  [[nodiscard]] std::vector<StoredEvent> events(std::int64_t session_id) const;
+  [[nodiscard]] std::optional<session::TimingStatistics> timing(std::int64_t session_id) const;
+
+ private:
+  Database& db_;
+};
+
+}  // namespace ulel::database

@@ -1,0 +1,161 @@
+#include "ulel/database/database.hpp"
+
+#include <sqlite3.h>
+
+#include <utility>
+
+#include "ulel/database/error.hpp"
+#include "ulel/database/schema.hpp"
+#include "ulel/database/statement.hpp"
+#include "ulel/database/transaction.hpp"
+
+namespace ulel::database {
+
+void checkSqlite(sqlite3* db, int rc, const std::string& context) {
+  if (rc == SQLITE_OK || rc == SQLITE_ROW || rc == SQLITE_DONE) return;
+  const int extended = db != nullptr ? sqlite3_extended_errcode(db) : rc;
+  const std::string message = context + ": " + (db != nullptr ? sqlite3_errmsg(db) : sqlite3_errstr(rc));
+  if ((extended & 0xff) == SQLITE_CONSTRAINT) throw ConstraintError(message, extended);
+  throw DatabaseError(message, extended);
+}
+
+namespace {
+
+int readUserVersion(sqlite3* db) {
+  sqlite3_stmt* stmt = nullptr;
+  checkSqlite(db, sqlite3_prepare_v2(db, "PRAGMA user_version", -1, &stmt, nullptr), "reading PRAGMA user_version");
+  const int rc = sqlite3_step(stmt);
+  const int version = rc == SQLITE_ROW ? sqlite3_column_int(stmt, 0) : -1;
+  sqlite3_finalize(stmt);
+  if (rc != SQLITE_ROW) checkSqlite(db, rc, "reading PRAGMA user_version");
+  return version;
+}
+
+}  // namespace
+
+Database::Database(const std::string& path, const DatabaseOptions& options) : path_(path) {
+  int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX;
+  if (options.create_if_missing) flags |= SQLITE_OPEN_CREATE;
+  const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
+  if (rc != SQLITE_OK) {
+    const std::string message =
+        "cannot open database '" + path + "': " + (db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc));
+    close();
+    throw DatabaseError(message, rc);
+  }
+  try {
+    sqlite3_extended_result_codes(db_, 1);
+    sqlite3_busy_timeout(db_, static_cast<int>(options.busy_timeout.count()));
+    // Read-only check first: a newer schema is refused before anything is written.
+    const int version = readUserVersion(db_);
+    if (version > kSchemaVersion) {
+      throw SchemaVersionError("database '" + path + "' has schema version " + std::to_string(version) +
+                               ", newer than version " + std::to_string(kSchemaVersion) +
+                               " supported by this build; it was not modified (update the application)");
+    }
+    if (version < 0) throw DatabaseError("database '" + path + "' has an invalid negative schema version");
+    execute("PRAGMA foreign_keys = ON");
+    {
+      Statement fk(*this, "PRAGMA foreign_keys");
+      if (!fk.step() || fk.columnInt64(0) != 1) throw DatabaseError("SQLite refused to enable foreign keys");
+    }
+    if (path != ":memory:" && !path.empty()) {
+      Statement wal(*this, "PRAGMA journal_mode = WAL");
+      if (!wal.step() || wal.columnText(0) != "wal") {
+        throw DatabaseError("database '" + path + "': cannot switch to WAL journal mode");
+      }
+    }
+    execute(options.synchronous == Synchronous::Full ? "PRAGMA synchronous = FULL" : "PRAGMA synchronous = NORMAL");
+    migrate();
+    if (options.mark_running_sessions_interrupted) markInterruptedSessions();
+  } catch (...) {
+    close();
+    throw;
+  }
+}
+
+Database::~Database() { close(); }
+
+Database::Database(Database&& other) noexcept
+    : db_(std::exchange(other.db_, nullptr)),
+      path_(std::move(other.path_)),
+      interrupted_(std::move(other.interrupted_)) {}
+
+Database& Database::operator=(Database&& other) noexcept {
+  if (this != &other) {
+    close();
+    db_ = std::exchange(other.db_, nullptr);
+    path_ = std::move(other.path_);
+    interrupted_ = std::move(other.interrupted_);
+  }
+  return *this;
+}
+
+void Database::close() noexcept {
+  if (db_ != nullptr) {
+    sqlite3_close_v2(db_);
+    db_ = nullptr;
+  }
+}
+
+void Database::execute(const std::string& sql) {
+  char* error = nullptr;
+  const int rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error);
+  if (rc != SQLITE_OK) {
+    std::string message = "SQL failed: ";
+    message += error != nullptr ? error : sqlite3_errstr(rc);
+    sqlite3_free(error);
+    const int extended = sqlite3_extended_errcode(db_);
+    if ((extended & 0xff) == SQLITE_CONSTRAINT) throw ConstraintError(message, extended);
+    throw DatabaseError(message, extended);
+  }
+}
+
+int Database::schemaVersion() const { return readUserVersion(db_); }
+std::int64_t Database::lastInsertRowId() const { return sqlite3_last_insert_rowid(db_); }
+int Database::changes() const { return sqlite3_changes(db_); }
+bool Database::inTransaction() const { return sqlite3_get_autocommit(db_) == 0; }
+
+void Database::migrate() {
+  for (const Migration& m : schemaMigrations()) {
+    if (m.version <= readUserVersion(db_)) continue;
+    Transaction tx(*this);
+    // Re-read inside the write lock: another connection may have migrated meanwhile.
+    if (m.version <= readUserVersion(db_)) continue;
+    try {
+      execute(m.sql);
+      execute("PRAGMA user_version = " + std::to_string(m.version));
+    } catch (const DatabaseError& e) {
+      throw DatabaseError(
+          "schema migration " + std::to_string(m.version) + " (" + m.description + ") failed: " + e.what(), e.code());
+    }
+    tx.commit();
+  }
+}
+
+void Database::markInterruptedSessions() {
+  Transaction tx(*this);
+  std::vector<std::pair<std::int64_t, double>> running;
+  {
+    Statement q(*this, "SELECT id, COALESCE(last_sample_t_s, 0) FROM sessions WHERE status = 'running'");
+    while (q.step()) running.emplace_back(q.columnInt64(0), q.columnDouble(1));
+  }
+  Statement update(*this,
+                   "UPDATE sessions SET status = 'interrupted', duration_s = ?2, "
+                   "ended_at = strftime('%Y-%m-%dT%H:%M:%fZ', started_at, printf('%+.3f seconds', ?2)) "
+                   "WHERE id = ?1");
+  Statement event(*this,
+                  "INSERT INTO session_events (session_id, t_s, kind, message) VALUES (?1, ?2, 'info', "
+                  "'session interrupted: the recorder stopped without finishing; kept up to the last commit')");
+  for (const auto& [id, last_t_s] : running) {
+    update.bindInt64(1, id).bindDouble(2, last_t_s).run();
+    update.reset();
+    event.bindInt64(1, id).bindDouble(2, last_t_s).run();
+    event.reset();
+  }
+  tx.commit();
+  interrupted_.clear();
+  for (const auto& r : running) interrupted_.push_back(r.first);
+}
+
+}  // namespace ulel::database

@@ -1,0 +1,57 @@
+#include "enum_text.hpp"
+
+#include "ulel/database/error.hpp"
+
+namespace ulel::database::detail {
+
+using session::EventKind;
+using session::SessionStatus;
+
+const char* statusText(SessionStatus s) noexcept {
+  switch (s) {
+    case SessionStatus::Running:
+      return "running";
+    case SessionStatus::Completed:
+      return "completed";
+    case SessionStatus::Stopped:
+      return "stopped";
+    case SessionStatus::Faulted:
+      return "faulted";
+    case SessionStatus::Interrupted:
+      return "interrupted";
+  }
+  return "running";
+}
+
+SessionStatus parseStatus(std::string_view text) {
+  for (auto s : {SessionStatus::Running, SessionStatus::Completed, SessionStatus::Stopped, SessionStatus::Faulted,
+                 SessionStatus::Interrupted}) {
+    if (text == statusText(s)) return s;
+  }
+  throw DatabaseError("unknown session status '" + std::string(text) + "' in database");
+}
+
+const char* eventKindText(EventKind k) noexcept {
+  switch (k) {
+    case EventKind::Transition:
+      return "transition";
+    case EventKind::SafetyTrip:
+      return "safety_trip";
+    case EventKind::Alarm:
+      return "alarm";
+    case EventKind::Command:
+      return "command";
+    case EventKind::Info:
+      return "info";
+  }
+  return "info";
+}
+
+EventKind parseEventKind(std::string_view text) {
+  for (auto k : {EventKind::Transition, EventKind::SafetyTrip, EventKind::Alarm, EventKind::Command, EventKind::Info}) {
+    if (text == eventKindText(k)) return k;
+  }
+  throw DatabaseError("unknown event kind '" + std::string(text) + "' in database");
+}
+
+}  // namespace ulel::database::detail

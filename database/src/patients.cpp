@@ -1,0 +1,177 @@
+#include "ulel/database/patients.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "ulel/database/database.hpp"
+#include "ulel/database/error.hpp"
+#include "ulel/database/statement.hpp"
+#include "ulel/database/transaction.hpp"
+
+namespace ulel::database {
+namespace {
+
+constexpr const char* kJointNames[kJoints] = {"shoulder", "elbow", "wrist"};
+constexpr const char* kColumns =
+    "id, identifier, name, birth_date, sex, height_m, mass_kg, affected_side, shoulder_min_rad, shoulder_max_rad, "
+    "elbow_min_rad, elbow_max_rad, wrist_min_rad, wrist_max_rad, notes, created_at";
+
+Sex parseSex(const std::string& s) {
+  for (auto v : {Sex::Female, Sex::Male, Sex::Other, Sex::Unspecified}) {
+    if (s == toText(v)) return v;
+  }
+  throw DatabaseError("unknown patient sex '" + s + "' in database");
+}
+
+AffectedSide parseSide(const std::string& s) {
+  for (auto v : {AffectedSide::Left, AffectedSide::Right, AffectedSide::Both, AffectedSide::None}) {
+    if (s == toText(v)) return v;
+  }
+  throw DatabaseError("unknown affected side '" + s + "' in database");
+}
+
+bool validDate(const std::string& d) {
+  if (d.size() != 10 || d[4] != '-' || d[7] != '-') return false;
+  for (std::size_t i : {0U, 1U, 2U, 3U, 5U, 6U, 8U, 9U}) {
+    if (d[i] < '0' || d[i] > '9') return false;
+  }
+  const int month = std::stoi(d.substr(5, 2));
+  const int day = std::stoi(d.substr(8, 2));
+  const int year = std::stoi(d.substr(0, 4));
+  const bool leap = (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
+  constexpr int kDays[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  return year >= 1900 && month >= 1 && month <= 12 && day >= 1 &&
+         day <= kDays[month - 1] + ((month == 2 && leap) ? 1 : 0);
+}
+
+void checkPositive(const std::optional<double>& v, const char* field, double max, const char* range_text) {
+  if (v && !(std::isfinite(*v) && *v > 0.0 && *v <= max)) {
+    throw ValidationError(std::string("patient ") + field + " must be a finite value in " + range_text + ", got " +
+                          std::to_string(*v));
+  }
+}
+
+Patient readPatient(const Statement& q) {
+  Patient p;
+  p.id = q.columnInt64(0);
+  p.data.identifier = q.columnText(1);
+  p.data.name = q.columnText(2);
+  p.data.birth_date = q.columnOptionalText(3);
+  p.data.sex = parseSex(q.columnText(4));
+  p.data.height_m = q.columnOptionalDouble(5);
+  p.data.mass_kg = q.columnOptionalDouble(6);
+  p.data.affected_side = parseSide(q.columnText(7));
+  for (int j = 0; j < kJoints; ++j) {
+    if (!q.isNull(8 + 2 * j) && !q.isNull(9 + 2 * j)) {
+      p.data.prescribed_range[static_cast<std::size_t>(j)] =
+          JointRange{q.columnDouble(8 + 2 * j), q.columnDouble(9 + 2 * j)};
+    }
+  }
+  p.data.notes = q.columnText(14);
+  p.created_at = q.columnText(15);
+  return p;
+}
+
+}  // namespace
+
+const char* toText(Sex sex) noexcept {
+  switch (sex) {
+    case Sex::Female:
+      return "female";
+    case Sex::Male:
+      return "male";
+    case Sex::Other:
+      return "other";
+    case Sex::Unspecified:
+      return "unspecified";
+  }
+  return "unspecified";
+}
+
+const char* toText(AffectedSide side) noexcept {
+  switch (side) {
+    case AffectedSide::Left:
+      return "left";
+    case AffectedSide::Right:
+      return "right";
+    case AffectedSide::Both:
+      return "both";
+    case AffectedSide::None:
+      return "none";
+  }
+  return "none";
+}
+
+void PatientRepository::validate(const PatientData& d) {
+  if (d.identifier.empty() || d.identifier.size() > 64) {
+    throw ValidationError("patient identifier must be 1..64 characters");
+  }
+  if (d.name.empty()) throw ValidationError("patient name must not be empty");
+  if (d.birth_date && !validDate(*d.birth_date)) {
+    throw ValidationError("patient birth_date must be a date YYYY-MM-DD, got '" + *d.birth_date + "'");
+  }
+  checkPositive(d.height_m, "height_m", 3.0, "(0, 3] m");
+  checkPositive(d.mass_kg, "mass_kg", 500.0, "(0, 500] kg");
+  for (std::size_t j = 0; j < kJoints; ++j) {
+    const auto& r = d.prescribed_range[j];
+    if (!r) continue;
+    const std::string joint = kJointNames[j];
+    constexpr double kMax = 2.0 * std::numbers::pi;
+    if (!std::isfinite(r->min_rad) || !std::isfinite(r->max_rad) || std::abs(r->min_rad) > kMax ||
+        std::abs(r->max_rad) > kMax) {
+      throw ValidationError("patient " + joint + " prescribed range must be finite and within +-2 pi rad, got [" +
+                            std::to_string(r->min_rad) + ", " + std::to_string(r->max_rad) + "] rad");
+    }
+    if (!(r->min_rad < r->max_rad)) {
+      throw ValidationError("patient " + joint + " prescribed range min " + std::to_string(r->min_rad) +
+                            " rad must be below max " + std::to_string(r->max_rad) + " rad");
+    }
+  }
+}
+
+std::int64_t PatientRepository::add(const PatientData& d) {
+  validate(d);
+  Transaction tx(db_);
+  {
+    Statement dup(db_, "SELECT 1 FROM patients WHERE identifier = ?1");
+    if (dup.bindText(1, d.identifier).step()) {
+      throw ConstraintError("a patient with identifier '" + d.identifier + "' already exists");
+    }
+  }
+  Statement ins(db_,
+                "INSERT INTO patients (identifier, name, birth_date, sex, height_m, mass_kg, affected_side, "
+                "shoulder_min_rad, shoulder_max_rad, elbow_min_rad, elbow_max_rad, wrist_min_rad, wrist_max_rad, "
+                "notes) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)");
+  ins.bindText(1, d.identifier).bindText(2, d.name).bindOptionalText(3, d.birth_date).bindText(4, toText(d.sex));
+  ins.bindOptionalDouble(5, d.height_m).bindOptionalDouble(6, d.mass_kg).bindText(7, toText(d.affected_side));
+  for (int j = 0; j < kJoints; ++j) {
+    const auto& r = d.prescribed_range[static_cast<std::size_t>(j)];
+    ins.bindOptionalDouble(8 + 2 * j, r ? std::optional<double>(r->min_rad) : std::nullopt);
+    ins.bindOptionalDouble(9 + 2 * j, r ? std::optional<double>(r->max_rad) : std::nullopt);
+  }
+  ins.bindText(14, d.notes).run();
+  const std::int64_t id = db_.lastInsertRowId();
+  tx.commit();
+  return id;
+}
+
+Patient PatientRepository::get(std::int64_t id) const {
+  Statement q(db_, std::string("SELECT ") + kColumns + " FROM patients WHERE id = ?1");
+  if (!q.bindInt64(1, id).step()) throw NotFoundError("no patient with id " + std::to_string(id));
+  return readPatient(q);
+}
+
+Patient PatientRepository::getByIdentifier(const std::string& identifier) const {
+  Statement q(db_, std::string("SELECT ") + kColumns + " FROM patients WHERE identifier = ?1");
+  if (!q.bindText(1, identifier).step()) throw NotFoundError("no patient with identifier '" + identifier + "'");
+  return readPatient(q);
+}
+
+std::vector<Patient> PatientRepository::list() const {
+  Statement q(db_, std::string("SELECT ") + kColumns + " FROM patients ORDER BY identifier");
+  std::vector<Patient> out;
+  while (q.step()) out.push_back(readPatient(q));
+  return out;
+}
+
+}  // namespace ulel::database

@@ -1,0 +1,141 @@
+// Schema of the ULEL database. Times are ISO-8601 UTC text ("2026-12-13T12:20:53.123Z"),
+// quantities SI with the unit in the column name. Tables are STRICT (typed columns).
+#include "ulel/database/database.hpp"
+#include "ulel/database/schema.hpp"
+
+namespace ulel::database {
+namespace {
+
+constexpr const char* kV1People = R"sql(
+CREATE TABLE therapists (
+  id            INTEGER PRIMARY KEY,
+  username      TEXT NOT NULL UNIQUE,
+  display_name  TEXT NOT NULL,
+  password_hash TEXT NOT NULL,               -- libsodium crypto_pwhash_str (Argon2id, self-describing)
+  role          TEXT NOT NULL CHECK (role IN ('therapist', 'admin')),
+  active        INTEGER NOT NULL DEFAULT 1 CHECK (active IN (0, 1)),
+  created_at    TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))
+) STRICT;
+
+CREATE TABLE patients (
+  id                 INTEGER PRIMARY KEY,
+  identifier         TEXT NOT NULL UNIQUE CHECK (length(identifier) > 0),
+  name               TEXT NOT NULL CHECK (length(name) > 0),
+  birth_date         TEXT,                   -- YYYY-MM-DD
+  sex                TEXT NOT NULL CHECK (sex IN ('female', 'male', 'other', 'unspecified')),
+  height_m           REAL CHECK (height_m > 0),
+  mass_kg            REAL CHECK (mass_kg > 0),
+  affected_side      TEXT NOT NULL CHECK (affected_side IN ('left', 'right', 'both', 'none')),
+  shoulder_min_rad   REAL, shoulder_max_rad REAL,   -- prescribed range of motion, NULL: device limits
+  elbow_min_rad      REAL, elbow_max_rad    REAL,
+  wrist_min_rad      REAL, wrist_max_rad    REAL,
+  notes              TEXT NOT NULL DEFAULT '',
+  created_at         TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  CHECK (shoulder_min_rad IS NULL OR shoulder_min_rad < shoulder_max_rad),
+  CHECK (elbow_min_rad IS NULL OR elbow_min_rad < elbow_max_rad),
+  CHECK (wrist_min_rad IS NULL OR wrist_min_rad < wrist_max_rad)
+) STRICT;
+
+CREATE TABLE protocols (
+  id            TEXT PRIMARY KEY CHECK (length(id) > 0),
+  name          TEXT NOT NULL,
+  document_json TEXT NOT NULL CHECK (json_valid(document_json)),  -- format owned by ulel::protocols
+  created_at    TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  created_by    INTEGER REFERENCES therapists(id)
+) STRICT;
+
+CREATE TABLE audit_log (
+  id           INTEGER PRIMARY KEY,
+  at           TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  therapist_id INTEGER REFERENCES therapists(id),
+  action       TEXT NOT NULL,                -- e.g. 'patient.create', 'login.failed'
+  subject      TEXT NOT NULL DEFAULT '',     -- e.g. 'patient:P-001'
+  details      TEXT NOT NULL DEFAULT ''
+) STRICT;
+CREATE INDEX audit_log_at ON audit_log(at);
+)sql";
+
+constexpr const char* kV2Sessions = R"sql(
+CREATE TABLE sessions (
+  id                 INTEGER PRIMARY KEY,
+  patient_id         INTEGER NOT NULL REFERENCES patients(id),
+  therapist_id       INTEGER REFERENCES therapists(id),
+  protocol_id        TEXT NOT NULL REFERENCES protocols(id),
+  backend            TEXT NOT NULL,          -- 'simulation', 'hardware', ...
+  started_at         TEXT NOT NULL,
+  ended_at           TEXT,
+  status             TEXT NOT NULL DEFAULT 'running'
+                     CHECK (status IN ('running', 'completed', 'stopped', 'faulted', 'interrupted')),
+  duration_s         REAL,
+  device_config_json TEXT NOT NULL DEFAULT '{}',
+  sample_rate_hz     REAL NOT NULL CHECK (sample_rate_hz > 0),  -- control cycle rate
+  stored_rate_hz     REAL NOT NULL CHECK (stored_rate_hz > 0),  -- time-series rate on disk
+  sample_encoding    INTEGER NOT NULL CHECK (sample_encoding IN (1, 2)),  -- 1 float32, 2 float64
+  controller         TEXT NOT NULL DEFAULT '',
+  observer           TEXT NOT NULL DEFAULT '',
+  samples_stored     INTEGER NOT NULL DEFAULT 0,  -- committed time-series samples
+  samples_produced   INTEGER,                     -- telemetry samples the engine produced (summary)
+  last_sample_t_s    REAL                         -- session time of the last committed sample
+) STRICT;
+CREATE INDEX sessions_patient ON sessions(patient_id, started_at);
+CREATE INDEX sessions_running ON sessions(status) WHERE status = 'running';
+
+CREATE TABLE session_joint_results (
+  session_id             INTEGER NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,
+  joint                  INTEGER NOT NULL CHECK (joint BETWEEN 0 AND 2),
+  rte_percent            REAL,
+  mcv_Nm                 REAL,
+  tau_h_rms_Nm           REAL,
+  tau_h_peak_Nm          REAL,
+  stiffness_Nm_per_rad   REAL,
+  viscosity_Nms_per_rad  REAL,
+  PRIMARY KEY (session_id, joint)
+) STRICT;
+
+CREATE TABLE session_timing (
+  session_id          INTEGER PRIMARY KEY REFERENCES sessions(id) ON DELETE CASCADE,
+  latency_p50_us REAL, latency_p99_us REAL, latency_p999_us REAL, latency_max_us REAL,
+  compute_p50_us REAL, compute_p99_us REAL, compute_max_us REAL,
+  cycles INTEGER NOT NULL, overruns INTEGER NOT NULL, dropped_samples INTEGER NOT NULL,
+  realtime_scheduling INTEGER NOT NULL, memory_locked INTEGER NOT NULL
+) STRICT;
+
+CREATE TABLE session_events (
+  id          INTEGER PRIMARY KEY,
+  session_id  INTEGER NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,
+  t_s         REAL NOT NULL,
+  kind        TEXT NOT NULL CHECK (kind IN ('transition', 'safety_trip', 'alarm', 'command', 'info')),
+  joint       INTEGER CHECK (joint BETWEEN 0 AND 2),
+  value       REAL NOT NULL DEFAULT 0,
+  limit_value REAL NOT NULL DEFAULT 0,
+  message     TEXT NOT NULL
+) STRICT;
+CREATE INDEX session_events_session ON session_events(session_id, t_s);
+
+-- Time series in chunks; encoding documented in ulel/database/sample_encoding.hpp.
+CREATE TABLE session_samples (
+  id            INTEGER PRIMARY KEY,
+  session_id    INTEGER NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,
+  first_cycle   INTEGER NOT NULL,
+  sample_count  INTEGER NOT NULL CHECK (sample_count > 0),
+  cycle_stride  INTEGER NOT NULL CHECK (cycle_stride > 0),
+  t_first_s     REAL NOT NULL,
+  dt_s          REAL NOT NULL,
+  encoding      INTEGER NOT NULL CHECK (encoding IN (1, 2)),
+  channels      BLOB NOT NULL,
+  marks         BLOB NOT NULL,
+  UNIQUE (session_id, first_cycle)
+) STRICT;
+)sql";
+
+constexpr Migration kMigrations[] = {
+    {1, "therapists, patients, protocols, audit log", kV1People},
+    {2, "sessions, per-joint results, timing, events, chunked time series", kV2Sessions},
+};
+static_assert(std::size(kMigrations) == Database::kSchemaVersion);
+
+}  // namespace
+
+std::span<const Migration> schemaMigrations() noexcept { return kMigrations; }
+
+}  // namespace ulel::database

@@ -1,0 +1,222 @@
+#include "ulel/database/sessions.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "enum_text.hpp"
+#include "ulel/database/database.hpp"
+#include "ulel/database/error.hpp"
+#include "ulel/database/statement.hpp"
+#include "ulel/database/transaction.hpp"
+
+namespace ulel::database {
+namespace {
+
+constexpr const char* kSelect =
+    "SELECT s.id, s.patient_id, s.therapist_id, s.protocol_id, p.name, s.backend, s.started_at, s.ended_at, "
+    "s.status, s.duration_s, s.device_config_json, s.controller, s.observer, s.sample_rate_hz, s.stored_rate_hz, "
+    "s.sample_encoding, s.samples_stored, s.samples_produced, s.last_sample_t_s "
+    "FROM sessions s JOIN protocols p ON p.id = s.protocol_id ";
+
+void checkJoint(int joint) {
+  if (joint < 0 || joint >= kJoints) {
+    throw ValidationError("joint index " + std::to_string(joint) + " out of range 0..2");
+  }
+}
+
+void checkOptionalFinite(const std::optional<double>& v, const char* field, int joint) {
+  if (v && !std::isfinite(*v)) {
+    throw ValidationError(std::string("session result ") + field + " of joint " + std::to_string(joint) +
+                          " must be finite");
+  }
+}
+
+bool exists(Database& db, const char* sql, auto bind) {
+  Statement q(db, sql);
+  bind(q);
+  return q.step();
+}
+
+SessionRecord readSession(const Statement& q) {
+  SessionRecord r;
+  r.id = q.columnInt64(0);
+  r.patient_id = q.columnInt64(1);
+  r.therapist_id = q.columnOptionalInt64(2);
+  r.protocol_id = q.columnText(3);
+  r.protocol_name = q.columnText(4);
+  r.backend = q.columnText(5);
+  r.started_at = q.columnText(6);
+  r.ended_at = q.columnOptionalText(7);
+  r.status = detail::parseStatus(q.columnText(8));
+  r.duration_s = q.columnOptionalDouble(9);
+  r.device_config_json = q.columnText(10);
+  r.controller = q.columnText(11);
+  r.observer = q.columnText(12);
+  r.sample_rate_hz = q.columnDouble(13);
+  r.stored_rate_hz = q.columnDouble(14);
+  r.encoding = static_cast<SampleEncoding>(q.columnInt64(15));
+  r.samples_stored = q.columnInt64(16);
+  r.samples_produced = q.columnOptionalInt64(17);
+  r.last_sample_t_s = q.columnOptionalDouble(18);
+  return r;
+}
+
+void loadJointResults(Database& db, SessionRecord& r) {
+  Statement q(db,
+              "SELECT joint, rte_percent, mcv_Nm, tau_h_rms_Nm, tau_h_peak_Nm, stiffness_Nm_per_rad, "
+              "viscosity_Nms_per_rad FROM session_joint_results WHERE session_id = ?1");
+  q.bindInt64(1, r.id);
+  while (q.step()) {
+    JointResult& j = r.joints[static_cast<std::size_t>(q.columnInt64(0))];
+    j = {q.columnOptionalDouble(1), q.columnOptionalDouble(2), q.columnOptionalDouble(3),
+         q.columnOptionalDouble(4), q.columnOptionalDouble(5), q.columnOptionalDouble(6)};
+  }
+}
+
+}  // namespace
+
+std::int64_t SessionRepository::create(const NewSession& s) {
+  if (!std::isfinite(s.sample_rate_hz) || s.sample_rate_hz <= 0.0) {
+    throw ValidationError("session sample_rate_hz must be a positive finite rate, got " +
+                          std::to_string(s.sample_rate_hz));
+  }
+  if (!std::isfinite(s.stored_rate_hz) || s.stored_rate_hz <= 0.0 || s.stored_rate_hz > s.sample_rate_hz) {
+    throw ValidationError("session stored_rate_hz must be in (0, sample_rate_hz], got " +
+                          std::to_string(s.stored_rate_hz));
+  }
+  const double stride = s.sample_rate_hz / s.stored_rate_hz;
+  if (std::abs(stride - std::round(stride)) > 1e-9 * stride) {
+    throw ValidationError("session stored_rate_hz " + std::to_string(s.stored_rate_hz) +
+                          " must divide sample_rate_hz " + std::to_string(s.sample_rate_hz));
+  }
+  if (s.encoding != SampleEncoding::Float32 && s.encoding != SampleEncoding::Float64) {
+    throw ValidationError("session sample encoding must be Float32 or Float64");
+  }
+  if (s.protocol_id.empty()) throw ValidationError("session protocol_id must not be empty");
+  if (s.backend.empty()) throw ValidationError("session backend must not be empty");
+  if (!nlohmann::json::accept(s.device_config_json)) {
+    throw ValidationError("session device_config_json is not valid JSON");
+  }
+  Transaction tx(db_);
+  if (!exists(db_, "SELECT 1 FROM patients WHERE id = ?1", [&](Statement& q) { q.bindInt64(1, s.patient_id); })) {
+    throw NotFoundError("cannot create session: no patient with id " + std::to_string(s.patient_id));
+  }
+  if (!exists(db_, "SELECT 1 FROM protocols WHERE id = ?1", [&](Statement& q) { q.bindText(1, s.protocol_id); })) {
+    throw NotFoundError("cannot create session: no protocol with id '" + s.protocol_id + "'");
+  }
+  if (s.therapist_id &&
+      !exists(db_, "SELECT 1 FROM therapists WHERE id = ?1", [&](Statement& q) { q.bindInt64(1, *s.therapist_id); })) {
+    throw NotFoundError("cannot create session: no therapist with id " + std::to_string(*s.therapist_id));
+  }
+  Statement ins(db_,
+                "INSERT INTO sessions (patient_id, therapist_id, protocol_id, backend, started_at, "
+                "device_config_json, controller, observer, sample_rate_hz, stored_rate_hz, sample_encoding) "
+                "VALUES (?1, ?2, ?3, ?4, COALESCE(?5, strftime('%Y-%m-%dT%H:%M:%fZ', 'now')), ?6, ?7, ?8, ?9, ?10, "
+                "?11)");
+  ins.bindInt64(1, s.patient_id).bindOptionalInt64(2, s.therapist_id).bindText(3, s.protocol_id);
+  ins.bindText(4, s.backend).bindOptionalText(5, s.started_at).bindText(6, s.device_config_json);
+  ins.bindText(7, s.controller).bindText(8, s.observer).bindDouble(9, s.sample_rate_hz);
+  ins.bindDouble(10, s.stored_rate_hz).bindInt64(11, static_cast<std::int64_t>(s.encoding)).run();
+  const std::int64_t id = db_.lastInsertRowId();
+  tx.commit();
+  return id;
+}
+
+SessionRecord SessionRepository::get(std::int64_t id) const {
+  Statement q(db_, std::string(kSelect) + "WHERE s.id = ?1");
+  if (!q.bindInt64(1, id).step()) throw NotFoundError("no session with id " + std::to_string(id));
+  SessionRecord r = readSession(q);
+  loadJointResults(db_, r);
+  return r;
+}
+
+std::vector<SessionRecord> SessionRepository::listByPatient(std::int64_t patient_id) const {
+  if (!exists(db_, "SELECT 1 FROM patients WHERE id = ?1", [&](Statement& q) { q.bindInt64(1, patient_id); })) {
+    throw NotFoundError("no patient with id " + std::to_string(patient_id));
+  }
+  Statement q(db_, std::string(kSelect) + "WHERE s.patient_id = ?1 ORDER BY s.started_at, s.id");
+  q.bindInt64(1, patient_id);
+  std::vector<SessionRecord> out;
+  while (q.step()) out.push_back(readSession(q));
+  for (auto& r : out) loadJointResults(db_, r);
+  return out;
+}
+
+void SessionRepository::saveJointResult(std::int64_t session_id, int joint, const JointResult& r) {
+  checkJoint(joint);
+  checkOptionalFinite(r.rte_percent, "rte_percent", joint);
+  checkOptionalFinite(r.mcv_Nm, "mcv_Nm", joint);
+  checkOptionalFinite(r.tau_h_rms_Nm, "tau_h_rms_Nm", joint);
+  checkOptionalFinite(r.tau_h_peak_Nm, "tau_h_peak_Nm", joint);
+  checkOptionalFinite(r.stiffness_Nm_per_rad, "stiffness_Nm_per_rad", joint);
+  checkOptionalFinite(r.viscosity_Nms_per_rad, "viscosity_Nms_per_rad", joint);
+  Statement q(db_,
+              "INSERT OR REPLACE INTO session_joint_results (session_id, joint, rte_percent, mcv_Nm, tau_h_rms_Nm, "
+              "tau_h_peak_Nm, stiffness_Nm_per_rad, viscosity_Nms_per_rad) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+  q.bindInt64(1, session_id).bindInt64(2, joint).bindOptionalDouble(3, r.rte_percent).bindOptionalDouble(4, r.mcv_Nm);
+  q.bindOptionalDouble(5, r.tau_h_rms_Nm).bindOptionalDouble(6, r.tau_h_peak_Nm);
+  q.bindOptionalDouble(7, r.stiffness_Nm_per_rad).bindOptionalDouble(8, r.viscosity_Nms_per_rad);
+  try {
+    q.run();
+  } catch (const ConstraintError& e) {
+    throw ConstraintError("no session with id " + std::to_string(session_id) + " (" + e.what() + ")", e.code());
+  }
+}
+
+void SessionRepository::setPassiveProperties(std::int64_t session_id, int joint, double stiffness_Nm_per_rad,
+                                             double viscosity_Nms_per_rad) {
+  checkJoint(joint);
+  if (!std::isfinite(stiffness_Nm_per_rad) || !std::isfinite(viscosity_Nms_per_rad)) {
+    throw ValidationError("passive stiffness/viscosity of joint " + std::to_string(joint) + " must be finite");
+  }
+  Statement q(db_,
+              "INSERT INTO session_joint_results (session_id, joint, stiffness_Nm_per_rad, viscosity_Nms_per_rad) "
+              "VALUES (?1, ?2, ?3, ?4) ON CONFLICT (session_id, joint) DO UPDATE SET "
+              "stiffness_Nm_per_rad = excluded.stiffness_Nm_per_rad, "
+              "viscosity_Nms_per_rad = excluded.viscosity_Nms_per_rad");
+  q.bindInt64(1, session_id).bindInt64(2, joint).bindDouble(3, stiffness_Nm_per_rad);
+  q.bindDouble(4, viscosity_Nms_per_rad);
+  try {
+    q.run();
+  } catch (const ConstraintError& e) {
+    throw ConstraintError("no session with id " + std::to_string(session_id) + " (" + e.what() + ")", e.code());
+  }
+}
+
+std::vector<StoredEvent> SessionRepository::events(std::int64_t session_id) const {
+  Statement q(db_,
+              "SELECT t_s, kind, joint, value, limit_value, message FROM session_events WHERE session_id = ?1 "
+              "ORDER BY t_s, id");
+  q.bindInt64(1, session_id);
+  std::vector<StoredEvent> out;
+  while (q.step()) {
+    out.push_back({q.columnDouble(0), detail::parseEventKind(q.columnText(1)),
+                   q.isNull(2) ? -1 : static_cast<int>(q.columnInt64(2)), q.columnDouble(3), q.columnDouble(4),
+                   q.columnText(5)});
+  }
+  return out;
+}
+
+std::optional<session::TimingStatistics> SessionRepository::timing(std::int64_t session_id) const {
+  Statement q(db_,
+              "SELECT latency_p50_us, latency_p99_us, latency_p999_us, latency_max_us, compute_p50_us, "
+              "compute_p99_us, compute_max_us, cycles, overruns, dropped_samples, realtime_scheduling, "
+              "memory_locked FROM session_timing WHERE session_id = ?1");
+  if (!q.bindInt64(1, session_id).step()) return std::nullopt;
+  session::TimingStatistics t;
+  t.latency_p50_us = q.columnDouble(0);
+  t.latency_p99_us = q.columnDouble(1);
+  t.latency_p999_us = q.columnDouble(2);
+  t.latency_max_us = q.columnDouble(3);
+  t.compute_p50_us = q.columnDouble(4);
+  t.compute_p99_us = q.columnDouble(5);
+  t.compute_max_us = q.columnDouble(6);
+  t.cycles = static_cast<std::uint64_t>(q.columnInt64(7));
+  t.overruns = static_cast<std::uint64_t>(q.columnInt64(8));
+  t.dropped_samples = static_cast<std::uint64_t>(q.columnInt64(9));
+  t.realtime_scheduling = q.columnInt64(10) != 0;
+  t.memory_locked = q.columnInt64(11) != 0;
+  return t;
+}
+
+}  // namespace ulel::database
