@@ -1,6 +1,7 @@
 #include "ulel/database/sample_encoding.hpp"
 
 #include <bit>
+#include <cstring>
 #include <string>
 
 #include "ulel/database/error.hpp"
@@ -22,10 +23,20 @@ U getLE(std::span<const std::byte> in, std::size_t offset) {
 
 template <typename F, typename U>
 void encodeAll(std::span<const session::TelemetrySample> samples, std::vector<std::byte>& out) {
-  out.reserve(out.size() + samples.size() * kChannelsPerSample * sizeof(F));
+  const std::size_t start = out.size();
+  out.resize(start + samples.size() * kChannelsPerSample * sizeof(F));
+  std::byte* dst = out.data() + start;
   for (const auto& s : samples) {
     for (const auto* channel : {&s.q_rad, &s.qd_rad, &s.u_Nm, &s.tau_h_hat_Nm}) {
-      for (double v : *channel) putLE<U>(std::bit_cast<U>(static_cast<F>(v)), out);
+      for (double v : *channel) {
+        const U bits = std::bit_cast<U>(static_cast<F>(v));
+        if constexpr (std::endian::native == std::endian::little) {
+          std::memcpy(dst, &bits, sizeof(U));
+        } else {
+          for (std::size_t i = 0; i < sizeof(U); ++i) dst[i] = static_cast<std::byte>((bits >> (8 * i)) & 0xffU);
+        }
+        dst += sizeof(U);
+      }
     }
   }
 }
@@ -37,7 +48,13 @@ void decodeAll(std::span<const std::byte> in, std::size_t first, std::size_t n, 
     RecordedSample& s = out[first + k];
     for (auto* channel : {&s.q_rad, &s.qd_rad, &s.u_Nm, &s.tau_h_hat_Nm}) {
       for (double& v : *channel) {
-        v = static_cast<double>(std::bit_cast<F>(getLE<U>(in, offset)));
+        U bits;
+        if constexpr (std::endian::native == std::endian::little) {
+          std::memcpy(&bits, in.data() + offset, sizeof(U));
+        } else {
+          bits = getLE<U>(in, offset);
+        }
+        v = static_cast<double>(std::bit_cast<F>(bits));
         offset += sizeof(U);
       }
     }

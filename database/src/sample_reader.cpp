@@ -27,6 +27,13 @@ std::vector<RecordedSample> readSessionSamples(Database& db, std::int64_t sessio
               "AND t_first_s < ?3 ORDER BY first_cycle");
   q.bindInt64(1, session_id).bindDouble(2, t_begin_s).bindDouble(3, t_end_s);
   std::vector<RecordedSample> out;
+  {
+    Statement n(db,
+                "SELECT COALESCE(SUM(sample_count), 0) FROM session_samples WHERE session_id = ?1 AND "
+                "t_first_s + (sample_count - 1) * dt_s >= ?2 AND t_first_s < ?3");
+    n.bindInt64(1, session_id).bindDouble(2, t_begin_s).bindDouble(3, t_end_s).step();
+    out.reserve(static_cast<std::size_t>(n.columnInt64(0)));
+  }
   while (q.step()) {
     decodeChunk(static_cast<std::uint64_t>(q.columnInt64(0)), static_cast<std::size_t>(q.columnInt64(1)),
                 static_cast<std::uint64_t>(q.columnInt64(2)), q.columnDouble(3), q.columnDouble(4),

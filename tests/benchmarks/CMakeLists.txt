@@ -7,7 +7,13 @@ add_custom_target(benchmarks)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(src IN LISTS bench_sources)
   get_filename_component(name ${src} NAME_WE)
+  if(name STREQUAL "bench_recorder" AND NOT TARGET ulel_database)
+    continue()  # needs ulel::database
+  endif()
   add_executable(${name} ${src})
+  if(name STREQUAL "bench_recorder")
+    target_link_libraries(${name} PRIVATE ulel::database)
+  endif()
   target_link_libraries(${name} PRIVATE ulel::core ulel::hardware PkgConfig::KDL
                                         benchmark::benchmark benchmark::benchmark_main ulel::project_options)
   add_dependencies(benchmarks ${name})
