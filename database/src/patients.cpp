@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "ulel/database/audit.hpp"
 #include "ulel/database/database.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/statement.hpp"
@@ -129,7 +130,7 @@ void PatientRepository::validate(const PatientData& d) {
   }
 }
 
-std::int64_t PatientRepository::add(const PatientData& d) {
+std::int64_t PatientRepository::add(const PatientData& d, std::optional<std::int64_t> actor) {
   validate(d);
   Transaction tx(db_);
   {
@@ -151,6 +152,7 @@ std::int64_t PatientRepository::add(const PatientData& d) {
   }
   ins.bindText(14, d.notes).run();
   const std::int64_t id = db_.lastInsertRowId();
+  AuditLog(db_).record(actor, "patient.create", "patient:" + d.identifier, d.name);
   tx.commit();
   return id;
 }

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "enum_text.hpp"
+#include "ulel/database/audit.hpp"
 #include "ulel/database/database.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/statement.hpp"
@@ -118,6 +119,8 @@ std::int64_t SessionRepository::create(const NewSession& s) {
   ins.bindText(7, s.controller).bindText(8, s.observer).bindDouble(9, s.sample_rate_hz);
   ins.bindDouble(10, s.stored_rate_hz).bindInt64(11, static_cast<std::int64_t>(s.encoding)).run();
   const std::int64_t id = db_.lastInsertRowId();
+  AuditLog(db_).record(s.therapist_id, "session.create", "session:" + std::to_string(id),
+                       "patient " + std::to_string(s.patient_id) + ", protocol " + s.protocol_id);
   tx.commit();
   return id;
 }

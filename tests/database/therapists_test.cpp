@@ -91,5 +91,28 @@ TEST(Audit, RecordsWhoDidWhatNewestFirst) {
   EXPECT_EQ(log.recent().size(), 4U);
 }
 
+TEST(Audit, PatientAndSessionCreationAreAudited) {
+  Database db(":memory:");
+  const std::int64_t therapist = TherapistRepository(db, PasswordCost::Minimum).create("t.two", "T Two", "password2");
+  PatientRepository patients(db);
+  const std::int64_t patient = patients.add(testing::examplePatient(), therapist);
+  EXPECT_THROW(patients.add(testing::examplePatient("P-009"), 4040), ConstraintError);  // unknown actor
+  EXPECT_EQ(patients.list().size(), 1U);  // ... and the patient was not written either
+  ProtocolStore(db).add("elbow-v1", "Elbow flexion", testing::kProtocolJson, therapist);
+  NewSession s = testing::exampleSession(patient);
+  s.therapist_id = therapist;
+  const std::int64_t session = SessionRepository(db).create(s);
+
+  const auto entries = AuditLog(db).recent(3);
+  ASSERT_EQ(entries.size(), 3U);
+  EXPECT_EQ(entries[0].action, "session.create");
+  EXPECT_EQ(entries[0].subject, "session:" + std::to_string(session));
+  EXPECT_EQ(entries[0].therapist_id, therapist);
+  EXPECT_EQ(entries[1].action, "protocol.add");
+  EXPECT_EQ(entries[2].action, "patient.create");
+  EXPECT_EQ(entries[2].subject, "patient:P-001");
+  EXPECT_EQ(entries[2].therapist_id, therapist);
+}
+
 }  // namespace
 }  // namespace ulel::database

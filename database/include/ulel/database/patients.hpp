@@ -45,8 +45,8 @@ class PatientRepository {
  public:
   explicit PatientRepository(Database& db) : db_(db) {}
 
-  /// Returns the new patient's id.
-  std::int64_t add(const PatientData& data);
+  /// Returns the new patient's id; writes a 'patient.create' audit entry by `actor` (therapist id).
+  std::int64_t add(const PatientData& data, std::optional<std::int64_t> actor = std::nullopt);
   [[nodiscard]] Patient get(std::int64_t id) const;
   [[nodiscard]] Patient getByIdentifier(const std::string& identifier) const;
   /// All patients ordered by identifier.
