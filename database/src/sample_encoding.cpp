@@ -116,7 +116,10 @@ void decodeChunk(std::uint64_t first_cycle, std::size_t sample_count, std::uint6
   for (std::size_t r = 0; r < runs; ++r) {
     const std::size_t begin = getLE<std::uint32_t>(marks, r * kMarkRecordBytes);
     const std::size_t end = r + 1 < runs ? getLE<std::uint32_t>(marks, (r + 1) * kMarkRecordBytes) : sample_count;
-    if (begin >= end || end > sample_count) throw DatabaseError(where + ": marks out of order");
+    if (begin >= end || end > sample_count) {
+      out.resize(first);  // leave out as it was
+      throw DatabaseError(where + ": marks out of order");
+    }
     const auto phase = static_cast<session::Phase>(static_cast<std::uint8_t>(marks[r * kMarkRecordBytes + 4]));
     const auto flags = getLE<std::uint32_t>(marks, r * kMarkRecordBytes + 5);
     for (std::size_t k = begin; k < end; ++k) {

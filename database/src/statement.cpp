@@ -34,7 +34,9 @@ Statement& Statement::bindDouble(int index, double value) {
   return *this;
 }
 Statement& Statement::bindText(int index, std::string_view value) {
-  check(sqlite3_bind_text64(stmt_, index, value.data(), value.size(), SQLITE_TRANSIENT, SQLITE_UTF8), "binding");
+  // A null data pointer would bind NULL; an empty view is the empty string.
+  const char* data = value.data() != nullptr ? value.data() : "";
+  check(sqlite3_bind_text64(stmt_, index, data, value.size(), SQLITE_TRANSIENT, SQLITE_UTF8), "binding");
   return *this;
 }
 Statement& Statement::bindBlob(int index, std::span<const std::byte> value) {
