@@ -7,11 +7,7 @@ add_library(ulel::app ALIAS ulel_app)
 target_include_directories(ulel_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ulel_app PUBLIC ulel::core ulel::hardware Qt6::Core Qt6::Widgets Qt6::Charts
                                PRIVATE ulel::project_options)
-foreach(optional_module protocols database)
-  if(TARGET ulel_${optional_module})
-    target_link_libraries(ulel_app PUBLIC ulel::${optional_module})
-  endif()
-endforeach()
+target_link_libraries(ulel_app PUBLIC ulel::protocols ulel::database)
 
 add_executable(ulel main.cpp)
 target_link_libraries(ulel PRIVATE ulel::app ulel::project_options)

@@ -28,6 +28,9 @@ constexpr std::array kSubcommands{
     Subcommand{"experiments",
                QT_TRANSLATE_NOOP("ulel", "Reproduce the thesis's experiments in simulation, beside the thesis's numbers."),
                &ulel::app::runExperimentsCommand},
+    Subcommand{"patient", QT_TRANSLATE_NOOP("ulel", "Add, list and show patients."), &ulel::app::runPatientCommand},
+    Subcommand{"protocol", QT_TRANSLATE_NOOP("ulel", "Prescribe, import, export, list and show exercise protocols."),
+               &ulel::app::runProtocolCommand},
 };
 
 QString usage() {

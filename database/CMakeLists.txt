@@ -2,9 +2,6 @@
 find_package(SQLite3 REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 file(GLOB_RECURSE database_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(NOT database_sources)
-  return()  # module not populated yet
-endif()
 add_library(ulel_database STATIC ${database_sources})
 add_library(ulel::database ALIAS ulel_database)
 target_include_directories(ulel_database PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

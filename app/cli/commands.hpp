@@ -9,5 +9,7 @@ namespace ulel::app {
 int runModelCommand(const QStringList& args);
 int runSimulateCommand(const QStringList& args);
 int runExperimentsCommand(const QStringList& args);
+int runPatientCommand(const QStringList& args);
+int runProtocolCommand(const QStringList& args);
 
 }  // namespace ulel::app

@@ -1,0 +1,185 @@
+// `ulel patient add|list|show`.
+#include <QCommandLineParser>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <cmath>
+#include <numbers>
+
+#include "cli/cli_support.hpp"
+#include "cli/commands.hpp"
+#include "cli/database_option.hpp"
+#include "ulel/database/error.hpp"
+#include "ulel/database/patients.hpp"
+
+namespace ulel::app {
+namespace {
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+const char* kJointNames[] = {"shoulder", "elbow", "wrist"};
+
+template <typename Enum, size_t N>
+Enum parseChoice(const QString& text, const char* option, const std::array<Enum, N>& values) {
+  QStringList valid;
+  for (const Enum v : values) {
+    valid << QString::fromLatin1(database::toText(v));
+    if (text == valid.back()) return v;
+  }
+  throw UsageError(QStringLiteral("--%1 expects one of %2, got '%3'")
+                       .arg(QString::fromLatin1(option), valid.join(QStringLiteral(", ")), text)
+                       .toStdString());
+}
+
+QJsonObject toJson(const database::Patient& p) {
+  const auto& d = p.data;
+  QJsonObject o;
+  o["id"] = QString::fromStdString(d.identifier);
+  o["name"] = QString::fromStdString(d.name);
+  o["birth_date"] = d.birth_date ? QJsonValue(QString::fromStdString(*d.birth_date)) : QJsonValue();
+  o["sex"] = QString::fromLatin1(database::toText(d.sex));
+  o["height_m"] = d.height_m ? QJsonValue(*d.height_m) : QJsonValue();
+  o["mass_kg"] = d.mass_kg ? QJsonValue(*d.mass_kg) : QJsonValue();
+  o["affected_side"] = QString::fromLatin1(database::toText(d.affected_side));
+  QJsonObject ranges;
+  for (int j = 0; j < kJoints; ++j) {
+    const auto& r = d.prescribed_range[static_cast<size_t>(j)];
+    ranges[QString::fromLatin1(kJointNames[j])] =
+        r ? QJsonValue(QJsonObject{{"min_rad", r->min_rad}, {"max_rad", r->max_rad}}) : QJsonValue();
+  }
+  o["prescribed_range"] = ranges;
+  o["notes"] = QString::fromStdString(d.notes);
+  o["created_at"] = QString::fromStdString(p.created_at);
+  return o;
+}
+
+QString describe(const database::Patient& p) {
+  const auto& d = p.data;
+  QString t = QStringLiteral("%1  %2\n").arg(QString::fromStdString(d.identifier), QString::fromStdString(d.name));
+  if (d.birth_date) t += QStringLiteral("  born          %1\n").arg(QString::fromStdString(*d.birth_date));
+  t += QStringLiteral("  sex           %1\n").arg(QString::fromLatin1(database::toText(d.sex)));
+  if (d.height_m) t += QStringLiteral("  height        %1 m\n").arg(*d.height_m, 0, 'f', 2);
+  if (d.mass_kg) t += QStringLiteral("  mass          %1 kg\n").arg(*d.mass_kg, 0, 'f', 1);
+  t += QStringLiteral("  affected side %1\n").arg(QString::fromLatin1(database::toText(d.affected_side)));
+  for (int j = 0; j < kJoints; ++j) {
+    const auto& r = d.prescribed_range[static_cast<size_t>(j)];
+    if (r)
+      t += QStringLiteral("  %1 range %2° to %3°\n")
+               .arg(QString::fromLatin1(kJointNames[j]), -8)
+               .arg(r->min_rad * kRadToDeg, 0, 'f', 1)
+               .arg(r->max_rad * kRadToDeg, 0, 'f', 1);
+  }
+  if (!d.notes.empty()) t += QStringLiteral("  notes         %1\n").arg(QString::fromStdString(d.notes));
+  return t;
+}
+
+int add(const QStringList& args) {
+  QCommandLineParser p;
+  p.setApplicationDescription("Add a patient. Ranges are prescribed per joint in degrees.");
+  p.addHelpOption();
+  addDatabaseOption(p);
+  p.addOption({"id", "Patient identifier (unique, e.g. hospital number).", "ID"});
+  p.addOption({"name", "Full name.", "NAME"});
+  p.addOption({"height", "Height, m.", "M"});
+  p.addOption({"mass", "Body mass, kg.", "KG"});
+  p.addOption({"birth-date", "Birth date, YYYY-MM-DD.", "DATE"});
+  p.addOption({"sex", "female, male, other or unspecified.", "SEX", "unspecified"});
+  p.addOption({"side", "Affected side: left, right, both or none.", "SIDE", "none"});
+  for (const char* j : kJointNames)
+    p.addOption({QStringLiteral("range-%1").arg(QString::fromLatin1(j)),
+                 QStringLiteral("Prescribed %1 range, degrees: MIN,MAX.").arg(QString::fromLatin1(j)), "MIN,MAX"});
+  p.addOption({"notes", "Free-text notes.", "TEXT"});
+  p.process(QStringList{"ulel patient add"} + args);
+  if (!p.isSet("id")) throw UsageError("--id is required");
+  if (!p.isSet("name")) throw UsageError("--name is required");
+
+  database::PatientData d;
+  d.identifier = p.value("id").toStdString();
+  d.name = p.value("name").toStdString();
+  if (p.isSet("height")) d.height_m = parseDouble(p.value("height"), "height");
+  if (p.isSet("mass")) d.mass_kg = parseDouble(p.value("mass"), "mass");
+  if (p.isSet("birth-date")) d.birth_date = p.value("birth-date").toStdString();
+  d.sex = parseChoice(p.value("sex"), "sex",
+                      std::array{database::Sex::Female, database::Sex::Male, database::Sex::Other,
+                                 database::Sex::Unspecified});
+  d.affected_side = parseChoice(p.value("side"), "side",
+                                std::array{database::AffectedSide::Left, database::AffectedSide::Right,
+                                           database::AffectedSide::Both, database::AffectedSide::None});
+  for (int j = 0; j < kJoints; ++j) {
+    const QString opt = QStringLiteral("range-%1").arg(QString::fromLatin1(kJointNames[j]));
+    if (!p.isSet(opt)) continue;
+    const QStringList parts = p.value(opt).split(QLatin1Char(','));
+    if (parts.size() != 2) throw UsageError("--" + opt.toStdString() + " expects MIN,MAX in degrees");
+    d.prescribed_range[static_cast<size_t>(j)] =
+        database::JointRange{parseDouble(parts[0], opt) * kDegToRad, parseDouble(parts[1], opt) * kDegToRad};
+  }
+  if (p.isSet("notes")) d.notes = p.value("notes").toStdString();
+
+  auto db = openDatabase(p);
+  database::PatientRepository repo(*db);
+  try {
+    repo.add(d);
+  } catch (const database::DatabaseError& e) {  // validation, duplicate id: nothing was written
+    throw UsageError(e.what());
+  }
+  printOut(QStringLiteral("added patient %1\n").arg(QString::fromStdString(d.identifier)));
+  return 0;
+}
+
+int list(const QStringList& args) {
+  QCommandLineParser p;
+  p.setApplicationDescription("List the patients.");
+  p.addHelpOption();
+  addDatabaseOption(p);
+  p.addOption({"json", "Print JSON (a list of objects with \"id\")."});
+  p.process(QStringList{"ulel patient list"} + args);
+  auto db = openDatabase(p);
+  const auto patients = database::PatientRepository(*db).list();
+  if (p.isSet("json")) {
+    QJsonArray a;
+    for (const auto& pt : patients) a.append(toJson(pt));
+    printOut(QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Indented)));
+  } else {
+    if (patients.empty()) printOut(QStringLiteral("no patients\n"));
+    for (const auto& pt : patients)
+      printOut(QStringLiteral("%1  %2\n").arg(QString::fromStdString(pt.data.identifier), -12).arg(QString::fromStdString(pt.data.name)));
+  }
+  return 0;
+}
+
+int show(const QStringList& args) {
+  QCommandLineParser p;
+  p.setApplicationDescription("Show one patient.");
+  p.addHelpOption();
+  addDatabaseOption(p);
+  p.addOption({"id", "Patient identifier.", "ID"});
+  p.addOption({"json", "Print JSON."});
+  p.process(QStringList{"ulel patient show"} + args);
+  if (!p.isSet("id")) throw UsageError("--id is required");
+  auto db = openDatabase(p);
+  database::Patient pt;
+  try {
+    pt = database::PatientRepository(*db).getByIdentifier(p.value("id").toStdString());
+  } catch (const database::NotFoundError& e) {
+    throw UsageError(e.what());
+  }
+  printOut(p.isSet("json") ? QString::fromUtf8(QJsonDocument(toJson(pt)).toJson(QJsonDocument::Indented)) : describe(pt));
+  return 0;
+}
+}  // namespace
+
+int runPatientCommand(const QStringList& args) {
+  const QString usage = QStringLiteral("usage: ulel patient add|list|show [options] (see 'ulel patient add --help')");
+  if (args.isEmpty()) throw UsageError(usage.toStdString());
+  const QString verb = args.first();
+  const QStringList rest = args.mid(1);
+  if (verb == QLatin1String("add")) return add(rest);
+  if (verb == QLatin1String("list")) return list(rest);
+  if (verb == QLatin1String("show")) return show(rest);
+  if (verb == QLatin1String("--help") || verb == QLatin1String("-h")) {
+    printOut(usage + QStringLiteral("\n"));
+    return 0;
+  }
+  throw UsageError("unknown patient command '" + verb.toStdString() + "'; " + usage.toStdString());
+}
+
+}  // namespace ulel::app

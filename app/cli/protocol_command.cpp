@@ -1,0 +1,220 @@
+// `ulel protocol add|list|show|export|import`. Protocols are checked against the
+// device (Table 2.2 range with margin, speed limits) before anything is stored;
+// a patient's own range is checked when a session is run.
+#include <QCommandLineParser>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <numbers>
+
+#include "cli/cli_support.hpp"
+#include "cli/commands.hpp"
+#include "cli/database_option.hpp"
+#include "ulel/database/error.hpp"
+#include "ulel/database/protocols_store.hpp"
+#include "ulel/model/device_config.hpp"
+#include "ulel/protocols/protocol_error.hpp"
+#include "ulel/protocols/protocol_file.hpp"
+#include "ulel/protocols/validation.hpp"
+
+namespace ulel::app {
+namespace {
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+/// Validates against the default device and stores; nothing is written on error.
+void store(database::Database& db, const protocols::Prescription& pr) {
+  try {
+    protocols::validateOrThrow(pr, model::defaultDeviceConfig());
+    database::ProtocolStore(db).add(pr.id, pr.name, protocols::serializeProtocol(pr));
+  } catch (const protocols::ProtocolError& e) {
+    throw UsageError(e.what());
+  } catch (const database::DatabaseError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+QString summary(const protocols::Prescription& pr) {
+  QString t = QStringLiteral("%1  %2\n  %3, %4 repetition(s) x %5 set(s), rest %6 s, controller %7, observer %8\n")
+                  .arg(QString::fromStdString(pr.id), QString::fromStdString(pr.name))
+                  .arg(pr.ordering == protocols::Ordering::Sequential ? QStringLiteral("sequential")
+                                                                      : QStringLiteral("simultaneous"))
+                  .arg(pr.repetitions)
+                  .arg(pr.sets)
+                  .arg(pr.rest_between_sets_s)
+                  .arg(QString::fromStdString(pr.controller), QString::fromStdString(pr.observer));
+  for (int j = 0; j < kJoints; ++j) {
+    const auto& m = pr.joints[static_cast<size_t>(j)];
+    if (!m) continue;
+    t += QStringLiteral("  %1 %2° to %3°, %4\n")
+             .arg(QString::fromLatin1(protocols::jointName(j)), -9)
+             .arg(m->min_rad * kRadToDeg, 0, 'f', 1)
+             .arg(m->max_rad * kRadToDeg, 0, 'f', 1)
+             .arg(m->period_s ? QStringLiteral("period %1 s").arg(*m->period_s)
+                              : QStringLiteral("peak speed %1°/s").arg(*m->peak_speed_radps * kRadToDeg, 0, 'f', 1));
+  }
+  if (!pr.notes.empty()) t += QStringLiteral("  %1\n").arg(QString::fromStdString(pr.notes));
+  return t;
+}
+
+protocols::Prescription loadStored(database::Database& db, const QString& id) {
+  try {
+    return protocols::parseProtocol(database::ProtocolStore(db).get(id.toStdString()).document_json);
+  } catch (const database::NotFoundError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+QCommandLineParser& withCommon(QCommandLineParser& p, const char* description) {
+  p.setApplicationDescription(QString::fromLatin1(description));
+  p.addHelpOption();
+  addDatabaseOption(p);
+  return p;
+}
+
+int add(const QStringList& args) {
+  QCommandLineParser p;
+  withCommon(p, "Prescribe a passive flexion/extension protocol. Angles in degrees.");
+  p.addOption({"id", "Protocol identifier (unique).", "ID"});
+  p.addOption({"name", "Title.", "NAME"});
+  p.addOption({"joint", "A moving joint, repeatable: NAME:MIN_DEG:MAX_DEG:PERIOD_S (NAME shoulder, elbow or wrist).",
+               "SPEC"});
+  p.addOption({"order", "sequential (one joint at a time, in the --joint order) or simultaneous.", "MODE", "sequential"});
+  p.addOption({"repetitions", "Cycles per joint per set.", "N", "5"});
+  p.addOption({"sets", "Sets.", "N", "1"});
+  p.addOption({"rest", "Rest between sets, s.", "S", "0"});
+  p.addOption({"progressive", "Start at this fraction of the range and widen over 3 cycles.", "FRACTION"});
+  p.addOption({"controller", "aitsmc, adaptive, adaptive-noest or pd.", "NAME", "aitsmc"});
+  p.addOption({"observer", "smo, ekf, momentum or none.", "NAME", "smo"});
+  p.addOption({"rest-pose", "Pose to rest in before and after, degrees: shoulder,elbow,wrist.", "A,B,C", "10,30,0"});
+  p.addOption({"notes", "Free text.", "TEXT"});
+  p.process(QStringList{"ulel protocol add"} + args);
+  if (!p.isSet("id") || !p.isSet("name")) throw UsageError("--id and --name are required");
+  if (!p.isSet("joint")) throw UsageError("at least one --joint NAME:MIN_DEG:MAX_DEG:PERIOD_S is required");
+
+  protocols::Prescription pr;
+  pr.id = p.value("id").toStdString();
+  pr.name = p.value("name").toStdString();
+  pr.notes = p.value("notes").toStdString();
+  if (p.value("order") == QLatin1String("simultaneous"))
+    pr.ordering = protocols::Ordering::Simultaneous;
+  else if (p.value("order") != QLatin1String("sequential"))
+    throw UsageError("--order expects sequential or simultaneous");
+  for (const QString& spec : p.values("joint")) {
+    const QStringList f = spec.split(QLatin1Char(':'));
+    if (f.size() != 4) throw UsageError("--joint expects NAME:MIN_DEG:MAX_DEG:PERIOD_S, got '" + spec.toStdString() + "'");
+    const auto joint = protocols::jointFromName(f[0].toStdString());
+    if (!joint) throw UsageError("--joint: unknown joint '" + f[0].toStdString() + "' (shoulder, elbow or wrist)");
+    protocols::JointMotion m;
+    m.min_rad = parseDouble(f[1], "joint") * kDegToRad;
+    m.max_rad = parseDouble(f[2], "joint") * kDegToRad;
+    m.period_s = parseDouble(f[3], "joint");
+    if (pr.moves(*joint)) throw UsageError("--joint: " + f[0].toStdString() + " given twice");
+    pr.joints[static_cast<size_t>(*joint)] = m;
+    pr.order.push_back(*joint);
+  }
+  pr.repetitions = static_cast<int>(parseInteger(p.value("repetitions"), "repetitions"));
+  pr.sets = static_cast<int>(parseInteger(p.value("sets"), "sets"));
+  pr.rest_between_sets_s = parseDouble(p.value("rest"), "rest");
+  if (p.isSet("progressive")) pr.progressive = protocols::ProgressiveRange{parseDouble(p.value("progressive"), "progressive"), 3};
+  pr.controller = p.value("controller").toStdString();
+  pr.observer = p.value("observer").toStdString();
+  pr.rest_pose_rad = parseVec3(p.value("rest-pose"), "rest-pose") * kDegToRad;
+  auto db = openDatabase(p);
+  store(*db, pr);
+  printOut(QStringLiteral("added protocol %1\n").arg(QString::fromStdString(pr.id)));
+  return 0;
+}
+
+int import(const QStringList& args) {
+  QCommandLineParser p;
+  withCommon(p, "Import a protocol file (JSON, format ulel-protocol version 1; see protocols/README.md).");
+  p.addPositionalArgument("file", "The protocol file.");
+  p.process(QStringList{"ulel protocol import"} + args);
+  if (p.positionalArguments().size() != 1) throw UsageError("expected exactly one protocol file");
+  protocols::Prescription pr;
+  try {
+    pr = protocols::loadProtocol(p.positionalArguments().first().toStdString());
+  } catch (const protocols::ProtocolError& e) {
+    throw UsageError(e.what());
+  }
+  auto db = openDatabase(p);
+  store(*db, pr);
+  printOut(QStringLiteral("imported protocol %1\n").arg(QString::fromStdString(pr.id)));
+  return 0;
+}
+
+int list(const QStringList& args) {
+  QCommandLineParser p;
+  withCommon(p, "List the stored protocols.");
+  p.addOption({"json", "Print JSON: a list of objects with \"id\", \"name\", \"created_at\"."});
+  p.process(QStringList{"ulel protocol list"} + args);
+  auto db = openDatabase(p);
+  const auto stored = database::ProtocolStore(*db).list();
+  if (p.isSet("json")) {
+    QJsonArray a;
+    for (const auto& s : stored)
+      a.append(QJsonObject{{"id", QString::fromStdString(s.id)},
+                           {"name", QString::fromStdString(s.name)},
+                           {"created_at", QString::fromStdString(s.created_at)}});
+    printOut(QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Indented)));
+  } else {
+    if (stored.empty()) printOut(QStringLiteral("no protocols\n"));
+    for (const auto& s : stored)
+      printOut(QStringLiteral("%1  %2\n").arg(QString::fromStdString(s.id), -32).arg(QString::fromStdString(s.name)));
+  }
+  return 0;
+}
+
+int show(const QStringList& args) {
+  QCommandLineParser p;
+  withCommon(p, "Show one protocol.");
+  p.addOption({"id", "Protocol identifier.", "ID"});
+  p.process(QStringList{"ulel protocol show"} + args);
+  if (!p.isSet("id")) throw UsageError("--id is required");
+  auto db = openDatabase(p);
+  printOut(summary(loadStored(*db, p.value("id"))));
+  return 0;
+}
+
+int exportProtocol(const QStringList& args) {
+  QCommandLineParser p;
+  withCommon(p, "Export a protocol as a JSON file (to --out, or to standard output).");
+  p.addOption({"id", "Protocol identifier.", "ID"});
+  p.addOption({"out", "Write to this file instead of standard output.", "FILE"});
+  p.process(QStringList{"ulel protocol export"} + args);
+  if (!p.isSet("id")) throw UsageError("--id is required");
+  auto db = openDatabase(p);
+  const protocols::Prescription pr = loadStored(*db, p.value("id"));
+  if (p.isSet("out")) {
+    try {
+      protocols::saveProtocol(pr, p.value("out").toStdString());
+    } catch (const protocols::ProtocolError& e) {
+      throw UsageError(e.what());
+    }
+  } else {
+    printOut(QString::fromStdString(protocols::serializeProtocol(pr)));
+  }
+  return 0;
+}
+}  // namespace
+
+int runProtocolCommand(const QStringList& args) {
+  const QString usage = QStringLiteral("usage: ulel protocol add|list|show|export|import [options]");
+  if (args.isEmpty()) throw UsageError(usage.toStdString());
+  const QString verb = args.first();
+  const QStringList rest = args.mid(1);
+  if (verb == QLatin1String("add")) return add(rest);
+  if (verb == QLatin1String("import")) return import(rest);
+  if (verb == QLatin1String("list")) return list(rest);
+  if (verb == QLatin1String("show")) return show(rest);
+  if (verb == QLatin1String("export")) return exportProtocol(rest);
+  if (verb == QLatin1String("--help") || verb == QLatin1String("-h")) {
+    printOut(usage + QStringLiteral("\n"));
+    return 0;
+  }
+  throw UsageError("unknown protocol command '" + verb.toStdString() + "'; " + usage.toStdString());
+}
+
+}  // namespace ulel::app
