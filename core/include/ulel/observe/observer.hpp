@@ -7,10 +7,10 @@
 namespace ulel::observe {
 
 struct ObserverInput {
-  double dt_s = 1e-3;             ///< step
-  Vec3 q_rad = Vec3::Zero();      ///< measured position (encoder)
-  Vec3 dq_radps = Vec3::Zero();   ///< measured velocity, for observers that use it (EKF of §5.6)
-  Vec3 tau_cmd_Nm = Vec3::Zero(); ///< torque command applied over the last period
+  double dt_s = 1e-3;              ///< step
+  Vec3 q_rad = Vec3::Zero();       ///< measured position (encoder)
+  Vec3 dq_radps = Vec3::Zero();    ///< measured velocity, for observers that use it (EKF of §5.6)
+  Vec3 tau_cmd_Nm = Vec3::Zero();  ///< torque command applied over the last period
 };
 
 struct ObserverEstimate {

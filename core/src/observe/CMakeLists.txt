@@ -1,0 +1,4 @@
+target_sources(ulel_core PRIVATE
+  extended_kalman_filter.cpp
+  momentum_observer.cpp
+  sliding_mode_observer.cpp)
