@@ -1,4 +1,5 @@
 target_sources(ulel_core PRIVATE
   extended_kalman_filter.cpp
   momentum_observer.cpp
-  sliding_mode_observer.cpp)
+  sliding_mode_observer.cpp
+  thesis_e3.cpp)

@@ -1,0 +1,147 @@
+#include "ulel/experiments/thesis_e3.hpp"
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+namespace ulel::experiments {
+namespace {
+
+Vec3 openLoopCommand(double t) { return {3.0 * std::sin(t), 2.0 * std::sin(t + std::numbers::pi / 2.0), std::sin(t)}; }
+
+struct Accumulator {
+  Vec3 tau_sq = Vec3::Zero(), tau_peak = Vec3::Zero(), dq_sq = Vec3::Zero(), inc_sq = Vec3::Zero();
+  Vec3 prev_tau = Vec3::Zero();
+  long n = 0;
+};
+
+struct Pass {
+  Vec3 q_sq = Vec3::Zero(), dq_sq = Vec3::Zero();  ///< whole-run mean squares of the true signals
+  Vec3 q_min = Vec3::Constant(1e300), q_max = Vec3::Constant(-1e300);
+  std::array<Accumulator, 4> acc{};
+  long steps = 0;
+};
+
+Pass runPass(const ThesisE3Config& c, const Vec3& sigma_q, const Vec3& sigma_dq) {
+  sim::PlantConfig pc;
+  pc.include_reflected_inertia = true;
+  pc.friction = c.plant_friction;
+  pc.current_loop_time_constant_s = 0.0;
+  pc.command_delay = false;
+  pc.encoder_counts_per_rev = 0.0;
+  pc.position_snr_db.reset();
+  pc.external = sim::ExternalTorque::thesis518();
+  pc.control_period_s = c.dt_s;
+  pc.seed = c.seed;
+  sim::Plant plant(pc);
+  plant.reset(Vec3::Zero(), Vec3::Zero());
+
+  model::NominalModel nm;
+  nm.geometry = pc.device.geometry;
+  nm.chi = pc.device.chi;
+  if (c.observers_model_reflected_inertia) nm.reflected_inertia_kgm2 = pc.device.reflectedInertia();
+
+  observe::SlidingModeObserverConfig smo_c;
+  smo_c.xi_bar = Vec3::Constant(c.xi_bar);
+  smo_c.friction_width_radps = c.observer_friction_width_radps;
+  observe::SlidingModeObserverConfig euler_c = smo_c;
+  euler_c.discretization = observe::SmoDiscretization::ExplicitEuler;
+  observe::ExtendedKalmanFilterConfig ekf_c = c.ekf;
+  ekf_c.friction_width_radps = c.observer_friction_width_radps;
+  ekf_c.position_noise_std_rad = sigma_q.cwiseMax(1e-5);
+  ekf_c.velocity_noise_std_radps = sigma_dq.cwiseMax(1e-4);
+  observe::MomentumObserverConfig mo_c = c.momentum;
+  mo_c.friction_width_radps = c.observer_friction_width_radps;
+
+  observe::SlidingModeObserver smo(nm, smo_c), smo_euler(nm, euler_c);
+  observe::ExtendedKalmanFilter ekf(nm, ekf_c);
+  observe::MomentumObserver momentum(nm, mo_c);
+  const std::array<observe::InteractionObserver*, 4> obs{&smo, &smo_euler, &ekf, &momentum};
+  for (auto* o : obs) o->reset(Vec3::Zero(), Vec3::Zero());
+
+  std::mt19937_64 rng(c.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Pass pass;
+  const auto n = static_cast<long>(std::llround(c.duration_s / c.dt_s));
+  for (long k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * c.dt_s;
+    const Vec3 u = openLoopCommand(t);
+    plant.step(u);
+    const auto& s = plant.state();
+    observe::ObserverInput in;
+    in.dt_s = c.dt_s;
+    in.tau_cmd_Nm = u;
+    for (int i = 0; i < kJoints; ++i) {
+      in.q_rad[i] = s.q_rad[i] + sigma_q[i] * normal(rng);
+      in.dq_radps[i] = s.dq_radps[i] + sigma_dq[i] * normal(rng);
+    }
+    pass.q_sq += s.q_rad.cwiseAbs2();
+    pass.dq_sq += s.dq_radps.cwiseAbs2();
+    pass.q_min = pass.q_min.cwiseMin(s.q_rad);
+    pass.q_max = pass.q_max.cwiseMax(s.q_rad);
+    const bool in_window = s.t_s >= c.window_from_s && s.t_s <= c.window_to_s;
+    for (std::size_t j = 0; j < obs.size(); ++j) {
+      const auto& e = obs[j]->update(in);
+      auto& a = pass.acc[j];
+      if (in_window) {
+        const Vec3 err = e.tau_h_Nm - s.tau_h_Nm;
+        a.tau_sq += err.cwiseAbs2();
+        a.tau_peak = a.tau_peak.cwiseMax(err.cwiseAbs());
+        a.dq_sq += (e.dq_radps - s.dq_radps).cwiseAbs2();
+        if (a.n > 0) a.inc_sq += (e.tau_h_Nm - a.prev_tau).cwiseAbs2();
+        ++a.n;
+      }
+      a.prev_tau = e.tau_h_Nm;
+    }
+    ++pass.steps;
+  }
+  return pass;
+}
+
+}  // namespace
+
+ThesisE3Result runThesisE3(const ThesisE3Config& c) {
+  if (!(c.duration_s > 0.0) || !(c.dt_s > 0.0)) {
+    throw std::invalid_argument("ThesisE3Config.duration_s and dt_s must be positive");
+  }
+  if (!(c.window_to_s > c.window_from_s) || c.window_from_s > c.duration_s) {
+    throw std::invalid_argument("ThesisE3Config.window_from_s .. window_to_s must be a non-empty part of the run");
+  }
+  Vec3 sigma_q = Vec3::Zero(), sigma_dq = Vec3::Zero();
+  Pass pass = runPass(c, sigma_q, sigma_dq);
+  if (c.snr_db) {
+    const double f = std::pow(10.0, -*c.snr_db / 20.0);
+    const auto steps = static_cast<double>(pass.steps);
+    sigma_q = (pass.q_sq / steps).cwiseSqrt() * f;
+    sigma_dq = (pass.dq_sq / steps).cwiseSqrt() * f;
+    pass = runPass(c, sigma_q, sigma_dq);
+  }
+  ThesisE3Result r;
+  const std::array<const char*, 4> labels{"smo", "smo-euler", "ekf", "momentum"};
+  for (std::size_t j = 0; j < labels.size(); ++j) {
+    const auto& a = pass.acc[j];
+    const double n = static_cast<double>(a.n > 0 ? a.n : 1);
+    auto& s = r.observers[j];
+    s.label = labels[j];
+    s.tau_rms_error_Nm = (a.tau_sq / n).cwiseSqrt();
+    s.tau_peak_error_Nm = a.tau_peak;
+    s.dq_rms_error_radps = (a.dq_sq / n).cwiseSqrt();
+    s.tau_increment_rms_Nm = (a.inc_sq / (a.n > 1 ? static_cast<double>(a.n - 1) : 1.0)).cwiseSqrt();
+  }
+  r.position_noise_std_rad = sigma_q;
+  r.velocity_noise_std_radps = sigma_dq;
+  r.q_min_rad = pass.q_min;
+  r.q_max_rad = pass.q_max;
+  const auto dev = model::defaultDeviceConfig();
+  r.within_range_of_motion = true;
+  for (int i = 0; i < kJoints; ++i) {
+    if (pass.q_min[i] < dev.joints[static_cast<std::size_t>(i)].q_min_rad ||
+        pass.q_max[i] > dev.joints[static_cast<std::size_t>(i)].q_max_rad)
+      r.within_range_of_motion = false;
+  }
+  return r;
+}
+
+}  // namespace ulel::experiments
