@@ -46,14 +46,14 @@ TEST(ObserverEkf, TracksSinusoidalExternalTorqueWithRandomWalkLag) {
   EXPECT_LT(rms[0], 0.25 * 3.0);
   EXPECT_LT(rms[1], 0.25 * 2.0);
   EXPECT_LT(rms[2], 0.25 * 0.1);
-  // More torque process noise -> less lag.
-  auto fast = exactConfig();
-  fast.torque_process_std = Vec3::Constant(100.0);
-  ExtendedKalmanFilter ekf_fast(m, fast);
-  Vec3 rms_fast;
-  t::windowErrors(t::runExact(m, ekf_fast, 20.0, t::thesisExternalTorque, t::kFrictionWidth), 6.0, 20.0, rms_fast,
+  // Less torque process noise -> more lag.
+  auto slow = exactConfig();
+  slow.torque_process_std = Vec3::Constant(10.0);
+  ExtendedKalmanFilter ekf_slow(m, slow);
+  Vec3 rms_slow;
+  t::windowErrors(t::runExact(m, ekf_slow, 20.0, t::thesisExternalTorque, t::kFrictionWidth), 6.0, 20.0, rms_slow,
                   peak);
-  EXPECT_LT(rms_fast[0], 0.5 * rms[0]);
+  EXPECT_GT(rms_slow[0], 2.0 * rms[0]);
 }
 
 TEST(ObserverEkf, CovarianceStaysSymmetricPositiveDefinite) {

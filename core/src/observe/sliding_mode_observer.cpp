@@ -66,14 +66,15 @@ void SlidingModeObserver::reset(const Vec3& q0_rad, const Vec3& dq0_radps) noexc
   est_.dq_radps = dq0_radps;
   est_.tau_h_Nm.setZero();
   q_prev_meas_ = q0_rad;
+  dq_prev_meas_ = dq0_radps;
 }
 
 void SlidingModeObserver::modelAcceleration(const Vec3& q, const Vec3& u, Mat3& M, Vec3& a) const noexcept {
+  const Vec3& v = config_.model_velocity == SmoModelVelocity::Measured ? dq_prev_meas_ : est_.dq_radps;
   Vec3 bias;
-  model::massAndBias(model_.geometry, model_.chi, q, est_.dq_radps, M, bias);
+  model::massAndBias(model_.geometry, model_.chi, q, v, M, bias);
   M.diagonal() += model_.reflected_inertia_kgm2;
-  a = model::solveSpd3(
-      M, u + est_.tau_h_Nm - bias - observerFriction(model_.chi, est_.dq_radps, config_.friction_width_radps));
+  a = model::solveSpd3(M, u + est_.tau_h_Nm - bias - observerFriction(model_.chi, v, config_.friction_width_radps));
 }
 
 void SlidingModeObserver::stepExplicit(double h, const Vec3& u) noexcept {
@@ -132,6 +133,7 @@ const ObserverEstimate& SlidingModeObserver::update(const ObserverInput& in) noe
     for (int k = 0; k < config_.euler_substeps; ++k) stepExplicit(h, in.tau_cmd_Nm);
   }
   q_prev_meas_ = in.q_rad;
+  dq_prev_meas_ = in.dq_radps;
   return est_;
 }
 

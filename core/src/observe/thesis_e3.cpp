@@ -20,7 +20,7 @@ struct Accumulator {
 struct Pass {
   Vec3 q_sq = Vec3::Zero(), dq_sq = Vec3::Zero();  ///< whole-run mean squares of the true signals
   Vec3 q_min = Vec3::Constant(1e300), q_max = Vec3::Constant(-1e300);
-  std::array<Accumulator, 4> acc{};
+  std::array<Accumulator, 5> acc{};
   long steps = 0;
 };
 
@@ -48,6 +48,8 @@ Pass runPass(const ThesisE3Config& c, const Vec3& sigma_q, const Vec3& sigma_dq)
   smo_c.friction_width_radps = c.observer_friction_width_radps;
   observe::SlidingModeObserverConfig euler_c = smo_c;
   euler_c.discretization = observe::SmoDiscretization::ExplicitEuler;
+  observe::SlidingModeObserverConfig mv_c = smo_c;
+  mv_c.model_velocity = observe::SmoModelVelocity::Measured;
   observe::ExtendedKalmanFilterConfig ekf_c = c.ekf;
   ekf_c.friction_width_radps = c.observer_friction_width_radps;
   ekf_c.position_noise_std_rad = sigma_q.cwiseMax(1e-5);
@@ -55,10 +57,10 @@ Pass runPass(const ThesisE3Config& c, const Vec3& sigma_q, const Vec3& sigma_dq)
   observe::MomentumObserverConfig mo_c = c.momentum;
   mo_c.friction_width_radps = c.observer_friction_width_radps;
 
-  observe::SlidingModeObserver smo(nm, smo_c), smo_euler(nm, euler_c);
+  observe::SlidingModeObserver smo(nm, smo_c), smo_euler(nm, euler_c), smo_mv(nm, mv_c);
   observe::ExtendedKalmanFilter ekf(nm, ekf_c);
   observe::MomentumObserver momentum(nm, mo_c);
-  const std::array<observe::InteractionObserver*, 4> obs{&smo, &smo_euler, &ekf, &momentum};
+  const std::array<observe::InteractionObserver*, 5> obs{&smo, &smo_euler, &smo_mv, &ekf, &momentum};
   for (auto* o : obs) o->reset(Vec3::Zero(), Vec3::Zero());
 
   std::mt19937_64 rng(c.seed);
@@ -119,7 +121,7 @@ ThesisE3Result runThesisE3(const ThesisE3Config& c) {
     pass = runPass(c, sigma_q, sigma_dq);
   }
   ThesisE3Result r;
-  const std::array<const char*, 4> labels{"smo", "smo-euler", "ekf", "momentum"};
+  const std::array<const char*, 5> labels{"smo", "smo-euler", "smo-measured-velocity", "ekf", "momentum"};
   for (std::size_t j = 0; j < labels.size(); ++j) {
     const auto& a = pass.acc[j];
     const double n = static_cast<double>(a.n > 0 ? a.n : 1);

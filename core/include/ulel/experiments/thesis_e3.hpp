@@ -58,7 +58,7 @@ struct ThesisE3Config {
 };
 
 struct ObserverScore {
-  std::string label;  ///< "smo" (implicit, default), "smo-euler", "ekf", "momentum"
+  std::string label;  ///< "smo" (implicit, thesis: positions only), "smo-euler", "smo-measured-velocity", "ekf", "momentum"
   Vec3 tau_rms_error_Nm = Vec3::Zero();
   Vec3 tau_peak_error_Nm = Vec3::Zero();
   Vec3 dq_rms_error_radps = Vec3::Zero();    ///< velocity estimate vs true, same window
@@ -66,7 +66,7 @@ struct ObserverScore {
 };
 
 struct ThesisE3Result {
-  std::array<ObserverScore, 4> observers;
+  std::array<ObserverScore, 5> observers;
   Vec3 position_noise_std_rad = Vec3::Zero();
   Vec3 velocity_noise_std_radps = Vec3::Zero();
   Vec3 q_min_rad = Vec3::Zero();

@@ -14,15 +14,16 @@
 //
 // Tuning (documented defaults):
 // - R = diag(sigma_q², sigma_dq²): the measurement-noise standard deviations.
-//   Give it the actual sensor noise (E3: the 40 dB SNR sigmas); the default
-//   1e-3 rad, 1e-2 rad/s is of that order for E3.
-// - Q = diag(s_q², s_dq², s_tau²) h (continuous white-noise densities):
-//   s_tau is the expected rate of change of tau_h; E3's tau_ext = 3 sin(t - 5)
-//   changes at up to 3 N·m/s, and a random walk with s_tau = 10 N·m/s^{1/2}
-//   lets the filter follow it with a lag of a few hundred ms at 40 dB. s_dq
-//   (model acceleration error, default 0.5 rad/s^{3/2}) absorbs the friction
-//   mismatch; s_q is small (1e-4) since dq/dt = dq is exact.
-//   Larger s_tau: faster, noisier torque estimate; smaller: smoother, more lag.
+//   Give it the actual sensor noise (E3 sets the 40 dB SNR sigmas); the default
+//   1e-3 rad, 1e-2 rad/s is of that order.
+// - Q = diag(s_q², s_dq², s_tau²) h (continuous white-noise densities). s_tau is
+//   the random-walk density of tau_h: larger follows a changing torque with
+//   less lag but passes more noise. Default s_tau = [100, 30, 3] N·m/s^{1/2},
+//   picked per joint by a sweep over {3, 10, 30, 100, 300} on E3 at 40 dB
+//   (shoulder: large inertia, small position noise -> fast; wrist: 0.1 N·m
+//   torque under 0.013 rad noise -> slow). The joints interact through M's
+//   off-diagonal terms, so the sweep was done jointly. s_dq (default 0.5
+//   rad/s^{3/2}) absorbs model error; s_q is small (1e-4) since dq/dt = dq is exact.
 #include "ulel/model/nominal_model.hpp"
 #include "ulel/observe/observer.hpp"
 
@@ -36,7 +37,7 @@ struct ExtendedKalmanFilterConfig {
   Vec3 velocity_noise_std_radps = Vec3::Constant(1e-2);    ///< R, velocities
   Vec3 position_process_std = Vec3::Constant(1e-4);        ///< Q density, rad/s^{1/2}
   Vec3 velocity_process_std = Vec3::Constant(0.5);         ///< Q density, rad/s^{3/2}
-  Vec3 torque_process_std = Vec3::Constant(10.0);          ///< Q density of the tau_h random walk, N·m/s^{1/2}
+  Vec3 torque_process_std = Vec3(100.0, 30.0, 3.0);          ///< Q density of the tau_h random walk, N·m/s^{1/2}
   Vec3 initial_torque_std_Nm = Vec3::Constant(5.0);        ///< P0, tau_h block
   Vec3 initial_position_std_rad = Vec3::Constant(1e-3);    ///< P0, q block
   Vec3 initial_velocity_std_radps = Vec3::Constant(1e-2);  ///< P0, dq block

@@ -51,6 +51,12 @@ enum class SmoDiscretization {
   ImplicitTaylor,  ///< implicit set-valued correction + Taylor model prediction (default)
 };
 
+/// Which velocity the model term f(x1, ., u) is evaluated at.
+enum class SmoModelVelocity {
+  Estimated,  ///< dq^, as in (5.6): the observer needs positions only (default)
+  Measured,   ///< the measured velocity input (when the device measures it, as in §5.6's set-up)
+};
+
 struct SlidingModeObserverConfig {
   Vec3 xi_bar = Vec3::Constant(100.0);  ///< bound on |xi(t)| (5.15) per joint, rad/s³
   double k1_factor = 3.0;               ///< K1 = k1_factor xi^{1/3}  (5.16)
@@ -59,6 +65,7 @@ struct SlidingModeObserverConfig {
   SmoDiscretization discretization = SmoDiscretization::ImplicitTaylor;
   int euler_substeps = 1;             ///< ExplicitEuler only; >= 1
   double friction_width_radps = 0.0;  ///< 0: exact-sign Coulomb (nominal); > 0: Fc tanh(dq / width)
+  SmoModelVelocity model_velocity = SmoModelVelocity::Estimated;
 };
 
 class SlidingModeObserver final : public InteractionObserver {
@@ -68,7 +75,7 @@ class SlidingModeObserver final : public InteractionObserver {
   SlidingModeObserver(const model::NominalModel& model, const SlidingModeObserverConfig& config = {});
 
   void reset(const Vec3& q0_rad, const Vec3& dq0_radps) noexcept override;
-  /// One step; uses in.q_rad and in.tau_cmd_Nm (not the measured velocity).
+  /// One step; uses in.q_rad and in.tau_cmd_Nm (in.dq_radps only with SmoModelVelocity::Measured).
   /// RT-safe: no allocation, no exception, fixed-size Eigen only. dt_s <= 0 is ignored.
   const ObserverEstimate& update(const ObserverInput& in) noexcept override;
   [[nodiscard]] const ObserverEstimate& estimate() const noexcept override { return est_; }
@@ -82,13 +89,14 @@ class SlidingModeObserver final : public InteractionObserver {
  private:
   void stepExplicit(double h, const Vec3& u) noexcept;
   void stepImplicit(double h, const Vec3& q_meas, const Vec3& u) noexcept;
-  /// Nominal M(q) (with Ia) and a = M^{-1}(u + tau_h^ - h(q, dq^) - D(dq^)).
+  /// Nominal M(q) (with Ia) and a = M^{-1}(u + tau_h^ - h(q, v) - D(v)), v per model_velocity.
   void modelAcceleration(const Vec3& q, const Vec3& u, Mat3& M, Vec3& a) const noexcept;
 
   model::NominalModel model_;
   SlidingModeObserverConfig config_;
   Vec3 k1_, k2_, k3_;
-  Vec3 q_prev_meas_ = Vec3::Zero();  ///< measurement at the state's sample (model term and explicit error)
+  Vec3 q_prev_meas_ = Vec3::Zero();   ///< measurement at the state's sample (model term and explicit error)
+  Vec3 dq_prev_meas_ = Vec3::Zero();  ///< measured velocity at the state's sample (Measured model velocity)
   ObserverEstimate est_;
 };
 
