@@ -50,6 +50,7 @@ Pass runPass(const ThesisE3Config& c, const Vec3& sigma_q, const Vec3& sigma_dq)
   euler_c.discretization = observe::SmoDiscretization::ExplicitEuler;
   observe::SlidingModeObserverConfig mv_c = smo_c;
   mv_c.model_velocity = observe::SmoModelVelocity::Measured;
+  mv_c.xi_bar = Vec3::Constant(c.measured_velocity_smo_xi_bar);
   observe::ExtendedKalmanFilterConfig ekf_c = c.ekf;
   ekf_c.friction_width_radps = c.observer_friction_width_radps;
   ekf_c.position_noise_std_rad = sigma_q.cwiseMax(1e-5);
@@ -107,6 +108,9 @@ Pass runPass(const ThesisE3Config& c, const Vec3& sigma_q, const Vec3& sigma_dq)
 ThesisE3Result runThesisE3(const ThesisE3Config& c) {
   if (!(c.duration_s > 0.0) || !(c.dt_s > 0.0)) {
     throw std::invalid_argument("ThesisE3Config.duration_s and dt_s must be positive");
+  }
+  if (!(c.xi_bar > 0.0) || !(c.measured_velocity_smo_xi_bar > 0.0)) {
+    throw std::invalid_argument("ThesisE3Config.xi_bar and measured_velocity_smo_xi_bar must be positive");
   }
   if (!(c.window_to_s > c.window_from_s) || c.window_from_s > c.duration_s) {
     throw std::invalid_argument("ThesisE3Config.window_from_s .. window_to_s must be a non-empty part of the run");

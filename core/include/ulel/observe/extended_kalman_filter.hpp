@@ -37,7 +37,7 @@ struct ExtendedKalmanFilterConfig {
   Vec3 velocity_noise_std_radps = Vec3::Constant(1e-2);    ///< R, velocities
   Vec3 position_process_std = Vec3::Constant(1e-4);        ///< Q density, rad/s^{1/2}
   Vec3 velocity_process_std = Vec3::Constant(0.5);         ///< Q density, rad/s^{3/2}
-  Vec3 torque_process_std = Vec3(100.0, 30.0, 3.0);          ///< Q density of the tau_h random walk, N·m/s^{1/2}
+  Vec3 torque_process_std = Vec3(100.0, 30.0, 3.0);        ///< Q density of the tau_h random walk, N·m/s^{1/2}
   Vec3 initial_torque_std_Nm = Vec3::Constant(5.0);        ///< P0, tau_h block
   Vec3 initial_position_std_rad = Vec3::Constant(1e-3);    ///< P0, q block
   Vec3 initial_velocity_std_radps = Vec3::Constant(1e-2);  ///< P0, dq block
