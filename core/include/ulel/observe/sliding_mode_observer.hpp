@@ -37,10 +37,16 @@
 //   q^+ = q_k - e+,  dq^+ = p2 + h z2 + h² z3,  tau_h^+ = tau_h^ + h M z3.
 // The Taylor prediction makes the scheme exact (no correction at all) for a
 // model that is exact over the step, which removes the O(h) biases too.
-// Measured on E3 (noise-free, 1 ms, see the branch report and the
-// ObserverSmoDiscretization tests): the implicit scheme's torque-estimate
-// increments are an order of magnitude smaller and its RMS torque error is
-// several times lower than explicit Euler's.
+// Measured on E3 (experiments/thesis_e3.hpp: sim::Plant, noise-free, 1 ms,
+// window 6-30 s; tests ObserverSmoDiscretization.*, SlowObserverE3.*):
+//                     RMS tau error (N·m)        RMS per-step change of tau_h^ (N·m)
+//   ExplicitEuler     0.424  0.080  0.0030       0.605   0.118   3.6e-3
+//   ImplicitTaylor    0.0027 0.0022 0.0004       2.1e-3  1.4e-3  8.4e-5
+// (the true torque itself changes by 2.1e-3 / 1.4e-3 N·m per step RMS: the
+// implicit estimate moves no more than the signal). With 40 dB position noise
+// both schemes chatter alike (the noise keeps |r| far above h³K3) and their
+// errors are equal (~1.7 / 0.6 N·m): noise, not discretization, then limits.
+// ExplicitEuler with 8 substeps halves the chattering but keeps the bias.
 #include "ulel/model/nominal_model.hpp"
 #include "ulel/observe/observer.hpp"
 

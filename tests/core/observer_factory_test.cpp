@@ -1,0 +1,29 @@
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "observer_test_support.hpp"
+#include "ulel/observe/observer_factory.hpp"
+
+namespace {
+
+TEST(ObserverFactory, BuildsEachObserverByItsName) {
+  const auto m = ulel::test::exactNominalModel();
+  for (const std::string name : {"smo", "ekf", "momentum"}) {
+    const auto obs = ulel::observe::makeObserver(name, m);
+    ASSERT_NE(obs, nullptr);
+    EXPECT_EQ(std::string(obs->name()), name);
+  }
+}
+
+TEST(ObserverFactory, UnknownNameIsRejectedWithTheChoices) {
+  try {
+    (void)ulel::observe::makeObserver("kalman", ulel::test::exactNominalModel());
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("smo, ekf or momentum"), std::string::npos);
+  }
+}
+
+}  // namespace
