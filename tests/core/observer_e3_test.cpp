@@ -67,19 +67,23 @@ TEST(SlowObserverE3, NoiseIsFortyDecibelsBelowTheSignal) {
   EXPECT_NEAR(r.position_noise_std_rad[1], 7.3e-3, 1.5e-3);
 }
 
-TEST(SlowObserverE3, RetunedSmoWithMeasuredVelocityBelowTwentyPercentAt40dB) {
-  const auto& s = score(noisy40dB(), "smo-measured-velocity");
+TEST(SlowObserverE3, BoundaryLayerAndMeasuredVelocitySmoBelowTwentyPercentAt40dB) {
+  const auto& r = noisy40dB();
+  const auto& s = score(r, "smo-bl-mv");
   EXPECT_LT(s.tau_rms_error_Nm[0], 0.2 * 3.0);
   EXPECT_LT(s.tau_rms_error_Nm[1], 0.2 * 2.0);
-  // And still exact without noise.
-  const auto& nf = score(noiseFree(), "smo-measured-velocity");
+  // The boundary layer alone (positions only) is what fixes the shoulder.
+  EXPECT_LT(score(r, "smo-bl").tau_rms_error_Nm[0], 0.5 * score(r, "smo").tau_rms_error_Nm[0]);
+  // And still exact without noise (no layer then).
+  const auto& nf = score(noiseFree(), "smo-bl-mv");
   EXPECT_LT(nf.tau_rms_error_Nm[0], 0.05 * 3.0);
   EXPECT_LT(nf.tau_rms_error_Nm[1], 0.05 * 2.0);
 }
 
 // The thesis-literal SMO (xi = 100, positions only) misses the 40 dB target on
 // this plant (about 1.7 and 0.6 N·m RMS on joints 1 and 2, i.e. 58 % and 31 %):
-// see thesis_e3.hpp. Kept, disabled, as the documented open acceptance item.
+// see thesis_e3.hpp. Kept, disabled, as the documented open acceptance item;
+// "smo-bl-mv" (same gains, boundary layer + measured velocity) meets it above.
 TEST(SlowObserverE3, DISABLED_ThesisSmoBelowTwentyPercentAt40dB) {
   const auto& s = score(noisy40dB(), "smo");
   EXPECT_LT(s.tau_rms_error_Nm[0], 0.2 * 3.0);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 #include "observer_test_support.hpp"
@@ -40,6 +41,9 @@ TEST(ObserverSmo, InvalidConfigurationIsRejected) {
   EXPECT_THROW(SlidingModeObserver(t::exactNominalModel(), c), std::invalid_argument);
   c = {};
   c.friction_width_radps = -1.0;
+  EXPECT_THROW(SlidingModeObserver(t::exactNominalModel(), c), std::invalid_argument);
+  c = {};
+  c.boundary_layer_rad[0] = -1e-3;
   EXPECT_THROW(SlidingModeObserver(t::exactNominalModel(), c), std::invalid_argument);
 }
 
@@ -106,10 +110,59 @@ TEST(ObserverSmoDiscretization, EulerSubstepsReduceChattering) {
   EXPECT_LT(inc8[0], 0.5 * inc1[0]);
 }
 
+/// Shoulder RMS torque error over 6-15 s with white noise of sigma on the positions.
+double shoulderErrorWithPositionNoise(const SlidingModeObserverConfig& c, double sigma) {
+  const auto m = t::exactNominalModel();
+  SlidingModeObserver smo(m, c);
+  t::ExactModelSim sim(m, t::kFrictionWidth);
+  smo.reset(sim.q, sim.dq);
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal(0.0, sigma);
+  double acc = 0.0;
+  long n = 0;
+  for (int k = 0; k < 15000; ++k) {
+    const double tt = 1e-3 * k;
+    const Vec3 u = t::thesisOpenLoopCommand(tt);
+    const Vec3 ext = t::thesisExternalTorque(tt);
+    sim.step(u, ext, 1e-3);
+    ulel::observe::ObserverInput in;
+    in.q_rad = sim.q + Vec3(normal(rng), normal(rng), normal(rng));
+    in.tau_cmd_Nm = u;
+    const auto& e = smo.update(in);
+    if (tt >= 6.0) {
+      acc += std::pow(e.tau_h_Nm[0] - ext[0], 2);
+      ++n;
+    }
+  }
+  return std::sqrt(acc / static_cast<double>(n));
+}
+
+TEST(ObserverSmo, BoundaryLayerTradesExactnessForNoiseSensitivity) {
+  const double sigma = 3.5e-4;  // E3's 40 dB shoulder noise
+  auto plain = exactConfig();
+  auto layered = plain;
+  layered.boundary_layer_rad = Vec3::Constant(3.0 * sigma);
+  EXPECT_LT(shoulderErrorWithPositionNoise(layered, sigma), 0.5 * shoulderErrorWithPositionNoise(plain, sigma));
+  // The price: inside the layer the corrections are linear (finite bandwidth),
+  // so noise-free the estimate is no longer exact, but it stays close.
+  const auto m = t::exactNominalModel();
+  SlidingModeObserver smo_layered(m, layered), smo_plain(m, plain);
+  Vec3 rms_layered, rms_plain, peak;
+  t::windowErrors(t::runExact(m, smo_layered, 15.0, t::thesisExternalTorque, t::kFrictionWidth), 6.0, 15.0, rms_layered,
+                  peak);
+  t::windowErrors(t::runExact(m, smo_plain, 15.0, t::thesisExternalTorque, t::kFrictionWidth), 6.0, 15.0, rms_plain,
+                  peak);
+  EXPECT_GT(rms_layered[0], rms_plain[0]);
+  EXPECT_LT(rms_layered[0], 0.15 * 3.0);
+  EXPECT_LT(rms_layered[1], 0.15 * 2.0);
+}
+
 TEST(ObserverSmo, UpdateDoesNotAllocate) {
   const auto m = t::exactNominalModel();
   for (auto d : {SmoDiscretization::ImplicitTaylor, SmoDiscretization::ExplicitEuler}) {
-    SlidingModeObserver smo(m, exactConfig(d));
+    auto c = exactConfig(d);
+    c.boundary_layer_rad = Vec3::Constant(1e-3);
+    SlidingModeObserver smo(m, c);
     ulel::observe::ObserverInput in;
     in.q_rad = Vec3(0.1, 0.5, -0.2);
     in.tau_cmd_Nm = Vec3(1.0, 2.0, 0.1);

@@ -47,6 +47,12 @@ SlidingModeObserver::SlidingModeObserver(const model::NominalModel& model, const
   requirePositive(config.k1_factor, "k1_factor");
   requirePositive(config.k2_factor, "k2_factor");
   requirePositive(config.k3_factor, "k3_factor");
+  for (int i = 0; i < kJoints; ++i) {
+    if (!(config.boundary_layer_rad[i] >= 0.0) || !std::isfinite(config.boundary_layer_rad[i])) {
+      throw std::invalid_argument("SlidingModeObserverConfig.boundary_layer_rad[" + std::to_string(i) +
+                                  "] must be non-negative and finite");
+    }
+  }
   if (!(config.friction_width_radps >= 0.0) || !std::isfinite(config.friction_width_radps)) {
     throw std::invalid_argument("SlidingModeObserverConfig.friction_width_radps must be non-negative and finite");
   }
@@ -84,9 +90,18 @@ void SlidingModeObserver::stepExplicit(double h, const Vec3& u) noexcept {
   Vec3 z1, z2, z3;
   for (int i = 0; i < kJoints; ++i) {
     const double e = q_prev_meas_[i] - est_.q_rad[i];
-    z1[i] = k1_[i] * spow(e, 2.0 / 3.0);
-    z2[i] = k2_[i] * spow(z1[i], 0.5);
-    z3[i] = k3_[i] * signum(z2[i]);
+    const double d = config_.boundary_layer_rad[i];
+    if (d > 0.0 && std::abs(e) < d) {
+      // Linear inside the boundary layer, continuous with the laws outside it.
+      const double x = e / d;
+      z1[i] = k1_[i] * std::cbrt(d * d) * x;
+      z2[i] = k2_[i] * std::sqrt(k1_[i]) * std::cbrt(d) * x;
+      z3[i] = k3_[i] * x;
+    } else {
+      z1[i] = k1_[i] * spow(e, 2.0 / 3.0);
+      z2[i] = k2_[i] * spow(z1[i], 0.5);
+      z3[i] = k3_[i] * signum(z2[i]);
+    }
   }
   est_.q_rad += h * (est_.dq_radps + z1);
   est_.dq_radps += h * (a + z2);
@@ -106,7 +121,16 @@ void SlidingModeObserver::stepImplicit(double h, const Vec3& q_meas, const Vec3&
     const double l2 = k2_[i] * std::sqrt(k1_[i]);
     const double l3 = k3_[i];
     const double dead = h * h * h * l3;
-    if (std::abs(r) <= dead) {
+    const double d = config_.boundary_layer_rad[i];
+    const double cd = std::cbrt(d);
+    const double r_layer = d + h * l1 * cd * cd + h * h * l2 * cd + dead;  // r at |e+| = d
+    if (d > 0.0 && std::abs(r) <= r_layer) {
+      // Inside the boundary layer the corrections are linear in e+: one division.
+      const double gain = 1.0 + h * l1 / cd + h * h * l2 / (cd * cd) + dead / d;
+      e_new[i] = r / gain;
+      z2[i] = l2 * cd * (e_new[i] / d);
+      z3[i] = l3 * (e_new[i] / d);
+    } else if (std::abs(r) <= dead) {
       // e+ = 0; the set-valued Sign(0) takes the value that absorbs r exactly.
       e_new[i] = 0.0;
       z2[i] = 0.0;

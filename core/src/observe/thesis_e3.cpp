@@ -20,7 +20,7 @@ struct Accumulator {
 struct Pass {
   Vec3 q_sq = Vec3::Zero(), dq_sq = Vec3::Zero();  ///< whole-run mean squares of the true signals
   Vec3 q_min = Vec3::Constant(1e300), q_max = Vec3::Constant(-1e300);
-  std::array<Accumulator, 5> acc{};
+  std::array<Accumulator, 6> acc{};
   long steps = 0;
 };
 
@@ -48,9 +48,10 @@ Pass runPass(const ThesisE3Config& c, const Vec3& sigma_q, const Vec3& sigma_dq)
   smo_c.friction_width_radps = c.observer_friction_width_radps;
   observe::SlidingModeObserverConfig euler_c = smo_c;
   euler_c.discretization = observe::SmoDiscretization::ExplicitEuler;
-  observe::SlidingModeObserverConfig mv_c = smo_c;
-  mv_c.model_velocity = observe::SmoModelVelocity::Measured;
-  mv_c.xi_bar = Vec3::Constant(c.measured_velocity_smo_xi_bar);
+  observe::SlidingModeObserverConfig bl_c = smo_c;
+  bl_c.boundary_layer_rad = c.boundary_layer_sigmas * sigma_q;
+  observe::SlidingModeObserverConfig blmv_c = bl_c;
+  blmv_c.model_velocity = observe::SmoModelVelocity::Measured;
   observe::ExtendedKalmanFilterConfig ekf_c = c.ekf;
   ekf_c.friction_width_radps = c.observer_friction_width_radps;
   ekf_c.position_noise_std_rad = sigma_q.cwiseMax(1e-5);
@@ -58,10 +59,10 @@ Pass runPass(const ThesisE3Config& c, const Vec3& sigma_q, const Vec3& sigma_dq)
   observe::MomentumObserverConfig mo_c = c.momentum;
   mo_c.friction_width_radps = c.observer_friction_width_radps;
 
-  observe::SlidingModeObserver smo(nm, smo_c), smo_euler(nm, euler_c), smo_mv(nm, mv_c);
+  observe::SlidingModeObserver smo(nm, smo_c), smo_euler(nm, euler_c), smo_bl(nm, bl_c), smo_blmv(nm, blmv_c);
   observe::ExtendedKalmanFilter ekf(nm, ekf_c);
   observe::MomentumObserver momentum(nm, mo_c);
-  const std::array<observe::InteractionObserver*, 5> obs{&smo, &smo_euler, &smo_mv, &ekf, &momentum};
+  const std::array<observe::InteractionObserver*, 6> obs{&smo, &smo_euler, &smo_bl, &smo_blmv, &ekf, &momentum};
   for (auto* o : obs) o->reset(Vec3::Zero(), Vec3::Zero());
 
   std::mt19937_64 rng(c.seed);
@@ -109,9 +110,10 @@ ThesisE3Result runThesisE3(const ThesisE3Config& c) {
   if (!(c.duration_s > 0.0) || !(c.dt_s > 0.0)) {
     throw std::invalid_argument("ThesisE3Config.duration_s and dt_s must be positive");
   }
-  if (!(c.xi_bar > 0.0) || !(c.measured_velocity_smo_xi_bar > 0.0)) {
-    throw std::invalid_argument("ThesisE3Config.xi_bar and measured_velocity_smo_xi_bar must be positive");
+  if (!(c.boundary_layer_sigmas >= 0.0)) {
+    throw std::invalid_argument("ThesisE3Config.boundary_layer_sigmas must be non-negative");
   }
+  if (!(c.xi_bar > 0.0)) throw std::invalid_argument("ThesisE3Config.xi_bar must be positive");
   if (!(c.window_to_s > c.window_from_s) || c.window_from_s > c.duration_s) {
     throw std::invalid_argument("ThesisE3Config.window_from_s .. window_to_s must be a non-empty part of the run");
   }
@@ -125,7 +127,7 @@ ThesisE3Result runThesisE3(const ThesisE3Config& c) {
     pass = runPass(c, sigma_q, sigma_dq);
   }
   ThesisE3Result r;
-  const std::array<const char*, 5> labels{"smo", "smo-euler", "smo-measured-velocity", "ekf", "momentum"};
+  const std::array<const char*, 6> labels{"smo", "smo-euler", "smo-bl", "smo-bl-mv", "ekf", "momentum"};
   for (std::size_t j = 0; j < labels.size(); ++j) {
     const auto& a = pass.acc[j];
     const double n = static_cast<double>(a.n > 0 ? a.n : 1);

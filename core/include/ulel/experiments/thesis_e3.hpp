@@ -29,9 +29,8 @@
 // - Errors: estimate - plant.state().tau_h_Nm, per joint, RMS and peak over
 //   [window_from_s, window_to_s] (default 6-30 s: one second after tau_ext
 //   starts, past every observer's transient).
-// - Five estimators on the same run and noise: "smo" (thesis (5.6), implicit
-//   discretization, positions only, xi = 100), "smo-euler" (same, explicit
-//   Euler), "smo-measured-velocity" (see below), "ekf", "momentum".
+// - Six estimators on the same run and noise (see ObserverScore::label), all
+//   SMO variants with the thesis gains (xi = 100).
 // Findings (branch report): noise-free, the implicit SMO meets the thesis claim
 // (torque error ~0.1 % of the amplitude) and beats the EKF and momentum
 // observer; at 40 dB the thesis SMO (xi = 100, positions only) does not:
@@ -39,7 +38,10 @@
 // sized for xi = 100 amplifies it ~ xi^{2/3} eps^{1/3}, and the friction model
 // evaluated at the noisy dq^ adds Fv * (dq^ error). The EKF and the momentum
 // observer read the measured velocity, whose 40 dB noise is far smaller than
-// what differentiation reconstructs, and are low-gain linear filters.
+// what differentiation reconstructs, and are low-gain linear filters. A
+// boundary layer of 3 sigma (linear corrections for |e| < 3 sigma) fixes the
+// shoulder; evaluating f at the measured velocity fixes the elbow's friction
+// term: "smo-bl-mv" meets 20 % at 40 dB with the thesis gains.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -59,11 +61,11 @@ struct ThesisE3Config {
   double window_to_s = 30.0;
   double dt_s = 1e-3;
   std::optional<double> snr_db = 40.0;  ///< nullopt: noise-free
-  double xi_bar = 100.0;                ///< thesis value, for "smo" and "smo-euler"
-  /// "smo-measured-velocity": the SMO with f evaluated at the measured velocity
-  /// and a lower xi, retuned for 40 dB noise (a sweep over {1, 3, 10, 15, 20, 30,
-  /// 100} put its best joint-1/2 trade-off at 10-15).
-  double measured_velocity_smo_xi_bar = 10.0;
+  double xi_bar = 100.0;                ///< thesis value, for every SMO variant
+  /// "smo-bl" / "smo-bl-mv": boundary layer of this many position-noise sigmas
+  /// (noise-free: none). A sweep over {1, 3, 10} put the best joint-1/2
+  /// trade-off at 3.
+  double boundary_layer_sigmas = 3.0;
   double observer_friction_width_radps = 0.01;  ///< 0: exact-sign friction in the observers
   bool observers_model_reflected_inertia = true;
   sim::FrictionModel plant_friction = sim::FrictionModel::SmoothCoulomb;
@@ -73,8 +75,10 @@ struct ThesisE3Config {
 };
 
 struct ObserverScore {
-  std::string
-      label;  ///< "smo" (implicit, thesis: positions only), "smo-euler", "smo-measured-velocity", "ekf", "momentum"
+  /// "smo" (thesis: implicit, positions only), "smo-euler" (explicit Euler),
+  /// "smo-bl" (smo + boundary layer), "smo-bl-mv" (smo-bl with f at the measured
+  /// velocity), "ekf", "momentum".
+  std::string label;
   Vec3 tau_rms_error_Nm = Vec3::Zero();
   Vec3 tau_peak_error_Nm = Vec3::Zero();
   Vec3 dq_rms_error_radps = Vec3::Zero();    ///< velocity estimate vs true, same window
@@ -82,7 +86,7 @@ struct ObserverScore {
 };
 
 struct ThesisE3Result {
-  std::array<ObserverScore, 5> observers;
+  std::array<ObserverScore, 6> observers;  ///< in the order of ObserverScore::label
   Vec3 position_noise_std_rad = Vec3::Zero();
   Vec3 velocity_noise_std_radps = Vec3::Zero();
   Vec3 q_min_rad = Vec3::Zero();

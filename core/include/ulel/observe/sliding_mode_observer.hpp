@@ -47,6 +47,19 @@
 // both schemes chatter alike (the noise keeps |r| far above h³K3) and their
 // errors are equal (~1.7 / 0.6 N·m): noise, not discretization, then limits.
 // ExplicitEuler with 8 substeps halves the chattering but keeps the bias.
+//
+// Measurement noise (options, both off by default = the thesis observer)
+// ---------------------------------------------------------------------
+// The differentiator's error under position noise eps grows like
+// xi^{2/3} eps^{1/3} in x3, times M in torque; with E3's 40 dB noise (3.5e-4 /
+// 7.3e-3 rad at shoulder / elbow) the thesis observer's torque error is
+// 1.7 / 0.6 N·m RMS. Two remedies, measured on E3 at 40 dB (xi = 100):
+// - boundary_layer_rad ~ 3 sigma: linear corrections for |e| below it
+//   (continuous with (5.7) outside; implicit: one division inside). Shoulder
+//   1.73 -> 0.42 N·m. Costs exactness noise-free (finite linear bandwidth).
+// - model_velocity = Measured: f evaluated at the measured velocity, so the
+//   friction model (Fv dq, steep tanh) no longer sees the noisy dq^. Together
+//   with the layer: 0.43 / 0.21 N·m (14 % / 11 %).
 #include "ulel/model/nominal_model.hpp"
 #include "ulel/observe/observer.hpp"
 
@@ -72,6 +85,10 @@ struct SlidingModeObserverConfig {
   int euler_substeps = 1;             ///< ExplicitEuler only; >= 1
   double friction_width_radps = 0.0;  ///< 0: exact-sign Coulomb (nominal); > 0: Fc tanh(dq / width)
   SmoModelVelocity model_velocity = SmoModelVelocity::Estimated;
+  /// Per joint, rad: for |e| below it the corrections are linear, continuous with
+  /// (5.7) outside (a boundary layer against measurement noise, of the order of
+  /// 3 sigma of the position noise). 0: the exact set-valued laws (default).
+  Vec3 boundary_layer_rad = Vec3::Zero();
 };
 
 class SlidingModeObserver final : public InteractionObserver {
