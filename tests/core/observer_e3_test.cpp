@@ -105,6 +105,19 @@ TEST(SlowObserverE3, OpenLoopMotionLeavesTheRangeOfMotion) {
   EXPECT_LT(r.q_min_rad[1], 0.1745);  // starts below the elbow's 10 deg switch
 }
 
+TEST(SlowObserverE3, WithSubjectASmoEstimatesTheWholeHumanTorque) {
+  // tau_h now holds the arm's weight, inertia and passive torques plus tau_ext;
+  // the observers' model is the exoskeleton alone, so all of it is "human".
+  ThesisE3Config c;
+  c.snr_db.reset();
+  c.subject = ulel::sim::HumanArmConfig::subjectA();
+  const auto r = runThesisE3(c);
+  const auto& smo = score(r, "smo");
+  EXPECT_LT(smo.tau_rms_error_Nm[0], 0.05 * 3.0);
+  EXPECT_LT(smo.tau_rms_error_Nm[1], 0.05 * 2.0);
+  EXPECT_LT(smo.tau_rms_error_Nm[0], score(r, "ekf").tau_rms_error_Nm[0]);
+}
+
 TEST(ObserverE3, InvalidConfigurationIsRejected) {
   ThesisE3Config c;
   c.window_from_s = 40.0;

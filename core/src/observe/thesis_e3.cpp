@@ -28,6 +28,7 @@ Pass runPass(const ThesisE3Config& c, const Vec3& sigma_q, const Vec3& sigma_dq)
   sim::PlantConfig pc;
   pc.include_reflected_inertia = true;
   pc.friction = c.plant_friction;
+  pc.arm = c.subject;
   pc.current_loop_time_constant_s = 0.0;
   pc.command_delay = false;
   pc.encoder_counts_per_rev = 0.0;

@@ -69,6 +69,9 @@ struct ThesisE3Config {
   double observer_friction_width_radps = 0.01;  ///< 0: exact-sign friction in the observers
   bool observers_model_reflected_inertia = true;
   sim::FrictionModel plant_friction = sim::FrictionModel::SmoothCoulomb;
+  /// Optional strapped subject (not in the thesis's E3): tau_h then also holds the
+  /// arm's weight, inertia and passive torques, which the observers must see.
+  std::optional<sim::HumanArmConfig> subject;
   std::uint64_t seed = 1;
   observe::ExtendedKalmanFilterConfig ekf{};  ///< R is overwritten from the noise sigmas (floor for noise-free)
   observe::MomentumObserverConfig momentum{};
