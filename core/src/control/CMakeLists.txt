@@ -1,2 +1,4 @@
 target_sources(ulel_core PRIVATE
-  pd_gravity.cpp)
+  aitsmc.cpp
+  pd_gravity.cpp
+  thesis_e2.cpp)
