@@ -1,12 +1,19 @@
 #include "cli/controller_factory.hpp"
 
+#include <cmath>
+#include <numbers>
+
 #include "cli/cli_support.hpp"
 #include "ulel/control/aitsmc.hpp"
 #include "ulel/control/pd_gravity.hpp"
+#include "ulel/observe/extended_kalman_filter.hpp"
+#include "ulel/observe/momentum_observer.hpp"
+#include "ulel/observe/sliding_mode_observer.hpp"
 
 namespace ulel::app {
 namespace {
 const std::string kControllerNames = "aitsmc, pd";
+constexpr double kObserverFrictionWidth_radps = 0.01;
 }  // namespace
 
 std::unique_ptr<control::Controller> makeController(const std::string& name, const model::NominalModel& nominal) {
@@ -20,9 +27,36 @@ std::unique_ptr<control::Controller> makeController(const std::string& name, con
   throw UsageError("unknown controller '" + name + "' (valid: " + kControllerNames + ")");
 }
 
-std::unique_ptr<observe::InteractionObserver> makeObserver(const std::string& name, const model::NominalModel&) {
+std::unique_ptr<observe::InteractionObserver> makeObserver(const std::string& name, const model::DeviceConfig& device,
+                                                           double encoder_counts_per_rev) {
   if (name == "none") return nullptr;
-  throw UsageError("unknown observer '" + name + "' (valid: none)");
+  model::DeviceConfig with_ia = device;
+  with_ia.nominal_model_includes_reflected_inertia = true;
+  const model::NominalModel m = model::NominalModel::fromDevice(with_ia);
+  if (name == "smo") {
+    observe::SlidingModeObserverConfig c;
+    c.friction_width_radps = kObserverFrictionWidth_radps;
+    c.model_velocity = observe::SmoModelVelocity::Measured;
+    if (encoder_counts_per_rev > 0.0) {
+      for (int i = 0; i < kJoints; ++i) {
+        // Quantization step at the joint, uniform error sigma = step / sqrt(12).
+        const double step = 2.0 * std::numbers::pi / (encoder_counts_per_rev * device.joints[static_cast<size_t>(i)].transmission_ratio);
+        c.boundary_layer_rad[i] = 3.0 * step / std::sqrt(12.0);
+      }
+    }
+    return std::make_unique<observe::SlidingModeObserver>(m, c);
+  }
+  if (name == "ekf") {
+    observe::ExtendedKalmanFilterConfig c;
+    c.friction_width_radps = kObserverFrictionWidth_radps;
+    return std::make_unique<observe::ExtendedKalmanFilter>(m, c);
+  }
+  if (name == "momentum") {
+    observe::MomentumObserverConfig c;
+    c.friction_width_radps = kObserverFrictionWidth_radps;
+    return std::make_unique<observe::MomentumObserver>(m, c);
+  }
+  throw UsageError("unknown observer '" + name + "' (valid: smo, ekf, momentum, none)");
 }
 
 }  // namespace ulel::app

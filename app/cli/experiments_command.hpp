@@ -13,5 +13,7 @@ struct ExperimentOutput {
 
 /// E2, Table 4.1: AITSMC with no subject, subject A and subject B. plot_dir empty: no plots.
 [[nodiscard]] ExperimentOutput runExperimentE2(const QString& plot_dir);
+/// E3, §5.6: SMO against the EKF and the momentum observer, 40 dB and noise-free.
+[[nodiscard]] ExperimentOutput runExperimentE3(const QString& plot_dir);
 
 }  // namespace ulel::app

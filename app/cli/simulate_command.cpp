@@ -17,7 +17,7 @@ namespace ulel::app {
 namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-QString formatTable(const sim::ClosedLoopResult& r, const QString& header) {
+QString formatTable(const sim::ClosedLoopResult& r, const QString& header, bool with_observer) {
   QString t = header + QStringLiteral("\n\n%1 %2 %3 %4 %5\n")
                            .arg(QStringLiteral("joint"), -10)
                            .arg(QStringLiteral("RTE (%)"), 10)
@@ -33,6 +33,14 @@ QString formatTable(const sim::ClosedLoopResult& r, const QString& header) {
              .arg(r.tracking.max_abs_error_rad[i] * kRadToDeg, 12, 'f', 3)
              .arg(r.tracking.rms_error_rad[i] * kRadToDeg, 10, 'f', 3);
   }
+  if (with_observer) {
+    t += QStringLiteral("\ninteraction-torque estimate vs the plant's true tau_h (N·m): RMS error / peak error\n");
+    for (int i = 0; i < kJoints; ++i)
+      t += QStringLiteral("%1 %2 / %3\n")
+               .arg(QString::fromLatin1(names[i]), -10)
+               .arg(r.tau_h_rms_error_Nm[i], 8, 'f', 4)
+               .arg(r.tau_h_peak_error_Nm[i], 8, 'f', 4);
+  }
   return t;
 }
 }  // namespace
@@ -46,13 +54,17 @@ int runSimulateCommand(const QStringList& args) {
   p.addHelpOption();
   p.addOption({"duration", "Simulated duration, s.", "S", "60"});
   p.addOption({"trajectory", "Reference: thesis-4.29 (eq. 4.29, from q(0) = [0, 90°, 0]).", "NAME", "thesis-4.29"});
-  p.addOption({"controller", "Controller: aitsmc (thesis ch. 4) or pd (PD + gravity baseline).", "NAME", "pd"});
+  p.addOption({"controller", "Controller: aitsmc (thesis ch. 4), adaptive, adaptive-noest (ch. 3) or pd (PD + gravity).", "NAME", "pd"});
   p.addOption({"subject", "Simulated arm: none, A (1.71 m, 74 kg), B (1.69 m, 70 kg) or H,M (m, kg).", "S", "none"});
   p.addOption({"seed", "Random seed of the plant (noise, parameter perturbation).", "N", "1"});
   p.addOption({"snr-db", "Additive white noise on the measured positions at this SNR, dB (default: none).", "DB"});
   p.addOption({"perturbation", "Relative 1-sigma perturbation of the plant's true parameters.", "FRACTION", "0"});
   p.addOption({"metrics-from", "Start of the metrics window, s.", "T0", "10"});
   p.addOption({"metrics-to", "End of the metrics window, s (default: the end).", "T1"});
+  p.addOption({"observer", "Interaction-torque observer: smo, ekf, momentum or none.", "NAME", "none"});
+  p.addOption({"external", "External torque on the joints: thesis-5.18 (eq. 5.18, from t = 5 s) or none.", "NAME",
+               "none"});
+  p.addOption({"observer-velocity", "Feed the observer's velocity estimate to the controller."});
   p.addOption({"config", "Device configuration file (JSON).", "FILE"});
   p.addOption({"json", "Print JSON instead of a table."});
   p.process(QStringList{"ulel simulate"} + args);
@@ -82,6 +94,11 @@ int runSimulateCommand(const QStringList& args) {
   if (pc.parameter_perturbation < 0.0 || pc.parameter_perturbation > 0.5)
     throw UsageError("--perturbation must be in [0, 0.5]");
 
+  if (p.value("external") == QLatin1String("thesis-5.18"))
+    pc.external = sim::ExternalTorque::thesis518();
+  else if (p.value("external") != QLatin1String("none"))
+    throw UsageError("unknown external torque '" + p.value("external").toStdString() + "' (valid: thesis-5.18, none)");
+
   sim::ClosedLoopOptions opt;
   opt.duration_s = duration;
   opt.metrics_from_s = parseDouble(p.value("metrics-from"), "metrics-from");
@@ -91,11 +108,15 @@ int runSimulateCommand(const QStringList& args) {
 
   const model::NominalModel nominal = model::NominalModel::fromDevice(pc.device);
   auto controller = makeController(p.value("controller").toStdString(), nominal);
+  auto observer = makeObserver(p.value("observer").toStdString(), pc.device, pc.encoder_counts_per_rev);
+  opt.controller_uses_observer_velocity = p.isSet("observer-velocity");
+  if (opt.controller_uses_observer_velocity && !observer) throw UsageError("--observer-velocity needs an --observer");
   sim::Plant plant(pc);
   plant.reset(Vec3(0.0, std::numbers::pi / 2.0, 0.0));
   controller->reset(plant.measurement().q_rad);
   const trajectory::Thesis429Trajectory reference;
-  const sim::ClosedLoopResult r = sim::runClosedLoop(plant, *controller, reference, nullptr, opt);
+  if (observer) observer->reset(plant.measurement().q_rad, plant.measurement().dq_radps);
+  const sim::ClosedLoopResult r = sim::runClosedLoop(plant, *controller, reference, observer.get(), opt);
 
   if (p.isSet("json")) {
     QJsonObject out;
@@ -109,13 +130,20 @@ int runSimulateCommand(const QStringList& args) {
     out["max_abs_error_rad"] = toJson(r.tracking.max_abs_error_rad);
     out["rms_error_rad"] = toJson(r.tracking.rms_error_rad);
     out["cycles"] = static_cast<double>(r.cycles);
+    out["observer"] = p.value("observer");
+    out["external"] = p.value("external");
+    if (observer) {
+      out["tau_h_rms_error_Nm"] = toJson(r.tau_h_rms_error_Nm);
+      out["tau_h_peak_error_Nm"] = toJson(r.tau_h_peak_error_Nm);
+    }
     printOut(QString::fromUtf8(QJsonDocument(out).toJson(QJsonDocument::Indented)));
   } else {
     printOut(formatTable(r, QStringLiteral("Simulated %1 s of %2 with controller %3, subject %4; metrics over %5–%6 s.")
                                 .arg(duration)
                                 .arg(p.value("trajectory"), QString::fromLatin1(controller->name()), p.value("subject"))
                                 .arg(opt.metrics_from_s)
-                                .arg(opt.metrics_to_s)));
+                                .arg(opt.metrics_to_s),
+                        observer != nullptr));
   }
   return 0;
 }
