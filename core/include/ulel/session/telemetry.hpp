@@ -15,7 +15,18 @@
 namespace ulel::session {
 
 /// Session phases of the state machine (pre-checks -> ramp-in -> exercise -> ramp-out -> completed).
-enum class Phase : std::uint8_t { Idle, PreChecks, RampIn, Exercise, Paused, RampOut, Completed, Stopping, Stopped, Faulted };
+enum class Phase : std::uint8_t {
+  Idle,
+  PreChecks,
+  RampIn,
+  Exercise,
+  Paused,
+  RampOut,
+  Completed,
+  Stopping,
+  Stopped,
+  Faulted
+};
 [[nodiscard]] const char* toString(Phase p) noexcept;
 
 /// How a session ended (stored in sessions.status).
@@ -24,15 +35,15 @@ enum class SessionStatus : std::uint8_t { Running, Completed, Stopped, Faulted, 
 
 /// One control cycle. Plain doubles so the struct is trivially copyable.
 struct TelemetrySample {
-  std::uint64_t cycle = 0;        ///< cycle index since session start
-  double t_s = 0.0;               ///< session time
+  std::uint64_t cycle = 0;  ///< cycle index since session start
+  double t_s = 0.0;         ///< session time
   Phase phase = Phase::Idle;
-  std::array<double, kJoints> q_rad{};        ///< measured position
-  std::array<double, kJoints> qd_rad{};       ///< reference position
-  std::array<double, kJoints> dq_radps{};     ///< velocity used by the controller
-  std::array<double, kJoints> u_Nm{};         ///< torque command after the safety supervisor
-  std::array<double, kJoints> tau_h_hat_Nm{}; ///< observer's interaction-torque estimate (0 without observer)
-  std::uint32_t safety_flags = 0;             ///< bit set of active SafetyRule (see safety_supervisor.hpp)
+  std::array<double, kJoints> q_rad{};         ///< measured position
+  std::array<double, kJoints> qd_rad{};        ///< reference position
+  std::array<double, kJoints> dq_radps{};      ///< velocity used by the controller
+  std::array<double, kJoints> u_Nm{};          ///< torque command after the safety supervisor
+  std::array<double, kJoints> tau_h_hat_Nm{};  ///< observer's interaction-torque estimate (0 without observer)
+  std::uint32_t safety_flags = 0;              ///< bit set of active SafetyRule (see safety_supervisor.hpp)
 };
 static_assert(std::is_trivially_copyable_v<TelemetrySample>);
 
@@ -43,10 +54,10 @@ enum class EventKind : std::uint8_t { Transition, SafetyTrip, Alarm, Command, In
 struct SessionEvent {
   double t_s = 0.0;
   EventKind kind = EventKind::Info;
-  std::int8_t joint = -1;          ///< -1: not joint-specific
-  double value = 0.0;              ///< the offending value, if any (SI)
-  double limit = 0.0;              ///< the bound it broke, if any (SI)
-  std::array<char, 112> message{}; ///< NUL-terminated English text, e.g. "exercise -> ramp-out: completed"
+  std::int8_t joint = -1;           ///< -1: not joint-specific
+  double value = 0.0;               ///< the offending value, if any (SI)
+  double limit = 0.0;               ///< the bound it broke, if any (SI)
+  std::array<char, 112> message{};  ///< NUL-terminated English text, e.g. "exercise -> ramp-out: completed"
 };
 static_assert(std::is_trivially_copyable_v<SessionEvent>);
 

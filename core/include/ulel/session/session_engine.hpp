@@ -1,0 +1,180 @@
+#pragma once
+// The real-time session engine. One worker thread runs, every period:
+//   commands -> read -> reference/phase -> observer -> controller -> safety -> write -> telemetry
+// in one of two clock modes:
+//   WallClock: sleeps with clock_nanosleep on absolute CLOCK_MONOTONIC deadlines,
+//     asks for SCHED_FIFO and mlockall (falls back with an Alarm event when not
+//     permitted) and counts overruns (a cycle that ends after the next deadline).
+//   Lockstep: no sleeping; simulated time advances exactly one period per cycle,
+//     as fast as the CPU allows; bit-for-bit reproducible. runLockstep() runs it
+//     synchronously in the calling thread (tests, batch simulation).
+// Inside the cycle: no allocation, lock, I/O or exception. The engine talks to
+// other threads only through the command mailbox and the telemetry/event rings
+// (all preallocated at construction); phase() is an atomic snapshot.
+//
+// State machine (every transition is a SessionEvent "from -> to: reason"):
+//   Idle --Start--> PreChecks --ok--> RampIn --t>=ramp_in_end--> Exercise
+//     --t>=exercise_end--> RampOut --(trajectory end, then quintic to rest)--> Completed
+//   PreChecks --check failed--> Faulted (brakes)
+//   RampIn/Exercise/RampOut --Pause--> Paused (decelerate along a quintic, hold)
+//   Paused --Resume--> the phase it left (quintic back onto the reference, then follow)
+//   any active phase --Stop--> Stopping (quintic to the rest pose) --> Stopped (brakes)
+//   any phase --EmergencyStop--> Stopped (zero torque + brakes at once)
+//   supervisor SafeStop --> Faulted (zero torque + brakes at once)
+//   supervisor ControlledStop --> Faulted (decelerate, hold controlled_stop_hold_s, brakes)
+//   supervisor Hold (interaction torque) --> Paused (hold, or move back along the path)
+// The session ends (the loop exits) once Completed, Stopped or Faulted with brakes engaged.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <thread>
+
+#include "ulel/control/controller.hpp"
+#include "ulel/metrics/tracking_metrics.hpp"
+#include "ulel/observe/observer.hpp"
+#include "ulel/session/command_mailbox.hpp"
+#include "ulel/session/event_ring.hpp"
+#include "ulel/session/latency_histogram.hpp"
+#include "ulel/session/robot_backend.hpp"
+#include "ulel/session/safety_supervisor.hpp"
+#include "ulel/session/session_plan.hpp"
+#include "ulel/session/spsc_ring.hpp"
+#include "ulel/session/telemetry.hpp"
+#include "ulel/trajectory/quintic.hpp"
+
+namespace ulel::session {
+
+class Recorder;
+
+using TelemetryRing = SpscRing<TelemetrySample, 8192>;
+
+enum class ClockMode : std::uint8_t { Lockstep, WallClock };
+
+struct EngineConfig {
+  double period_s = 1e-3;
+  ClockMode clock = ClockMode::Lockstep;
+  bool request_realtime = true;  ///< WallClock: try SCHED_FIFO at rt_priority and mlockall
+  int rt_priority = 80;
+  double pre_checks_s = 0.02;                    ///< duration of the pre-check phase (brakes on)
+  double start_tolerance_rad = 0.05;             ///< |q - q_ref(0)| allowed at the start, per joint
+  double pause_decel_s = 0.5;                    ///< pause: quintic deceleration to a hold
+  double resume_s = 1.0;                         ///< resume: quintic back onto the reference
+  double stop_min_s = 1.5;                       ///< stop / final ramp to the rest pose: shortest duration
+  Vec3 ramp_speed_radps = Vec3::Constant(0.3);   ///< speed bound for moves to the rest pose
+  Vec3 ramp_accel_radps2 = Vec3::Constant(0.6);  ///< acceleration bound for moves to the rest pose
+  double controlled_stop_s = 0.3;                ///< controlled stop: deceleration time
+  double controlled_stop_hold_s = 0.5;           ///< controlled stop: active hold before the brakes
+  double rest_tolerance_rad = 1e-3;              ///< trajectory end this close to the rest pose needs no extra move
+  bool controller_uses_observer_velocity = false;
+  std::uint64_t max_cycles = 0;  ///< 0: unlimited; otherwise the session is Interrupted after this many cycles
+};
+
+class SessionEngine {
+ public:
+  /// Validates plan and config (std::invalid_argument naming the field). The
+  /// backend, controller, observer and trajectory must outlive the engine.
+  SessionEngine(RobotBackend& backend, control::Controller& controller, observe::InteractionObserver* observer,
+                const SessionPlan& plan, const SafetyConfig& safety, const EngineConfig& config);
+  ~SessionEngine();
+  SessionEngine(const SessionEngine&) = delete;
+  SessionEngine& operator=(const SessionEngine&) = delete;
+
+  // ---- Control (GUI/CLI thread) ----
+  /// Posts an operator command (lock-free; at most one posting thread).
+  bool post(SessionCommand command) noexcept { return mailbox_.post(command); }
+  /// Prepares (configure/activate the backend, reset controller and observer) and
+  /// starts the worker thread in the configured clock mode. With auto_start a Start
+  /// command is posted. Throws std::runtime_error if the backend does not activate.
+  void start(bool auto_start = true);
+  /// Waits for the worker to finish the session; returns the summary.
+  SessionSummary join();
+  [[nodiscard]] bool running() const noexcept { return running_.load(std::memory_order_acquire); }
+
+  // ---- Synchronous lockstep (tests, batch) ----
+  /// prepare() + Start + cycles until the session ends, in the calling thread. If a
+  /// recorder is given it is drained every 64 cycles (its own thread must not run).
+  SessionSummary runLockstep(Recorder* recorder = nullptr);
+  /// Configures/activates the backend and resets controller and observer. Not RT.
+  void prepare();
+  /// One lockstep cycle. False once the session has ended. RT-safe.
+  bool stepCycle() noexcept;
+  /// Ends the session: deactivates the backend and returns the summary. Not RT.
+  SessionSummary finish();
+
+  // ---- Observation (any thread) ----
+  [[nodiscard]] Phase phase() const noexcept { return phase_snapshot_.load(std::memory_order_acquire); }
+  /// Consumer side belongs to one thread (the recorder).
+  [[nodiscard]] TelemetryRing& telemetry() noexcept { return *telemetry_; }
+  [[nodiscard]] EventRing& events() noexcept { return *events_; }
+  /// Valid after the session ended (join()/runLockstep()/finish()).
+  [[nodiscard]] const SessionSummary& summary() const noexcept { return summary_; }
+  [[nodiscard]] const SafetySupervisor& supervisor() const noexcept { return supervisor_; }
+  [[nodiscard]] const JointCommand& lastCommand() const noexcept { return command_; }
+  [[nodiscard]] std::uint64_t cycles() const noexcept { return cycle_; }
+
+ private:
+  enum class Motion : std::uint8_t { Brakes, Follow, Move };
+  enum class AfterMove : std::uint8_t { Hold, Follow, Complete, Stopped, BrakeAfterHold };
+
+  void cycle(double lateness_s) noexcept;
+  void handleCommand(SessionCommand c, double t_s) noexcept;
+  trajectory::ReferenceSample reference(double t_s) noexcept;
+  void applyVerdict(const SafetyVerdict& v, double t_s) noexcept;
+  void transition(Phase to, double t_s, const char* reason) noexcept;
+  void startMove(const trajectory::ReferenceSample& from, const trajectory::ReferenceSample& to, double duration_s,
+                 double t_s, AfterMove after) noexcept;
+  void moveToRest(const trajectory::ReferenceSample& from, double t_s, AfterMove after) noexcept;
+  void holdFrom(const trajectory::ReferenceSample& from, double decel_s, double t_s) noexcept;
+  void engageBrakes() noexcept;
+  void runPreChecks(double t_s) noexcept;
+  void emit(const SessionEvent& e) noexcept;
+  [[nodiscard]] SupervisionScope scope() const noexcept;
+  [[nodiscard]] bool terminal() const noexcept;
+  void runWallClock() noexcept;
+  void runLockstepThread() noexcept;
+  void fillTiming(TimingStatistics& t) const noexcept;
+
+  RobotBackend& backend_;
+  control::Controller& controller_;
+  observe::InteractionObserver* observer_;
+  SessionPlan plan_;
+  SafetySupervisor supervisor_;
+  EngineConfig config_;
+
+  std::unique_ptr<TelemetryRing> telemetry_;
+  std::unique_ptr<EventRing> events_;
+  CommandMailbox mailbox_;
+  std::atomic<Phase> phase_snapshot_{Phase::Idle};
+  std::atomic<bool> running_{false};
+  std::thread worker_;
+
+  // ---- RT state (touched only by the cycle) ----
+  Phase phase_ = Phase::Idle;
+  Phase paused_from_ = Phase::Exercise;
+  Motion motion_ = Motion::Brakes;
+  AfterMove after_move_ = AfterMove::Hold;
+  trajectory::QuinticMove move_;
+  double move_start_s_ = 0.0;
+  double t_ref_s_ = 0.0;             ///< time along the plan's reference
+  double brake_at_s_ = 0.0;          ///< controlled stop: when the brakes engage
+  bool final_move_planned_ = false;  ///< ramp-out: the move to the rest pose has been planned
+  double pre_checks_until_s_ = 0.0;
+  trajectory::ReferenceSample last_ref_{};
+  JointState measured_{};
+  JointCommand command_{};
+  Vec3 u_prev_ = Vec3::Zero();
+  bool last_write_ok_ = true;
+  bool saturating_ = false;
+  std::uint32_t sticky_flags_ = 0;  ///< e.g. EmergencyStop, kept in telemetry once set
+  std::uint64_t cycle_ = 0;
+  std::uint64_t overruns_ = 0;
+  std::uint32_t consecutive_overruns_ = 0;
+  bool realtime_ = false, memory_locked_ = false;
+  bool prepared_ = false, finished_ = false, interrupted_ = false;
+  LatencyHistogram latency_, compute_;
+  metrics::TrackingMetrics tracking_{};
+  metrics::ErrorStatistics tau_h_{};
+  SessionSummary summary_{};
+};
+
+}  // namespace ulel::session

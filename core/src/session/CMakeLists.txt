@@ -1,0 +1,8 @@
+target_sources(ulel_core PRIVATE
+  latency_histogram.cpp
+  recorder.cpp
+  safety_supervisor.cpp
+  session_cycle.cpp
+  session_engine.cpp
+  session_plan.cpp
+  telemetry.cpp)

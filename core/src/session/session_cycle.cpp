@@ -1,0 +1,390 @@
+// The RT part of the session engine: one cycle and the state machine. Nothing
+// here allocates, locks, does I/O or throws.
+#include <cmath>
+
+#include "ulel/session/session_engine.hpp"
+
+namespace ulel::session {
+
+namespace {
+
+trajectory::ReferenceSample atRest(const Vec3& q) noexcept {
+  trajectory::ReferenceSample s;
+  s.q_rad = q;
+  return s;
+}
+
+bool following(Phase p) noexcept { return p == Phase::RampIn || p == Phase::Exercise || p == Phase::RampOut; }
+
+void copyTo(std::array<double, kJoints>& dst, const Vec3& v) noexcept {
+  for (int j = 0; j < kJoints; ++j) dst[static_cast<std::size_t>(j)] = v[j];
+}
+
+}  // namespace
+
+void SessionEngine::emit(const SessionEvent& e) noexcept { (void)events_->tryPush(e); }
+
+void SessionEngine::transition(Phase to, double t_s, const char* reason) noexcept {
+  SessionEvent e = makeEvent(t_s, EventKind::Transition, toString(phase_), " -> ", toString(to));
+  appendMessage(e, ": ");
+  appendMessage(e, reason);
+  phase_ = to;
+  phase_snapshot_.store(to, std::memory_order_release);  // pairs with the acquire load in phase()
+  emit(e);
+}
+
+void SessionEngine::engageBrakes() noexcept {
+  motion_ = Motion::Brakes;
+  command_.torque_Nm.setZero();
+  command_.brake_engaged = {true, true, true};
+}
+
+void SessionEngine::startMove(const trajectory::ReferenceSample& from, const trajectory::ReferenceSample& to,
+                              double duration_s, double t_s, AfterMove after) noexcept {
+  move_ = trajectory::QuinticMove(from, to, duration_s);
+  move_start_s_ = t_s;
+  motion_ = Motion::Move;
+  after_move_ = after;
+}
+
+void SessionEngine::holdFrom(const trajectory::ReferenceSample& from, double decel_s, double t_s) noexcept {
+  // A quintic from (q, v, a) to rest at q + v T / 2 decelerates without overshoot
+  // for moderate a; the hold pose is kept inside the range of motion.
+  Vec3 target = from.q_rad + from.dq_radps * (0.5 * decel_s);
+  for (int j = 0; j < kJoints; ++j) {
+    const auto& l = supervisor_.config().joints[static_cast<std::size_t>(j)];
+    const double lo = std::fmax(l.device_min_rad, l.patient_min_rad);
+    const double hi = std::fmin(l.device_max_rad, l.patient_max_rad);
+    target[j] = std::fmin(std::fmax(target[j], lo), hi);
+  }
+  startMove(from, atRest(target), decel_s, t_s, AfterMove::Hold);
+}
+
+void SessionEngine::moveToRest(const trajectory::ReferenceSample& from, double t_s, AfterMove after) noexcept {
+  const Vec3 displacement = plan_.rest_pose_rad - from.q_rad;
+  double duration = 1.5 * trajectory::QuinticMove::minimumRestToRestDuration(displacement, config_.ramp_speed_radps,
+                                                                             config_.ramp_accel_radps2);
+  // Extra time to take out the initial speed at the acceleration bound.
+  for (int j = 0; j < kJoints; ++j) duration += std::fabs(from.dq_radps[j]) / config_.ramp_accel_radps2[j];
+  if (!(duration >= config_.stop_min_s)) duration = config_.stop_min_s;
+  startMove(from, atRest(plan_.rest_pose_rad), duration, t_s, after);
+}
+
+SupervisionScope SessionEngine::scope() const noexcept {
+  switch (motion_) {
+    case Motion::Brakes:
+      return SupervisionScope::Passive;
+    case Motion::Follow:
+      return SupervisionScope::Tracking;
+    case Motion::Move:
+      if (after_move_ == AfterMove::BrakeAfterHold) return SupervisionScope::Braking;
+      if (after_move_ == AfterMove::Hold) return SupervisionScope::Holding;
+      return SupervisionScope::Tracking;
+  }
+  return SupervisionScope::Passive;
+}
+
+bool SessionEngine::terminal() const noexcept {
+  return motion_ == Motion::Brakes &&
+         (phase_ == Phase::Completed || phase_ == Phase::Stopped || phase_ == Phase::Faulted);
+}
+
+void SessionEngine::handleCommand(SessionCommand c, double t_s) noexcept {
+  emit(makeEvent(t_s, EventKind::Command, "command: ", toString(c)));
+  switch (c) {
+    case SessionCommand::Start:
+      if (phase_ == Phase::Idle) {
+        pre_checks_until_s_ = t_s + config_.pre_checks_s;
+        transition(Phase::PreChecks, t_s, "start");
+      }
+      return;
+    case SessionCommand::Pause:
+      if (following(phase_) && motion_ != Motion::Brakes) {
+        paused_from_ = phase_;
+        holdFrom(last_ref_, config_.pause_decel_s, t_s);
+        transition(Phase::Paused, t_s, "pause");
+      }
+      return;
+    case SessionCommand::Resume:
+      if (phase_ == Phase::Paused) {
+        if (paused_from_ == Phase::RampOut && final_move_planned_) {
+          moveToRest(last_ref_, t_s, AfterMove::Complete);
+        } else {
+          startMove(last_ref_, plan_.reference->sample(t_ref_s_), config_.resume_s, t_s, AfterMove::Follow);
+        }
+        transition(paused_from_, t_s, "resume");
+      }
+      return;
+    case SessionCommand::Stop:
+      if (phase_ == Phase::Idle || phase_ == Phase::PreChecks) {
+        engageBrakes();
+        transition(Phase::Stopped, t_s, "stop");
+      } else if (following(phase_) || phase_ == Phase::Paused) {
+        moveToRest(last_ref_, t_s, AfterMove::Stopped);
+        transition(Phase::Stopping, t_s, "stop: ramp-out to the rest pose");
+      }
+      return;
+    case SessionCommand::EmergencyStop:
+      sticky_flags_ |= bit(SafetyRule::EmergencyStop);
+      if (terminal()) return;
+      engageBrakes();
+      if (phase_ == Phase::Faulted) {
+        emit(makeEvent(t_s, EventKind::Alarm, "emergency stop: zero torque, brakes engaged"));
+      } else {
+        transition(Phase::Stopped, t_s, "emergency stop: zero torque, brakes engaged");
+      }
+      return;
+  }
+}
+
+void SessionEngine::runPreChecks(double t_s) noexcept {
+  if (t_s + 0.5 * config_.period_s < pre_checks_until_s_) return;
+  const JointState& m = measured_;
+  const trajectory::ReferenceSample start = plan_.reference->sample(0.0);
+  const char* failure = nullptr;
+  int joint = -1;
+  double value = 0.0, limit = 0.0;
+  if (!m.healthy()) {
+    failure = "pre-checks failed: backend reports a fault, timeout or pressed limit switch";
+  } else if (!std::isfinite(m.q_rad.sum()) || !std::isfinite(m.dq_radps.sum())) {
+    failure = "pre-checks failed: non-finite measurement";
+  } else if (!supervisor_.insideRangeOfMotion(m.q_rad, supervisor_.config().rom_tolerance_rad)) {
+    failure = "pre-checks failed: arm outside the range of motion";
+  } else {
+    for (int j = 0; j < kJoints && failure == nullptr; ++j) {
+      const double d = start.q_rad[j] - m.q_rad[j];
+      if (std::fabs(d) > config_.start_tolerance_rad) {
+        failure = "pre-checks failed: arm not at the trajectory start";
+        joint = j;
+        value = d;
+        limit = config_.start_tolerance_rad;
+      }
+    }
+  }
+  if (failure != nullptr) {
+    SessionEvent e = makeEvent(t_s, EventKind::SafetyTrip, failure);
+    e.joint = static_cast<std::int8_t>(joint);
+    e.value = value;
+    e.limit = limit;
+    emit(e);
+    engageBrakes();
+    transition(Phase::Faulted, t_s, failure);
+    return;
+  }
+  t_ref_s_ = 0.0;
+  motion_ = Motion::Follow;
+  command_.brake_engaged = {false, false, false};
+  if (plan_.ramp_in_end_s > 0.0) {
+    transition(Phase::RampIn, t_s, "pre-checks passed");
+  } else {
+    transition(Phase::Exercise, t_s, "pre-checks passed (no ramp-in)");
+  }
+}
+
+trajectory::ReferenceSample SessionEngine::reference(double t_s) noexcept {
+  const double dt = config_.period_s;
+  switch (motion_) {
+    case Motion::Brakes:
+      return atRest(measured_.q_rad);
+    case Motion::Follow: {
+      const trajectory::ReferenceTrajectory& traj = *plan_.reference;
+      const double duration = traj.duration();
+      const double eps = 0.5 * dt;
+      trajectory::ReferenceSample ref = traj.sample(t_ref_s_);
+      if (phase_ == Phase::RampIn && t_ref_s_ + eps >= plan_.ramp_in_end_s) {
+        transition(Phase::Exercise, t_s, "ramp-in complete");
+      }
+      if (phase_ == Phase::Exercise && t_ref_s_ + eps >= plan_.exercise_end_s) {
+        transition(Phase::RampOut, t_s, "exercise complete");
+        const bool has_ramp_out = std::isfinite(duration) && duration > plan_.exercise_end_s + eps;
+        if (!has_ramp_out) {
+          final_move_planned_ = true;
+          moveToRest(ref, t_s, AfterMove::Complete);
+          return ref;
+        }
+      }
+      if (phase_ == Phase::RampOut && t_ref_s_ + eps >= duration) {
+        if ((ref.q_rad - plan_.rest_pose_rad).cwiseAbs().maxCoeff() > config_.rest_tolerance_rad) {
+          final_move_planned_ = true;
+          moveToRest(ref, t_s, AfterMove::Complete);
+        } else {
+          engageBrakes();
+          transition(Phase::Completed, t_s, "ramp-out complete, at the rest pose");
+        }
+        return ref;
+      }
+      t_ref_s_ += dt;
+      return ref;
+    }
+    case Motion::Move: {
+      const double tau = t_s - move_start_s_;
+      const trajectory::ReferenceSample ref = move_.sample(tau);
+      if (tau + 0.5 * dt >= move_.duration()) {
+        switch (after_move_) {
+          case AfterMove::Hold:
+            break;
+          case AfterMove::Follow:
+            motion_ = Motion::Follow;
+            break;
+          case AfterMove::Complete:
+            engageBrakes();
+            transition(Phase::Completed, t_s, "ramp-out complete, at the rest pose");
+            break;
+          case AfterMove::Stopped:
+            engageBrakes();
+            transition(Phase::Stopped, t_s, "stopped at the rest pose");
+            break;
+          case AfterMove::BrakeAfterHold:
+            if (t_s + 0.5 * dt >= brake_at_s_) {
+              engageBrakes();
+              emit(makeEvent(t_s, EventKind::Info, "controlled stop: held, brakes engaged"));
+            }
+            break;
+        }
+      }
+      return ref;
+    }
+  }
+  return atRest(measured_.q_rad);
+}
+
+void SessionEngine::applyVerdict(const SafetyVerdict& v, double t_s) noexcept {
+  const bool saturating = (v.flags & bit(SafetyRule::TorqueLimit)) != 0;
+  if (saturating && !saturating_) {
+    SessionEvent e = makeEvent(t_s, EventKind::Alarm, "torque-limit: command saturated");
+    e.joint = v.joint;
+    e.value = v.action == SafetyAction::Saturate ? v.value : 0.0;
+    e.limit = v.action == SafetyAction::Saturate ? v.limit : 0.0;
+    emit(e);
+  }
+  saturating_ = saturating;
+  if (v.action <= SafetyAction::Saturate) return;
+
+  SafetyAction action = v.action;
+  if (scope() == SupervisionScope::Braking && action >= SafetyAction::Hold) action = SafetyAction::SafeStop;
+  if (action == SafetyAction::Hold && !following(phase_)) return;  // already stopped or stopping
+
+  SessionEvent trip = makeEvent(t_s, EventKind::SafetyTrip, toString(v.rule), ": ", toString(action));
+  trip.joint = v.joint;
+  trip.value = v.value;
+  trip.limit = v.limit;
+  emit(trip);
+
+  switch (action) {
+    case SafetyAction::Hold: {
+      paused_from_ = phase_;
+      const SafetyConfig& sc = supervisor_.config();
+      if (sc.interaction_response == InteractionResponse::Reverse && motion_ == Motion::Follow && sc.reverse_s > 0.0) {
+        double back = t_ref_s_ - sc.reverse_s;
+        if (back < 0.0) back = 0.0;
+        const double duration = sc.reverse_s > config_.pause_decel_s ? sc.reverse_s : config_.pause_decel_s;
+        startMove(last_ref_, atRest(plan_.reference->sample(back).q_rad), duration, t_s, AfterMove::Hold);
+        t_ref_s_ = back;
+        transition(Phase::Paused, t_s, "interaction torque: move back along the path and hold");
+      } else {
+        holdFrom(last_ref_, config_.pause_decel_s, t_s);
+        transition(Phase::Paused, t_s, "interaction torque: hold");
+      }
+      return;
+    }
+    case SafetyAction::ControlledStop: {
+      trajectory::ReferenceSample from;
+      from.q_rad = measured_.q_rad;
+      from.dq_radps = measured_.dq_radps;
+      holdFrom(from, config_.controlled_stop_s, t_s);
+      after_move_ = AfterMove::BrakeAfterHold;
+      brake_at_s_ = t_s + config_.controlled_stop_s + config_.controlled_stop_hold_s;
+      transition(Phase::Faulted, t_s, toString(v.rule));
+      return;
+    }
+    case SafetyAction::SafeStop:
+      engageBrakes();
+      if (phase_ != Phase::Faulted) transition(Phase::Faulted, t_s, toString(v.rule));
+      return;
+    default:
+      return;
+  }
+}
+
+void SessionEngine::cycle(double lateness_s) noexcept {
+  const double dt = config_.period_s;
+  const double t_s = static_cast<double>(cycle_) * dt;
+
+  SessionCommand c;
+  while (mailbox_.poll(c)) handleCommand(c, t_s);
+
+  const BackendStatus read_status = backend_.read(measured_);
+  const bool backend_ok = read_status == BackendStatus::Ok && last_write_ok_;
+  if (phase_ == Phase::PreChecks) runPreChecks(t_s);
+
+  const trajectory::ReferenceSample ref = reference(t_s);
+  last_ref_ = ref;
+  const bool in_exercise = phase_ == Phase::Exercise && motion_ == Motion::Follow;
+  const bool braked = motion_ == Motion::Brakes;
+
+  const Vec3* tau_h = nullptr;
+  Vec3 dq_ctrl = measured_.dq_radps;
+  if (observer_ != nullptr && !braked) {
+    observe::ObserverInput oi;
+    oi.dt_s = dt;
+    oi.q_rad = measured_.q_rad;
+    oi.dq_radps = measured_.dq_radps;
+    oi.tau_cmd_Nm = u_prev_;
+    const observe::ObserverEstimate& est = observer_->update(oi);
+    tau_h = &est.tau_h_Nm;
+    if (config_.controller_uses_observer_velocity) dq_ctrl = est.dq_radps;
+  }
+
+  Vec3 u = Vec3::Zero();
+  if (!braked) {
+    control::ControlInput ci;
+    ci.t_s = t_s;
+    ci.dt_s = dt;
+    ci.q_rad = measured_.q_rad;
+    ci.dq_radps = dq_ctrl;
+    ci.ref = ref;
+    u = controller_.update(ci);
+  }
+
+  SafetyInput in;
+  in.measured = &measured_;
+  in.backend_ok = backend_ok;
+  in.reference = &ref;
+  in.u_Nm = u;
+  in.tau_h_hat_Nm = tau_h;
+  in.lateness_s = lateness_s;
+  in.consecutive_overruns = consecutive_overruns_;
+  in.scope = scope();
+  const SafetyVerdict verdict = supervisor_.check(in);
+  applyVerdict(verdict, t_s);
+
+  if (motion_ == Motion::Brakes) {
+    command_.torque_Nm.setZero();
+    command_.brake_engaged = {true, true, true};
+  } else {
+    command_.torque_Nm = verdict.u_Nm;
+    command_.brake_engaged = {false, false, false};
+  }
+  last_write_ok_ = backend_.write(command_) == BackendStatus::Ok;
+  u_prev_ = command_.torque_Nm;
+
+  if (in_exercise) {
+    tracking_.add(t_ref_s_, measured_.q_rad, ref.q_rad, command_.torque_Nm);
+    if (tau_h != nullptr) tau_h_.add(t_ref_s_, *tau_h);
+  }
+
+  TelemetrySample s;
+  s.cycle = cycle_;
+  s.t_s = t_s;
+  s.phase = phase_;
+  copyTo(s.q_rad, measured_.q_rad);
+  copyTo(s.qd_rad, ref.q_rad);
+  copyTo(s.dq_radps, dq_ctrl);
+  copyTo(s.u_Nm, command_.torque_Nm);
+  if (tau_h != nullptr) copyTo(s.tau_h_hat_Nm, *tau_h);
+  s.safety_flags = verdict.flags | sticky_flags_;
+  (void)telemetry_->tryPush(s);
+  ++cycle_;
+}
+
+}  // namespace ulel::session

@@ -1,0 +1,262 @@
+// Session engine: construction, lifecycle, the two clock loops and the summary.
+// The RT primitives (clock_nanosleep, SCHED_FIFO, mlockall) live here.
+#include "ulel/session/session_engine.hpp"
+
+#include <pthread.h>
+#include <sched.h>
+#include <sys/mman.h>
+#include <time.h>
+
+#include <cerrno>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "ulel/session/recorder.hpp"
+
+namespace ulel::session {
+
+namespace {
+
+constexpr long kNsPerS = 1000000000L;
+
+double nowSeconds() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void addNs(timespec& t, long ns) noexcept {
+  t.tv_nsec += ns;
+  while (t.tv_nsec >= kNsPerS) {
+    t.tv_nsec -= kNsPerS;
+    ++t.tv_sec;
+  }
+}
+
+double diffSeconds(const timespec& a, const timespec& b) noexcept {  // a - b
+  return static_cast<double>(a.tv_sec - b.tv_sec) + 1e-9 * static_cast<double>(a.tv_nsec - b.tv_nsec);
+}
+
+/// Touches stack pages so the RT loop does not page-fault on first use.
+void prefaultStack() noexcept {
+  volatile unsigned char buffer[64 * 1024];
+  for (std::size_t i = 0; i < sizeof(buffer); i += 4096) buffer[i] = 0;
+}
+
+}  // namespace
+
+SessionEngine::SessionEngine(RobotBackend& backend, control::Controller& controller,
+                             observe::InteractionObserver* observer, const SessionPlan& plan,
+                             const SafetyConfig& safety, const EngineConfig& config)
+    : backend_(backend),
+      controller_(controller),
+      observer_(observer),
+      plan_(plan),
+      supervisor_(safety),
+      config_(config),
+      telemetry_(std::make_unique<TelemetryRing>()),
+      events_(std::make_unique<EventRing>()) {
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(config.period_s)) throw std::invalid_argument("EngineConfig.period_s must be positive");
+  if (!(std::isfinite(config.pre_checks_s) && config.pre_checks_s >= 0.0))
+    throw std::invalid_argument("EngineConfig.pre_checks_s must be finite and >= 0");
+  if (!positive(config.start_tolerance_rad))
+    throw std::invalid_argument("EngineConfig.start_tolerance_rad must be positive");
+  if (!positive(config.pause_decel_s)) throw std::invalid_argument("EngineConfig.pause_decel_s must be positive");
+  if (!positive(config.resume_s)) throw std::invalid_argument("EngineConfig.resume_s must be positive");
+  if (!positive(config.stop_min_s)) throw std::invalid_argument("EngineConfig.stop_min_s must be positive");
+  if (!positive(config.controlled_stop_s))
+    throw std::invalid_argument("EngineConfig.controlled_stop_s must be positive");
+  if (!(std::isfinite(config.controlled_stop_hold_s) && config.controlled_stop_hold_s >= 0.0))
+    throw std::invalid_argument("EngineConfig.controlled_stop_hold_s must be finite and >= 0");
+  for (int j = 0; j < kJoints; ++j) {
+    if (!positive(config.ramp_speed_radps[j]) || !positive(config.ramp_accel_radps2[j]))
+      throw std::invalid_argument("EngineConfig.ramp_speed_radps / ramp_accel_radps2[" + std::to_string(j) +
+                                  "] must be positive");
+  }
+  if (std::fabs(backend.period_s() - config.period_s) > 1e-12)
+    throw std::invalid_argument("EngineConfig.period_s differs from the backend's period");
+  if (auto error = validate(plan, supervisor_)) throw std::invalid_argument("SessionPlan: " + *error);
+}
+
+SessionEngine::~SessionEngine() {
+  if (worker_.joinable()) {
+    post(SessionCommand::EmergencyStop);
+    worker_.join();
+  }
+}
+
+void SessionEngine::prepare() {
+  if (prepared_) return;
+  if (backend_.state() == BackendState::Error && backend_.recover() != BackendStatus::Ok)
+    throw std::runtime_error(std::string("backend recover failed: ") + backend_.lastError());
+  if (backend_.state() == BackendState::Unconfigured && backend_.configure() != BackendStatus::Ok)
+    throw std::runtime_error(std::string("backend configure failed: ") + backend_.lastError());
+  if (backend_.state() == BackendState::Inactive && backend_.activate() != BackendStatus::Ok)
+    throw std::runtime_error(std::string("backend activate failed: ") + backend_.lastError());
+  JointState s;
+  if (backend_.read(s) != BackendStatus::Ok) s = JointState{};  // the pre-checks will fail on health
+  measured_ = s;
+  last_ref_ = trajectory::ReferenceSample{};
+  last_ref_.q_rad = s.q_rad;
+  controller_.reset(s.q_rad);
+  if (observer_ != nullptr) observer_->reset(s.q_rad, s.dq_radps);
+  engageBrakes();
+  prepared_ = true;
+}
+
+bool SessionEngine::stepCycle() noexcept {
+  if (finished_ || terminal() || interrupted_) return false;
+  const double t0 = nowSeconds();
+  cycle(0.0);
+  compute_.record(1e6 * (nowSeconds() - t0));
+  if (config_.max_cycles != 0 && cycle_ >= config_.max_cycles && !terminal()) interrupted_ = true;
+  return !terminal() && !interrupted_;
+}
+
+SessionSummary SessionEngine::runLockstep(Recorder* recorder) {
+  prepare();
+  post(SessionCommand::Start);
+  while (stepCycle()) {
+    if (recorder != nullptr && (cycle_ & 63u) == 0) recorder->drain();
+  }
+  finish();
+  if (recorder != nullptr) recorder->drain();
+  return summary_;
+}
+
+void SessionEngine::start(bool auto_start) {
+  if (worker_.joinable() || finished_) throw std::logic_error("SessionEngine::start: already started");
+  prepare();
+  if (auto_start) post(SessionCommand::Start);
+  running_.store(true, std::memory_order_release);
+  if (config_.clock == ClockMode::WallClock) {
+    worker_ = std::thread([this] { runWallClock(); });
+  } else {
+    worker_ = std::thread([this] { runLockstepThread(); });
+  }
+}
+
+SessionSummary SessionEngine::join() {
+  if (worker_.joinable()) worker_.join();
+  return finish();
+}
+
+void SessionEngine::runLockstepThread() noexcept {
+  // Lockstep has no deadline, so the loop may wait for the recorder: it never
+  // lets the telemetry ring fill (which would drop samples and make two runs differ).
+  while (true) {
+    while (telemetry_->sizeApprox() > TelemetryRing::capacity() * 3 / 4 ||
+           events_->sizeApprox() > EventRing::capacity() / 2) {
+      std::this_thread::yield();
+    }
+    if (!stepCycle()) break;
+    if (phase_ == Phase::Idle) std::this_thread::yield();
+  }
+  running_.store(false, std::memory_order_release);
+}
+
+void SessionEngine::runWallClock() noexcept {
+  if (config_.request_realtime) {
+    sched_param sp{};
+    sp.sched_priority = config_.rt_priority;
+    const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+    realtime_ = rc == 0;
+    SessionEvent e =
+        realtime_ ? makeEvent(0.0, EventKind::Info, "realtime: SCHED_FIFO obtained")
+                  : makeEvent(0.0, EventKind::Alarm, "realtime: SCHED_FIFO not permitted, running under SCHED_OTHER");
+    e.value = realtime_ ? static_cast<double>(config_.rt_priority) : static_cast<double>(rc);
+    emit(e);
+    memory_locked_ = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
+    SessionEvent m = memory_locked_ ? makeEvent(0.0, EventKind::Info, "realtime: memory locked (mlockall)")
+                                    : makeEvent(0.0, EventKind::Alarm, "realtime: mlockall not permitted");
+    m.value = memory_locked_ ? 0.0 : static_cast<double>(errno);
+    emit(m);
+  } else {
+    emit(makeEvent(0.0, EventKind::Info, "realtime: not requested, running under SCHED_OTHER"));
+  }
+  prefaultStack();
+
+  const long period_ns = std::lround(config_.period_s * 1e9);
+  timespec next{};
+  clock_gettime(CLOCK_MONOTONIC, &next);
+  addNs(next, period_ns);
+  while (true) {
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr) == EINTR) {
+    }
+    timespec wake{}, end{};
+    clock_gettime(CLOCK_MONOTONIC, &wake);
+    const double lateness_s = diffSeconds(wake, next);
+    latency_.record(1e6 * lateness_s);
+    cycle(lateness_s);
+    clock_gettime(CLOCK_MONOTONIC, &end);
+    compute_.record(1e6 * diffSeconds(end, wake));
+    addNs(next, period_ns);
+    if (diffSeconds(end, next) > 0.0) {
+      ++overruns_;
+      ++consecutive_overruns_;
+      // Far behind (e.g. a stalled read): restart the schedule instead of bursting.
+      if (diffSeconds(end, next) > 10.0 * config_.period_s) {
+        next = end;
+        addNs(next, period_ns);
+      }
+    } else {
+      consecutive_overruns_ = 0;
+    }
+    if (config_.max_cycles != 0 && cycle_ >= config_.max_cycles && !terminal()) interrupted_ = true;
+    if (terminal() || interrupted_) break;
+  }
+  if (memory_locked_) munlockall();
+  running_.store(false, std::memory_order_release);
+}
+
+void SessionEngine::fillTiming(TimingStatistics& t) const noexcept {
+  t.latency_p50_us = latency_.percentile(0.5);
+  t.latency_p99_us = latency_.percentile(0.99);
+  t.latency_p999_us = latency_.percentile(0.999);
+  t.latency_max_us = latency_.max();
+  t.compute_p50_us = compute_.percentile(0.5);
+  t.compute_p99_us = compute_.percentile(0.99);
+  t.compute_max_us = compute_.max();
+  t.cycles = cycle_;
+  t.overruns = overruns_;
+  t.dropped_samples = telemetry_->dropped();
+  t.realtime_scheduling = realtime_;
+  t.memory_locked = memory_locked_;
+}
+
+SessionSummary SessionEngine::finish() {
+  if (finished_) return summary_;
+  finished_ = true;
+  if (prepared_ && backend_.state() == BackendState::Active && backend_.deactivate() != BackendStatus::Ok) {
+    emit(makeEvent(static_cast<double>(cycle_) * config_.period_s, EventKind::Alarm,
+                   "backend deactivate failed: ", backend_.lastError()));
+  }
+  SessionSummary& s = summary_;
+  switch (phase_) {
+    case Phase::Completed:
+      s.status = SessionStatus::Completed;
+      break;
+    case Phase::Stopped:
+      s.status = SessionStatus::Stopped;
+      break;
+    case Phase::Faulted:
+      s.status = terminal() ? SessionStatus::Faulted : SessionStatus::Interrupted;
+      break;
+    default:
+      s.status = SessionStatus::Interrupted;
+      break;
+  }
+  s.duration_s = static_cast<double>(cycle_) * config_.period_s;
+  const metrics::TrackingSummary tr = tracking_.summary();
+  s.rte_percent = tr.rte_percent;
+  s.mcv_Nm = tr.mcv_Nm;
+  s.tau_h_rms_Nm = tau_h_.rms();
+  s.tau_h_peak_Nm = tau_h_.peak();
+  s.samples = cycle_;
+  fillTiming(s.timing);
+  return summary_;
+}
+
+}  // namespace ulel::session
