@@ -3,6 +3,7 @@
 // ulel::hardware): a tiny fake robot (nominal forward dynamics, ideal brakes,
 // settable faults), a PD + gravity controller, a momentum observer, a cosine
 // exercise trajectory and a recording sink.
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -34,7 +35,7 @@ class FakeBackend final : public RobotBackend {
   int jump_joint = -1;
   double jump_rad = 0.0;
   Vec3 external_Nm = Vec3::Zero();
-  double stall_s = 0.0;  ///< the next read() blocks this long (once)
+  std::atomic<double> stall_s{0.0};  ///< the next read() blocks this long (once); settable from any thread
 
   BackendStatus configure() override { return to(BackendState::Unconfigured, BackendState::Inactive); }
   BackendStatus activate() override { return to(BackendState::Inactive, BackendState::Active); }
@@ -47,9 +48,8 @@ class FakeBackend final : public RobotBackend {
 
   BackendStatus read(JointState& out) noexcept override {
     if (state_ != BackendState::Active) return BackendStatus::NotActive;
-    if (stall_s > 0.0) {
-      std::this_thread::sleep_for(std::chrono::duration<double>(stall_s));
-      stall_s = 0.0;
+    if (const double stall = stall_s.exchange(0.0); stall > 0.0) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(stall));
     }
     out = JointState{};
     out.q_rad = q_;

@@ -180,6 +180,7 @@ void SessionEngine::runWallClock() noexcept {
 
   const long period_ns = std::lround(config_.period_s * 1e9);
   timespec next{};
+  double skipped_s = 0.0;
   clock_gettime(CLOCK_MONOTONIC, &next);
   addNs(next, period_ns);
   while (true) {
@@ -189,7 +190,10 @@ void SessionEngine::runWallClock() noexcept {
     clock_gettime(CLOCK_MONOTONIC, &wake);
     const double lateness_s = diffSeconds(wake, next);
     latency_.record(1e6 * lateness_s);
-    cycle(lateness_s);
+    // The watchdog sees how late this cycle is against the schedule, including
+    // the time skipped by a resynchronisation after the previous cycle.
+    cycle(lateness_s + skipped_s);
+    skipped_s = 0.0;
     clock_gettime(CLOCK_MONOTONIC, &end);
     compute_.record(1e6 * diffSeconds(end, wake));
     addNs(next, period_ns);
@@ -198,6 +202,7 @@ void SessionEngine::runWallClock() noexcept {
       ++consecutive_overruns_;
       // Far behind (e.g. a stalled read): restart the schedule instead of bursting.
       if (diffSeconds(end, next) > 10.0 * config_.period_s) {
+        skipped_s = diffSeconds(end, next);
         next = end;
         addNs(next, period_ns);
       }
