@@ -169,8 +169,8 @@ TEST_F(SafetySupervisorTest, BackendHealthAndLimitSwitch) {
 }
 
 TEST_F(SafetySupervisorTest, SeverestActionWinsAndAllFlagsAreReported) {
-  u_[0] = 200.0;                // saturate
-  measured_.dq_radps[1] = 10.0;  // controlled stop
+  u_[0] = 200.0;                  // saturate
+  measured_.dq_radps[1] = 10.0;   // controlled stop
   measured_.comm_timeout = true;  // safe stop
   const SafetyVerdict v = check();
   EXPECT_EQ(v.action, SafetyAction::SafeStop);

@@ -25,8 +25,8 @@ TEST(SessionLatencyHistogram, PercentilesMatchExactQuantilesWithinOneBin) {
   for (double p : {0.5, 0.9, 0.99, 0.999}) {
     const double exact = values[static_cast<std::size_t>(std::ceil(p * static_cast<double>(values.size()))) - 1];
     const double est = h.percentile(p);
-    EXPECT_GE(est, exact) << p;               // upper bin edge
-    EXPECT_LE(est, exact * bin_ratio) << p;   // within one bin
+    EXPECT_GE(est, exact) << p;              // upper bin edge
+    EXPECT_LE(est, exact * bin_ratio) << p;  // within one bin
   }
   EXPECT_DOUBLE_EQ(h.max(), values.back());
   EXPECT_LE(h.percentile(1.0), h.max());

@@ -25,7 +25,7 @@ namespace ulel::session::testing {
 namespace {
 
 TEST(SessionNoAllocation, CyclesAllocateNothingThroughEveryPhaseAndCommand) {
-  SessionRig rig(true);  // with observer
+  SessionRig rig(true);              // with observer
   ASSERT_TRUE(rig.runUntil(0.001));  // first cycle outside the check (nothing should differ, but be fair)
   const long before = g_allocations.load();
   Eigen::internal::set_is_malloc_allowed(false);

@@ -24,7 +24,8 @@ inline SessionPlan cosinePlan(const trajectory::ReferenceTrajectory& traj) {
 }
 
 struct SessionRig {
-  explicit SessionRig(bool with_observer = false, SafetyConfig safety = SafetyConfig::fromDevice(model::defaultDeviceConfig()),
+  explicit SessionRig(bool with_observer = false,
+                      SafetyConfig safety = SafetyConfig::fromDevice(model::defaultDeviceConfig()),
                       EngineConfig engine_config = {}, const Vec3& q0 = kStartPose)
       : backend(q0), observer(with_observer ? std::make_unique<TestMomentumObserver>() : nullptr) {
     engine = std::make_unique<SessionEngine>(backend, controller, observer.get(), cosinePlan(trajectory), safety,
@@ -71,6 +72,8 @@ struct SessionRig {
   std::unique_ptr<Recorder> recorder;
 };
 
-inline bool brakesEngaged(const JointCommand& c) { return c.brake_engaged[0] && c.brake_engaged[1] && c.brake_engaged[2]; }
+inline bool brakesEngaged(const JointCommand& c) {
+  return c.brake_engaged[0] && c.brake_engaged[1] && c.brake_engaged[2];
+}
 
 }  // namespace ulel::session::testing

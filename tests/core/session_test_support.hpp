@@ -6,9 +6,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <thread>
 #include <limits>
 #include <numbers>
+#include <thread>
 #include <vector>
 
 #include "ulel/control/controller.hpp"
@@ -106,8 +106,8 @@ class TestPdController final : public control::Controller {
     const Vec3 de = in.ref.dq_radps - in.dq_radps;
     const Mat3 M = model::addReflectedInertia(model::inertiaMatrix(device_.geometry, device_.chi, in.q_rad),
                                               device_.reflectedInertia());
-    return model::gravityVector(device_.geometry, device_.chi, in.q_rad) + M * in.ref.ddq_radps2 +
-           kp_.cwiseProduct(e) + kd_.cwiseProduct(de);
+    return model::gravityVector(device_.geometry, device_.chi, in.q_rad) + M * in.ref.ddq_radps2 + kp_.cwiseProduct(e) +
+           kd_.cwiseProduct(de);
   }
   const char* name() const noexcept override { return "test-pd"; }
   /// Without integral action the arm settles within Coulomb friction Fc / Kp of a held

@@ -82,6 +82,8 @@ struct SimSessionRig {
 };
 
 inline bool allBrakes(const JointCommand& c) { return c.brake_engaged[0] && c.brake_engaged[1] && c.brake_engaged[2]; }
-inline bool noBrakes(const JointCommand& c) { return !c.brake_engaged[0] && !c.brake_engaged[1] && !c.brake_engaged[2]; }
+inline bool noBrakes(const JointCommand& c) {
+  return !c.brake_engaged[0] && !c.brake_engaged[1] && !c.brake_engaged[2];
+}
 
 }  // namespace ulel::hardware::testing

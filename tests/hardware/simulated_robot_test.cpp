@@ -87,7 +87,7 @@ TEST(SimulatedRobot, BrakesHoldTheArmWhereUnbrakedItFalls) {
   SimulatedRobot braked = activeRobot(), free = activeRobot();
   for (int i = 0; i < 1000; ++i) {
     ASSERT_EQ(braked.write(JointCommand{}), BackendStatus::Ok);  // zero torque, brakes engaged
-    ASSERT_EQ(free.write(released()), BackendStatus::Ok);         // zero torque, brakes released
+    ASSERT_EQ(free.write(released()), BackendStatus::Ok);        // zero torque, brakes released
   }
   const Vec3 q0 = config().q0_rad;
   EXPECT_LT((braked.plant().state().q_rad - q0).cwiseAbs().maxCoeff(), 2e-3);
