@@ -8,18 +8,33 @@
 
 #include "session_rig.hpp"
 
+// Counting replacements for the whole test binary (they still allocate normally).
+// operator new is counted directly; malloc too (Eigen's heap goes through it, and
+// its own set_is_malloc_allowed guard is compiled out under NDEBUG), by forwarding
+// to glibc's __libc_malloc. Not under AddressSanitizer, which owns malloc itself.
+#if defined(__SANITIZE_ADDRESS__)
+#define ULEL_COUNT_ALLOCATIONS 0
+#else
+#define ULEL_COUNT_ALLOCATIONS 1
+#endif
+
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
-// Counting replacements for the whole test binary (they still allocate normally).
-void* operator new(std::size_t n) {
+#if ULEL_COUNT_ALLOCATIONS
+extern "C" void* __libc_malloc(std::size_t n);
+extern "C" void* malloc(std::size_t n) noexcept {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  return __libc_malloc(n);
+}
+void* operator new(std::size_t n) {
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;  // counted by malloc above
   throw std::bad_alloc();
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 namespace ulel::session::testing {
 namespace {
@@ -59,10 +74,16 @@ TEST(SessionNoAllocation, FaultPathsAllocateNothing) {
 }
 
 TEST(SessionNoAllocation, CounterSeesAllocations) {
+  if (!ULEL_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
   const long before = g_allocations.load();
   void* p = ::operator new(16);  // a direct call cannot be elided
   ::operator delete(p);
   EXPECT_EQ(g_allocations.load() - before, 1);
+  const long eigen_before = g_allocations.load();
+  Eigen::MatrixXd heap(8, 8);  // Eigen's dynamic storage goes through malloc
+  heap.setZero();
+  EXPECT_GE(g_allocations.load() - eigen_before, 1);
+  EXPECT_EQ(heap.sum(), 0.0);
 }
 
 }  // namespace
