@@ -32,6 +32,12 @@ struct SessionPlan {
     p.rest_pose_rad = rest_pose_rad;
     return p;
   }
+  /// For a protocol that also knows its rest pose (restPose()).
+  template <class Protocol>
+  requires requires(const Protocol& p) { Vec3(p.restPose()); }
+  [[nodiscard]] static SessionPlan fromProtocol(const Protocol& protocol) {
+    return fromProtocol(protocol, protocol.restPose());
+  }
 };
 
 /// Checks the plan before a session (not RT): reference present, 0 <= ramp_in_end_s
