@@ -1,10 +1,13 @@
 # ulel::app -> all modules + Qt 6: the `ulel` command line and the Widgets GUI.
 # This is the only place that wires backends, recorder and engine together.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Charts)
-file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp)
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp
+                          ${CMAKE_CURRENT_SOURCE_DIR}/session/*.cpp)
 add_library(ulel_app STATIC ${app_sources})
 add_library(ulel::app ALIAS ulel_app)
 target_include_directories(ulel_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Core headers use names such as emit(): Qt code here spells Q_EMIT / Q_SIGNALS / Q_SLOTS.
+target_compile_definitions(ulel_app PUBLIC QT_NO_KEYWORDS)
 target_link_libraries(ulel_app PUBLIC ulel::core ulel::hardware Qt6::Core Qt6::Widgets Qt6::Charts
                                PRIVATE ulel::project_options)
 target_link_libraries(ulel_app PUBLIC ulel::protocols ulel::database)

@@ -31,6 +31,7 @@ constexpr std::array kSubcommands{
     Subcommand{"patient", QT_TRANSLATE_NOOP("ulel", "Add, list and show patients."), &ulel::app::runPatientCommand},
     Subcommand{"protocol", QT_TRANSLATE_NOOP("ulel", "Prescribe, import, export, list and show exercise protocols."),
                &ulel::app::runProtocolCommand},
+    Subcommand{"session", QT_TRANSLATE_NOOP("ulel", "Run a therapy session and record it."), &ulel::app::runSessionCommand},
 };
 
 QString usage() {

@@ -11,5 +11,6 @@ int runSimulateCommand(const QStringList& args);
 int runExperimentsCommand(const QStringList& args);
 int runPatientCommand(const QStringList& args);
 int runProtocolCommand(const QStringList& args);
+int runSessionCommand(const QStringList& args);
 
 }  // namespace ulel::app

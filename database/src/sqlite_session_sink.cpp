@@ -1,6 +1,7 @@
 #include "ulel/database/sqlite_session_sink.hpp"
 
 #include <cmath>
+#include <optional>
 #include <cstring>
 #include <string>
 
@@ -156,11 +157,13 @@ void SqliteSessionSink::finish(const session::SessionSummary& summary) {
   if (!std::isfinite(summary.duration_s) || summary.duration_s < 0.0) {
     throw ValidationError("session " + std::to_string(session_id_) + ": duration_s must be finite and >= 0");
   }
+  // NaN means "not defined" (e.g. the RTE of a joint that stays at q = 0) and is stored as NULL;
+  // an infinity is an error.
   for (int j = 0; j < kJoints; ++j) {
-    if (!std::isfinite(summary.rte_percent[j]) || !std::isfinite(summary.mcv_Nm[j]) ||
-        !std::isfinite(summary.tau_h_rms_Nm[j]) || !std::isfinite(summary.tau_h_peak_Nm[j])) {
+    if (std::isinf(summary.rte_percent[j]) || std::isinf(summary.mcv_Nm[j]) || std::isinf(summary.tau_h_rms_Nm[j]) ||
+        std::isinf(summary.tau_h_peak_Nm[j])) {
       throw ValidationError("session " + std::to_string(session_id_) + ": summary of joint " + std::to_string(j) +
-                            " is not finite");
+                            " is infinite");
     }
   }
   commit();
@@ -171,8 +174,10 @@ void SqliteSessionSink::finish(const session::SessionSummary& summary) {
                 "rte_percent = excluded.rte_percent, mcv_Nm = excluded.mcv_Nm, tau_h_rms_Nm = excluded.tau_h_rms_Nm, "
                 "tau_h_peak_Nm = excluded.tau_h_peak_Nm");
   for (int j = 0; j < kJoints; ++j) {
-    res.bindInt64(1, session_id_).bindInt64(2, j).bindDouble(3, summary.rte_percent[j]);
-    res.bindDouble(4, summary.mcv_Nm[j]).bindDouble(5, summary.tau_h_rms_Nm[j]).bindDouble(6, summary.tau_h_peak_Nm[j]);
+    auto defined = [](double v) { return std::isnan(v) ? std::nullopt : std::optional<double>(v); };
+    res.bindInt64(1, session_id_).bindInt64(2, j).bindOptionalDouble(3, defined(summary.rte_percent[j]));
+    res.bindOptionalDouble(4, defined(summary.mcv_Nm[j])).bindOptionalDouble(5, defined(summary.tau_h_rms_Nm[j]));
+    res.bindOptionalDouble(6, defined(summary.tau_h_peak_Nm[j]));
     res.run();
     res.reset();
   }

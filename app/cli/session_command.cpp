@@ -1,0 +1,200 @@
+// `ulel session run`: one therapy session on the simulated robot, recorded in SQLite.
+#include <QCommandLineParser>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <numbers>
+#include <thread>
+
+#include "cli/cli_support.hpp"
+#include "cli/commands.hpp"
+#include "cli/database_option.hpp"
+#include "session/passive_resistance_tap.hpp"
+#include "session/session_setup.hpp"
+#include "ulel/database/error.hpp"
+#include "ulel/database/protocols_store.hpp"
+#include "ulel/database/sessions.hpp"
+#include "ulel/database/sqlite_session_sink.hpp"
+#include "ulel/hardware/device_config_file.hpp"
+#include "ulel/protocols/protocol_file.hpp"
+#include "ulel/session/recorder.hpp"
+#include "ulel/session/session_engine.hpp"
+
+namespace ulel::app {
+namespace {
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+const char* kJointNames[] = {"shoulder", "elbow", "wrist"};
+
+std::atomic<bool> g_stop_requested{false};  // set by SIGINT/SIGTERM during a wall-clock session
+extern "C" void onStopSignal(int) { g_stop_requested.store(true); }
+
+QString report(std::int64_t id, const session::SessionSummary& s, const database::SessionRecord& rec) {
+  QString t = QStringLiteral("session %1: %2 after %3 s (%4 samples produced, %5 stored)\n")
+                  .arg(id)
+                  .arg(QString::fromLatin1(session::toString(s.status)))
+                  .arg(s.duration_s, 0, 'f', 1)
+                  .arg(s.samples)
+                  .arg(rec.samples_stored);
+  t += QStringLiteral("%1 %2 %3 %4 %5 %6 %7\n")
+           .arg(QStringLiteral("joint"), -9)
+           .arg(QStringLiteral("RTE %"), 8)
+           .arg(QStringLiteral("MCV N·m"), 9)
+           .arg(QStringLiteral("τh RMS N·m"), 11)
+           .arg(QStringLiteral("τh peak N·m"), 12)
+           .arg(QStringLiteral("k N·m/rad"), 10)
+           .arg(QStringLiteral("b N·m·s/rad"), 12);
+  for (int j = 0; j < kJoints; ++j) {
+    const auto& r = rec.joints[static_cast<size_t>(j)];
+    auto num = [](const std::optional<double>& v, int w, int prec) {
+      return v ? QStringLiteral("%1").arg(*v, w, 'f', prec) : QStringLiteral("%1").arg(QStringLiteral("—"), w);
+    };
+    t += QStringLiteral("%1 %2 %3 %4 %5 %6 %7\n")
+             .arg(QString::fromLatin1(kJointNames[j]), -9)
+             .arg(num(r.rte_percent, 8, 3), num(r.mcv_Nm, 9, 2), num(r.tau_h_rms_Nm, 11, 3), num(r.tau_h_peak_Nm, 12, 3),
+                  num(r.stiffness_Nm_per_rad, 10, 3), num(r.viscosity_Nms_per_rad, 12, 4));
+  }
+  const auto& tm = s.timing;
+  t += QStringLiteral("timing: %1 cycles, %2 overruns, wake-up latency p50/p99/p99.9/max %3/%4/%5/%6 µs, compute p50/max %7/%8 µs%9\n")
+           .arg(tm.cycles)
+           .arg(tm.overruns)
+           .arg(tm.latency_p50_us, 0, 'f', 0)
+           .arg(tm.latency_p99_us, 0, 'f', 0)
+           .arg(tm.latency_p999_us, 0, 'f', 0)
+           .arg(tm.latency_max_us, 0, 'f', 0)
+           .arg(tm.compute_p50_us, 0, 'f', 1)
+           .arg(tm.compute_max_us, 0, 'f', 1)
+           .arg(tm.dropped_samples ? QStringLiteral(", %1 telemetry samples dropped").arg(tm.dropped_samples) : QString());
+  return t;
+}
+
+int run(const QStringList& args) {
+  QCommandLineParser p;
+  p.setApplicationDescription(
+      "Run one therapy session for a patient with a stored protocol on the simulated robot, and record it.\n"
+      "Lockstep by default (as fast as the CPU allows, deterministic); --realtime paces it at 1 kHz wall clock.");
+  p.addHelpOption();
+  addDatabaseOption(p);
+  p.addOption({"patient", "Patient identifier.", "ID"});
+  p.addOption({"protocol", "Protocol identifier.", "ID"});
+  p.addOption({"backend", "Robot backend: sim.", "NAME", "sim"});
+  p.addOption({"subject", "Simulated arm: none, A, B or H,M (default: the patient's height and mass).", "S"});
+  p.addOption({"spasticity", "Spastic stretch-reflex gain of the simulated arm, N·m·s/rad (above 0.3 rad/s).", "GAIN"});
+  p.addOption({"start-pose", "Where the simulated arm starts, degrees (default: the protocol's rest pose).", "A,B,C"});
+  p.addOption({"realtime", "Wall-clock 1 kHz (SCHED_FIFO and mlockall where permitted)."});
+  p.addOption({"lossless", "Store the time series at 1 kHz in float64 (default: 100 Hz, float32)."});
+  p.addOption({"seed", "Seed of the simulated plant.", "N", "1"});
+  p.addOption({"config", "Device configuration file (JSON).", "FILE"});
+  p.addOption({"json", "Print the session's results as JSON."});
+  p.process(QStringList{"ulel session run"} + args);
+  if (!p.isSet("patient") || !p.isSet("protocol")) throw UsageError("--patient and --protocol are required");
+  if (p.value("backend") != QLatin1String("sim"))
+    throw UsageError("unknown backend '" + p.value("backend").toStdString() + "' (valid: sim)");
+
+  SessionOptions opt;
+  if (p.isSet("config")) {
+    try {
+      opt.device = hardware::loadDeviceConfig(p.value("config").toStdString());
+    } catch (const hardware::DeviceConfigError& e) {
+      throw UsageError(e.what());
+    }
+  }
+  if (p.isSet("subject")) opt.subject = p.value("subject").toStdString();
+  if (p.isSet("spasticity")) opt.spasticity_gain_Nmsprad = parseDouble(p.value("spasticity"), "spasticity");
+  if (p.isSet("start-pose")) opt.start_pose_rad = parseVec3(p.value("start-pose"), "start-pose") * kDegToRad;
+  const long long seed = parseInteger(p.value("seed"), "seed");
+  if (seed < 0) throw UsageError("--seed must not be negative");
+  opt.seed = static_cast<std::uint64_t>(seed);
+
+  auto db = openDatabase(p);
+  database::Patient patient;
+  protocols::Prescription prescription;
+  try {
+    patient = database::PatientRepository(*db).getByIdentifier(p.value("patient").toStdString());
+    prescription = protocols::parseProtocol(database::ProtocolStore(*db).get(p.value("protocol").toStdString()).document_json);
+  } catch (const database::NotFoundError& e) {
+    throw UsageError(e.what());
+  }
+  SessionSetup setup = buildSimulatedSession(patient, prescription, opt);
+
+  session::EngineConfig ec;
+  ec.clock = p.isSet("realtime") ? session::ClockMode::WallClock : session::ClockMode::Lockstep;
+  session::SessionEngine engine(*setup.robot, *setup.controller, setup.observer.get(), setup.plan, setup.safety, ec);
+
+  // Only now, with everything valid, is the session stored.
+  database::SessionRepository sessions(*db);
+  database::NewSession ns;
+  ns.patient_id = patient.id;
+  ns.protocol_id = prescription.id;
+  ns.backend = "simulation";
+  ns.device_config_json = hardware::serializeDeviceConfig(opt.device);
+  ns.controller = prescription.controller;
+  ns.observer = prescription.observer == "none" ? std::string() : prescription.observer;
+  if (p.isSet("lossless")) {
+    ns.stored_rate_hz = 1000.0;
+    ns.encoding = database::SampleEncoding::Float64;
+  }
+  const std::int64_t session_id = sessions.create(ns);
+  database::SqliteSessionSink sink(*db, session_id);
+  PassiveResistanceTap tap(sink, opt.device.geometry, setup.expected_arm_chi, setup.fit_reference_rad,
+                           [&](const identify::PassiveResistanceAccumulator& acc) {
+                             for (int j = 0; j < kJoints; ++j) {
+                               const auto fit = acc.fit(j);
+                               if (fit.valid && prescription.joints[static_cast<size_t>(j)])
+                                 sessions.setPassiveProperties(session_id, j, fit.stiffness_Nmprad, fit.viscosity_Nmsprad);
+                             }
+                           });
+  session::Recorder recorder(engine, tap);
+
+  session::SessionSummary summary;
+  if (ec.clock == session::ClockMode::WallClock) {
+    std::signal(SIGINT, onStopSignal);
+    std::signal(SIGTERM, onStopSignal);
+    recorder.start();
+    engine.start();
+    bool stop_posted = false;
+    while (engine.running()) {
+      if (g_stop_requested.load() && !stop_posted) stop_posted = engine.post(session::SessionCommand::Stop);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    summary = engine.join();
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  } else {
+    summary = engine.runLockstep(&recorder);
+  }
+  recorder.finish(summary);
+
+  const database::SessionRecord rec = sessions.get(session_id);
+  if (p.isSet("json")) {
+    QJsonObject o;
+    o["id"] = static_cast<double>(session_id);
+    o["status"] = QString::fromLatin1(session::toString(summary.status));
+    o["duration_s"] = summary.duration_s;
+    o["rte_percent"] = toJson(summary.rte_percent);
+    o["mcv_Nm"] = toJson(summary.mcv_Nm);
+    o["tau_h_rms_Nm"] = toJson(summary.tau_h_rms_Nm);
+    o["tau_h_peak_Nm"] = toJson(summary.tau_h_peak_Nm);
+    o["samples"] = static_cast<double>(rec.samples_stored);
+    o["overruns"] = static_cast<double>(summary.timing.overruns);
+    printOut(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented)));
+  } else {
+    printOut(report(session_id, summary, rec));
+  }
+  return summary.status == session::SessionStatus::Completed ? 0 : 3;
+}
+}  // namespace
+
+int runSessionCommand(const QStringList& args) {
+  const QString usage = QStringLiteral("usage: ulel session run [options] (see 'ulel session run --help')");
+  if (args.isEmpty()) throw UsageError(usage.toStdString());
+  if (args.first() == QLatin1String("run")) return run(args.mid(1));
+  if (args.first() == QLatin1String("--help") || args.first() == QLatin1String("-h")) {
+    printOut(usage + QStringLiteral("\n"));
+    return 0;
+  }
+  throw UsageError("unknown session command '" + args.first().toStdString() + "'; " + usage.toStdString());
+}
+
+}  // namespace ulel::app

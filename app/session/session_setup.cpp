@@ -1,0 +1,118 @@
+#include "session/session_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cli/cli_support.hpp"
+#include "cli/controller_factory.hpp"
+#include "ulel/model/dynamics.hpp"
+#include "ulel/model/nominal_model.hpp"
+#include "ulel/protocols/protocol_error.hpp"
+#include "ulel/protocols/validation.hpp"
+
+namespace ulel::app {
+namespace {
+
+protocols::PatientRange patientRange(const database::Patient& patient) {
+  protocols::PatientRange r;
+  for (size_t j = 0; j < kJoints; ++j) {
+    const auto& pr = patient.data.prescribed_range[j];
+    if (pr) r.joints[j] = protocols::JointRange{pr->min_rad, pr->max_rad};
+  }
+  return r;
+}
+
+/// Largest |G_arm(q)| per joint over the device's range (a coarse grid is enough: G is smooth).
+Vec3 peakArmGravity(const model::DeviceConfig& device, const Chi& arm_chi) {
+  Vec3 peak = Vec3::Zero();
+  constexpr int n = 12;
+  for (int a = 0; a <= n; ++a)
+    for (int b = 0; b <= n; ++b)
+      for (int c = 0; c <= n; ++c) {
+        const int idx[3] = {a, b, c};
+        Vec3 q;
+        for (size_t j = 0; j < kJoints; ++j) {
+          const auto& s = device.joints[j];
+          q[static_cast<int>(j)] = s.q_min_rad + (s.q_max_rad - s.q_min_rad) * idx[j] / n;
+        }
+        peak = peak.cwiseMax(model::gravityVector(device.geometry, arm_chi, q).cwiseAbs());
+      }
+  return peak;
+}
+}  // namespace
+
+SessionSetup buildSimulatedSession(const database::Patient& patient, const protocols::Prescription& prescription,
+                                   const SessionOptions& options) {
+  SessionSetup s;
+  s.prescription = prescription;
+  const protocols::PatientRange range = patientRange(patient);
+  const auto issues = protocols::validate(prescription, options.device, range);
+  if (!issues.empty()) {
+    std::string msg = "protocol \"" + prescription.id + "\" is not acceptable for patient " +
+                      patient.data.identifier + ":";
+    for (const auto& i : issues) msg += "\n  " + i.message;
+    throw UsageError(msg);
+  }
+
+  // The arm the clinic expects (patient data) and the arm the plant simulates.
+  const auto& d = patient.data;
+  std::optional<sim::HumanArmConfig> expected;
+  if (d.height_m && d.mass_kg) expected = sim::HumanArmConfig::fromAnthropometry(*d.height_m, *d.mass_kg);
+  if (options.subject) {
+    try {
+      s.simulated_arm = sim::parseSubject(*options.subject);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--subject: ") + e.what());
+    }
+  } else {
+    s.simulated_arm = expected;
+  }
+  if (options.spasticity_gain_Nmsprad != 0.0) {
+    if (!(options.spasticity_gain_Nmsprad > 0.0) || !std::isfinite(options.spasticity_gain_Nmsprad))
+      throw UsageError("--spasticity must be a positive gain in N·m·s/rad");
+    if (!s.simulated_arm) throw UsageError("--spasticity needs a simulated arm (--subject, or the patient's height and mass)");
+    s.simulated_arm->reflex_gain_Nmsprad = Vec3::Constant(options.spasticity_gain_Nmsprad);
+  }
+  if (expected) s.expected_arm_chi = sim::armBaseParameters(options.device.geometry, *expected);
+
+  // The simulated robot, parked where the arm starts.
+  hardware::SimulatedRobotConfig rc;
+  rc.plant.device = options.device;
+  rc.plant.arm = s.simulated_arm;
+  rc.plant.seed = options.seed;
+  rc.q0_rad = options.start_pose_rad.value_or(prescription.rest_pose_rad);
+  try {
+    s.robot = std::make_unique<hardware::SimulatedRobot>(rc);
+    s.trajectory = std::make_unique<protocols::ProtocolTrajectory>(prescription, rc.q0_rad, options.device, range);
+  } catch (const protocols::ProtocolError& e) {
+    throw UsageError(e.what());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+
+  s.controller = makeController(prescription.controller, model::NominalModel::fromDevice(options.device));
+  s.observer = makeObserver(prescription.observer, options.device, rc.plant.encoder_counts_per_rev);
+
+  // Safety: device ROM, the patient's own range, and an interaction limit above the
+  // expected weight of the patient's arm (the observer sees that weight too).
+  s.safety = session::SafetyConfig::fromDevice(options.device);
+  const Vec3 arm_load = s.expected_arm_chi ? peakArmGravity(options.device, *s.expected_arm_chi) : Vec3::Zero();
+  for (size_t j = 0; j < kJoints; ++j) {
+    auto& lim = s.safety.joints[j];
+    if (const auto& pr = d.prescribed_range[j]) {
+      lim.patient_min_rad = std::max(lim.device_min_rad, pr->min_rad);
+      lim.patient_max_rad = std::min(lim.device_max_rad, pr->max_rad);
+    }
+    lim.max_interaction_Nm += arm_load[static_cast<int>(j)];
+  }
+  if (auto problem = session::validate(s.safety)) throw UsageError("safety configuration: " + *problem);
+
+  s.plan = session::SessionPlan::fromProtocol(*s.trajectory);
+  for (size_t j = 0; j < kJoints; ++j) {
+    const auto& m = prescription.joints[j];
+    s.fit_reference_rad[static_cast<int>(j)] = m ? 0.5 * (m->min_rad + m->max_rad) : prescription.rest_pose_rad[static_cast<int>(j)];
+  }
+  return s;
+}
+
+}  // namespace ulel::app

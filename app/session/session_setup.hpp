@@ -1,0 +1,52 @@
+#pragma once
+// Everything one therapy session needs, wired together from a patient, a stored
+// protocol and the run options: the simulated robot, the controller and
+// observer the protocol names, the protocol trajectory from where the arm is,
+// the safety configuration (device and patient ranges), and the plan. Building
+// it validates everything; nothing is stored until it succeeds.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "ulel/control/controller.hpp"
+#include "ulel/database/patients.hpp"
+#include "ulel/hardware/simulated_robot.hpp"
+#include "ulel/model/device_config.hpp"
+#include "ulel/observe/observer.hpp"
+#include "ulel/protocols/prescription.hpp"
+#include "ulel/protocols/trajectory.hpp"
+#include "ulel/session/safety_supervisor.hpp"
+#include "ulel/session/session_plan.hpp"
+#include "ulel/sim/human_arm.hpp"
+
+namespace ulel::app {
+
+struct SessionOptions {
+  model::DeviceConfig device = model::defaultDeviceConfig();
+  /// The simulated arm. nullopt: use the patient's height and mass if both are known.
+  std::optional<std::string> subject;
+  double spasticity_gain_Nmsprad = 0.0;  ///< stretch-reflex gain of the simulated arm (all joints)
+  std::optional<Vec3> start_pose_rad;     ///< where the simulated arm starts; default: the rest pose
+  std::uint64_t seed = 1;
+};
+
+struct SessionSetup {
+  protocols::Prescription prescription;
+  std::optional<sim::HumanArmConfig> simulated_arm;  ///< what the plant carries
+  std::optional<Chi> expected_arm_chi;               ///< what the clinic knows (patient anthropometry)
+  std::unique_ptr<hardware::SimulatedRobot> robot;
+  std::unique_ptr<control::Controller> controller;
+  std::unique_ptr<observe::InteractionObserver> observer;
+  std::unique_ptr<protocols::ProtocolTrajectory> trajectory;
+  session::SafetyConfig safety;
+  session::SessionPlan plan;
+  Vec3 fit_reference_rad = Vec3::Zero();  ///< q0 of the passive-resistance fit (centre of each motion)
+};
+
+/// Throws UsageError naming the problem (protocol outside the device or patient range,
+/// bad subject, ...). Nothing is written anywhere.
+[[nodiscard]] SessionSetup buildSimulatedSession(const database::Patient& patient,
+                                                 const protocols::Prescription& prescription,
+                                                 const SessionOptions& options);
+
+}  // namespace ulel::app
