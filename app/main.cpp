@@ -32,6 +32,7 @@ constexpr std::array kSubcommands{
     Subcommand{"protocol", QT_TRANSLATE_NOOP("ulel", "Prescribe, import, export, list and show exercise protocols."),
                &ulel::app::runProtocolCommand},
     Subcommand{"session", QT_TRANSLATE_NOOP("ulel", "Run a therapy session and record it."), &ulel::app::runSessionCommand},
+    Subcommand{"report", QT_TRANSLATE_NOOP("ulel", "Print a patient's progress report."), &ulel::app::runReportCommand},
 };
 
 QString usage() {

@@ -12,5 +12,6 @@ int runExperimentsCommand(const QStringList& args);
 int runPatientCommand(const QStringList& args);
 int runProtocolCommand(const QStringList& args);
 int runSessionCommand(const QStringList& args);
+int runReportCommand(const QStringList& args);
 
 }  // namespace ulel::app

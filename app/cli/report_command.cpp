@@ -1,0 +1,141 @@
+// `ulel report`: a patient's progress, session by session, and the trend across sessions.
+#include <QCommandLineParser>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include "cli/cli_support.hpp"
+#include "cli/commands.hpp"
+#include "cli/database_option.hpp"
+#include "cli/patient_json.hpp"
+#include "ulel/database/error.hpp"
+#include "ulel/database/progress_report.hpp"
+
+namespace ulel::app {
+namespace {
+const char* kJointNames[] = {"shoulder", "elbow", "wrist"};
+
+QJsonValue orNull(const std::optional<double>& v) { return v ? QJsonValue(*v) : QJsonValue(); }
+
+template <typename Member>
+QJsonArray perJoint(const database::ProgressSessionRow& row, Member member) {
+  QJsonArray a;
+  for (const auto& j : row.joints) a.append(orNull(j.*member));
+  return a;
+}
+
+QJsonObject toJson(const database::MetricTrend& t) {
+  return QJsonObject{{"sessions_with_value", t.count},
+                     {"slope_per_session", orNull(t.slope_per_session)},
+                     {"first", orNull(t.first)},
+                     {"last", orNull(t.last)},
+                     {"change", orNull(t.change)}};
+}
+
+QJsonObject toJson(const database::ProgressReport& r) {
+  QJsonArray sessions;
+  for (const auto& s : r.sessions) {
+    QJsonObject o;
+    o["id"] = static_cast<double>(s.session_id);
+    o["date"] = QString::fromStdString(s.date);
+    o["protocol"] = QString::fromStdString(s.protocol_id);
+    o["protocol_name"] = QString::fromStdString(s.protocol_name);
+    o["duration_s"] = orNull(s.duration_s);
+    o["status"] = QString::fromLatin1(session::toString(s.status));
+    o["rte_percent"] = perJoint(s, &database::JointResult::rte_percent);
+    o["mcv_Nm"] = perJoint(s, &database::JointResult::mcv_Nm);
+    o["tau_h_rms_Nm"] = perJoint(s, &database::JointResult::tau_h_rms_Nm);
+    o["tau_h_peak_Nm"] = perJoint(s, &database::JointResult::tau_h_peak_Nm);
+    o["stiffness_Nm_per_rad"] = perJoint(s, &database::JointResult::stiffness_Nm_per_rad);
+    o["viscosity_Nms_per_rad"] = perJoint(s, &database::JointResult::viscosity_Nms_per_rad);
+    o["samples"] = static_cast<double>(s.samples);
+    sessions.append(o);
+  }
+  QJsonObject trend;
+  for (int j = 0; j < kJoints; ++j) {
+    const auto& t = r.trend[static_cast<size_t>(j)];
+    trend[QString::fromLatin1(kJointNames[j])] = QJsonObject{{"rte_percent", toJson(t.rte_percent)},
+                                                             {"stiffness_Nm_per_rad", toJson(t.stiffness_Nm_per_rad)},
+                                                             {"viscosity_Nms_per_rad", toJson(t.viscosity_Nms_per_rad)}};
+  }
+  return QJsonObject{{"patient", app::toJson(r.patient)}, {"sessions", sessions}, {"trend", trend}};
+}
+
+QString cell(const std::optional<double>& v, int width, int precision) {
+  return v ? QStringLiteral("%1").arg(*v, width, 'f', precision) : QStringLiteral("%1").arg(QStringLiteral("—"), width);
+}
+
+QString toText(const database::ProgressReport& r) {
+  const auto& p = r.patient.data;
+  QString t = QStringLiteral("Progress report — %1 (%2), %3 session(s)\n")
+                  .arg(QString::fromStdString(p.name), QString::fromStdString(p.identifier))
+                  .arg(r.sessions.size());
+  for (const auto& s : r.sessions) {
+    t += QStringLiteral("\nsession %1  %2  %3  %4 s  %5  (%6 samples)\n")
+             .arg(s.session_id)
+             .arg(QString::fromStdString(s.date.substr(0, 16)), QString::fromStdString(s.protocol_name))
+             .arg(s.duration_s ? QString::number(*s.duration_s, 'f', 1) : QStringLiteral("—"))
+             .arg(QString::fromLatin1(session::toString(s.status)))
+             .arg(s.samples);
+    t += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7\n")
+             .arg(QStringLiteral("joint"), -9)
+             .arg(QStringLiteral("RTE %"), 8)
+             .arg(QStringLiteral("MCV N·m"), 9)
+             .arg(QStringLiteral("τh peak N·m"), 12)
+             .arg(QStringLiteral("τh RMS N·m"), 11)
+             .arg(QStringLiteral("k N·m/rad"), 10)
+             .arg(QStringLiteral("b N·m·s/rad"), 12);
+    for (int j = 0; j < kJoints; ++j) {
+      const auto& jr = s.joints[static_cast<size_t>(j)];
+      t += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7\n")
+               .arg(QString::fromLatin1(kJointNames[j]), -9)
+               .arg(cell(jr.rte_percent, 8, 3), cell(jr.mcv_Nm, 9, 2), cell(jr.tau_h_peak_Nm, 12, 3),
+                    cell(jr.tau_h_rms_Nm, 11, 3), cell(jr.stiffness_Nm_per_rad, 10, 3),
+                    cell(jr.viscosity_Nms_per_rad, 12, 4));
+    }
+  }
+  t += QStringLiteral("\nTrend across sessions (least-squares slope per session; first → last):\n");
+  for (int j = 0; j < kJoints; ++j) {
+    const auto& tr = r.trend[static_cast<size_t>(j)];
+    auto line = [](const char* what, const database::MetricTrend& m, int precision) {
+      if (m.count == 0) return QStringLiteral("%1 —").arg(QString::fromUtf8(what));
+      return QStringLiteral("%1 %2 → %3 (slope %4)")
+          .arg(QString::fromUtf8(what))
+          .arg(*m.first, 0, 'f', precision)
+          .arg(*m.last, 0, 'f', precision)
+          .arg(m.slope_per_session ? QString::number(*m.slope_per_session, 'f', precision + 1) : QStringLiteral("—"));
+    };
+    t += QStringLiteral("  %1 %2; %3; %4\n")
+             .arg(QString::fromLatin1(kJointNames[j]), -9)
+             .arg(line("RTE %", tr.rte_percent, 3), line("k N·m/rad", tr.stiffness_Nm_per_rad, 3),
+                  line("b N·m·s/rad", tr.viscosity_Nms_per_rad, 4));
+  }
+  return t;
+}
+}  // namespace
+
+int runReportCommand(const QStringList& args) {
+  QCommandLineParser p;
+  p.setApplicationDescription(
+      "A patient's progress: per session the date, protocol, duration, status, RTE and MCV, interaction-torque\n"
+      "peak and RMS, passive stiffness and viscosity per joint; and the trend across sessions.");
+  p.addHelpOption();
+  addDatabaseOption(p);
+  p.addOption({"patient", "Patient identifier.", "ID"});
+  p.addOption({"json", "Print JSON: {\"patient\": {...}, \"sessions\": [...], \"trend\": {...}}."});
+  p.process(QStringList{"ulel report"} + args);
+  if (!p.isSet("patient")) throw UsageError("--patient is required");
+  auto db = openDatabase(p);
+  database::ProgressReport report;
+  try {
+    const auto patient = database::PatientRepository(*db).getByIdentifier(p.value("patient").toStdString());
+    report = database::buildProgressReport(*db, patient.id);
+  } catch (const database::NotFoundError& e) {
+    throw UsageError(e.what());
+  }
+  printOut(p.isSet("json") ? QString::fromUtf8(QJsonDocument(toJson(report)).toJson(QJsonDocument::Indented))
+                           : toText(report));
+  return 0;
+}
+
+}  // namespace ulel::app
