@@ -13,4 +13,7 @@ struct ProcessResult {
 
 [[nodiscard]] ProcessResult runUlel(const std::vector<std::string>& args);
 
+/// Starts `ulel` in the background (stdout and stderr to /dev/null); returns its pid.
+[[nodiscard]] int spawnUlel(const std::vector<std::string>& args);
+
 }  // namespace ulel::test
