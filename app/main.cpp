@@ -33,6 +33,9 @@ constexpr std::array kSubcommands{
                &ulel::app::runProtocolCommand},
     Subcommand{"session", QT_TRANSLATE_NOOP("ulel", "Run a therapy session and record it."), &ulel::app::runSessionCommand},
     Subcommand{"report", QT_TRANSLATE_NOOP("ulel", "Print a patient's progress report."), &ulel::app::runReportCommand},
+    Subcommand{"demo",
+               QT_TRANSLATE_NOOP("ulel", "Demo patient and protocol, one real-time simulated session, and the report."),
+               &ulel::app::runDemoCommand},
 };
 
 QString usage() {

@@ -13,5 +13,6 @@ int runPatientCommand(const QStringList& args);
 int runProtocolCommand(const QStringList& args);
 int runSessionCommand(const QStringList& args);
 int runReportCommand(const QStringList& args);
+int runDemoCommand(const QStringList& args);
 
 }  // namespace ulel::app

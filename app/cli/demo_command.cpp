@@ -1,0 +1,60 @@
+// `ulel demo`: the README's main job. On the database (default: the per-user file) it
+// creates a demo patient and a short elbow protocol if they are missing, runs one
+// real-time-paced session on the simulated robot, and prints the patient's report.
+// It goes through the same commands a therapist uses.
+#include <QCommandLineParser>
+
+#include "cli/cli_support.hpp"
+#include "cli/commands.hpp"
+#include "cli/database_option.hpp"
+#include "ulel/database/error.hpp"
+#include "ulel/database/patients.hpp"
+#include "ulel/database/protocols_store.hpp"
+
+namespace ulel::app {
+
+int runDemoCommand(const QStringList& args) {
+  QCommandLineParser p;
+  p.setApplicationDescription(
+      "Demo: create the patient DEMO-1 and the protocol demo-elbow if missing, run one simulated session\n"
+      "(real-time paced unless --lockstep) and print the progress report.");
+  p.addHelpOption();
+  addDatabaseOption(p);
+  p.addOption({"lockstep", "Run the session as fast as possible instead of in real time."});
+  p.process(QStringList{"ulel demo"} + args);
+  QStringList db;
+  if (p.isSet("db")) db = {QStringLiteral("--db"), p.value("db")};
+
+  bool have_patient = false, have_protocol = false;
+  {
+    auto handle = openDatabase(p);
+    try {
+      (void)database::PatientRepository(*handle).getByIdentifier("DEMO-1");
+      have_patient = true;
+    } catch (const database::NotFoundError&) {
+    }
+    try {
+      (void)database::ProtocolStore(*handle).get("demo-elbow");
+      have_protocol = true;
+    } catch (const database::NotFoundError&) {
+    }
+  }
+  if (!have_patient)
+    runPatientCommand(QStringList{"add", "--id", "DEMO-1", "--name", "Demo Patient", "--height", "1.71", "--mass", "74",
+                                  "--side", "right", "--range-elbow", "20,105", "--notes",
+                                  "Simulated patient (thesis subject A anthropometry)."} +
+                      db);
+  if (!have_protocol)
+    runProtocolCommand(QStringList{"add", "--id", "demo-elbow", "--name", "Demo: elbow flexion/extension 30°–80°",
+                                   "--joint", "elbow:30:80:8", "--repetitions", "3", "--progressive", "0.5",
+                                   "--controller", "aitsmc", "--observer", "smo"} +
+                       db);
+  QStringList run{"run", "--patient", "DEMO-1", "--protocol", "demo-elbow", "--backend", "sim"};
+  if (!p.isSet("lockstep")) run << QStringLiteral("--realtime");
+  const int status = runSessionCommand(run + db);
+  printOut(QStringLiteral("\n"));
+  runReportCommand(QStringList{"--patient", "DEMO-1"} + db);
+  return status;
+}
+
+}  // namespace ulel::app
