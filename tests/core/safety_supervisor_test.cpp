@@ -94,6 +94,7 @@ TEST_F(SafetySupervisorTest, VelocityLimit) {
   EXPECT_EQ(v.action, SafetyAction::ControlledStop);
   EXPECT_EQ(v.rule, SafetyRule::Velocity);
   EXPECT_EQ(v.joint, 2);
+  EXPECT_EQ(check(SupervisionScope::Braking).action, SafetyAction::None);  // the stop is decelerating
 }
 
 TEST_F(SafetySupervisorTest, TrackingErrorIsASafeStopWithZeroTorque) {

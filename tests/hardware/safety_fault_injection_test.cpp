@@ -138,6 +138,16 @@ TEST(SafetyFaultInjection, SpasmFasterThanTheVelocityLimitIsAControlledStop) {
   EXPECT_EQ(trip->joint, 2);
   EXPECT_GT(std::fabs(trip->value), 0.5);
   EXPECT_NE(rig.findEvent(EventKind::Transition, "exercise -> faulted: velocity"), nullptr);
+  EXPECT_NE(rig.findEvent(EventKind::Info, "controlled stop: held, brakes engaged"), nullptr);
+  // Decelerated and held by the motors for 0.3 + 0.5 s (no escalation), then braked.
+  const long i = rig.firstFlagged(SafetyRule::Velocity);
+  ASSERT_GE(i, 0);
+  const auto& samples = rig.sink.samples;
+  EXPECT_NEAR(samples.back().t_s - samples[static_cast<std::size_t>(i)].t_s, 0.8, 2e-3);
+  const TelemetrySample& held = samples[static_cast<std::size_t>(i) + 600];
+  EXPECT_EQ(held.phase, Phase::Faulted);
+  EXPECT_NE(held.u_Nm[1], 0.0);
+  EXPECT_LT(std::fabs(held.dq_radps[2]), 0.5);  // the spasm's speed is taken out
   EXPECT_TRUE(allBrakes(rig.robot.lastCommand()));
 }
 

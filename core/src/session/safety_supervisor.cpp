@@ -139,8 +139,8 @@ SafetyVerdict SafetySupervisor::check(const SafetyInput& in) const noexcept {
       if (in.scope == SupervisionScope::Tracking && (r.q_rad[j] < lo || r.q_rad[j] > hi))
         trip(v, SafetyRule::RangeOfMotion, SafetyAction::ControlledStop, j, r.q_rad[j], r.q_rad[j] < lo ? lo : hi);
     }
-    // Velocity.
-    if (std::fabs(m.dq_radps[j]) > l.max_speed_radps)
+    // Velocity (not while braking: the controlled stop is what takes the speed out).
+    if (in.scope != SupervisionScope::Braking && std::fabs(m.dq_radps[j]) > l.max_speed_radps)
       trip(v, SafetyRule::Velocity, SafetyAction::ControlledStop, j, m.dq_radps[j], l.max_speed_radps);
     // Tracking error.
     const double e = r.q_rad[j] - m.q_rad[j];

@@ -21,7 +21,9 @@
 //   EmergencyStop      operator e-stop (set by the engine, not by check())     [SafeStop]
 // SafeStop = zero torque and brakes engaged at once (the brakes hold the arm
 // against gravity; nothing measured needs to be trusted). ControlledStop =
-// decelerate along a quintic to rest, hold actively, then brake.
+// decelerate along a quintic to rest, hold actively, then brake; while it runs
+// (scope Braking) any further Hold/ControlledStop/SafeStop verdict escalates to
+// a SafeStop (the engine does this), e.g. a tracking error during the deceleration.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -94,7 +96,7 @@ enum class SupervisionScope : std::uint8_t {
   Passive,   ///< brakes engaged / not moving (idle, pre-checks, terminal): health, non-finite, watchdog
   Tracking,  ///< following a reference: every rule
   Holding,   ///< holding a paused pose: every rule but InteractionTorque
-  Braking,   ///< controlled stop in progress: every rule but RangeOfMotion and InteractionTorque
+  Braking,   ///< controlled stop in progress: every rule but RangeOfMotion, Velocity and InteractionTorque
 };
 
 struct SafetyInput {
