@@ -26,6 +26,14 @@ inline HumanArmConfig rigidSubjectA() {
   return a;
 }
 
+/// Subject B, rigid body only.
+inline HumanArmConfig rigidSubjectB() {
+  HumanArmConfig a = HumanArmConfig::subjectB();
+  a.stiffness_Nmprad.setZero();
+  a.damping_Nmsprad.setZero();
+  return a;
+}
+
 /// Everything on: subject A (with a reflex), friction, lag, delay, saturation,
 /// quantization, 40 dB noise, external torque, parameter perturbation.
 inline PlantConfig fullFidelityConfig(std::uint64_t seed = 7) {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/plant_dynamics.hpp"
 #include "ulel/model/dynamics.hpp"
 
 namespace ulel::sim {
@@ -119,7 +120,7 @@ Plant::Plant(const PlantConfig& config) : config_(config) {
                         ? 1.0 - std::exp(-2.0 * std::numbers::pi * config_.velocity_filter_cutoff_hz * dt)
                         : 1.0;
   h_ = dt / config_.substeps;
-  lag_decay_.assign(static_cast<std::size_t>(2 * config_.substeps + 1), 0.0);
+  lag_decay_.fill(0.0);
   const double T = config_.current_loop_time_constant_s;
   if (T > 0.0) {
     for (std::size_t j = 0; j < lag_decay_.size(); ++j)
@@ -134,20 +135,11 @@ void Plant::reset(const Vec3& q0_rad, const Vec3& dq0_radps) {
   state_.q_rad = q0_rad;
   state_.dq_radps = dq0_radps;
   tau_delayed_.setZero();
+  steps_ = 0;
   rng_.seed(config_.seed);
   normal_.reset();
-  state_.tau_ext_Nm = config_.external.at(0.0);
-  // ddq and tau_h at rest with zero motor torque.
-  state_.ddq_radps2 = acceleration(state_.q_rad, state_.dq_radps, state_.tau_motor_Nm, 0.0);
-  if (has_arm_) {
-    Mat3 Ma;
-    Vec3 ha;
-    model::massAndBias(config_.device.geometry, chi_arm_, state_.q_rad, state_.dq_radps, Ma, ha);
-    state_.tau_h_Nm =
-        -(Ma * state_.ddq_radps2 + ha) + armPassiveTorque(state_.q_rad, state_.dq_radps) + state_.tau_ext_Nm;
-  } else {
-    state_.tau_h_Nm = state_.tau_ext_Nm;
-  }
+  state_.tau_ext_Nm = externalAt(0.0);
+  updateAccelerationAndTauH();
   measure();
   q_meas_prev_ = meas_.q_rad;
   meas_.dq_radps = dq0_radps;
@@ -166,11 +158,11 @@ Vec3 Plant::frictionAcceleration(const Mat3& M, const Vec3& b, const Vec3& dq) c
   // b: every torque but friction, minus the bias h. Returns ddq.
   switch (config_.friction) {
     case FrictionModel::None:
-      return model::solveSpd3(M, b);
+      return detail::solveSpd3(M, b);
     case FrictionModel::SmoothCoulomb: {
       Vec3 f;
-      for (int i = 0; i < kJoints; ++i) f[i] = fc_[i] * std::tanh(dq[i] * inv_width_) + fv_[i] * dq[i];
-      return model::solveSpd3(M, b - f);
+      for (int i = 0; i < kJoints; ++i) f[i] = fc_[i] * detail::tanhFriction(dq[i] * inv_width_) + fv_[i] * dq[i];
+      return detail::solveSpd3(M, b - f);
     }
     case FrictionModel::StickSlip:
       break;
@@ -194,7 +186,7 @@ Vec3 Plant::frictionAcceleration(const Mat3& M, const Vec3& b, const Vec3& dq) c
       Mr(i, i) = 1.0;
       r[i] = 0.0;
     }
-    ddq = model::solveSpd3(Mr, r);
+    ddq = detail::solveSpd3(Mr, r);
     const Vec3 hold = b - M * ddq;  // friction torque needed on stuck joints
     bool changed = false;
     for (int i = 0; i < kJoints; ++i) {
@@ -209,18 +201,51 @@ Vec3 Plant::frictionAcceleration(const Mat3& M, const Vec3& b, const Vec3& dq) c
   return ddq;
 }
 
-Vec3 Plant::acceleration(const Vec3& q, const Vec3& dq, const Vec3& tau_motor, double t_s) const noexcept {
+Vec3 Plant::externalAt(double t_s) const noexcept {
+  const ExternalTorque& e = config_.external;
+  if (!e.enabled || t_s < e.start_s) return Vec3::Zero();
+  double sn, cs;
+  detail::sinCos(e.angular_frequency_radps * (t_s - e.start_s), sn, cs);
+  return e.amplitude_Nm * sn;
+}
+
+Vec3 Plant::rhs(const Vec3& q, const Vec3& dq, const Vec3& tau_in) const noexcept {
   Mat3 M;
   Vec3 h;
-  model::massAndBias(config_.device.geometry, chi_rigid_, q, dq, M, h);
+  detail::massAndBias(config_.device.geometry, chi_rigid_, detail::trig(q), dq, M, h);
   M.diagonal() += Ia_;
-  Vec3 b = tau_motor - h;
+  Vec3 b = tau_in - h;
   if (has_arm_) b += armPassiveTorque(q, dq);
-  if (config_.external.enabled) b += config_.external.at(t_s);
   return frictionAcceleration(M, b, dq);
 }
 
-void Plant::step(const Vec3& tau_cmd_Nm) noexcept {
+Vec3 Plant::acceleration(const Vec3& q, const Vec3& dq, const Vec3& tau_motor, double t_s) const noexcept {
+  return rhs(q, dq, tau_motor + externalAt(t_s));
+}
+
+void Plant::updateAccelerationAndTauH() noexcept {
+  const Vec3& q = state_.q_rad;
+  const Vec3& dq = state_.dq_radps;
+  const detail::Trig T = detail::trig(q);
+  const model::Geometry& geo = config_.device.geometry;
+  Mat3& M = M_end_;
+  Vec3& h = h_end_;
+  detail::massAndBias(geo, chi_rigid_, T, dq, M, h);
+  M.diagonal() += Ia_;
+  const Vec3& passive = passive_end_ = has_arm_ ? armPassiveTorque(q, dq) : Vec3::Zero();
+  state_.ddq_radps2 = frictionAcceleration(M, state_.tau_motor_Nm + state_.tau_ext_Nm + passive - h, dq);
+  if (has_arm_) {
+    Mat3 Ma;
+    Vec3 ha;
+    detail::massAndBias(geo, chi_arm_, T, dq, Ma, ha);
+    state_.tau_h_Nm = -(Ma * state_.ddq_radps2 + ha) + passive + state_.tau_ext_Nm;
+  } else {
+    state_.tau_h_Nm = state_.tau_ext_Nm;
+  }
+}
+
+// flatten: inline the whole right-hand side (trig, closed form, friction, solve) into the RK4 loop.
+[[gnu::flatten]] void Plant::step(const Vec3& tau_cmd_Nm) noexcept {
   Vec3 target = tau_cmd_Nm;
   if (config_.command_delay) {
     target = tau_delayed_;
@@ -233,37 +258,33 @@ void Plant::step(const Vec3& tau_cmd_Nm) noexcept {
   const double hh = 0.5 * h_;
   Vec3 q = state_.q_rad, dq = state_.dq_radps;
   const double* decay = lag_decay_.data();
+  Vec3 ext_a = externalAt(t0);
   for (int k = 0; k < config_.substeps; ++k) {
     const double ts = t0 + k * h_;
-    const Vec3 tau_a = target + decay[2 * k] * d0;
-    const Vec3 tau_b = target + decay[2 * k + 1] * d0;
-    const Vec3 tau_c = target + decay[2 * k + 2] * d0;
-    const Vec3 a1 = acceleration(q, dq, tau_a, ts);
-    const Vec3 v1 = dq;
+    const Vec3 ext_b = externalAt(ts + hh);
+    const Vec3 ext_c = externalAt(ts + h_);
+    const Vec3 tau_a = target + decay[2 * k] * d0 + ext_a;
+    const Vec3 tau_b = target + decay[2 * k + 1] * d0 + ext_b;
+    const Vec3 tau_c = target + decay[2 * k + 2] * d0 + ext_c;
+    // First stage of the step: M, h and the passive torque at (q, dq) are those of
+    // the end of the previous step (or reset); only the torque differs.
+    const Vec3 a1 = k == 0 ? frictionAcceleration(M_end_, tau_a - h_end_ + passive_end_, dq) : rhs(q, dq, tau_a);
     const Vec3 v2 = dq + hh * a1;
-    const Vec3 a2 = acceleration(q + hh * v1, v2, tau_b, ts + hh);
+    const Vec3 a2 = rhs(q + hh * dq, v2, tau_b);
     const Vec3 v3 = dq + hh * a2;
-    const Vec3 a3 = acceleration(q + hh * v2, v3, tau_b, ts + hh);
+    const Vec3 a3 = rhs(q + hh * v2, v3, tau_b);
     const Vec3 v4 = dq + h_ * a3;
-    const Vec3 a4 = acceleration(q + h_ * v3, v4, tau_c, ts + h_);
-    q += (h_ / 6.0) * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
+    const Vec3 a4 = rhs(q + h_ * v3, v4, tau_c);
+    q += (h_ / 6.0) * (dq + 2.0 * v2 + 2.0 * v3 + v4);
     dq += (h_ / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+    ext_a = ext_c;
   }
-  const double t1 = t0 + config_.control_period_s;
-  state_.t_s = t1;
+  state_.t_s = static_cast<double>(++steps_) * config_.control_period_s;
   state_.q_rad = q;
   state_.dq_radps = dq;
   state_.tau_motor_Nm = target + decay[2 * config_.substeps] * d0;
-  state_.tau_ext_Nm = config_.external.at(t1);
-  state_.ddq_radps2 = acceleration(q, dq, state_.tau_motor_Nm, t1);
-  if (has_arm_) {
-    Mat3 Ma;
-    Vec3 ha;
-    model::massAndBias(config_.device.geometry, chi_arm_, q, dq, Ma, ha);
-    state_.tau_h_Nm = -(Ma * state_.ddq_radps2 + ha) + armPassiveTorque(q, dq) + state_.tau_ext_Nm;
-  } else {
-    state_.tau_h_Nm = state_.tau_ext_Nm;
-  }
+  state_.tau_ext_Nm = ext_a;
+  updateAccelerationAndTauH();
   measure();
 }
 
@@ -281,19 +302,13 @@ void Plant::measure() noexcept {
 
 double Plant::mechanicalEnergy() const noexcept {
   const model::Geometry& geo = config_.device.geometry;
-  const Vec3& q = state_.q_rad;
-  const Vec3& dq = state_.dq_radps;
-  Mat3 M = model::inertiaMatrix(geo, chi_rigid_, q);
+  const detail::Trig T = detail::trig(state_.q_rad);
+  Mat3 M;
+  Vec3 h;
+  detail::massAndBias(geo, chi_rigid_, T, state_.dq_radps, M, h);
   M.diagonal() += Ia_;
-  const double kinetic = 0.5 * dq.dot(M * dq);
-  // V with G = dV/dq (model card G1..G3), gravity along +x0.
-  const Chi& c = chi_rigid_;
-  const double c1 = std::cos(q[0]), s1 = std::sin(q[0]);
-  const double c12 = std::cos(q[0] + q[1]), s12 = std::sin(q[0] + q[1]);
-  const double c3 = std::cos(q[2]), s3 = std::sin(q[2]);
-  const double potential =
-      -geo.gravity_mps2 * (c[1] * c1 - c[2] * s1 + (c[4] + c[11] * c3 - c[12] * s3) * c12 - c[5] * s12);
-  return kinetic + potential;
+  // Kinetic energy of links, arm and rotors (1/2 Ia dq^2 through diag(Ia)), plus gravity.
+  return 0.5 * state_.dq_radps.dot(M * state_.dq_radps) + detail::potentialEnergy(geo, chi_rigid_, T);
 }
 
 }  // namespace ulel::sim

@@ -26,11 +26,11 @@
 // power of MATLAB's awgn, DC included) to the noise variance. Velocity: the
 // backward difference of q_meas through a first-order low-pass, discretised as
 //   v_k = v_{k-1} + a (dq_raw - v_{k-1}),  a = 1 - exp(-2 pi fc h), h = control period.
+#include <array>
 #include <cstdint>
 #include <numbers>
 #include <optional>
 #include <random>
-#include <vector>
 
 #include "ulel/model/device_config.hpp"
 #include "ulel/sim/human_arm.hpp"
@@ -126,8 +126,10 @@ class Plant {
   [[nodiscard]] const Vec3& quantizationStep() const noexcept { return quant_step_; }
   /// Standard deviation of the position noise, rad (0: none).
   [[nodiscard]] const Vec3& noiseSigma() const noexcept { return noise_sigma_rad_; }
-  /// Dynamics evaluations (ODE right-hand sides) per step: 4 per RK4 substep plus
-  /// one at the end for ddq and tau_h (which also evaluates the arm's M, h).
+  /// Dynamics evaluations (ODE right-hand sides, each a solve for ddq) per step:
+  /// 4 per RK4 substep plus one at the end for ddq and tau_h. The closed form
+  /// M, h is computed 4 x substeps times (the end-of-step M, h serve the next
+  /// step's first stage: same q, dq) plus once for the arm's part of tau_h.
   [[nodiscard]] int dynamicsEvaluationsPerStep() const noexcept { return 4 * config_.substeps + 1; }
   /// Total dynamics (the ODE right-hand side) at a state: ddq for the given
   /// motor torque at time t. RT-safe.
@@ -136,7 +138,13 @@ class Plant {
  private:
   // Passive arm torque (stiffness, damping, reflex); zero without a subject.
   [[nodiscard]] Vec3 armPassiveTorque(const Vec3& q, const Vec3& dq) const noexcept;
+  // ddq from M (with Ia) and b = every torque but friction, minus h.
   [[nodiscard]] Vec3 frictionAcceleration(const Mat3& M, const Vec3& b, const Vec3& dq) const noexcept;
+  // ODE right-hand side for a given motor + external torque.
+  [[nodiscard]] Vec3 rhs(const Vec3& q, const Vec3& dq, const Vec3& tau_in) const noexcept;
+  [[nodiscard]] Vec3 externalAt(double t_s) const noexcept;
+  // ddq and tau_h at the current state (end of a step, or reset).
+  void updateAccelerationAndTauH() noexcept;
   void measure() noexcept;
 
   PlantConfig config_;
@@ -153,10 +161,14 @@ class Plant {
   Vec3 quant_step_ = Vec3::Zero();
   Vec3 noise_sigma_rad_ = Vec3::Zero();
   double velocity_alpha_ = 1.0;
-  double h_ = 0.0;                 ///< RK4 step, s
-  std::vector<double> lag_decay_;  ///< exp(-j (h/2) / T), j = 0 .. 2 substeps (built at construction)
+  double h_ = 0.0;                                        ///< RK4 step, s
+  std::array<double, 2 * kMaxSubsteps + 1> lag_decay_{};  ///< exp(-j (h/2) / T), j = 0 .. 2 substeps
   PlantState state_;
   PlantMeasurement meas_;
+  Mat3 M_end_ = Mat3::Identity();    ///< M + diag(Ia) at the current state
+  Vec3 h_end_ = Vec3::Zero();        ///< h at the current state
+  Vec3 passive_end_ = Vec3::Zero();  ///< arm passive torque at the current state
+  long steps_ = 0;                   ///< since reset; t = steps_ x control period
   Vec3 tau_delayed_ = Vec3::Zero();
   Vec3 q_meas_prev_ = Vec3::Zero();
   std::mt19937_64 rng_;
