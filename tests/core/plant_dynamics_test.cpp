@@ -48,7 +48,9 @@ TEST(PlantDynamics, FusedMassAndBiasMatchesGenerated) {
     ulel::Mat3 M1, M2;
     Vec3 h1, h2;
     ulel::model::massAndBias(dev.geometry, chi, q, dq, M1, h1);
-    detail::massAndBias(dev.geometry, chi, detail::trig(q), dq, M2, h2);
+    double K[detail::kPlantCoefficients];
+    detail::plantCoefficients(dev.geometry, chi, K);
+    detail::massAndBias(K, detail::trig(q), dq, M2, h2);
     EXPECT_LT((M1 - M2).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_LT((h1 - h2).cwiseAbs().maxCoeff(), 1e-11 * (1.0 + h1.norm()));
   }

@@ -95,6 +95,9 @@ Plant::Plant(const PlantConfig& config) : config_(config) {
   }
   chi_rigid_ = chi_exo_ + chi_arm_;
   chi_rigid_.segment<6>(13).setZero();
+  static_assert(detail::kPlantCoefficients <= kCoefficients, "enlarge Plant::kCoefficients");
+  detail::plantCoefficients(dev.geometry, chi_rigid_, k_rigid_.data());
+  detail::plantCoefficients(dev.geometry, chi_arm_, k_arm_.data());
 
   // The combined rigid body must stay positive definite (a large perturbation could break it).
   for (double q2 : {0.0, 0.8, 1.6, 2.4}) {
@@ -125,6 +128,11 @@ Plant::Plant(const PlantConfig& config) : config_(config) {
   if (T > 0.0) {
     for (std::size_t j = 0; j < lag_decay_.size(); ++j)
       lag_decay_[j] = std::exp(-static_cast<double>(j) * 0.5 * h_ / T);
+  }
+  for (int j = 0; j <= 2 * config_.substeps; ++j) {
+    const double a = static_cast<double>(j) * 0.5 * h_ * config_.external.angular_frequency_radps;
+    ext_cos_[static_cast<std::size_t>(j)] = std::cos(a);
+    ext_sin_[static_cast<std::size_t>(j)] = std::sin(a);
   }
   reset(Vec3::Zero());
 }
@@ -212,7 +220,7 @@ Vec3 Plant::externalAt(double t_s) const noexcept {
 Vec3 Plant::rhs(const Vec3& q, const Vec3& dq, const Vec3& tau_in) const noexcept {
   Mat3 M;
   Vec3 h;
-  detail::massAndBias(config_.device.geometry, chi_rigid_, detail::trig(q), dq, M, h);
+  detail::massAndBias(k_rigid_.data(), detail::trig(q), dq, M, h);
   M.diagonal() += Ia_;
   Vec3 b = tau_in - h;
   if (has_arm_) b += armPassiveTorque(q, dq);
@@ -227,17 +235,16 @@ void Plant::updateAccelerationAndTauH() noexcept {
   const Vec3& q = state_.q_rad;
   const Vec3& dq = state_.dq_radps;
   const detail::Trig T = detail::trig(q);
-  const model::Geometry& geo = config_.device.geometry;
   Mat3& M = M_end_;
   Vec3& h = h_end_;
-  detail::massAndBias(geo, chi_rigid_, T, dq, M, h);
+  detail::massAndBias(k_rigid_.data(), T, dq, M, h);
   M.diagonal() += Ia_;
   const Vec3& passive = passive_end_ = has_arm_ ? armPassiveTorque(q, dq) : Vec3::Zero();
   state_.ddq_radps2 = frictionAcceleration(M, state_.tau_motor_Nm + state_.tau_ext_Nm + passive - h, dq);
   if (has_arm_) {
     Mat3 Ma;
     Vec3 ha;
-    detail::massAndBias(geo, chi_arm_, T, dq, Ma, ha);
+    detail::massAndBias(k_arm_.data(), T, dq, Ma, ha);
     state_.tau_h_Nm = -(Ma * state_.ddq_radps2 + ha) + passive + state_.tau_ext_Nm;
   } else {
     state_.tau_h_Nm = state_.tau_ext_Nm;
@@ -258,11 +265,20 @@ void Plant::updateAccelerationAndTauH() noexcept {
   const double hh = 0.5 * h_;
   Vec3 q = state_.q_rad, dq = state_.dq_radps;
   const double* decay = lag_decay_.data();
-  Vec3 ext_a = externalAt(t0);
+  // tau_ext at the stage times t0 + j h/2: one sin/cos per step, then exact
+  // rotations by the precomputed angles j w h/2.
+  const ExternalTorque& ext = config_.external;
+  double ext_s0 = 0.0, ext_c0 = 0.0;
+  if (ext.enabled) detail::sinCos(ext.angular_frequency_radps * (t0 - ext.start_s), ext_s0, ext_c0);
+  auto extAt = [&](int j) -> Vec3 {
+    const auto u = static_cast<std::size_t>(j);
+    if (!ext.enabled || t0 + j * hh < ext.start_s) return Vec3::Zero();
+    return ext.amplitude_Nm * (ext_s0 * ext_cos_[u] + ext_c0 * ext_sin_[u]);
+  };
+  Vec3 ext_a = extAt(0);
   for (int k = 0; k < config_.substeps; ++k) {
-    const double ts = t0 + k * h_;
-    const Vec3 ext_b = externalAt(ts + hh);
-    const Vec3 ext_c = externalAt(ts + h_);
+    const Vec3 ext_b = extAt(2 * k + 1);
+    const Vec3 ext_c = extAt(2 * k + 2);
     const Vec3 tau_a = target + decay[2 * k] * d0 + ext_a;
     const Vec3 tau_b = target + decay[2 * k + 1] * d0 + ext_b;
     const Vec3 tau_c = target + decay[2 * k + 2] * d0 + ext_c;
@@ -305,7 +321,7 @@ double Plant::mechanicalEnergy() const noexcept {
   const detail::Trig T = detail::trig(state_.q_rad);
   Mat3 M;
   Vec3 h;
-  detail::massAndBias(geo, chi_rigid_, T, state_.dq_radps, M, h);
+  detail::massAndBias(k_rigid_.data(), T, state_.dq_radps, M, h);
   M.diagonal() += Ia_;
   // Kinetic energy of links, arm and rotors (1/2 Ia dq^2 through diag(Ia)), plus gravity.
   return 0.5 * state_.dq_radps.dot(M * state_.dq_radps) + detail::potentialEnergy(geo, chi_rigid_, T);

@@ -150,7 +150,10 @@ class Plant {
   PlantConfig config_;
   Chi chi_exo_ = Chi::Zero();
   Chi chi_arm_ = Chi::Zero();
-  Chi chi_rigid_ = Chi::Zero();  ///< exo + arm, friction zeroed
+  Chi chi_rigid_ = Chi::Zero();                  ///< exo + arm, friction zeroed
+  static constexpr int kCoefficients = 48;       ///< room for the closed form's coefficients (checked in plant.cpp)
+  std::array<double, kCoefficients> k_rigid_{};  ///< closed-form coefficients of chi_rigid_
+  std::array<double, kCoefficients> k_arm_{};    ///< ... of chi_arm_
   Vec3 Ia_ = Vec3::Zero();
   Vec3 fc_ = Vec3::Zero(), fv_ = Vec3::Zero(), fs_ = Vec3::Zero();  ///< true friction
   double inv_width_ = 0.0;
@@ -161,8 +164,9 @@ class Plant {
   Vec3 quant_step_ = Vec3::Zero();
   Vec3 noise_sigma_rad_ = Vec3::Zero();
   double velocity_alpha_ = 1.0;
-  double h_ = 0.0;                                        ///< RK4 step, s
-  std::array<double, 2 * kMaxSubsteps + 1> lag_decay_{};  ///< exp(-j (h/2) / T), j = 0 .. 2 substeps
+  double h_ = 0.0;                                                  ///< RK4 step, s
+  std::array<double, 2 * kMaxSubsteps + 1> lag_decay_{};            ///< exp(-j (h/2) / T), j = 0 .. 2 substeps
+  std::array<double, 2 * kMaxSubsteps + 1> ext_cos_{}, ext_sin_{};  ///< cos, sin(j w h/2): tau_ext at the RK4 stages
   PlantState state_;
   PlantMeasurement meas_;
   Mat3 M_end_ = Mat3::Identity();    ///< M + diag(Ia) at the current state
