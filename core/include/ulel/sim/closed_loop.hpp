@@ -31,7 +31,18 @@ struct ClosedLoopResult {
   long cycles = 0;
 };
 
-/// Runs from the plant's current state (call plant.reset first) for options.duration_s.
+/// Runs from the plant's current state (call plant.reset first) for options.duration_s
+/// (round(duration / control period) cycles). At the start it resets the controller
+/// with the measured q and the observer with the measured q, dq. Each cycle k, at
+/// t = k x period since the start:
+///   1. read plant.measurement() (encoder q, filtered dq at t);
+///   2. observer->update(q, dq, previous command) if an observer is given; its
+///      tau_h estimate is compared with plant.state().tau_h_Nm (the truth at t);
+///   3. u = controller.update(t, q, dq or the observer's dq, reference.sample(t));
+///   4. metrics: TrackingMetrics.add(t, measured q, q_d, u) over the window;
+///   5. on_cycle(t, plant.state() at t, reference, u, estimate or nullptr);
+///   6. plant.step(u).
+/// Deterministic; allocates nothing per cycle (on_cycle aside).
 [[nodiscard]] ClosedLoopResult runClosedLoop(Plant& plant, control::Controller& controller,
                                              const trajectory::ReferenceTrajectory& reference,
                                              observe::InteractionObserver* observer, const ClosedLoopOptions& options);
