@@ -35,6 +35,20 @@ TEST(PlantDynamics, SinCosMatchesLibmWithinTwoUlp) {
   EXPECT_EQ(c, 1.0);
 }
 
+TEST(PlantDynamics, ExpAndTanhMatchLibm) {
+  double worst_exp = 0.0, worst_tanh = 0.0;
+  for (int k = 0; k <= 400000; ++k) {
+    const double y = -700.0 * k / 400000.0;
+    worst_exp = std::max(worst_exp, std::abs(detail::expNonPositive(y) / std::exp(y) - 1.0));
+    const double x = -25.0 + 50.0 * k / 400000.0;
+    worst_tanh = std::max(worst_tanh, std::abs(detail::tanhFriction(x) - std::tanh(x)));
+  }
+  EXPECT_LT(worst_exp, 4.5e-16);  // 2 ulp
+  EXPECT_LT(worst_tanh, 4e-16);
+  EXPECT_EQ(detail::tanhFriction(0.0), 0.0);
+  EXPECT_EQ(detail::tanhFriction(-30.0), -1.0);
+}
+
 TEST(PlantDynamics, FusedMassAndBiasMatchesGenerated) {
   const auto dev = ulel::model::defaultDeviceConfig();
   ulel::Chi chi = dev.chi + armBaseParameters(dev.geometry, HumanArmConfig::subjectA());

@@ -7,6 +7,7 @@
 // the reduced range) and q1+q2, 2 q3 follow from the addition formulas.
 // Verified against model::massAndBias in tests/core/plant_dynamics_test.cpp.
 // All RT-safe.
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -52,13 +53,41 @@ inline void sinCos(double x, double& s, double& c) noexcept {
   c = ((n + 1) & 2) != 0 ? -b : b;
 }
 
+/// e^y for -700 <= y <= 0, inline (libm's exp costs a call and saves/restores the
+/// rounding mode): y = k ln2 + r with fdlibm's two-part ln2, |r| <= ln2/2, e^r by
+/// its Taylor polynomial to degree 13 (truncation < 5e-18), times 2^k. < 2 ulp.
+inline double expNonPositive(double y) noexcept {
+  constexpr double kLog2e = 1.44269504088896338700e+00;
+  constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
+  const int k = static_cast<int>(y * kLog2e - 0.5);  // nearest integer for y <= 0
+  const double fk = static_cast<double>(k);
+  const double r = (y - fk * kLn2Hi) - fk * kLn2Lo;
+  double p = 1.0 / 6227020800.0;  // 1/13!
+  constexpr double kInvFactorial[13] = {1.0 / 479001600.0,
+                                        1.0 / 39916800.0,
+                                        1.0 / 3628800.0,
+                                        1.0 / 362880.0,
+                                        1.0 / 40320.0,
+                                        1.0 / 5040.0,
+                                        1.0 / 720.0,
+                                        1.0 / 120.0,
+                                        1.0 / 24.0,
+                                        1.0 / 6.0,
+                                        0.5,
+                                        1.0,
+                                        1.0};
+  for (double f : kInvFactorial) p = p * r + f;
+  const auto bits = static_cast<std::uint64_t>(k + 1023) << 52;
+  return p * std::bit_cast<double>(bits);
+}
+
 /// tanh(x) = (1 - e^{-2|x|}) / (1 + e^{-2|x|}) with the sign of x; exactly +-1 for
-/// |x| > 19.1, where tanh rounds to 1 in double. Absolute error < 3e-16 (the
+/// |x| > 19.1, where tanh rounds to 1 in double. Absolute error < 4e-16 (the
 /// relative error near 0 is larger than libm's, irrelevant for friction).
 inline double tanhFriction(double x) noexcept {
   const double ax = std::abs(x);
   if (ax > 19.1) return std::copysign(1.0, x);
-  const double e = std::exp(-2.0 * ax);
+  const double e = expNonPositive(-2.0 * ax);
   return std::copysign((1.0 - e) / (1.0 + e), x);
 }
 
