@@ -43,7 +43,7 @@ TEST(PlantDynamics, ExpAndTanhMatchLibm) {
     const double x = -25.0 + 50.0 * k / 400000.0;
     worst_tanh = std::max(worst_tanh, std::abs(detail::tanhFriction(x) - std::tanh(x)));
   }
-  EXPECT_LT(worst_exp, 4.5e-16);  // 2 ulp
+  EXPECT_LT(worst_exp, 6.7e-16);  // 3 ulp
   EXPECT_LT(worst_tanh, 4e-16);
   EXPECT_EQ(detail::tanhFriction(0.0), 0.0);
   EXPECT_EQ(detail::tanhFriction(-30.0), -1.0);

@@ -55,28 +55,20 @@ inline void sinCos(double x, double& s, double& c) noexcept {
 
 /// e^y for -700 <= y <= 0, inline (libm's exp costs a call and saves/restores the
 /// rounding mode): y = k ln2 + r with fdlibm's two-part ln2, |r| <= ln2/2, e^r by
-/// its Taylor polynomial to degree 13 (truncation < 5e-18), times 2^k. < 2 ulp.
+/// its Taylor polynomial to degree 13 (truncation < 5e-18, Estrin evaluation),
+/// times 2^k. < 3 ulp.
 inline double expNonPositive(double y) noexcept {
   constexpr double kLog2e = 1.44269504088896338700e+00;
   constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
   const int k = static_cast<int>(y * kLog2e - 0.5);  // nearest integer for y <= 0
   const double fk = static_cast<double>(k);
   const double r = (y - fk * kLn2Hi) - fk * kLn2Lo;
-  double p = 1.0 / 6227020800.0;  // 1/13!
-  constexpr double kInvFactorial[13] = {1.0 / 479001600.0,
-                                        1.0 / 39916800.0,
-                                        1.0 / 3628800.0,
-                                        1.0 / 362880.0,
-                                        1.0 / 40320.0,
-                                        1.0 / 5040.0,
-                                        1.0 / 720.0,
-                                        1.0 / 120.0,
-                                        1.0 / 24.0,
-                                        1.0 / 6.0,
-                                        0.5,
-                                        1.0,
-                                        1.0};
-  for (double f : kInvFactorial) p = p * r + f;
+  // Estrin's scheme (dependency depth 5 instead of Horner's 13).
+  const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+  const double q0 = 1.0 + r, q1 = 0.5 + r * (1.0 / 6.0), q2 = 1.0 / 24.0 + r * (1.0 / 120.0),
+               q3 = 1.0 / 720.0 + r * (1.0 / 5040.0), q4 = 1.0 / 40320.0 + r * (1.0 / 362880.0),
+               q5 = 1.0 / 3628800.0 + r * (1.0 / 39916800.0), q6 = 1.0 / 479001600.0 + r * (1.0 / 6227020800.0);
+  const double p = (q0 + q1 * r2) + (q2 + q3 * r2) * r4 + ((q4 + q5 * r2) + q6 * r4) * r8;
   const auto bits = static_cast<std::uint64_t>(k + 1023) << 52;
   return p * std::bit_cast<double>(bits);
 }
