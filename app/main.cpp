@@ -1,8 +1,12 @@
 // `ulel`: the ULEL therapy station's command line.
+#include <QApplication>
 #include <QCoreApplication>
+#include <QLocale>
+#include <QTranslator>
 #include <QString>
 #include <array>
 #include <exception>
+#include <memory>
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
@@ -16,27 +20,45 @@ struct Subcommand {
 };
 
 constexpr std::array kSubcommands{
-    Subcommand{"model", "Evaluate the dynamic model (tau, M, C, G) at one state, as JSON.",
+    Subcommand{"model", QT_TRANSLATE_NOOP("ulel", "Evaluate the dynamic model (tau, M, C, G) at one state, as JSON."),
                &ulel::app::runModelCommand},
-    Subcommand{"simulate", "Run the simulated plant closed-loop in lockstep and print tracking figures.",
+    Subcommand{"simulate",
+               QT_TRANSLATE_NOOP("ulel", "Run the simulated plant closed-loop in lockstep and print tracking figures."),
                &ulel::app::runSimulateCommand},
+    Subcommand{"experiments",
+               QT_TRANSLATE_NOOP("ulel", "Reproduce the thesis's experiments in simulation, beside the thesis's numbers."),
+               &ulel::app::runExperimentsCommand},
 };
 
 QString usage() {
-  QString text = QStringLiteral(
-      "Usage: ulel <command> [options]\n\n"
-      "The ULEL upper-limb exoskeleton therapy station.\n\nCommands:\n");
-  for (const auto& c : kSubcommands) text += QStringLiteral("  %1  %2\n").arg(QString::fromLatin1(c.name), -10).arg(QString::fromLatin1(c.summary));
-  text += QStringLiteral("\nRun 'ulel <command> --help' for a command's options.\n");
+  QString text = QCoreApplication::translate("ulel", "Usage: ulel <command> [options]") + QStringLiteral("\n\n") +
+                 QCoreApplication::translate("ulel", "The ULEL upper-limb exoskeleton therapy station.") +
+                 QStringLiteral("\n\n") + QCoreApplication::translate("ulel", "Commands:") + QStringLiteral("\n");
+  for (const auto& c : kSubcommands)
+    text += QStringLiteral("  %1  %2\n")
+                .arg(QString::fromLatin1(c.name), -12)
+                .arg(QCoreApplication::translate("ulel", c.summary));
+  text += QStringLiteral("\n") + QCoreApplication::translate("ulel", "Run 'ulel <command> --help' for a command's options.") +
+          QStringLiteral("\n");
   return text;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  QCoreApplication app(argc, argv);
+  // Commands that draw plots need a QApplication (Qt Charts); it renders offscreen, so
+  // no display is required. Everything else runs on a QCoreApplication.
+  bool draws_plots = false;
+  for (int i = 1; i < argc; ++i) draws_plots = draws_plots || QLatin1String(argv[i]) == QLatin1String("--plots");
+  if (draws_plots && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  std::unique_ptr<QCoreApplication> app = draws_plots ? std::make_unique<QApplication>(argc, argv)
+                                                      : std::make_unique<QCoreApplication>(argc, argv);
   QCoreApplication::setApplicationName(QStringLiteral("ulel"));
   QCoreApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  // User-facing text follows the locale (LANG/LC_ALL); translations are embedded at :/i18n.
+  QTranslator translator;
+  if (translator.load(QLocale(), QStringLiteral("ulel"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+    QCoreApplication::installTranslator(&translator);
   QStringList args = QCoreApplication::arguments();
   args.removeFirst();
   if (args.isEmpty() || args.first() == QLatin1String("--help") || args.first() == QLatin1String("-h") ||
@@ -57,6 +79,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  ulel::app::printErr(QStringLiteral("ulel: unknown command '%1'\n\n").arg(name) + usage());
+  ulel::app::printErr(QCoreApplication::translate("ulel", "ulel: unknown command '%1'").arg(name) +
+                      QStringLiteral("\n\n") + usage());
   return 2;
 }
