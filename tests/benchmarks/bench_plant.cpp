@@ -2,10 +2,22 @@
 // smoothed Coulomb + viscous friction, current-loop lag, one-sample delay,
 // saturation, encoder quantization, 40 dB position noise, external torque,
 // 10 % parameter perturbation, RK4 with 4 substeps per 1 ms.
-//   bench_plant --benchmark_counters_tabular=true
-// Counters: t_per_eval = CPU time per dynamics evaluation (ODE right-hand
-// side); realtime_x = simulated seconds per second of CPU time (Google Benchmark
-// rates use CPU time; on this shared, loaded machine wall time is 2-4x longer).
+//   cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DULEL_BUILD_TESTS=OFF
+//   cmake --build build/release --target bench_plant
+//   build/release/tests/benchmarks/bench_plant --benchmark_counters_tabular=true
+// Counters: t_per_eval = CPU time per dynamics evaluation (ODE right-hand side,
+// 17 per step); realtime_x = simulated seconds per second of CPU time (Google
+// Benchmark rates use CPU time; on the shared, loaded build machine wall time
+// was 2-4x longer).
+//
+// Measured 2026-12-13 on the shared 2-core build machine (load 8-11), several runs:
+//   PlantFixture/Step1ms        1.55-2.0 us / step, 91-118 ns / eval, 500-640x real time
+//   StraightforwardStep1ms      2.8-3.06 us / step, 165-180 ns / eval, 327-357x
+//   PassiveMovement60s          97-126 ms / 60 s (plant + PD + runClosedLoop), 480-615x
+// callgrind: ~15.9k instructions per closed-loop cycle, 92 % in Plant::step. Within
+// the step (perf, by source): sin/cos kernels + friction tanh + solve ~36 %, the
+// closed form M, h ~17-27 %, friction exp ~10-15 % (before the inline exp), RK4
+// vector arithmetic ~15 %, noise generator ~4 %.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
