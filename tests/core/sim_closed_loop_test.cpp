@@ -48,6 +48,31 @@ TEST(SimClosedLoop, PdTracksThesis429WithSubjectA) {
   EXPECT_EQ(r.tau_h_rms_error_Nm, Vec3::Zero());
 }
 
+TEST(SimClosedLoop, PdStaysBoundedAtFullFidelity) {
+  // Everything on: 40 dB position noise (whose encoder-difference velocity the PD
+  // differentiates), 10 % parameter perturbation, reflex, external torque.
+  PlantConfig c;
+  c.arm = HumanArmConfig::subjectB();
+  c.arm->reflex_gain_Nmsprad = Vec3(2.0, 1.0, 0.1);
+  c.position_snr_db = 40.0;
+  c.parameter_perturbation = 0.1;
+  c.external = ExternalTorque::thesis518();
+  c.seed = 99;
+  Plant plant(c);
+  plant.reset(Vec3(0.0, std::numbers::pi / 2.0, 0.0));
+  ulel::control::PdGravityController pd(ulel::model::NominalModel::fromDevice(c.device));
+  ulel::trajectory::Thesis429Trajectory ref;
+  ClosedLoopOptions opt;
+  opt.duration_s = 30.0;
+  opt.metrics_from_s = 10.0;
+  const ClosedLoopResult r = runClosedLoop(plant, pd, ref, nullptr, opt);
+  std::printf("PD full fidelity, subject B: max |e| = %.3f %.3f %.3f deg, MCV = %.2f %.2f %.2f N.m\n",
+              r.tracking.max_abs_error_rad[0] / kDeg, r.tracking.max_abs_error_rad[1] / kDeg,
+              r.tracking.max_abs_error_rad[2] / kDeg, r.tracking.mcv_Nm[0], r.tracking.mcv_Nm[1], r.tracking.mcv_Nm[2]);
+  for (int i = 0; i < 3; ++i) EXPECT_LT(r.tracking.max_abs_error_rad[i], 6.0 * kDeg) << "joint " << i;
+  EXPECT_TRUE(plant.state().q_rad.allFinite());
+}
+
 // An "observer" that reports the truth one cycle late lets the runner's tau_h
 // bookkeeping be checked: its error is the change of tau_h over one period.
 class TruthObserver final : public ulel::observe::InteractionObserver {
