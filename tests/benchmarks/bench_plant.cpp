@@ -10,14 +10,17 @@
 // Benchmark rates use CPU time; on the shared, loaded build machine wall time
 // was 2-4x longer).
 //
-// Measured 2026-12-13 on the shared 2-core build machine (load 8-11), several runs:
-//   PlantFixture/Step1ms        1.55-2.0 us / step, 91-118 ns / eval, 500-640x real time
-//   StraightforwardStep1ms      2.8-3.06 us / step, 165-180 ns / eval, 327-357x
-//   PassiveMovement60s          97-126 ms / 60 s (plant + PD + runClosedLoop), 480-615x
+// Measured 2026-12-13 on the shared 2-core build machine (load 7-11; run-to-run
+// spread 10-25 %, so compare rows of the same run):
+//   PlantFixture/Step1ms        1.55-2.3 us / step, 91-135 ns / eval, 435-640x real time
+//   StraightforwardStep1ms      2.2-3.06 us / step, 130-180 ns / eval, 327-450x (it got
+//                               faster when main's regenerated model::massAndBias landed)
+//   PassiveMovement60s          97-134 ms / 60 s (plant + PD + runClosedLoop), 450-615x
 // callgrind: ~15.9k instructions per closed-loop cycle, 92 % in Plant::step. Within
-// the step (perf, by source): sin/cos kernels + friction tanh + solve ~36 %, the
-// closed form M, h ~17-27 %, friction exp ~10-15 % (before the inline exp), RK4
-// vector arithmetic ~15 %, noise generator ~4 %.
+// the step (perf, by source line): sin/cos kernels, friction tanh and the 3x3 solve
+// ~36 % (the divisions are hot), the closed form M, h ~17-27 %, libm exp ~15 %
+// (before the inline exp), RK4 vector arithmetic ~15 %, noise generator ~4 %.
+
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
