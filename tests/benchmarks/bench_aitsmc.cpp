@@ -9,6 +9,7 @@
 
 #include "ulel/control/aitsmc.hpp"
 #include "ulel/model/device_config.hpp"
+#include "ulel/observe/sliding_mode_observer.hpp"
 #include "ulel/trajectory/thesis_trajectories.hpp"
 
 namespace {
@@ -44,6 +45,39 @@ BENCHMARK_F(AitsmcFixture, Update)(benchmark::State& state) {
     const auto& in = inputs[k];
     k = (k + 1) % kInputs;
     Vec3 u = controller->update(in);
+    benchmark::DoNotOptimize(u);
+  }
+}
+
+// One 1 kHz cycle of AITSMC fed by the sliding mode observer's velocity (ch. 5): the
+// observer update on the measured position and last torque, then the controller.
+class AitsmcObserverFixture : public AitsmcFixture {
+ public:
+  void SetUp(const benchmark::State& st) override {
+    AitsmcFixture::SetUp(st);
+    observer =
+        std::make_unique<observe::SlidingModeObserver>(model::NominalModel::fromDevice(model::defaultDeviceConfig()));
+    observer->reset(inputs[0].q_rad, inputs[0].dq_radps);
+  }
+  void TearDown(const benchmark::State& st) override {
+    observer.reset();
+    AitsmcFixture::TearDown(st);
+  }
+  std::unique_ptr<observe::SlidingModeObserver> observer;
+};
+
+BENCHMARK_F(AitsmcObserverFixture, ObserverThenUpdate)(benchmark::State& state) {
+  std::size_t k = 0;
+  Vec3 u = Vec3::Zero();
+  for (auto _ : state) {
+    control::ControlInput in = inputs[k];
+    k = (k + 1) % kInputs;
+    observe::ObserverInput oi;
+    oi.q_rad = in.q_rad;
+    oi.tau_cmd_Nm = u;
+    const auto& est = observer->update(oi);
+    in.dq_radps = est.dq_radps;
+    u = controller->update(in);
     benchmark::DoNotOptimize(u);
   }
 }
