@@ -2,8 +2,8 @@
 #include <QApplication>
 #include <QCoreApplication>
 #include <QLocale>
-#include <QTranslator>
 #include <QString>
+#include <QTranslator>
 #include <array>
 #include <exception>
 #include <memory>
@@ -25,13 +25,15 @@ constexpr std::array kSubcommands{
     Subcommand{"simulate",
                QT_TRANSLATE_NOOP("ulel", "Run the simulated plant closed-loop in lockstep and print tracking figures."),
                &ulel::app::runSimulateCommand},
-    Subcommand{"experiments",
-               QT_TRANSLATE_NOOP("ulel", "Reproduce the thesis's experiments in simulation, beside the thesis's numbers."),
-               &ulel::app::runExperimentsCommand},
+    Subcommand{
+        "experiments",
+        QT_TRANSLATE_NOOP("ulel", "Reproduce the thesis's experiments in simulation, beside the thesis's numbers."),
+        &ulel::app::runExperimentsCommand},
     Subcommand{"patient", QT_TRANSLATE_NOOP("ulel", "Add, list and show patients."), &ulel::app::runPatientCommand},
     Subcommand{"protocol", QT_TRANSLATE_NOOP("ulel", "Prescribe, import, export, list and show exercise protocols."),
                &ulel::app::runProtocolCommand},
-    Subcommand{"session", QT_TRANSLATE_NOOP("ulel", "Run a therapy session and record it."), &ulel::app::runSessionCommand},
+    Subcommand{"session", QT_TRANSLATE_NOOP("ulel", "Run a therapy session and record it."),
+               &ulel::app::runSessionCommand},
     Subcommand{"report", QT_TRANSLATE_NOOP("ulel", "Print a patient's progress report."), &ulel::app::runReportCommand},
     Subcommand{"demo",
                QT_TRANSLATE_NOOP("ulel", "Demo patient and protocol, one real-time simulated session, and the report."),
@@ -46,7 +48,8 @@ QString usage() {
     text += QStringLiteral("  %1  %2\n")
                 .arg(QString::fromLatin1(c.name), -12)
                 .arg(QCoreApplication::translate("ulel", c.summary));
-  text += QStringLiteral("\n") + QCoreApplication::translate("ulel", "Run 'ulel <command> --help' for a command's options.") +
+  text += QStringLiteral("\n") +
+          QCoreApplication::translate("ulel", "Run 'ulel <command> --help' for a command's options.") +
           QStringLiteral("\n");
   return text;
 }
@@ -59,8 +62,8 @@ int main(int argc, char** argv) {
   bool draws_plots = false;
   for (int i = 1; i < argc; ++i) draws_plots = draws_plots || QLatin1String(argv[i]) == QLatin1String("--plots");
   if (draws_plots && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  std::unique_ptr<QCoreApplication> app = draws_plots ? std::make_unique<QApplication>(argc, argv)
-                                                      : std::make_unique<QCoreApplication>(argc, argv);
+  std::unique_ptr<QCoreApplication> app =
+      draws_plots ? std::make_unique<QApplication>(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
   QCoreApplication::setApplicationName(QStringLiteral("ulel"));
   QCoreApplication::setApplicationVersion(QStringLiteral("0.1.0"));
   // User-facing text follows the locale (LANG/LC_ALL); translations are embedded at :/i18n.

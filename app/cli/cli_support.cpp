@@ -24,10 +24,9 @@ long long parseInteger(const QString& text, const QString& option) {
 Vec3 parseVec3(const QString& text, const QString& option) {
   const QStringList parts = text.split(QLatin1Char(','));
   if (parts.size() != kJoints)
-    throw UsageError(
-        QStringLiteral("--%1 expects three comma-separated numbers (shoulder,elbow,wrist), got '%2'")
-            .arg(option, text)
-            .toStdString());
+    throw UsageError(QStringLiteral("--%1 expects three comma-separated numbers (shoulder,elbow,wrist), got '%2'")
+                         .arg(option, text)
+                         .toStdString());
   Vec3 v;
   for (int i = 0; i < kJoints; ++i) v[i] = parseDouble(parts[i], option);
   return v;

@@ -40,7 +40,8 @@ std::unique_ptr<observe::InteractionObserver> makeObserver(const std::string& na
     if (encoder_counts_per_rev > 0.0) {
       for (int i = 0; i < kJoints; ++i) {
         // Quantization step at the joint, uniform error sigma = step / sqrt(12).
-        const double step = 2.0 * std::numbers::pi / (encoder_counts_per_rev * device.joints[static_cast<size_t>(i)].transmission_ratio);
+        const double step = 2.0 * std::numbers::pi /
+                            (encoder_counts_per_rev * device.joints[static_cast<size_t>(i)].transmission_ratio);
         c.boundary_layer_rad[i] = 3.0 * step / std::sqrt(12.0);
       }
     }

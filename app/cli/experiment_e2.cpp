@@ -30,16 +30,20 @@ ExperimentOutput runExperimentE2(const QString& plot_dir) {
   ExperimentOutput out;
   QJsonArray rows;
   out.table = QStringLiteral(
-      "E2 — thesis Table 4.1: AITSMC on eq. 4.29, q(0) = [0, 90°, 0], metrics over 10–50 s\n"
-      "%1 %2 %3 %4 %5 %6\n")
+                  "E2 — thesis Table 4.1: AITSMC on eq. 4.29, q(0) = [0, 90°, 0], metrics over 10–50 s\n"
+                  "%1 %2 %3 %4 %5 %6\n")
                   .arg(QStringLiteral("experiment"), -16)
                   .arg(QStringLiteral("joint"), -9)
                   .arg(QStringLiteral("RTE % (ours)"), 13)
                   .arg(QStringLiteral("RTE % (thesis)"), 15)
                   .arg(QStringLiteral("MCV N·m (ours)"), 15)
                   .arg(QStringLiteral("MCV N·m (thesis)"), 17);
-  LineChartSpec error_plot{QStringLiteral("E2: AITSMC tracking error, subject A (eq. 4.29)"), QStringLiteral("t (s)"),
-                           QStringLiteral("q_d − q (°)"), {}, 1000, 420};
+  LineChartSpec error_plot{QStringLiteral("E2: AITSMC tracking error, subject A (eq. 4.29)"),
+                           QStringLiteral("t (s)"),
+                           QStringLiteral("q_d − q (°)"),
+                           {},
+                           1000,
+                           420};
   for (const auto subject : {experiments::E2Subject::None, experiments::E2Subject::A, experiments::E2Subject::B}) {
     experiments::ThesisE2Options options;
     QVector<QPointF> err[kJoints];
@@ -72,7 +76,8 @@ ExperimentOutput runExperimentE2(const QString& plot_dir) {
       for (int i = 0; i < kJoints; ++i) error_plot.series.append({QString::fromLatin1(kJointNames[i]), err[i]});
   }
   out.json["E2"] = rows;
-  if (!plot_dir.isEmpty()) saveLineChart(error_plot, QDir(plot_dir).filePath(QStringLiteral("e2_tracking_error_subject_A.png")));
+  if (!plot_dir.isEmpty())
+    saveLineChart(error_plot, QDir(plot_dir).filePath(QStringLiteral("e2_tracking_error_subject_A.png")));
   return out;
 }
 

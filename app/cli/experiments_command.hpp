@@ -7,8 +7,8 @@
 namespace ulel::app {
 
 struct ExperimentOutput {
-  QString table;      ///< human-readable, ours beside the thesis's
-  QJsonObject json;   ///< keys as the acceptance checks name them
+  QString table;     ///< human-readable, ours beside the thesis's
+  QJsonObject json;  ///< keys as the acceptance checks name them
 };
 
 /// E2, Table 4.1: AITSMC with no subject, subject A and subject B. plot_dir empty: no plots.

@@ -77,9 +77,9 @@ int add(const QStringList& args) {
   if (p.isSet("height")) d.height_m = parseDouble(p.value("height"), "height");
   if (p.isSet("mass")) d.mass_kg = parseDouble(p.value("mass"), "mass");
   if (p.isSet("birth-date")) d.birth_date = p.value("birth-date").toStdString();
-  d.sex = parseChoice(p.value("sex"), "sex",
-                      std::array{database::Sex::Female, database::Sex::Male, database::Sex::Other,
-                                 database::Sex::Unspecified});
+  d.sex = parseChoice(
+      p.value("sex"), "sex",
+      std::array{database::Sex::Female, database::Sex::Male, database::Sex::Other, database::Sex::Unspecified});
   d.affected_side = parseChoice(p.value("side"), "side",
                                 std::array{database::AffectedSide::Left, database::AffectedSide::Right,
                                            database::AffectedSide::Both, database::AffectedSide::None});
@@ -120,7 +120,9 @@ int list(const QStringList& args) {
   } else {
     if (patients.empty()) printOut(QStringLiteral("no patients\n"));
     for (const auto& pt : patients)
-      printOut(QStringLiteral("%1  %2\n").arg(QString::fromStdString(pt.data.identifier), -12).arg(QString::fromStdString(pt.data.name)));
+      printOut(QStringLiteral("%1  %2\n")
+                   .arg(QString::fromStdString(pt.data.identifier), -12)
+                   .arg(QString::fromStdString(pt.data.name)));
   }
   return 0;
 }
@@ -141,7 +143,8 @@ int show(const QStringList& args) {
   } catch (const database::NotFoundError& e) {
     throw UsageError(e.what());
   }
-  printOut(p.isSet("json") ? QString::fromUtf8(QJsonDocument(toJson(pt)).toJson(QJsonDocument::Indented)) : describe(pt));
+  printOut(p.isSet("json") ? QString::fromUtf8(QJsonDocument(toJson(pt)).toJson(QJsonDocument::Indented))
+                           : describe(pt));
   return 0;
 }
 }  // namespace

@@ -78,9 +78,10 @@ int add(const QStringList& args) {
   withCommon(p, "Prescribe a passive flexion/extension protocol. Angles in degrees.");
   p.addOption({"id", "Protocol identifier (unique).", "ID"});
   p.addOption({"name", "Title.", "NAME"});
-  p.addOption({"joint", "A moving joint, repeatable: NAME:MIN_DEG:MAX_DEG:PERIOD_S (NAME shoulder, elbow or wrist).",
-               "SPEC"});
-  p.addOption({"order", "sequential (one joint at a time, in the --joint order) or simultaneous.", "MODE", "sequential"});
+  p.addOption(
+      {"joint", "A moving joint, repeatable: NAME:MIN_DEG:MAX_DEG:PERIOD_S (NAME shoulder, elbow or wrist).", "SPEC"});
+  p.addOption(
+      {"order", "sequential (one joint at a time, in the --joint order) or simultaneous.", "MODE", "sequential"});
   p.addOption({"repetitions", "Cycles per joint per set.", "N", "5"});
   p.addOption({"sets", "Sets.", "N", "1"});
   p.addOption({"rest", "Rest between sets, s.", "S", "0"});
@@ -103,7 +104,8 @@ int add(const QStringList& args) {
     throw UsageError("--order expects sequential or simultaneous");
   for (const QString& spec : p.values("joint")) {
     const QStringList f = spec.split(QLatin1Char(':'));
-    if (f.size() != 4) throw UsageError("--joint expects NAME:MIN_DEG:MAX_DEG:PERIOD_S, got '" + spec.toStdString() + "'");
+    if (f.size() != 4)
+      throw UsageError("--joint expects NAME:MIN_DEG:MAX_DEG:PERIOD_S, got '" + spec.toStdString() + "'");
     const auto joint = protocols::jointFromName(f[0].toStdString());
     if (!joint) throw UsageError("--joint: unknown joint '" + f[0].toStdString() + "' (shoulder, elbow or wrist)");
     protocols::JointMotion m;
@@ -117,7 +119,8 @@ int add(const QStringList& args) {
   pr.repetitions = static_cast<int>(parseInteger(p.value("repetitions"), "repetitions"));
   pr.sets = static_cast<int>(parseInteger(p.value("sets"), "sets"));
   pr.rest_between_sets_s = parseDouble(p.value("rest"), "rest");
-  if (p.isSet("progressive")) pr.progressive = protocols::ProgressiveRange{parseDouble(p.value("progressive"), "progressive"), 3};
+  if (p.isSet("progressive"))
+    pr.progressive = protocols::ProgressiveRange{parseDouble(p.value("progressive"), "progressive"), 3};
   pr.controller = p.value("controller").toStdString();
   pr.observer = p.value("observer").toStdString();
   pr.rest_pose_rad = parseVec3(p.value("rest-pose"), "rest-pose") * kDegToRad;

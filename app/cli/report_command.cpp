@@ -54,9 +54,10 @@ QJsonObject toJson(const database::ProgressReport& r) {
   QJsonObject trend;
   for (int j = 0; j < kJoints; ++j) {
     const auto& t = r.trend[static_cast<size_t>(j)];
-    trend[QString::fromLatin1(kJointNames[j])] = QJsonObject{{"rte_percent", toJson(t.rte_percent)},
-                                                             {"stiffness_Nm_per_rad", toJson(t.stiffness_Nm_per_rad)},
-                                                             {"viscosity_Nms_per_rad", toJson(t.viscosity_Nms_per_rad)}};
+    trend[QString::fromLatin1(kJointNames[j])] =
+        QJsonObject{{"rte_percent", toJson(t.rte_percent)},
+                    {"stiffness_Nm_per_rad", toJson(t.stiffness_Nm_per_rad)},
+                    {"viscosity_Nms_per_rad", toJson(t.viscosity_Nms_per_rad)}};
   }
   return QJsonObject{{"patient", app::toJson(r.patient)}, {"sessions", sessions}, {"trend", trend}};
 }

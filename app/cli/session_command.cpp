@@ -52,11 +52,13 @@ QString report(std::int64_t id, const session::SessionSummary& s, const database
     };
     t += QStringLiteral("%1 %2 %3 %4 %5 %6 %7\n")
              .arg(QString::fromLatin1(kJointNames[j]), -9)
-             .arg(num(r.rte_percent, 8, 3), num(r.mcv_Nm, 9, 2), num(r.tau_h_rms_Nm, 11, 3), num(r.tau_h_peak_Nm, 12, 3),
-                  num(r.stiffness_Nm_per_rad, 10, 3), num(r.viscosity_Nms_per_rad, 12, 4));
+             .arg(num(r.rte_percent, 8, 3), num(r.mcv_Nm, 9, 2), num(r.tau_h_rms_Nm, 11, 3),
+                  num(r.tau_h_peak_Nm, 12, 3), num(r.stiffness_Nm_per_rad, 10, 3), num(r.viscosity_Nms_per_rad, 12, 4));
   }
   const auto& tm = s.timing;
-  t += QStringLiteral("timing: %1 cycles, %2 overruns, wake-up latency p50/p99/p99.9/max %3/%4/%5/%6 µs, compute p50/max %7/%8 µs%9\n")
+  t += QStringLiteral(
+           "timing: %1 cycles, %2 overruns, wake-up latency p50/p99/p99.9/max %3/%4/%5/%6 µs, compute p50/max %7/%8 "
+           "µs%9\n")
            .arg(tm.cycles)
            .arg(tm.overruns)
            .arg(tm.latency_p50_us, 0, 'f', 0)
@@ -65,7 +67,8 @@ QString report(std::int64_t id, const session::SessionSummary& s, const database
            .arg(tm.latency_max_us, 0, 'f', 0)
            .arg(tm.compute_p50_us, 0, 'f', 1)
            .arg(tm.compute_max_us, 0, 'f', 1)
-           .arg(tm.dropped_samples ? QStringLiteral(", %1 telemetry samples dropped").arg(tm.dropped_samples) : QString());
+           .arg(tm.dropped_samples ? QStringLiteral(", %1 telemetry samples dropped").arg(tm.dropped_samples)
+                                   : QString());
   return t;
 }
 
@@ -112,7 +115,8 @@ int run(const QStringList& args) {
   protocols::Prescription prescription;
   try {
     patient = database::PatientRepository(*db).getByIdentifier(p.value("patient").toStdString());
-    prescription = protocols::parseProtocol(database::ProtocolStore(*db).get(p.value("protocol").toStdString()).document_json);
+    prescription =
+        protocols::parseProtocol(database::ProtocolStore(*db).get(p.value("protocol").toStdString()).document_json);
   } catch (const database::NotFoundError& e) {
     throw UsageError(e.what());
   }
@@ -142,7 +146,8 @@ int run(const QStringList& args) {
                              for (int j = 0; j < kJoints; ++j) {
                                const auto fit = acc.fit(j);
                                if (fit.valid && prescription.joints[static_cast<size_t>(j)])
-                                 sessions.setPassiveProperties(session_id, j, fit.stiffness_Nmprad, fit.viscosity_Nmsprad);
+                                 sessions.setPassiveProperties(session_id, j, fit.stiffness_Nmprad,
+                                                               fit.viscosity_Nmsprad);
                              }
                            });
   session::Recorder recorder(engine, tap);

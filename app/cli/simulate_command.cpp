@@ -54,7 +54,9 @@ int runSimulateCommand(const QStringList& args) {
   p.addHelpOption();
   p.addOption({"duration", "Simulated duration, s.", "S", "60"});
   p.addOption({"trajectory", "Reference: thesis-4.29 (eq. 4.29, from q(0) = [0, 90°, 0]).", "NAME", "thesis-4.29"});
-  p.addOption({"controller", "Controller: aitsmc (thesis ch. 4), adaptive, adaptive-noest (ch. 3) or pd (PD + gravity).", "NAME", "pd"});
+  p.addOption({"controller",
+               "Controller: aitsmc (thesis ch. 4), adaptive, adaptive-noest (ch. 3) or pd (PD + gravity).", "NAME",
+               "pd"});
   p.addOption({"subject", "Simulated arm: none, A (1.71 m, 74 kg), B (1.69 m, 70 kg) or H,M (m, kg).", "S", "none"});
   p.addOption({"seed", "Random seed of the plant (noise, parameter perturbation).", "N", "1"});
   p.addOption({"snr-db", "Additive white noise on the measured positions at this SNR, dB (default: none).", "DB"});
@@ -62,8 +64,8 @@ int runSimulateCommand(const QStringList& args) {
   p.addOption({"metrics-from", "Start of the metrics window, s.", "T0", "10"});
   p.addOption({"metrics-to", "End of the metrics window, s (default: the end).", "T1"});
   p.addOption({"observer", "Interaction-torque observer: smo, ekf, momentum or none.", "NAME", "none"});
-  p.addOption({"external", "External torque on the joints: thesis-5.18 (eq. 5.18, from t = 5 s) or none.", "NAME",
-               "none"});
+  p.addOption(
+      {"external", "External torque on the joints: thesis-5.18 (eq. 5.18, from t = 5 s) or none.", "NAME", "none"});
   p.addOption({"observer-velocity", "Feed the observer's velocity estimate to the controller."});
   p.addOption({"config", "Device configuration file (JSON).", "FILE"});
   p.addOption({"json", "Print JSON instead of a table."});
@@ -138,12 +140,13 @@ int runSimulateCommand(const QStringList& args) {
     }
     printOut(QString::fromUtf8(QJsonDocument(out).toJson(QJsonDocument::Indented)));
   } else {
-    printOut(formatTable(r, QStringLiteral("Simulated %1 s of %2 with controller %3, subject %4; metrics over %5–%6 s.")
-                                .arg(duration)
-                                .arg(p.value("trajectory"), QString::fromLatin1(controller->name()), p.value("subject"))
-                                .arg(opt.metrics_from_s)
-                                .arg(opt.metrics_to_s),
-                        observer != nullptr));
+    printOut(formatTable(r,
+                         QStringLiteral("Simulated %1 s of %2 with controller %3, subject %4; metrics over %5–%6 s.")
+                             .arg(duration)
+                             .arg(p.value("trajectory"), QString::fromLatin1(controller->name()), p.value("subject"))
+                             .arg(opt.metrics_from_s)
+                             .arg(opt.metrics_to_s),
+                         observer != nullptr));
   }
   return 0;
 }

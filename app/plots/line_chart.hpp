@@ -1,9 +1,9 @@
 #pragma once
 // Renders line charts to PNG with Qt Charts, offscreen (needs a QApplication;
 // `ulel` creates one with the offscreen platform when a command draws plots).
+#include <QPointF>
 #include <QString>
 #include <QVector>
-#include <QPointF>
 
 namespace ulel::app {
 

@@ -25,7 +25,8 @@ class PassiveResistanceTap final : public session::SessionSink {
   /// arm_chi: the expected arm's base parameters (nullopt: no weight correction).
   /// on_finish(fits) is called after the inner sink's finish().
   PassiveResistanceTap(session::SessionSink& inner, const model::Geometry& geometry, std::optional<Chi> arm_chi,
-                       const Vec3& q0_rad, std::function<void(const identify::PassiveResistanceAccumulator&)> on_finish);
+                       const Vec3& q0_rad,
+                       std::function<void(const identify::PassiveResistanceAccumulator&)> on_finish);
 
   void writeSamples(const session::TelemetrySample* samples, std::size_t count) override;
   void writeEvent(const session::SessionEvent& event) override { inner_.writeEvent(event); }

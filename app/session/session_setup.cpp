@@ -48,8 +48,8 @@ SessionSetup buildSimulatedSession(const database::Patient& patient, const proto
   const protocols::PatientRange range = patientRange(patient);
   const auto issues = protocols::validate(prescription, options.device, range);
   if (!issues.empty()) {
-    std::string msg = "protocol \"" + prescription.id + "\" is not acceptable for patient " +
-                      patient.data.identifier + ":";
+    std::string msg =
+        "protocol \"" + prescription.id + "\" is not acceptable for patient " + patient.data.identifier + ":";
     for (const auto& i : issues) msg += "\n  " + i.message;
     throw UsageError(msg);
   }
@@ -70,7 +70,8 @@ SessionSetup buildSimulatedSession(const database::Patient& patient, const proto
   if (options.spasticity_gain_Nmsprad != 0.0) {
     if (!(options.spasticity_gain_Nmsprad > 0.0) || !std::isfinite(options.spasticity_gain_Nmsprad))
       throw UsageError("--spasticity must be a positive gain in N·m·s/rad");
-    if (!s.simulated_arm) throw UsageError("--spasticity needs a simulated arm (--subject, or the patient's height and mass)");
+    if (!s.simulated_arm)
+      throw UsageError("--spasticity needs a simulated arm (--subject, or the patient's height and mass)");
     s.simulated_arm->reflex_gain_Nmsprad = Vec3::Constant(options.spasticity_gain_Nmsprad);
   }
   if (expected) s.expected_arm_chi = sim::armBaseParameters(options.device.geometry, *expected);
@@ -110,7 +111,8 @@ SessionSetup buildSimulatedSession(const database::Patient& patient, const proto
   s.plan = session::SessionPlan::fromProtocol(*s.trajectory);
   for (size_t j = 0; j < kJoints; ++j) {
     const auto& m = prescription.joints[j];
-    s.fit_reference_rad[static_cast<int>(j)] = m ? 0.5 * (m->min_rad + m->max_rad) : prescription.rest_pose_rad[static_cast<int>(j)];
+    s.fit_reference_rad[static_cast<int>(j)] =
+        m ? 0.5 * (m->min_rad + m->max_rad) : prescription.rest_pose_rad[static_cast<int>(j)];
   }
   return s;
 }

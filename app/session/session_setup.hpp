@@ -26,7 +26,7 @@ struct SessionOptions {
   /// The simulated arm. nullopt: use the patient's height and mass if both are known.
   std::optional<std::string> subject;
   double spasticity_gain_Nmsprad = 0.0;  ///< stretch-reflex gain of the simulated arm (all joints)
-  std::optional<Vec3> start_pose_rad;     ///< where the simulated arm starts; default: the rest pose
+  std::optional<Vec3> start_pose_rad;    ///< where the simulated arm starts; default: the rest pose
   std::uint64_t seed = 1;
 };
 

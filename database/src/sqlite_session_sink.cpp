@@ -1,8 +1,8 @@
 #include "ulel/database/sqlite_session_sink.hpp"
 
 #include <cmath>
-#include <optional>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include "enum_text.hpp"

@@ -59,7 +59,8 @@ model::DeviceConfig parseDeviceConfig(const std::string& text) {
     throw DeviceConfigError(std::string("malformed JSON: ") + e.what());
   }
   if (!doc.is_object()) throw DeviceConfigError("the device configuration must be a JSON object");
-  rejectUnknown(doc, {"format", "version", "geometry", "chi", "joints", "nominal_model_includes_reflected_inertia"}, "");
+  rejectUnknown(doc, {"format", "version", "geometry", "chi", "joints", "nominal_model_includes_reflected_inertia"},
+                "");
   if (!doc.contains("format") || doc.at("format") != kFormat)
     throw DeviceConfigError(std::string("field 'format' must be \"") + kFormat + "\"");
   if (!doc.contains("version") || !doc.at("version").is_number_integer())
@@ -96,7 +97,8 @@ model::DeviceConfig parseDeviceConfig(const std::string& text) {
       throw DeviceConfigError("field 'joints' must be an array of exactly 3 objects (shoulder, elbow, wrist)");
     for (size_t j = 0; j < kJoints; ++j) {
       const std::string where = "joints[" + std::to_string(j) + "].";
-      if (!joints[j].is_object()) throw DeviceConfigError("field '" + where.substr(0, where.size() - 1) + "' must be an object");
+      if (!joints[j].is_object())
+        throw DeviceConfigError("field '" + where.substr(0, where.size() - 1) + "' must be an object");
       std::set<std::string> known;
       for (const auto& f : kJointFields) {
         known.insert(f.name);
@@ -107,7 +109,8 @@ model::DeviceConfig parseDeviceConfig(const std::string& text) {
   }
   if (doc.contains("nominal_model_includes_reflected_inertia")) {
     const json& b = doc.at("nominal_model_includes_reflected_inertia");
-    if (!b.is_boolean()) throw DeviceConfigError("field 'nominal_model_includes_reflected_inertia' must be true or false");
+    if (!b.is_boolean())
+      throw DeviceConfigError("field 'nominal_model_includes_reflected_inertia' must be true or false");
     c.nominal_model_includes_reflected_inertia = b.get<bool>();
   }
   if (auto problem = model::validate(c)) throw DeviceConfigError("invalid device configuration: " + *problem);

@@ -12,8 +12,8 @@
 #include "run_ulel.hpp"
 
 namespace {
-using ulel::test::runUlel;
 using nlohmann::json;
+using ulel::test::runUlel;
 
 class CliStorage : public ::testing::Test {
  protected:

@@ -9,7 +9,7 @@ Transform dhTransform(double alpha_rad, double d_m, double theta_rad, double r_m
   const double ca = std::cos(alpha_rad), sa = std::sin(alpha_rad);
   const double ct = std::cos(theta_rad), st = std::sin(theta_rad);
   Transform T;
-  T << ct, -st, 0.0, d_m,           //
+  T << ct, -st, 0.0, d_m,                //
       ca * st, ca * ct, -sa, -r_m * sa,  //
       sa * st, sa * ct, ca, r_m * ca,    //
       0.0, 0.0, 0.0, 1.0;

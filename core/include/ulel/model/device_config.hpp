@@ -13,14 +13,14 @@ namespace ulel::model {
 
 /// Per-joint device data (thesis Tables 2.1 and 2.2).
 struct JointSpec {
-  double q_min_rad = 0.0;               ///< limit switch, low side
-  double q_max_rad = 0.0;               ///< limit switch, high side
-  double transmission_ratio = 1.0;      ///< N_i
-  double nominal_speed_radps = 0.0;     ///< nominal joint speed
-  double nominal_torque_Nm = 0.0;       ///< nominal (continuous) joint torque
-  double peak_torque_Nm = 0.0;          ///< actuator saturation
-  double motor_inertia_kgm2 = 0.0;      ///< rotor inertia J_m (motor side)
-  double torque_constant_NmpA = 0.0;    ///< K_c (drive setting, not published)
+  double q_min_rad = 0.0;             ///< limit switch, low side
+  double q_max_rad = 0.0;             ///< limit switch, high side
+  double transmission_ratio = 1.0;    ///< N_i
+  double nominal_speed_radps = 0.0;   ///< nominal joint speed
+  double nominal_torque_Nm = 0.0;     ///< nominal (continuous) joint torque
+  double peak_torque_Nm = 0.0;        ///< actuator saturation
+  double motor_inertia_kgm2 = 0.0;    ///< rotor inertia J_m (motor side)
+  double torque_constant_NmpA = 0.0;  ///< K_c (drive setting, not published)
   /// Reflected motor inertia at the joint, Ia = J_m N^2.
   [[nodiscard]] double reflectedInertia() const noexcept {
     return motor_inertia_kgm2 * transmission_ratio * transmission_ratio;
@@ -29,7 +29,7 @@ struct JointSpec {
 
 struct DeviceConfig {
   Geometry geometry{};
-  Chi chi = Chi::Zero();                  ///< base parameters (eq. 2.24 order)
+  Chi chi = Chi::Zero();  ///< base parameters (eq. 2.24 order)
   std::array<JointSpec, kJoints> joints{};
   /// Whether a controller's nominal model adds Ia to the diagonal of M
   /// (model card, "Reflected motor inertia"). Default false: chi_nom alone.
