@@ -4,39 +4,69 @@
 <context>
     <name>ulel</name>
     <message>
-        <location filename="../app/main.cpp" line="21"/>
+        <location filename="../app/main.cpp" line="23"/>
         <source>Evaluate the dynamic model (tau, M, C, G) at one state, as JSON.</source>
-        <translation type="unfinished"></translation>
+        <translation>Evaluate the dynamic model (tau, M, C, G) at one state, as JSON.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="24"/>
+        <location filename="../app/main.cpp" line="26"/>
         <source>Run the simulated plant closed-loop in lockstep and print tracking figures.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../app/main.cpp" line="29"/>
-        <source>Usage: ulel &lt;command&gt; [options]</source>
-        <translation type="unfinished"></translation>
+        <translation>Run the simulated plant closed-loop in lockstep and print tracking figures.</translation>
     </message>
     <message>
         <location filename="../app/main.cpp" line="30"/>
+        <source>Reproduce the thesis&apos;s experiments in simulation, beside the thesis&apos;s numbers.</source>
+        <translation>Reproduce the thesis&apos;s experiments in simulation, beside the thesis&apos;s numbers.</translation>
+    </message>
+    <message>
+        <location filename="../app/main.cpp" line="32"/>
+        <source>Add, list and show patients.</source>
+        <translation>Add, list and show patients.</translation>
+    </message>
+    <message>
+        <location filename="../app/main.cpp" line="33"/>
+        <source>Prescribe, import, export, list and show exercise protocols.</source>
+        <translation>Prescribe, import, export, list and show exercise protocols.</translation>
+    </message>
+    <message>
+        <location filename="../app/main.cpp" line="35"/>
+        <source>Run a therapy session and record it.</source>
+        <translation>Run a therapy session and record it.</translation>
+    </message>
+    <message>
+        <location filename="../app/main.cpp" line="37"/>
+        <source>Print a patient&apos;s progress report.</source>
+        <translation>Print a patient&apos;s progress report.</translation>
+    </message>
+    <message>
+        <location filename="../app/main.cpp" line="39"/>
+        <source>Demo patient and protocol, one real-time simulated session, and the report.</source>
+        <translation>Demo patient and protocol, one real-time simulated session, and the report.</translation>
+    </message>
+    <message>
+        <location filename="../app/main.cpp" line="44"/>
+        <source>Usage: ulel &lt;command&gt; [options]</source>
+        <translation>Usage: ulel &lt;command&gt; [options]</translation>
+    </message>
+    <message>
+        <location filename="../app/main.cpp" line="45"/>
         <source>The ULEL upper-limb exoskeleton therapy station.</source>
-        <translation type="unfinished"></translation>
+        <translation>The ULEL upper-limb exoskeleton therapy station.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="31"/>
+        <location filename="../app/main.cpp" line="46"/>
         <source>Commands:</source>
-        <translation type="unfinished"></translation>
+        <translation>Commands:</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="36"/>
+        <location filename="../app/main.cpp" line="52"/>
         <source>Run &apos;ulel &lt;command&gt; --help&apos; for a command&apos;s options.</source>
-        <translation type="unfinished"></translation>
+        <translation>Run &apos;ulel &lt;command&gt; --help&apos; for a command&apos;s options.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="71"/>
+        <location filename="../app/main.cpp" line="93"/>
         <source>ulel: unknown command &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>ulel: unknown command &apos;%1&apos;</translation>
     </message>
 </context>
 </TS>

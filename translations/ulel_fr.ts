@@ -4,39 +4,69 @@
 <context>
     <name>ulel</name>
     <message>
-        <location filename="../app/main.cpp" line="21"/>
+        <location filename="../app/main.cpp" line="23"/>
         <source>Evaluate the dynamic model (tau, M, C, G) at one state, as JSON.</source>
-        <translation type="unfinished"></translation>
+        <translation>Évaluer le modèle dynamique (tau, M, C, G) en un état, en JSON.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="24"/>
+        <location filename="../app/main.cpp" line="26"/>
         <source>Run the simulated plant closed-loop in lockstep and print tracking figures.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../app/main.cpp" line="29"/>
-        <source>Usage: ulel &lt;command&gt; [options]</source>
-        <translation type="unfinished"></translation>
+        <translation>Simuler le système en boucle fermée, pas à pas, et afficher les indicateurs de suivi.</translation>
     </message>
     <message>
         <location filename="../app/main.cpp" line="30"/>
+        <source>Reproduce the thesis&apos;s experiments in simulation, beside the thesis&apos;s numbers.</source>
+        <translation>Reproduire en simulation les expériences de la thèse, à côté de ses résultats.</translation>
+    </message>
+    <message>
+        <location filename="../app/main.cpp" line="32"/>
+        <source>Add, list and show patients.</source>
+        <translation>Ajouter, lister et afficher les patients.</translation>
+    </message>
+    <message>
+        <location filename="../app/main.cpp" line="33"/>
+        <source>Prescribe, import, export, list and show exercise protocols.</source>
+        <translation>Prescrire, importer, exporter, lister et afficher les protocoles d&apos;exercice.</translation>
+    </message>
+    <message>
+        <location filename="../app/main.cpp" line="35"/>
+        <source>Run a therapy session and record it.</source>
+        <translation>Mener une séance de rééducation et l&apos;enregistrer.</translation>
+    </message>
+    <message>
+        <location filename="../app/main.cpp" line="37"/>
+        <source>Print a patient&apos;s progress report.</source>
+        <translation>Afficher le bilan de progression d&apos;un patient.</translation>
+    </message>
+    <message>
+        <location filename="../app/main.cpp" line="39"/>
+        <source>Demo patient and protocol, one real-time simulated session, and the report.</source>
+        <translation>Patient et protocole de démonstration, une séance simulée en temps réel, et le bilan.</translation>
+    </message>
+    <message>
+        <location filename="../app/main.cpp" line="44"/>
+        <source>Usage: ulel &lt;command&gt; [options]</source>
+        <translation>Utilisation : ulel &lt;commande&gt; [options]</translation>
+    </message>
+    <message>
+        <location filename="../app/main.cpp" line="45"/>
         <source>The ULEL upper-limb exoskeleton therapy station.</source>
-        <translation type="unfinished"></translation>
+        <translation>Poste de rééducation avec l&apos;exosquelette de membre supérieur ULEL.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="31"/>
+        <location filename="../app/main.cpp" line="46"/>
         <source>Commands:</source>
-        <translation type="unfinished"></translation>
+        <translation>Commandes :</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="36"/>
+        <location filename="../app/main.cpp" line="52"/>
         <source>Run &apos;ulel &lt;command&gt; --help&apos; for a command&apos;s options.</source>
-        <translation type="unfinished"></translation>
+        <translation>« ulel &lt;commande&gt; --help » donne les options d&apos;une commande.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="71"/>
+        <location filename="../app/main.cpp" line="93"/>
         <source>ulel: unknown command &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>ulel : commande inconnue « %1 »</translation>
     </message>
 </context>
 </TS>

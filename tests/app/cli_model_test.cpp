@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "run_ulel.hpp"
 #include "ulel/model/device_config.hpp"
@@ -61,4 +62,21 @@ TEST(CliTopLevel, UnknownCommandFailsAndHelpListsCommands) {
   for (const char* cmd : {"model", "simulate"}) EXPECT_NE(help.out.find(cmd), std::string::npos) << cmd;
 }
 
+}  // namespace
+
+namespace {
+TEST(CliTopLevel, HelpFollowsTheLocaleThroughTheEmbeddedTranslations) {
+  const char* old = std::getenv("LC_ALL");
+  const std::string saved = old ? old : "";
+  setenv("LC_ALL", "fr_FR.UTF-8", 1);
+  const auto fr = ulel::test::runUlel({"--help"});
+  setenv("LC_ALL", "C", 1);
+  const auto en = ulel::test::runUlel({"--help"});
+  if (old)
+    setenv("LC_ALL", saved.c_str(), 1);
+  else
+    unsetenv("LC_ALL");
+  EXPECT_NE(fr.out.find("Commandes :"), std::string::npos) << fr.out;
+  EXPECT_NE(en.out.find("Commands:"), std::string::npos) << en.out;
+}
 }  // namespace
