@@ -86,7 +86,8 @@ int run(const QStringList& args) {
   p.addOption({"spasticity", "Spastic stretch-reflex gain of the simulated arm, N·m·s/rad (above 0.3 rad/s).", "GAIN"});
   p.addOption({"start-pose", "Where the simulated arm starts, degrees (default: the protocol's rest pose).", "A,B,C"});
   p.addOption({"realtime", "Wall-clock 1 kHz (SCHED_FIFO and mlockall where permitted)."});
-  p.addOption({"lossless", "Store the time series at 1 kHz in float64 (default: 100 Hz, float32)."});
+  p.addOption({"lossless", "Store every 1 kHz sample (default: every 10th, 100 Hz)."});
+  p.addOption({"float64", "Store samples as float64, bit-exact (default float32: ~1e-7 relative, finer than the encoders)."});
   p.addOption({"seed", "Seed of the simulated plant.", "N", "1"});
   p.addOption({"config", "Device configuration file (JSON).", "FILE"});
   p.addOption({"json", "Print the session's results as JSON."});
@@ -135,10 +136,8 @@ int run(const QStringList& args) {
   ns.device_config_json = hardware::serializeDeviceConfig(opt.device);
   ns.controller = prescription.controller;
   ns.observer = prescription.observer == "none" ? std::string() : prescription.observer;
-  if (p.isSet("lossless")) {
-    ns.stored_rate_hz = 1000.0;
-    ns.encoding = database::SampleEncoding::Float64;
-  }
+  if (p.isSet("lossless")) ns.stored_rate_hz = 1000.0;
+  if (p.isSet("float64")) ns.encoding = database::SampleEncoding::Float64;
   const std::int64_t session_id = sessions.create(ns);
   database::SqliteSessionSink sink(*db, session_id);
   PassiveResistanceTap tap(sink, opt.device.geometry, setup.expected_arm_chi, setup.fit_reference_rad,
