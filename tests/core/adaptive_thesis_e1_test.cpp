@@ -1,4 +1,5 @@
-// Experiment E1 (Table 3.1) on the simulated plant.
+// Experiment E1 (Table 3.1) on the simulated plant: subject A strapped, 40 dB SNR
+// position noise, thesis gains; prints our table beside the thesis's.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -19,4 +20,12 @@ TEST(SlowAdaptiveThesisE1, EstimatorBetterThanWithoutOnEveryJoint) {
   row("thesis without", r.thesis_without_estimator);
   row("thesis with", r.thesis_with_estimator);
   EXPECT_TRUE(r.estimator_better_on_every_joint);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_LT(r.with_estimator.rte_percent[j], r.without_estimator.rte_percent[j]) << j;
+    // Thesis: without the estimator the torques are "higher and oscillating".
+    EXPECT_LT(r.with_estimator.max_tau_Nm[j], r.without_estimator.max_tau_Nm[j]) << j;
+  }
+  // The run really moved each joint through its E1 amplitude.
+  EXPECT_EQ(r.with_estimator.cycles, r.without_estimator.cycles);
+  EXPECT_GT(r.with_estimator.cycles, 30000);
 }

@@ -58,12 +58,13 @@ TEST(SlowIdentificationPlant, FortyDbNoiseOnlineAndLsNearTheirNoiseFloor) {
   // 40 dB SNR position noise: the filtered signals themselves disagree with the
   // true model by relative_torque_error_true_chi (the floor). Both methods must
   // fit the data at least as well as the true parameters do, and the identified
-  // model must stay within 10 % of the true torque on noise-free states.
+  // model must stay within 5 % of the true torque on noise-free states
+  // (observed ~3 %, set mostly by the SVF-filtered noise in ddq_f).
   for (auto m : {IdentificationMethod::Online, IdentificationMethod::LeastSquares}) {
     const auto r = run(m, 40.0);
     print(m == IdentificationMethod::Online ? "online, 40 dB" : "ls, 40 dB", r);
     EXPECT_LT(r.relative_torque_error, r.relative_torque_error_true_chi);
-    EXPECT_LT(r.relative_model_error, 0.10);
+    EXPECT_LT(r.relative_model_error, 0.05);
     EXPECT_LT(r.rel_error[1], 0.05);  // MX1R: shoulder gravity, the largest torque
     if (m == IdentificationMethod::LeastSquares) {
       for (size_t j = 0; j < 3; ++j) {  // ramps (eq. 2.26)

@@ -5,9 +5,10 @@
 // Both methods drive the plant along a FourierExcitation (all joints at once)
 // under PD + gravity compensation with the CAD model, 40 dB SNR position noise
 // by default. The acceleration is never read from the plant: W and tau are formed
-// from the measured position and the commanded torque through the same
-// identify::StateVariableFilter. The reflected rotor inertia Ia (catalogue value,
-// not in chi) is treated as known: tau_id = tau_f - diag(Ia) ddq_f.
+// from the measured position and the commanded torque by identify::FilteredRegressor
+// (third-order SVF, 2.5 Hz; the PD's velocity is a 15 Hz SVF rate, see
+// pd_velocity_filter_hz). The reflected rotor inertia Ia (catalogue value, not in
+// chi) is treated as known: tau_id = tau_f - diag(Ia) ddq_f.
 //  * "online": identify::OnlineEstimator (eq. 3.3, 19 parameters, chi(0) = 0).
 //  * "ls": §2.6 - friction first, from constant-velocity sweeps of one joint at a
 //    time (tau - G_cad = Fc sign(dq) + Fv dq, means over the cruise part of each
@@ -44,7 +45,7 @@ struct IdentificationOptions {
   double duration_s = 120.0;          ///< exciting run
   double evaluation_window_s = 20.0;  ///< figures over the last part of the exciting run
   double excitation_period_s = 10.0;
-  double filter_cutoff_hz = 4.0;  ///< SVF for ddq and tau
+  double filter_cutoff_hz = 2.5;  ///< SVF for ddq and tau
   /// The PD's velocity: rate of a second-order SVF of the measured position at this
   /// cutoff (40 dB position noise makes a first-order-filtered difference far too noisy).
   double pd_velocity_filter_hz = 15.0;
