@@ -11,5 +11,8 @@ int runSimulateCommand(const QStringList& args);
 int runExperimentsCommand(const QStringList& args);
 int runPatientCommand(const QStringList& args);
 int runProtocolCommand(const QStringList& args);
+int runSessionCommand(const QStringList& args);
+int runReportCommand(const QStringList& args);
+int runDemoCommand(const QStringList& args);
 
 }  // namespace ulel::app

@@ -9,6 +9,7 @@
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/database_option.hpp"
+#include "cli/patient_json.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/patients.hpp"
 
@@ -28,28 +29,6 @@ Enum parseChoice(const QString& text, const char* option, const std::array<Enum,
   throw UsageError(QStringLiteral("--%1 expects one of %2, got '%3'")
                        .arg(QString::fromLatin1(option), valid.join(QStringLiteral(", ")), text)
                        .toStdString());
-}
-
-QJsonObject toJson(const database::Patient& p) {
-  const auto& d = p.data;
-  QJsonObject o;
-  o["id"] = QString::fromStdString(d.identifier);
-  o["name"] = QString::fromStdString(d.name);
-  o["birth_date"] = d.birth_date ? QJsonValue(QString::fromStdString(*d.birth_date)) : QJsonValue();
-  o["sex"] = QString::fromLatin1(database::toText(d.sex));
-  o["height_m"] = d.height_m ? QJsonValue(*d.height_m) : QJsonValue();
-  o["mass_kg"] = d.mass_kg ? QJsonValue(*d.mass_kg) : QJsonValue();
-  o["affected_side"] = QString::fromLatin1(database::toText(d.affected_side));
-  QJsonObject ranges;
-  for (int j = 0; j < kJoints; ++j) {
-    const auto& r = d.prescribed_range[static_cast<size_t>(j)];
-    ranges[QString::fromLatin1(kJointNames[j])] =
-        r ? QJsonValue(QJsonObject{{"min_rad", r->min_rad}, {"max_rad", r->max_rad}}) : QJsonValue();
-  }
-  o["prescribed_range"] = ranges;
-  o["notes"] = QString::fromStdString(d.notes);
-  o["created_at"] = QString::fromStdString(p.created_at);
-  return o;
 }
 
 QString describe(const database::Patient& p) {
@@ -98,9 +77,9 @@ int add(const QStringList& args) {
   if (p.isSet("height")) d.height_m = parseDouble(p.value("height"), "height");
   if (p.isSet("mass")) d.mass_kg = parseDouble(p.value("mass"), "mass");
   if (p.isSet("birth-date")) d.birth_date = p.value("birth-date").toStdString();
-  d.sex = parseChoice(p.value("sex"), "sex",
-                      std::array{database::Sex::Female, database::Sex::Male, database::Sex::Other,
-                                 database::Sex::Unspecified});
+  d.sex = parseChoice(
+      p.value("sex"), "sex",
+      std::array{database::Sex::Female, database::Sex::Male, database::Sex::Other, database::Sex::Unspecified});
   d.affected_side = parseChoice(p.value("side"), "side",
                                 std::array{database::AffectedSide::Left, database::AffectedSide::Right,
                                            database::AffectedSide::Both, database::AffectedSide::None});
@@ -141,7 +120,9 @@ int list(const QStringList& args) {
   } else {
     if (patients.empty()) printOut(QStringLiteral("no patients\n"));
     for (const auto& pt : patients)
-      printOut(QStringLiteral("%1  %2\n").arg(QString::fromStdString(pt.data.identifier), -12).arg(QString::fromStdString(pt.data.name)));
+      printOut(QStringLiteral("%1  %2\n")
+                   .arg(QString::fromStdString(pt.data.identifier), -12)
+                   .arg(QString::fromStdString(pt.data.name)));
   }
   return 0;
 }
@@ -162,7 +143,8 @@ int show(const QStringList& args) {
   } catch (const database::NotFoundError& e) {
     throw UsageError(e.what());
   }
-  printOut(p.isSet("json") ? QString::fromUtf8(QJsonDocument(toJson(pt)).toJson(QJsonDocument::Indented)) : describe(pt));
+  printOut(p.isSet("json") ? QString::fromUtf8(QJsonDocument(toJson(pt)).toJson(QJsonDocument::Indented))
+                           : describe(pt));
   return 0;
 }
 }  // namespace
