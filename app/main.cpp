@@ -29,6 +29,10 @@ constexpr std::array kSubcommands{
         "experiments",
         QT_TRANSLATE_NOOP("ulel", "Reproduce the thesis's experiments in simulation, beside the thesis's numbers."),
         &ulel::app::runExperimentsCommand},
+    Subcommand{
+        "identify",
+        QT_TRANSLATE_NOOP("ulel", "Identify the dynamic parameters on the simulated plant (online or least squares)."),
+        &ulel::app::runIdentifyCommand},
     Subcommand{"patient", QT_TRANSLATE_NOOP("ulel", "Add, list and show patients."), &ulel::app::runPatientCommand},
     Subcommand{"protocol", QT_TRANSLATE_NOOP("ulel", "Prescribe, import, export, list and show exercise protocols."),
                &ulel::app::runProtocolCommand},

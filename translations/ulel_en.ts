@@ -6,65 +6,70 @@
     <message>
         <location filename="../app/main.cpp" line="23"/>
         <source>Evaluate the dynamic model (tau, M, C, G) at one state, as JSON.</source>
-        <translation>Evaluate the dynamic model (tau, M, C, G) at one state, as JSON.</translation>
+        <translation>Evaluate the dynamic model (tau, M, C, G) at one state, as JSON.&lt;/source&gt;
+        &lt;translation&gt;Evaluate the dynamic model (tau, M, C, G) at one state, as JSON.&lt;/translation&gt;
+    &lt;/message&gt;
+    &lt;message&gt;
+        &lt;location filename="../app/main.cpp" line="26"/&gt;
+        &lt;source&gt;Run the simulated plant closed-loop in lockstep and print tracking figures.&lt;/source&gt;
+        &lt;translation&gt;Run the simulated plant closed-loop in lockstep and print tracking figures.&lt;/translation&gt;
+    &lt;/message&gt;
+    &lt;message&gt;
+        &lt;location filename="../app/main.cpp" line="30"/&gt;
+        &lt;source&gt;Reproduce the thesis&apos;s experiments in simulation, beside the thesis&apos;s numbers.&lt;/source&gt;
+        &lt;translation&gt;Reproduce the thesis&apos;s experiments in simulation, beside the thesis&apos;s numbers.&lt;/translation&gt;
+    &lt;/message&gt;
+    &lt;message&gt;
+        &lt;location filename="../app/main.cpp" line="34"/&gt;
+        &lt;source&gt;Identify the dynamic parameters on the simulated plant (online or least squares).</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="26"/>
-        <source>Run the simulated plant closed-loop in lockstep and print tracking figures.</source>
-        <translation>Run the simulated plant closed-loop in lockstep and print tracking figures.</translation>
-    </message>
-    <message>
-        <location filename="../app/main.cpp" line="30"/>
-        <source>Reproduce the thesis&apos;s experiments in simulation, beside the thesis&apos;s numbers.</source>
-        <translation>Reproduce the thesis&apos;s experiments in simulation, beside the thesis&apos;s numbers.</translation>
-    </message>
-    <message>
-        <location filename="../app/main.cpp" line="32"/>
+        <location filename="../app/main.cpp" line="36"/>
         <source>Add, list and show patients.</source>
         <translation>Add, list and show patients.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="33"/>
+        <location filename="../app/main.cpp" line="37"/>
         <source>Prescribe, import, export, list and show exercise protocols.</source>
         <translation>Prescribe, import, export, list and show exercise protocols.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="35"/>
+        <location filename="../app/main.cpp" line="39"/>
         <source>Run a therapy session and record it.</source>
         <translation>Run a therapy session and record it.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="37"/>
+        <location filename="../app/main.cpp" line="41"/>
         <source>Print a patient&apos;s progress report.</source>
         <translation>Print a patient&apos;s progress report.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="39"/>
+        <location filename="../app/main.cpp" line="43"/>
         <source>Demo patient and protocol, one real-time simulated session, and the report.</source>
         <translation>Demo patient and protocol, one real-time simulated session, and the report.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="44"/>
+        <location filename="../app/main.cpp" line="48"/>
         <source>Usage: ulel &lt;command&gt; [options]</source>
         <translation>Usage: ulel &lt;command&gt; [options]</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="45"/>
+        <location filename="../app/main.cpp" line="49"/>
         <source>The ULEL upper-limb exoskeleton therapy station.</source>
         <translation>The ULEL upper-limb exoskeleton therapy station.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="46"/>
+        <location filename="../app/main.cpp" line="50"/>
         <source>Commands:</source>
         <translation>Commands:</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="52"/>
+        <location filename="../app/main.cpp" line="56"/>
         <source>Run &apos;ulel &lt;command&gt; --help&apos; for a command&apos;s options.</source>
         <translation>Run &apos;ulel &lt;command&gt; --help&apos; for a command&apos;s options.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="93"/>
+        <location filename="../app/main.cpp" line="97"/>
         <source>ulel: unknown command &apos;%1&apos;</source>
         <translation>ulel: unknown command &apos;%1&apos;</translation>
     </message>

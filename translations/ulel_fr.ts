@@ -19,52 +19,57 @@
         <translation>Reproduire en simulation les expériences de la thèse, à côté de ses résultats.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="32"/>
+        <location filename="../app/main.cpp" line="34"/>
+        <source>Identify the dynamic parameters on the simulated plant (online or least squares).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/main.cpp" line="36"/>
         <source>Add, list and show patients.</source>
         <translation>Ajouter, lister et afficher les patients.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="33"/>
+        <location filename="../app/main.cpp" line="37"/>
         <source>Prescribe, import, export, list and show exercise protocols.</source>
         <translation>Prescrire, importer, exporter, lister et afficher les protocoles d&apos;exercice.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="35"/>
+        <location filename="../app/main.cpp" line="39"/>
         <source>Run a therapy session and record it.</source>
         <translation>Mener une séance de rééducation et l&apos;enregistrer.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="37"/>
+        <location filename="../app/main.cpp" line="41"/>
         <source>Print a patient&apos;s progress report.</source>
         <translation>Afficher le bilan de progression d&apos;un patient.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="39"/>
+        <location filename="../app/main.cpp" line="43"/>
         <source>Demo patient and protocol, one real-time simulated session, and the report.</source>
         <translation>Patient et protocole de démonstration, une séance simulée en temps réel, et le bilan.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="44"/>
+        <location filename="../app/main.cpp" line="48"/>
         <source>Usage: ulel &lt;command&gt; [options]</source>
         <translation>Utilisation : ulel &lt;commande&gt; [options]</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="45"/>
+        <location filename="../app/main.cpp" line="49"/>
         <source>The ULEL upper-limb exoskeleton therapy station.</source>
         <translation>Poste de rééducation avec l&apos;exosquelette de membre supérieur ULEL.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="46"/>
+        <location filename="../app/main.cpp" line="50"/>
         <source>Commands:</source>
         <translation>Commandes :</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="52"/>
+        <location filename="../app/main.cpp" line="56"/>
         <source>Run &apos;ulel &lt;command&gt; --help&apos; for a command&apos;s options.</source>
         <translation>« ulel &lt;commande&gt; --help » donne les options d&apos;une commande.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="93"/>
+        <location filename="../app/main.cpp" line="97"/>
         <source>ulel: unknown command &apos;%1&apos;</source>
         <translation>ulel : commande inconnue « %1 »</translation>
     </message>

@@ -14,5 +14,6 @@ int runProtocolCommand(const QStringList& args);
 int runSessionCommand(const QStringList& args);
 int runReportCommand(const QStringList& args);
 int runDemoCommand(const QStringList& args);
+int runIdentifyCommand(const QStringList& args);
 
 }  // namespace ulel::app

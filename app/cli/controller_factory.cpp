@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "cli/cli_support.hpp"
+#include "ulel/control/adaptive_controller.hpp"
 #include "ulel/control/aitsmc.hpp"
 #include "ulel/control/pd_gravity.hpp"
 #include "ulel/observe/extended_kalman_filter.hpp"
@@ -12,7 +13,7 @@
 
 namespace ulel::app {
 namespace {
-const std::string kControllerNames = "aitsmc, pd";
+const std::string kControllerNames = "aitsmc, adaptive, adaptive-noest, pd";
 constexpr double kObserverFrictionWidth_radps = 0.01;
 }  // namespace
 
@@ -24,6 +25,9 @@ std::unique_ptr<control::Controller> makeController(const std::string& name, con
     return std::make_unique<control::AitsmcController>(
         nominal, with_ia ? control::AitsmcGains::withReflectedInertiaModel() : control::AitsmcGains{});
   }
+  if (name == "adaptive" || name == "adaptive-noest")  // ch. 3, with (gamma = 20) or without the estimator
+    return std::make_unique<control::AdaptiveController>(
+        control::thesisE1AdaptiveConfig(nominal, name == "adaptive" ? 20.0 : 0.0));
   throw UsageError("unknown controller '" + name + "' (valid: " + kControllerNames + ")");
 }
 

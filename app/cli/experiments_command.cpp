@@ -14,19 +14,19 @@ int runExperimentsCommand(const QStringList& args) {
   QCommandLineParser p;
   p.setApplicationDescription(
       "Reproduce the thesis's results in lockstep simulation and print each table beside the\n"
-      "thesis's numbers: E2 (Table 4.1, AITSMC), E3 (§5.6, interaction-torque observers).");
+      "thesis's numbers: E1 (Table 3.1, adaptive control), E2 (Table 4.1, AITSMC), E3 (§5.6, observers).");
   p.addHelpOption();
   p.addPositionalArgument("suite", "Which experiments: thesis.");
   p.addOption({"json", "Print JSON (keys E2, ...) instead of tables."});
   p.addOption({"plots", "Also draw PNG plots into DIR (created if missing).", "DIR"});
-  p.addOption({"only", "Run only these experiments, comma-separated (E2, E3).", "LIST", "E2,E3"});
+  p.addOption({"only", "Run only these experiments, comma-separated (E1, E2, E3).", "LIST", "E1,E2,E3"});
   p.process(QStringList{"ulel experiments"} + args);
   if (p.positionalArguments() != QStringList{QStringLiteral("thesis")})
     throw UsageError("expected exactly one suite: thesis");
   const QStringList only = p.value("only").split(QLatin1Char(','), Qt::SkipEmptyParts);
   for (const QString& e : only)
-    if (e != QLatin1String("E2") && e != QLatin1String("E3"))
-      throw UsageError("unknown experiment '" + e.toStdString() + "' in --only (valid: E2, E3)");
+    if (e != QLatin1String("E1") && e != QLatin1String("E2") && e != QLatin1String("E3"))
+      throw UsageError("unknown experiment '" + e.toStdString() + "' in --only (valid: E1, E2, E3)");
   QString plot_dir;
   if (p.isSet("plots")) {
     plot_dir = p.value("plots");
@@ -39,6 +39,7 @@ int runExperimentsCommand(const QStringList& args) {
     for (auto it = o.json.begin(); it != o.json.end(); ++it) json.insert(it.key(), it.value());
     tables += o.table + QStringLiteral("\n");
   };
+  if (only.contains(QStringLiteral("E1"))) add(runExperimentE1(plot_dir));
   if (only.contains(QStringLiteral("E2"))) add(runExperimentE2(plot_dir));
   if (only.contains(QStringLiteral("E3"))) add(runExperimentE3(plot_dir));
   printOut(p.isSet("json") ? QString::fromUtf8(QJsonDocument(json).toJson(QJsonDocument::Indented)) : tables);

@@ -11,6 +11,8 @@ struct ExperimentOutput {
   QJsonObject json;  ///< keys as the acceptance checks name them
 };
 
+/// E1, Table 3.1: the ch. 3 adaptive controller with and without its online estimator.
+[[nodiscard]] ExperimentOutput runExperimentE1(const QString& plot_dir);
 /// E2, Table 4.1: AITSMC with no subject, subject A and subject B. plot_dir empty: no plots.
 [[nodiscard]] ExperimentOutput runExperimentE2(const QString& plot_dir);
 /// E3, §5.6: SMO against the EKF and the momentum observer, 40 dB and noise-free.

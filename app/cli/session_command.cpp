@@ -87,7 +87,8 @@ int run(const QStringList& args) {
   p.addOption({"start-pose", "Where the simulated arm starts, degrees (default: the protocol's rest pose).", "A,B,C"});
   p.addOption({"realtime", "Wall-clock 1 kHz (SCHED_FIFO and mlockall where permitted)."});
   p.addOption({"lossless", "Store every 1 kHz sample (default: every 10th, 100 Hz)."});
-  p.addOption({"float64", "Store samples as float64, bit-exact (default float32: ~1e-7 relative, finer than the encoders)."});
+  p.addOption(
+      {"float64", "Store samples as float64, bit-exact (default float32: ~1e-7 relative, finer than the encoders)."});
   p.addOption({"seed", "Seed of the simulated plant.", "N", "1"});
   p.addOption({"config", "Device configuration file (JSON).", "FILE"});
   p.addOption({"json", "Print the session's results as JSON."});
