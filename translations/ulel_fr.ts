@@ -21,7 +21,7 @@
     <message>
         <location filename="../app/main.cpp" line="34"/>
         <source>Identify the dynamic parameters on the simulated plant (online or least squares).</source>
-        <translation type="unfinished"></translation>
+        <translation>Identifier les paramètres dynamiques sur le système simulé (en ligne ou moindres carrés).</translation>
     </message>
     <message>
         <location filename="../app/main.cpp" line="36"/>
