@@ -7,21 +7,8 @@ namespace ulel::database::detail {
 using session::EventKind;
 using session::SessionStatus;
 
-const char* statusText(SessionStatus s) noexcept {
-  switch (s) {
-    case SessionStatus::Running:
-      return "running";
-    case SessionStatus::Completed:
-      return "completed";
-    case SessionStatus::Stopped:
-      return "stopped";
-    case SessionStatus::Faulted:
-      return "faulted";
-    case SessionStatus::Interrupted:
-      return "interrupted";
-  }
-  return "running";
-}
+// The stored text is core's name of the status (sessions.status CHECKs the same words).
+const char* statusText(SessionStatus s) noexcept { return session::toString(s); }
 
 SessionStatus parseStatus(std::string_view text) {
   for (auto s : {SessionStatus::Running, SessionStatus::Completed, SessionStatus::Stopped, SessionStatus::Faulted,

@@ -20,14 +20,9 @@ std::string slurp(const std::string& path) {
   ss << in.rdbuf();
   return ss.str();
 }
-}  // namespace
 
-ProcessResult runUlel(const std::vector<std::string>& args) {
-  char out_tmpl[] = "/tmp/ulel_out_XXXXXX";
-  char err_tmpl[] = "/tmp/ulel_err_XXXXXX";
-  const int out_fd = mkstemp(out_tmpl);
-  const int err_fd = mkstemp(err_tmpl);
-  if (out_fd < 0 || err_fd < 0) throw std::runtime_error("mkstemp failed");
+/// Spawns ULEL_EXECUTABLE with args, its stdout/stderr redirected to the given fds.
+pid_t spawn(const std::vector<std::string>& args, int out_fd, int err_fd) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, out_fd, STDOUT_FILENO);
@@ -40,9 +35,20 @@ ProcessResult runUlel(const std::vector<std::string>& args) {
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, ULEL_EXECUTABLE, &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error("posix_spawn failed");
+  return pid;
+}
+}  // namespace
+
+ProcessResult runUlel(const std::vector<std::string>& args) {
+  char out_tmpl[] = "/tmp/ulel_out_XXXXXX";
+  char err_tmpl[] = "/tmp/ulel_err_XXXXXX";
+  const int out_fd = mkstemp(out_tmpl);
+  const int err_fd = mkstemp(err_tmpl);
+  if (out_fd < 0 || err_fd < 0) throw std::runtime_error("mkstemp failed");
+  const pid_t pid = spawn(args, out_fd, err_fd);
   close(out_fd);
   close(err_fd);
-  if (rc != 0) throw std::runtime_error("posix_spawn failed");
   int status = 0;
   waitpid(pid, &status, 0);
   ProcessResult r;
@@ -55,19 +61,10 @@ ProcessResult runUlel(const std::vector<std::string>& args) {
 }
 
 int spawnUlel(const std::vector<std::string>& args) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  std::vector<std::string> argv_storage{ULEL_EXECUTABLE};
-  argv_storage.insert(argv_storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, ULEL_EXECUTABLE, &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("posix_spawn failed");
+  const int null_fd = open("/dev/null", O_WRONLY);
+  if (null_fd < 0) throw std::runtime_error("cannot open /dev/null");
+  const pid_t pid = spawn(args, null_fd, null_fd);
+  close(null_fd);
   return pid;
 }
 
