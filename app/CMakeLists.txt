@@ -1,4 +1,5 @@
-# ulel::app -> all modules + Qt 6: the `ulel` command line and the Widgets GUI.
+# ulel::app -> all modules + Qt 6 (Core; Widgets and Charts for offscreen plots): the `ulel`
+# command line. The Widgets GUI will live here too.
 # This is the only place that wires backends, recorder and engine together.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Charts)
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp
