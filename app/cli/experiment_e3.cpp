@@ -4,6 +4,7 @@
 
 #include "cli/cli_support.hpp"
 #include "cli/experiments_command.hpp"
+#include "plots/line_chart.hpp"
 #include "ulel/experiments/thesis_e3.hpp"
 
 namespace ulel::app {
@@ -57,12 +58,39 @@ QString table(const experiments::ThesisE3Result& r, const QString& title) {
 }
 }  // namespace
 
-ExperimentOutput runExperimentE3(const QString& /*plot_dir*/) {
+ExperimentOutput runExperimentE3(const QString& plot_dir) {
   ExperimentOutput out;
   experiments::ThesisE3Config noisy;  // 40 dB on positions and velocities
   experiments::ThesisE3Config clean;
   clean.snr_db.reset();
+  // Plots: the true tau_h and the estimates of the thesis SMO, the product SMO and the EKF, per joint.
+  const char* joint_names[] = {"shoulder", "elbow"};
+  QVector<QPointF> truth[2], thesis_smo[2], smo[2], ekf[2];
+  if (!plot_dir.isEmpty()) {
+    noisy.on_step = [&](double t, const Vec3& tau, const std::array<Vec3, 6>& est) {
+      if (static_cast<long>(t * 1000.0 + 0.5) % 10 != 0) return;
+      for (int j = 0; j < 2; ++j) {
+        truth[j].append(QPointF(t, tau[j]));
+        thesis_smo[j].append(QPointF(t, est[0][j]));
+        smo[j].append(QPointF(t, est[3][j]));
+        ekf[j].append(QPointF(t, est[4][j]));
+      }
+    };
+  }
   const auto r40 = experiments::runThesisE3(noisy);
+  for (int j = 0; j < 2 && !plot_dir.isEmpty(); ++j) {
+    const QString name = QString::fromLatin1(joint_names[j]);
+    saveLineChart({QStringLiteral("E3: interaction torque at the %1, 40 dB (eqs. 5.18, 5.19)").arg(name),
+                   QStringLiteral("t (s)"),
+                   QStringLiteral("τ_h (N·m)"),
+                   {{QStringLiteral("smo, thesis as specified"), thesis_smo[j]},
+                    {QStringLiteral("ekf"), ekf[j]},
+                    {QStringLiteral("smo (product)"), smo[j]},
+                    {QStringLiteral("true τ_h"), truth[j]}},
+                   1000,
+                   420},
+                  QDir(plot_dir).filePath(QStringLiteral("e3_tau_h_%1_40dB.png").arg(name)));
+  }
   const auto r0 = experiments::runThesisE3(clean);
   out.json["E3"] = scores(r40);
   out.json["E3_noise_free"] = scores(r0);

@@ -24,7 +24,7 @@ struct Pass {
   long steps = 0;
 };
 
-Pass runPass(const ThesisE3Config& c, const Vec3& sigma_q, const Vec3& sigma_dq) {
+Pass runPass(const ThesisE3Config& c, const Vec3& sigma_q, const Vec3& sigma_dq, bool report) {
   sim::PlantConfig pc;
   pc.include_reflected_inertia = true;
   pc.friction = c.plant_friction;
@@ -87,8 +87,10 @@ Pass runPass(const ThesisE3Config& c, const Vec3& sigma_q, const Vec3& sigma_dq)
     pass.q_min = pass.q_min.cwiseMin(s.q_rad);
     pass.q_max = pass.q_max.cwiseMax(s.q_rad);
     const bool in_window = s.t_s >= c.window_from_s && s.t_s <= c.window_to_s;
+    std::array<Vec3, 6> estimates;
     for (std::size_t j = 0; j < obs.size(); ++j) {
       const auto& e = obs[j]->update(in);
+      estimates[j] = e.tau_h_Nm;
       auto& a = pass.acc[j];
       if (in_window) {
         const Vec3 err = e.tau_h_Nm - s.tau_h_Nm;
@@ -100,6 +102,7 @@ Pass runPass(const ThesisE3Config& c, const Vec3& sigma_q, const Vec3& sigma_dq)
       }
       a.prev_tau = e.tau_h_Nm;
     }
+    if (report && c.on_step) c.on_step(s.t_s, s.tau_h_Nm, estimates);
     ++pass.steps;
   }
   return pass;
@@ -119,13 +122,13 @@ ThesisE3Result runThesisE3(const ThesisE3Config& c) {
     throw std::invalid_argument("ThesisE3Config.window_from_s .. window_to_s must be a non-empty part of the run");
   }
   Vec3 sigma_q = Vec3::Zero(), sigma_dq = Vec3::Zero();
-  Pass pass = runPass(c, sigma_q, sigma_dq);
+  Pass pass = runPass(c, sigma_q, sigma_dq, !c.snr_db);
   if (c.snr_db) {
     const double f = std::pow(10.0, -*c.snr_db / 20.0);
     const auto steps = static_cast<double>(pass.steps);
     sigma_q = (pass.q_sq / steps).cwiseSqrt() * f;
     sigma_dq = (pass.dq_sq / steps).cwiseSqrt() * f;
-    pass = runPass(c, sigma_q, sigma_dq);
+    pass = runPass(c, sigma_q, sigma_dq, true);
   }
   ThesisE3Result r;
   const std::array<const char*, 6> labels{"smo", "smo-euler", "smo-bl", "smo-bl-mv", "ekf", "momentum"};

@@ -44,6 +44,7 @@
 // term: "smo-bl-mv" meets 20 % at 40 dB with the thesis gains.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -75,6 +76,9 @@ struct ThesisE3Config {
   std::uint64_t seed = 1;
   observe::ExtendedKalmanFilterConfig ekf{};  ///< R is overwritten from the noise sigmas (floor for noise-free)
   observe::MomentumObserverConfig momentum{};
+  /// Optional per-step observer of the reported run (plots; not RT): time, the plant's true
+  /// tau_h and the six estimates in ObserverScore::label order.
+  std::function<void(double t_s, const Vec3& tau_h_true_Nm, const std::array<Vec3, 6>& tau_h_hat_Nm)> on_step;
 };
 
 struct ObserverScore {
