@@ -172,6 +172,11 @@ int run(const QStringList& args) {
   recorder.finish(summary);
 
   const database::SessionRecord rec = sessions.get(session_id);
+  if (summary.status != session::SessionStatus::Completed) {
+    for (const auto& e : sessions.events(session_id))
+      if (e.kind == session::EventKind::SafetyTrip || e.kind == session::EventKind::Transition)
+        printErr(QStringLiteral("  t = %1 s: %2\n").arg(e.t_s, 0, 'f', 3).arg(QString::fromStdString(e.message)));
+  }
   if (p.isSet("json")) {
     QJsonObject o;
     o["id"] = static_cast<double>(session_id);

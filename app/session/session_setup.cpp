@@ -106,6 +106,12 @@ SessionSetup buildSimulatedSession(const database::Patient& patient, const proto
     }
     lim.max_interaction_Nm += arm_load[static_cast<int>(j)];
   }
+  // The simulated robot advances one period per write, in step with the engine, so a late
+  // wake-up only delays the simulation: its deadline watchdog allows 50 ms (or 100 overruns
+  // in a row) instead of the 5 ms a real drive needs. Machines like CI's virtual ones see
+  // wake-ups several milliseconds late.
+  s.safety.max_lateness_s = 0.05;
+  s.safety.max_consecutive_overruns = 100;
   if (auto problem = session::validate(s.safety)) throw UsageError("safety configuration: " + *problem);
 
   s.plan = session::SessionPlan::fromProtocol(*s.trajectory);
