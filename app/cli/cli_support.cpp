@@ -1,5 +1,6 @@
 #include "cli/cli_support.hpp"
 
+#include <QCoreApplication>
 #include <QJsonValue>
 #include <cmath>
 #include <cstdio>
@@ -7,13 +8,28 @@
 
 namespace ulel::app {
 
+namespace {
+/// QCommandLineParser's help begins "Usage: <executable path> [options]": name the command the
+/// user typed instead (argv.first(), e.g. "ulel session run").
+QString helpTextFor(const QCommandLineParser& parser, const QStringList& argv) {
+  QString text = parser.helpText();
+  const QStringList app_args = QCoreApplication::arguments();
+  if (argv.isEmpty() || app_args.isEmpty()) return text;
+  const QString executable = app_args.first();
+  const qsizetype at = text.indexOf(executable);
+  const qsizetype line_end = text.indexOf(QLatin1Char('\n'));
+  if (at >= 0 && (line_end < 0 || at < line_end)) text.replace(at, executable.size(), argv.first());
+  return text;
+}
+}  // namespace
+
 void parseArguments(QCommandLineParser& parser, const QStringList& argv) {
   if (!parser.parse(argv))
     throw UsageError(QStringLiteral("%1 (see '%2 --help')")
                          .arg(parser.errorText(), argv.isEmpty() ? QStringLiteral("ulel") : argv.first())
                          .toStdString());
   if (parser.optionNames().contains(QStringLiteral("help")) || parser.optionNames().contains(QStringLiteral("h")))
-    throw HelpRequested(parser.helpText().toStdString());
+    throw HelpRequested(helpTextFor(parser, argv).toStdString());
 }
 
 int dispatchVerb(const QStringList& args, const QString& usage, const char* what, std::initializer_list<Verb> verbs) {

@@ -40,6 +40,8 @@ TEST_F(CliExitCodes, HelpStillExitsWith0) {
   const auto r = runUlel({"session", "run", "--help"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("--realtime"));
+  // The usage line names the command typed, not the executable's build path.
+  EXPECT_THAT(r.out, testing::StartsWith("Usage: ulel session run [options]")) << r.out;
 }
 
 // The verb dispatch of every subcommand with verbs: none or an unknown one is a usage error
