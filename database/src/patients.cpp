@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "patient_row.hpp"
 #include "ulel/database/audit.hpp"
 #include "ulel/database/database.hpp"
 #include "ulel/database/error.hpp"
@@ -12,12 +13,14 @@
 #include "ulel/database/transaction.hpp"
 
 namespace ulel::database {
+
+const char* const kPatientColumns =
+    "id, identifier, name, birth_date, sex, height_m, mass_kg, affected_side, shoulder_min_rad, shoulder_max_rad, "
+    "elbow_min_rad, elbow_max_rad, wrist_min_rad, wrist_max_rad, notes, created_at, spasm_sensitivity, archived_at";
+
 namespace {
 
 constexpr const char* kJointNames[kJoints] = {"shoulder", "elbow", "wrist"};
-constexpr const char* kColumns =
-    "id, identifier, name, birth_date, sex, height_m, mass_kg, affected_side, shoulder_min_rad, shoulder_max_rad, "
-    "elbow_min_rad, elbow_max_rad, wrist_min_rad, wrist_max_rad, notes, created_at, spasm_sensitivity";
 
 Sex parseSex(const std::string& s) {
   for (auto v : {Sex::Female, Sex::Male, Sex::Other, Sex::Unspecified}) {
@@ -64,7 +67,9 @@ void checkPositive(const std::optional<double>& v, const char* field, double max
   }
 }
 
-Patient readPatient(const Statement& q) {
+}  // namespace
+
+Patient readPatientRow(const Statement& q) {
   Patient p;
   p.id = q.columnInt64(0);
   p.data.identifier = q.columnText(1);
@@ -86,10 +91,44 @@ Patient readPatient(const Statement& q) {
   const auto parsed = session::parseSpasmSensitivity(sensitivity);
   if (!parsed) throw DatabaseError("unknown spasm sensitivity '" + sensitivity + "' in database");
   p.data.spasm_sensitivity = *parsed;
+  p.archived_at = q.columnOptionalText(17);
   return p;
 }
 
-}  // namespace
+void bindPatientFields(Statement& q, const PatientData& d, const std::string& key) {
+  q.bindText(1, d.identifier).bindText(2, d.name).bindOptionalText(3, d.birth_date).bindText(4, toText(d.sex));
+  q.bindOptionalDouble(5, d.height_m).bindOptionalDouble(6, d.mass_kg).bindText(7, toText(d.affected_side));
+  for (int j = 0; j < kJoints; ++j) {
+    const auto& r = d.prescribed_range[static_cast<std::size_t>(j)];
+    q.bindOptionalDouble(8 + 2 * j, r ? std::optional<double>(r->min_rad) : std::nullopt);
+    q.bindOptionalDouble(9 + 2 * j, r ? std::optional<double>(r->max_rad) : std::nullopt);
+  }
+  q.bindText(14, d.notes).bindText(15, key).bindText(16, session::toString(d.spasm_sensitivity));
+}
+
+void requireUniqueIdentifier(Database& db, const std::string& key, const std::string& identifier,
+                             std::optional<std::int64_t> except_id) {
+  Statement dup(db, "SELECT identifier FROM patients WHERE (identifier_key = ?1 OR identifier = ?2) AND id IS NOT ?3");
+  dup.bindText(1, key).bindText(2, identifier);
+  if (except_id) dup.bindInt64(3, *except_id);
+  if (dup.step()) {
+    const std::string existing = dup.columnText(0);
+    throw ConstraintError("a patient with identifier '" + existing + "' already exists" +
+                          (existing == identifier ? "" : " (identifiers are compared without regard to case)"));
+  }
+}
+
+const char* patientFilterSql(PatientFilter filter) noexcept {
+  switch (filter) {
+    case PatientFilter::Active:
+      return "archived_at IS NULL";
+    case PatientFilter::Archived:
+      return "archived_at IS NOT NULL";
+    case PatientFilter::All:
+      return "1";
+  }
+  return "1";
+}
 
 const char* toText(Sex sex) noexcept {
   switch (sex) {
@@ -157,28 +196,15 @@ std::int64_t PatientRepository::add(const PatientData& d, std::optional<std::int
   validate(d);
   const std::string key = key_(d.identifier);
   Transaction tx(db_);
-  {
-    Statement dup(db_, "SELECT identifier FROM patients WHERE identifier_key = ?1 OR identifier = ?2");
-    if (dup.bindText(1, key).bindText(2, d.identifier).step()) {
-      const std::string existing = dup.columnText(0);
-      throw ConstraintError("a patient with identifier '" + existing + "' already exists" +
-                            (existing == d.identifier ? "" : " (identifiers are compared without regard to case)"));
-    }
-  }
+  requireUniqueIdentifier(db_, key, d.identifier, std::nullopt);
   Statement ins(
       db_,
       "INSERT INTO patients (identifier, name, birth_date, sex, height_m, mass_kg, affected_side, "
       "shoulder_min_rad, shoulder_max_rad, elbow_min_rad, elbow_max_rad, wrist_min_rad, wrist_max_rad, "
       "notes, identifier_key, spasm_sensitivity) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, "
       "?14, ?15, ?16)");
-  ins.bindText(1, d.identifier).bindText(2, d.name).bindOptionalText(3, d.birth_date).bindText(4, toText(d.sex));
-  ins.bindOptionalDouble(5, d.height_m).bindOptionalDouble(6, d.mass_kg).bindText(7, toText(d.affected_side));
-  for (int j = 0; j < kJoints; ++j) {
-    const auto& r = d.prescribed_range[static_cast<std::size_t>(j)];
-    ins.bindOptionalDouble(8 + 2 * j, r ? std::optional<double>(r->min_rad) : std::nullopt);
-    ins.bindOptionalDouble(9 + 2 * j, r ? std::optional<double>(r->max_rad) : std::nullopt);
-  }
-  ins.bindText(14, d.notes).bindText(15, key).bindText(16, session::toString(d.spasm_sensitivity)).run();
+  bindPatientFields(ins, d, key);
+  ins.run();
   const std::int64_t id = db_.lastInsertRowId();
   AuditLog(db_).record(actor, "patient.create", "patient:" + d.identifier, d.name);
   tx.commit();
@@ -186,26 +212,27 @@ std::int64_t PatientRepository::add(const PatientData& d, std::optional<std::int
 }
 
 Patient PatientRepository::get(std::int64_t id) const {
-  Statement q(db_, std::string("SELECT ") + kColumns + " FROM patients WHERE id = ?1");
+  Statement q(db_, std::string("SELECT ") + kPatientColumns + " FROM patients WHERE id = ?1");
   if (!q.bindInt64(1, id).step()) throw NotFoundError("no patient with id " + std::to_string(id));
-  return readPatient(q);
+  return readPatientRow(q);
 }
 
 Patient PatientRepository::getByIdentifier(const std::string& identifier) const {
   // The key first: an old row whose identifier differs only in case from another has a
   // disambiguated key (migration 4), and is still found by its exact identifier.
-  Statement q(db_, std::string("SELECT ") + kColumns +
+  Statement q(db_, std::string("SELECT ") + kPatientColumns +
                        " FROM patients WHERE identifier_key = ?1 OR identifier = ?2 "
                        "ORDER BY identifier = ?2 DESC LIMIT 1");
   if (!q.bindText(1, key_(identifier)).bindText(2, identifier).step())
     throw NotFoundError("no patient with identifier '" + identifier + "'");
-  return readPatient(q);
+  return readPatientRow(q);
 }
 
-std::vector<Patient> PatientRepository::list() const {
-  Statement q(db_, std::string("SELECT ") + kColumns + " FROM patients ORDER BY identifier");
+std::vector<Patient> PatientRepository::list(PatientFilter filter) const {
+  Statement q(db_, std::string("SELECT ") + kPatientColumns + " FROM patients WHERE " + patientFilterSql(filter) +
+                       " ORDER BY identifier");
   std::vector<Patient> out;
-  while (q.step()) out.push_back(readPatient(q));
+  while (q.step()) out.push_back(readPatientRow(q));
   return out;
 }
 

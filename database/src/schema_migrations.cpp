@@ -218,12 +218,23 @@ ALTER TABLE patients ADD COLUMN spasm_sensitivity TEXT NOT NULL DEFAULT 'medium'
 ALTER TABLE session_joint_results ADD COLUMN passive_fit_note TEXT;
 )sql";
 
+// Version 6 (patients archived instead of deleted, issue 9): archived_at is set while a patient
+// is archived (NULL: active). An archived patient keeps every session and result; no new session
+// can be stored for one, whichever front end tries (the trigger, besides the app's own check).
+constexpr const char* kV6PatientArchive = R"sql(
+ALTER TABLE patients ADD COLUMN archived_at TEXT;   -- ISO-8601 UTC; NULL: active
+CREATE TRIGGER sessions_not_for_archived_patients BEFORE INSERT ON sessions
+WHEN (SELECT archived_at FROM patients WHERE id = NEW.patient_id) IS NOT NULL
+BEGIN SELECT RAISE(ABORT, 'the patient is archived: restore the patient to run a session'); END;
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "therapists, patients, protocols, audit log", kV1People},
     {2, "sessions, per-joint results, timing, events, chunked time series", kV2Sessions},
     {3, "patient identifiers unique without regard to case", kV3PatientKeys},
     {4, "account lockout and login flag, account policy, hash-chained append-only audit log", kV4AccountsAudit},
     {5, "patient spasm sensitivity, passive-fit notes", kV5SpasmProtection},
+    {6, "patients archived instead of deleted; no session for an archived patient", kV6PatientArchive},
 };
 /// Versions 1, 2, ..., kSchemaVersion, each once, in order.
 constexpr bool contiguous() {

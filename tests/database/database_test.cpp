@@ -100,10 +100,33 @@ TEST(Database, MigratesVersion2FileToSpasmSensitivityAndPassiveFitNotes) {
   sqlite3_close(raw);
 
   Database db(path);
-  EXPECT_EQ(db.schemaVersion(), 5);
+  EXPECT_EQ(db.schemaVersion(), Database::kSchemaVersion);
   EXPECT_EQ(PatientRepository(db).getByIdentifier("V2-1").data.spasm_sensitivity, session::SpasmSensitivity::Medium);
   Statement col(db, "SELECT 1 FROM pragma_table_info('session_joint_results') WHERE name = 'passive_fit_note'");
   EXPECT_TRUE(col.step());
+}
+
+TEST(Database, MigratesVersion5FileWithEveryPatientActive) {
+  TempDir dir;
+  const std::string path = dir.file("v5.db");
+  {
+    Database db(path);  // today's schema, then taken back to version 5 by hand
+    PatientRepository(db).add(testing::examplePatient("V5-1"));
+  }
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
+  rawExec(raw,
+          "DROP TRIGGER sessions_not_for_archived_patients; ALTER TABLE patients DROP COLUMN archived_at; "
+          "PRAGMA user_version = 5");
+  sqlite3_close(raw);
+
+  Database db(path);
+  EXPECT_EQ(db.schemaVersion(), Database::kSchemaVersion);
+  PatientRepository repo(db);
+  ASSERT_EQ(repo.list().size(), 1U);
+  EXPECT_FALSE(repo.list()[0].archived());
+  repo.archive(repo.list()[0].id);
+  EXPECT_TRUE(repo.list().empty());
 }
 
 TEST(Database, RefusesNewerSchemaAndLeavesFileUntouched) {

@@ -43,6 +43,7 @@ inline constexpr const char* kAccountPolicy = "account.policy";
 inline constexpr const char* kPatientCreate = "patient.create";
 inline constexpr const char* kPatientEdit = "patient.edit";
 inline constexpr const char* kPatientArchive = "patient.archive";
+inline constexpr const char* kPatientRestore = "patient.restore";  ///< an archived patient made active again
 inline constexpr const char* kProtocolCreate = "protocol.add";
 inline constexpr const char* kProtocolImport = "protocol.import";
 inline constexpr const char* kProtocolExport = "protocol.export";

@@ -1,11 +1,23 @@
 #pragma once
-// Patients: add / get / list. Input is validated before anything is written;
-// a bad field throws ValidationError naming the field, a duplicate identifier
+// Patients: add / edit / archive / restore / get / list. Input is validated before anything is
+// written; a bad field throws ValidationError naming the field, a duplicate identifier
 // ConstraintError, an unknown id NotFoundError. Identifiers follow patient_identifier.hpp:
 // unique without regard to case (over the key the repository's key function computes),
 // and looked up by that key, so "p1" finds "P1".
+//
+// Patients are archived, never deleted: an archived patient keeps every session and result
+// (reports still show them), is left out of list() unless asked for, and no session can be
+// started for one (the schema refuses the session row; the app checks it first, with a clear
+// message). restore() makes the patient active again.
+//
+// Audit rows: 'patient.create' (details: the name), 'patient.edit' (details: the names of the
+// changed fields, "changed: name, elbow_range", and the former identifier when it changed;
+// never the values: the audit trail is append-only and cannot be corrected or erased, so health
+// data stays in the patient record alone), 'patient.archive', 'patient.restore'. The subject is
+// "patient:<identifier>" (after an edit, the new identifier).
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,8 +56,13 @@ struct PatientData {
 struct Patient {
   std::int64_t id = 0;
   PatientData data;
-  std::string created_at;  ///< ISO-8601 UTC
+  std::string created_at;                  ///< ISO-8601 UTC
+  std::optional<std::string> archived_at;  ///< ISO-8601 UTC while archived; nullopt: active
+  [[nodiscard]] bool archived() const noexcept { return archived_at.has_value(); }
 };
+
+/// Which patients a listing holds.
+enum class PatientFilter { Active, Archived, All };
 
 class PatientRepository {
  public:
@@ -57,8 +74,24 @@ class PatientRepository {
   [[nodiscard]] Patient get(std::int64_t id) const;
   /// By key (so without regard to case), or else by the exact identifier.
   [[nodiscard]] Patient getByIdentifier(const std::string& identifier) const;
-  /// All patients ordered by identifier.
-  [[nodiscard]] std::vector<Patient> list() const;
+  /// The patients of `filter` (by default the active ones) ordered by identifier.
+  [[nodiscard]] std::vector<Patient> list(PatientFilter filter = PatientFilter::Active) const;
+
+  /// Replaces patient `id`'s data with `data`, validated exactly as add() validates (same checks,
+  /// same errors); the identifier stays unique as for add() (this patient's own identifier may
+  /// change case). Returns the names of the fields that changed (changedPatientFields() order) and
+  /// writes one 'patient.edit' audit row by `actor`, or changes and writes nothing if no field
+  /// differs. On any error nothing is written. Archived patients can be edited too.
+  std::vector<std::string> update(std::int64_t id, const PatientData& data,
+                                  std::optional<std::int64_t> actor = std::nullopt);
+  /// update() of what `change` makes of the current data, read inside the same write
+  /// transaction: an edit of some fields never undoes another process's edit of others.
+  std::vector<std::string> modify(std::int64_t id, const std::function<void(PatientData&)>& change,
+                                  std::optional<std::int64_t> actor = std::nullopt);
+  /// Archives patient `id` ('patient.archive' audit row). ConstraintError if already archived.
+  void archive(std::int64_t id, std::optional<std::int64_t> actor = std::nullopt);
+  /// Makes an archived patient active again ('patient.restore'). ConstraintError if not archived.
+  void restore(std::int64_t id, std::optional<std::int64_t> actor = std::nullopt);
 
   /// Throws ValidationError naming the first bad field.
   static void validate(const PatientData& data);
@@ -67,6 +100,11 @@ class PatientRepository {
   Database& db_;
   IdentifierKeyFunction key_;
 };
+
+/// The fields of `after` that differ from `before`, by name, in PatientData's order: identifier,
+/// name, birth_date, sex, height_m, mass_kg, affected_side, shoulder_range, elbow_range,
+/// wrist_range, notes, spasm_sensitivity.
+[[nodiscard]] std::vector<std::string> changedPatientFields(const PatientData& before, const PatientData& after);
 
 [[nodiscard]] const char* toText(Sex sex) noexcept;
 [[nodiscard]] const char* toText(AffectedSide side) noexcept;
