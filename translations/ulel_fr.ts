@@ -25,8 +25,8 @@
     </message>
     <message>
         <location filename="../app/main.cpp" line="37"/>
-        <source>Add, list and show patients.</source>
-        <translation>Ajouter, lister et afficher les patients.</translation>
+        <source>Add, edit, archive, restore, list and show patients.</source>
+        <translation>Ajouter, modifier, archiver, restaurer, lister et afficher les patients.</translation>
     </message>
     <message>
         <location filename="../app/main.cpp" line="38"/>

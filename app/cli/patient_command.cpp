@@ -1,4 +1,4 @@
-// `ulel patient add|list|show`.
+// `ulel patient add|edit|archive|restore|list|show`.
 #include <QCommandLineParser>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -10,29 +10,19 @@
 #include "cli/commands.hpp"
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
+#include "cli/patient_changes_command.hpp"
 #include "cli/patient_identifier.hpp"
 #include "cli/patient_json.hpp"
+#include "cli/patient_options.hpp"
 #include "cli/terminal_text.hpp"
 #include "ulel/database/error.hpp"
+#include "ulel/database/patient_overview.hpp"
 #include "ulel/database/patients.hpp"
 
 namespace ulel::app {
 namespace {
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 const char* kJointNames[] = {"shoulder", "elbow", "wrist"};
-
-template <typename Enum, size_t N>
-Enum parseChoice(const QString& text, const char* option, const std::array<Enum, N>& values) {
-  QStringList valid;
-  for (const Enum v : values) {
-    valid << QString::fromLatin1(database::toText(v));
-    if (text == valid.back()) return v;
-  }
-  throw UsageError(QStringLiteral("--%1 expects one of %2, got '%3'")
-                       .arg(QString::fromLatin1(option), valid.join(QStringLiteral(", ")), text)
-                       .toStdString());
-}
 
 QString describe(const database::Patient& p) {
   const auto& d = p.data;
@@ -57,6 +47,9 @@ QString describe(const database::Patient& p) {
            .arg(thr[1], 0, 'f', 1)
            .arg(thr[2], 0, 'f', 1);
   if (!d.notes.empty()) t += QStringLiteral("  notes         %1\n").arg(escapeForTerminal(d.notes));
+  if (p.archived())
+    t += QStringLiteral("  archived      since %1 (no new session; its sessions stay in the reports)\n")
+             .arg(QString::fromStdString(*p.archived_at));
   return t;
 }
 
@@ -65,54 +58,14 @@ int add(const QStringList& args) {
   p.setApplicationDescription("Add a patient. Ranges are prescribed per joint in degrees.");
   p.addHelpOption();
   addDatabaseOption(p);
-  p.addOption({"id",
-               "Patient identifier (unique without regard to case, e.g. hospital number; 1 to 64 characters, "
-               "trimmed, no control or invisible characters).",
-               "ID"});
-  p.addOption({"name", "Full name.", "NAME"});
-  p.addOption({"height", "Height, m: (0, 3]. The simulator models 1.0 to 2.5 m.", "M"});
-  p.addOption({"mass", "Body mass, kg: (0, 500]. The simulator models 20 to 250 kg.", "KG"});
-  p.addOption({"birth-date", "Birth date, YYYY-MM-DD, from 1900-01-01 to today.", "DATE"});
-  p.addOption({"sex", "female, male, other or unspecified.", "SEX", "unspecified"});
-  p.addOption({"side", "Affected side: left, right, both or none.", "SIDE", "none"});
-  for (const char* j : kJointNames)
-    p.addOption({QStringLiteral("range-%1").arg(QString::fromLatin1(j)),
-                 QStringLiteral("Prescribed %1 range, degrees: MIN,MAX.").arg(QString::fromLatin1(j)), "MIN,MAX"});
-  p.addOption({"notes", "Free-text notes.", "TEXT"});
-  p.addOption({"spasm-sensitivity",
-               "How readily a session reacts to a spasm: low, medium or high (thresholds in SAFETY.md).", "LEVEL",
-               "medium"});
+  addPatientFieldOptions(p, PatientOptionsFor::Add);
   addLoginOptions(p);
   parseArguments(p, QStringList{"ulel patient add"} + args);
   if (!p.isSet("id")) throw UsageError("--id is required");
   if (!p.isSet("name")) throw UsageError("--name is required");
 
   database::PatientData d;
-  d.identifier = normalizePatientIdentifier(p.value("id"));
-  d.name = p.value("name").toStdString();
-  if (p.isSet("height")) d.height_m = parseDouble(p.value("height"), "height");
-  if (p.isSet("mass")) d.mass_kg = parseDouble(p.value("mass"), "mass");
-  if (p.isSet("birth-date")) d.birth_date = p.value("birth-date").toStdString();
-  d.sex = parseChoice(
-      p.value("sex"), "sex",
-      std::array{database::Sex::Female, database::Sex::Male, database::Sex::Other, database::Sex::Unspecified});
-  d.affected_side = parseChoice(p.value("side"), "side",
-                                std::array{database::AffectedSide::Left, database::AffectedSide::Right,
-                                           database::AffectedSide::Both, database::AffectedSide::None});
-  for (int j = 0; j < kJoints; ++j) {
-    const QString opt = QStringLiteral("range-%1").arg(QString::fromLatin1(kJointNames[j]));
-    if (!p.isSet(opt)) continue;
-    const QStringList parts = p.value(opt).split(QLatin1Char(','));
-    if (parts.size() != 2) throw UsageError("--" + opt.toStdString() + " expects MIN,MAX in degrees");
-    d.prescribed_range[static_cast<size_t>(j)] =
-        database::JointRange{parseDouble(parts[0], opt) * kDegToRad, parseDouble(parts[1], opt) * kDegToRad};
-  }
-  if (p.isSet("notes")) d.notes = p.value("notes").toStdString();
-  const auto sensitivity = session::parseSpasmSensitivity(p.value("spasm-sensitivity").toStdString());
-  if (!sensitivity)
-    throw UsageError("--spasm-sensitivity must be low, medium or high, not '" +
-                     p.value("spasm-sensitivity").toStdString() + "'");
-  d.spasm_sensitivity = *sensitivity;
+  applyPatientFieldOptions(p, d);
 
   auto db = openDatabase(p, DatabaseAccess::Write);
   const Actor actor = authorize(p, *db, Permission::ManagePatients);
@@ -126,27 +79,67 @@ int add(const QStringList& args) {
   return 0;
 }
 
+/// The arrow of a trend: the direction the RTE went.
+QString arrow(database::RteTrend t) {
+  switch (t) {
+    case database::RteTrend::Down:
+      return QStringLiteral("↓");
+    case database::RteTrend::Up:
+      return QStringLiteral("↑");
+    case database::RteTrend::Steady:
+      return QStringLiteral("→");
+    case database::RteTrend::Unknown:
+      break;
+  }
+  return QStringLiteral("–");
+}
+
+QString listLine(const database::PatientOverview& o) {
+  QString trend;
+  for (int j = 0; j < kJoints; ++j)
+    trend +=
+        QStringLiteral(" %1 %2").arg(QString::fromLatin1(kJointNames[j]), arrow(o.rte[static_cast<size_t>(j)].trend()));
+  return QStringLiteral("%1  %2  last session %3, %4 completed, RTE%5%6\n")
+      .arg(escapeForTerminal(o.patient.data.identifier), -12)
+      .arg(escapeForTerminal(o.patient.data.name))
+      .arg(o.last_session_at ? QString::fromStdString(o.last_session_at->substr(0, 10)) : QStringLiteral("never"))
+      .arg(o.sessions_completed)
+      .arg(trend, o.patient.archived() ? QStringLiteral("  (archived)") : QString());
+}
+
 int list(const QStringList& args) {
   QCommandLineParser p;
-  p.setApplicationDescription("List the patients.");
+  p.setApplicationDescription(
+      "List the patients (archived ones only with --archived or --all): identifier, name, the date of the last\n"
+      "session, the sessions completed, and per joint the trend of the RTE over the last two completed\n"
+      "sessions: ↓ lower (the arm followed the prescribed motion more closely), ↑ higher, → within 5 %,\n"
+      "– not known.");
   p.addHelpOption();
   addDatabaseOption(p);
-  p.addOption({"json", "Print JSON (a list of objects with \"id\")."});
+  p.addOption({"json",
+               "Print JSON: a list of patient records (\"id\", ...) with \"archived\", \"last_session_at\", "
+               "\"sessions_completed\" and \"rte_trend\" (per joint: \"last_percent\", \"previous_percent\", "
+               "\"trend\": down, steady, up or unknown)."});
+  p.addOption({"archived", "List the archived patients only."});
+  p.addOption({"all", "List active and archived patients."});
   addLoginOptions(p);
   parseArguments(p, QStringList{"ulel patient list"} + args);
+  if (p.isSet("archived") && p.isSet("all")) throw UsageError("--archived and --all exclude each other");
+  const database::PatientFilter filter = p.isSet("all")        ? database::PatientFilter::All
+                                         : p.isSet("archived") ? database::PatientFilter::Archived
+                                                               : database::PatientFilter::Active;
   auto db = openDatabase(p, DatabaseAccess::Read);
   (void)authorize(p, *db, Permission::ViewPatients);
-  const auto patients = patientRepository(*db).list();
+  const auto patients = database::patientOverview(*db, filter);
   if (p.isSet("json")) {
     QJsonArray a;
-    for (const auto& pt : patients) a.append(toJson(pt));
+    for (const auto& o : patients) a.append(toJson(o));
     printOut(QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Indented)));
   } else {
-    if (patients.empty()) printOut(QStringLiteral("no patients\n"));
-    for (const auto& pt : patients)
-      printOut(QStringLiteral("%1  %2\n")
-                   .arg(escapeForTerminal(pt.data.identifier), -12)
-                   .arg(escapeForTerminal(pt.data.name)));
+    if (patients.empty())
+      printOut(filter == database::PatientFilter::Archived ? QStringLiteral("no archived patients\n")
+                                                           : QStringLiteral("no patients\n"));
+    for (const auto& o : patients) printOut(listLine(o));
   }
   return 0;
 }
@@ -176,9 +169,17 @@ int show(const QStringList& args) {
 }  // namespace
 
 int runPatientCommand(const QStringList& args) {
-  return dispatchVerb(args,
-                      QStringLiteral("usage: ulel patient add|list|show [options] (see 'ulel patient add --help')"),
-                      "patient", {{"add", add}, {"list", list}, {"show", show}});
+  return dispatchVerb(
+      args,
+      QStringLiteral(
+          "usage: ulel patient add|edit|archive|restore|list|show [options] (see 'ulel patient add --help')"),
+      "patient",
+      {{"add", add},
+       {"edit", runPatientEdit},
+       {"archive", runPatientArchive},
+       {"restore", runPatientRestore},
+       {"list", list},
+       {"show", show}});
 }
 
 }  // namespace ulel::app

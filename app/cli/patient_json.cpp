@@ -28,6 +28,24 @@ QJsonObject toJson(const database::Patient& p) {
   o["notes"] = QString::fromStdString(d.notes);
   o["spasm_sensitivity"] = QString::fromLatin1(session::toString(d.spasm_sensitivity));
   o["created_at"] = QString::fromStdString(p.created_at);
+  o["archived"] = p.archived();
+  o["archived_at"] = p.archived_at ? QJsonValue(QString::fromStdString(*p.archived_at)) : QJsonValue();
+  return o;
+}
+
+QJsonObject toJson(const database::PatientOverview& v) {
+  QJsonObject o = toJson(v.patient);
+  o["last_session_at"] = v.last_session_at ? QJsonValue(QString::fromStdString(*v.last_session_at)) : QJsonValue();
+  o["sessions_completed"] = v.sessions_completed;
+  QJsonObject trend;
+  for (int j = 0; j < kJoints; ++j) {
+    const auto& r = v.rte[static_cast<size_t>(j)];
+    trend[QString::fromLatin1(kJointNames[j])] =
+        QJsonObject{{"last_percent", r.last_percent ? QJsonValue(*r.last_percent) : QJsonValue()},
+                    {"previous_percent", r.previous_percent ? QJsonValue(*r.previous_percent) : QJsonValue()},
+                    {"trend", QString::fromLatin1(database::toText(r.trend()))}};
+  }
+  o["rte_trend"] = trend;
   return o;
 }
 

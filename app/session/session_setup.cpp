@@ -89,6 +89,11 @@ void checkStartPose(const Vec3& q0_rad, const model::DeviceConfig& device, const
 
 SessionSetup buildSimulatedSession(const database::Patient& patient, const protocols::Prescription& prescription,
                                    const SessionOptions& options) {
+  if (patient.archived()) {  // the schema refuses the session row too; this says why, before anything is built
+    throw UsageError("patient " + patient.data.identifier + " is archived (since " + *patient.archived_at +
+                     "): no session can be started; 'ulel patient restore --patient " + patient.data.identifier +
+                     "' makes the patient active again");
+  }
   SessionSetup s;
   s.prescription = prescription;
   const protocols::PatientRange range = patientRange(patient);

@@ -52,8 +52,8 @@ struct SessionSetup {
   Vec3 fit_reference_rad = Vec3::Zero();  ///< q0 of the passive-resistance fit (centre of each motion)
 };
 
-/// Throws UsageError naming the problem (protocol outside the device or patient range,
-/// bad subject, ...). Nothing is written anywhere.
+/// Throws UsageError naming the problem (an archived patient, protocol outside the device or
+/// patient range, bad subject, ...). Nothing is written anywhere.
 [[nodiscard]] SessionSetup buildSimulatedSession(const database::Patient& patient,
                                                  const protocols::Prescription& prescription,
                                                  const SessionOptions& options);

@@ -48,7 +48,7 @@ TEST_F(CliExitCodes, EachSubcommandRefusesAMissingOrUnknownVerbAndPrintsItsUsage
   const std::vector<std::pair<std::string, std::string>> commands = {
       {"audit", "usage: ulel audit list|export|verify [options]"},
       {"therapist", "usage: ulel therapist add|list|disable|enable|passwd|policy [options]"},
-      {"patient", "usage: ulel patient add|list|show [options] (see 'ulel patient add --help')"},
+      {"patient", "usage: ulel patient add|edit|archive|restore|list|show [options] (see 'ulel patient add --help')"},
       {"protocol", "usage: ulel protocol add|list|show|export|import [options]"},
       {"session", "usage: ulel session run [options] (see 'ulel session run --help')"}};
   for (const auto& [command, usage] : commands) {

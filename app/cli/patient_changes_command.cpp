@@ -1,0 +1,104 @@
+#include "cli/patient_changes_command.hpp"
+
+#include <QCommandLineParser>
+#include <string>
+#include <vector>
+
+#include "cli/cli_support.hpp"
+#include "cli/database_option.hpp"
+#include "cli/login_option.hpp"
+#include "cli/patient_identifier.hpp"
+#include "cli/patient_options.hpp"
+#include "cli/terminal_text.hpp"
+#include "ulel/database/error.hpp"
+#include "ulel/database/patients.hpp"
+
+namespace ulel::app {
+namespace {
+
+/// The patient --patient names. Throws UsageError (exit 2) if it is missing or unknown.
+database::Patient namedPatient(const QCommandLineParser& p, const database::PatientRepository& repo) {
+  try {
+    return repo.getByIdentifier(normalizePatientIdentifier(p.value("patient")));
+  } catch (const database::NotFoundError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+QString joined(const std::vector<std::string>& names) {
+  QStringList list;
+  for (const auto& n : names) list << QString::fromStdString(n);
+  return list.join(QStringLiteral(", "));
+}
+
+/// archive or restore: the same options, the same checks.
+int setArchived(const QStringList& args, bool archive) {
+  QCommandLineParser p;
+  addClinicalCommandOptions(
+      p, archive ? "Archive a patient: hidden from 'ulel patient list' (see --archived), no new session can be\n"
+                   "started, and every recorded session stays in the reports. Nothing is deleted."
+                 : "Restore an archived patient: listed again, and sessions can be run.");
+  p.addOption({"patient", "Patient identifier.", "ID"});
+  parseArguments(p, QStringList{archive ? "ulel patient archive" : "ulel patient restore"} + args);
+  if (!p.isSet("patient")) throw UsageError("--patient is required");
+  auto db = openDatabase(p, DatabaseAccess::Write);
+  const Actor actor = authorize(p, *db, Permission::ManagePatients);
+  database::PatientRepository repo = patientRepository(*db);
+  const database::Patient patient = namedPatient(p, repo);
+  try {
+    if (archive)
+      repo.archive(patient.id, actor.therapistId());
+    else
+      repo.restore(patient.id, actor.therapistId());
+  } catch (const database::ConstraintError& e) {  // already archived / not archived: nothing changed
+    throw UsageError(e.what());
+  }
+  const QString id = escapeForTerminal(patient.data.identifier);
+  printOut(archive ? QStringLiteral("archived patient %1 (restore with 'ulel patient restore --patient %1')\n").arg(id)
+                   : QStringLiteral("restored patient %1\n").arg(id));
+  return 0;
+}
+
+}  // namespace
+
+int runPatientEdit(const QStringList& args) {
+  QCommandLineParser p;
+  addClinicalCommandOptions(p,
+                            "Edit a patient: the options given replace the stored values, the others stay. The new\n"
+                            "values are checked as 'ulel patient add' checks them; on any error nothing changes.\n"
+                            "Ranges are prescribed per joint in degrees.");
+  p.addOption({"patient", "Identifier of the patient to edit.", "ID"});
+  addPatientFieldOptions(p, PatientOptionsFor::Edit);
+  parseArguments(p, QStringList{"ulel patient edit"} + args);
+  if (!p.isSet("patient")) throw UsageError("--patient is required");
+  if (!anyPatientFieldOption(p))
+    throw UsageError("nothing to change: give at least one field option (see 'ulel patient edit --help')");
+  database::PatientData scratch;
+  applyPatientFieldOptions(p, scratch);  // malformed values are refused before the database is opened
+
+  auto db = openDatabase(p, DatabaseAccess::Write);
+  const Actor actor = authorize(p, *db, Permission::ManagePatients);
+  database::PatientRepository repo = patientRepository(*db);
+  const database::Patient patient = namedPatient(p, repo);
+  std::vector<std::string> changed;
+  try {
+    changed = repo.modify(
+        patient.id, [&](database::PatientData& d) { applyPatientFieldOptions(p, d); }, actor.therapistId());
+  } catch (const database::ValidationError& e) {  // the add rules; nothing was written
+    throw UsageError(e.what());
+  } catch (const database::ConstraintError& e) {  // identifier taken; nothing was written
+    throw UsageError(e.what());
+  } catch (const database::NotFoundError& e) {  // removed by another process meanwhile
+    throw UsageError(e.what());
+  }
+  const QString id =
+      escapeForTerminal(p.isSet("id") ? normalizePatientIdentifier(p.value("id")) : patient.data.identifier);
+  printOut(changed.empty() ? QStringLiteral("patient %1: nothing changed\n").arg(id)
+                           : QStringLiteral("edited patient %1: %2\n").arg(id, joined(changed)));
+  return 0;
+}
+
+int runPatientArchive(const QStringList& args) { return setArchived(args, true); }
+int runPatientRestore(const QStringList& args) { return setArchived(args, false); }
+
+}  // namespace ulel::app

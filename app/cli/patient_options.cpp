@@ -1,0 +1,112 @@
+#include "cli/patient_options.hpp"
+
+#include <QStringList>
+#include <array>
+#include <numbers>
+
+#include "cli/cli_support.hpp"
+#include "cli/patient_identifier.hpp"
+
+namespace ulel::app {
+namespace {
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+const char* kJointNames[] = {"shoulder", "elbow", "wrist"};
+
+template <typename Enum, size_t N>
+Enum parseChoice(const QString& text, const char* option, const std::array<Enum, N>& values) {
+  QStringList valid;
+  for (const Enum v : values) {
+    valid << QString::fromLatin1(database::toText(v));
+    if (text == valid.back()) return v;
+  }
+  throw UsageError(QStringLiteral("--%1 expects one of %2, got '%3'")
+                       .arg(QString::fromLatin1(option), valid.join(QStringLiteral(", ")), text)
+                       .toStdString());
+}
+
+QString rangeOption(int joint) { return QStringLiteral("range-%1").arg(QString::fromLatin1(kJointNames[joint])); }
+
+QStringList fieldOptionNames() {
+  QStringList names{"id", "name", "height", "mass", "birth-date", "sex", "side"};
+  for (int j = 0; j < kJoints; ++j) names << rangeOption(j);
+  names << "notes"
+        << "spasm-sensitivity";
+  return names;
+}
+
+}  // namespace
+
+void addPatientFieldOptions(QCommandLineParser& p, PatientOptionsFor use) {
+  const bool add = use == PatientOptionsFor::Add;
+  const QString rules = QStringLiteral(
+      "unique without regard to case, e.g. hospital number; 1 to 64 characters, trimmed, no control or invisible "
+      "characters");
+  p.addOption({"id",
+               add ? QStringLiteral("Patient identifier (%1).").arg(rules)
+                   : QStringLiteral("New patient identifier (%1).").arg(rules),
+               "ID"});
+  p.addOption({"name", "Full name.", "NAME"});
+  p.addOption({"height", "Height, m: (0, 3]. The simulator models 1.0 to 2.5 m.", "M"});
+  p.addOption({"mass", "Body mass, kg: (0, 500]. The simulator models 20 to 250 kg.", "KG"});
+  p.addOption({"birth-date", "Birth date, YYYY-MM-DD, from 1900-01-01 to today.", "DATE"});
+  // add names the value a new record gets when the option is not given (PatientData's defaults,
+  // database::toText of them); edit keeps what is stored.
+  const auto withDefault = [&](const char* text, const char* default_value) {
+    QString t = QString::fromUtf8(text);
+    if (add) t += QStringLiteral(" Default: %1.").arg(QString::fromLatin1(default_value));
+    return t;
+  };
+  const database::PatientData fresh;
+  p.addOption({"sex", withDefault("female, male, other or unspecified.", database::toText(fresh.sex)), "SEX"});
+  p.addOption({"side", withDefault("Affected side: left, right, both or none.", database::toText(fresh.affected_side)),
+               "SIDE"});
+  for (int j = 0; j < kJoints; ++j)
+    p.addOption({rangeOption(j),
+                 QStringLiteral("Prescribed %1 range, degrees: MIN,MAX.").arg(QString::fromLatin1(kJointNames[j])),
+                 "MIN,MAX"});
+  p.addOption({"notes", "Free-text notes.", "TEXT"});
+  p.addOption({"spasm-sensitivity",
+               withDefault("How readily a session reacts to a spasm: low, medium or high (thresholds in SAFETY.md).",
+                           session::toString(fresh.spasm_sensitivity)),
+               "LEVEL"});
+}
+
+bool anyPatientFieldOption(const QCommandLineParser& p) {
+  for (const QString& name : fieldOptionNames())
+    if (p.isSet(name)) return true;
+  return false;
+}
+
+void applyPatientFieldOptions(const QCommandLineParser& p, database::PatientData& d) {
+  if (p.isSet("id")) d.identifier = normalizePatientIdentifier(p.value("id"));
+  if (p.isSet("name")) d.name = p.value("name").toStdString();
+  if (p.isSet("height")) d.height_m = parseDouble(p.value("height"), "height");
+  if (p.isSet("mass")) d.mass_kg = parseDouble(p.value("mass"), "mass");
+  if (p.isSet("birth-date")) d.birth_date = p.value("birth-date").toStdString();
+  if (p.isSet("sex"))
+    d.sex = parseChoice(
+        p.value("sex"), "sex",
+        std::array{database::Sex::Female, database::Sex::Male, database::Sex::Other, database::Sex::Unspecified});
+  if (p.isSet("side"))
+    d.affected_side = parseChoice(p.value("side"), "side",
+                                  std::array{database::AffectedSide::Left, database::AffectedSide::Right,
+                                             database::AffectedSide::Both, database::AffectedSide::None});
+  for (int j = 0; j < kJoints; ++j) {
+    const QString opt = rangeOption(j);
+    if (!p.isSet(opt)) continue;
+    const QStringList parts = p.value(opt).split(QLatin1Char(','));
+    if (parts.size() != 2) throw UsageError("--" + opt.toStdString() + " expects MIN,MAX in degrees");
+    d.prescribed_range[static_cast<size_t>(j)] =
+        database::JointRange{parseDouble(parts[0], opt) * kDegToRad, parseDouble(parts[1], opt) * kDegToRad};
+  }
+  if (p.isSet("notes")) d.notes = p.value("notes").toStdString();
+  if (p.isSet("spasm-sensitivity")) {
+    const auto sensitivity = session::parseSpasmSensitivity(p.value("spasm-sensitivity").toStdString());
+    if (!sensitivity)
+      throw UsageError("--spasm-sensitivity must be low, medium or high, not '" +
+                       p.value("spasm-sensitivity").toStdString() + "'");
+    d.spasm_sensitivity = *sensitivity;
+  }
+}
+
+}  // namespace ulel::app
