@@ -15,11 +15,15 @@ endif()
 math(EXPR ULEL_TEST_TIMEOUT_S "120 * ${ULEL_TEST_TIMEOUT_SCALE}")
 math(EXPR ULEL_SLOW_TEST_TIMEOUT_S "600 * ${ULEL_TEST_TIMEOUT_SCALE}")
 
-# ulel_add_test_suite(<target> LABEL <unit|integration> LIBS <libs...>)
-# Sources: every *_test.cpp in the calling folder.
+# ulel_add_test_suite(<target> LABEL <unit|integration> LIBS <libs...> [SOURCES <files...>])
+# Sources: SOURCES if given, else every *_test.cpp in the calling folder.
 function(ulel_add_test_suite target)
-  cmake_parse_arguments(ARG "" "LABEL" "LIBS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  cmake_parse_arguments(ARG "" "LABEL" "LIBS;SOURCES" ${ARGN})
+  if(ARG_SOURCES)
+    set(sources ${ARG_SOURCES})
+  else()
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  endif()
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
                                           ulel::project_options)

@@ -1,11 +1,18 @@
-# Integration tests: run the real `ulel` executable as a user would.
+# Integration tests: run the real `ulel` executable as a user would (app_tests); unit tests of the
+# app library itself (app_unit_tests: the access_control tests, no process started).
 find_package(SQLite3 REQUIRED)
 find_package(Qt6 REQUIRED COMPONENTS Core)
-ulel_add_test_suite(app_tests LABEL integration LIBS ulel::core ulel::hardware ulel::database SQLite::SQLite3
-                                                     nlohmann_json::nlohmann_json Qt6::Core)
+set(app_unit_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/access_control_test.cpp)
+file(GLOB app_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(REMOVE_ITEM app_test_sources ${app_unit_test_sources})
+
+ulel_add_test_suite(app_tests LABEL integration SOURCES ${app_test_sources}
+                    LIBS ulel::core ulel::hardware ulel::database SQLite::SQLite3 nlohmann_json::nlohmann_json Qt6::Core)
 target_compile_definitions(app_tests PRIVATE ULEL_EXECUTABLE="$<TARGET_FILE:ulel>"
                                              ULEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              ULEL_TRANSLATIONS_DIR="${CMAKE_SOURCE_DIR}/translations"
                                              ULEL_QM_DIR="$<TARGET_PROPERTY:ulel,ULEL_QM_DIR>")
 target_sources(app_tests PRIVATE run_ulel.cpp)
 add_dependencies(app_tests ulel)
+
+ulel_add_test_suite(app_unit_tests LABEL unit SOURCES ${app_unit_test_sources} LIBS ulel::app)
