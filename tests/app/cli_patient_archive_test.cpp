@@ -136,6 +136,8 @@ TEST_F(CliPatientArchive, TheListShowsLastSessionSessionsDoneAndTheRteTrend) {
   for (const char* kept : {"name", "birth_date", "sex", "height_m", "mass_kg", "affected_side", "prescribed_range",
                            "notes", "spasm_sensitivity", "created_at"})
     EXPECT_TRUE(p1.contains(kept)) << kept;  // the record's fields stay
+  for (const char* added : {"archived", "archived_at", "sessions_completed", "last_session_at", "rte_trend"})
+    ASSERT_TRUE(p1.contains(added)) << added;
   EXPECT_EQ(p1["archived"], false);
   EXPECT_EQ(p1["sessions_completed"], 2);
   EXPECT_EQ(p1["last_session_at"], sessions[1]["date"]);
