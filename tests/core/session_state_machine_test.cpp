@@ -129,14 +129,19 @@ TEST(SessionStateMachine, EmergencyStopCutsTorqueAndBrakesInTheSameCycle) {
   EXPECT_EQ(rig.runToEnd().status, SessionStatus::Stopped);
 }
 
-TEST(SessionStateMachine, CommandsThatDoNotApplyAreRecordedButChangeNothing) {
+TEST(SessionStateMachine, CommandsThatDoNotApplyAreRefusedWithAReasonAndChangeNothing) {
   SessionRig rig;
   ASSERT_TRUE(rig.runUntil(2.0));
   rig.engine->post(SessionCommand::Resume);  // not paused
   rig.engine->post(SessionCommand::Start);   // already started
   ASSERT_TRUE(rig.runUntil(2.1));
   EXPECT_EQ(rig.engine->phase(), Phase::Exercise);
-  EXPECT_NE(rig.findEvent(EventKind::Command, "command: resume"), nullptr);
+  const SessionEvent* resume = rig.findEvent(EventKind::Command, "command refused: resume");
+  ASSERT_NE(resume, nullptr);
+  EXPECT_EQ(resume->refusal, CommandRefusal::NotPaused);
+  const SessionEvent* start = rig.findEvent(EventKind::Command, "command refused: start");
+  ASSERT_NE(start, nullptr);
+  EXPECT_EQ(start->refusal, CommandRefusal::AlreadyStarted);
   int transitions = 0;
   for (const auto& e : rig.sink.events) transitions += e.kind == EventKind::Transition ? 1 : 0;
   EXPECT_EQ(transitions, 3);  // idle->pre-checks->ramp-in->exercise only

@@ -1,5 +1,6 @@
 target_sources(ulel_core PRIVATE
   command_rules.cpp
+  event_code.cpp
   latency_histogram.cpp
   recorder.cpp
   safety_supervisor.cpp

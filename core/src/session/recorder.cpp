@@ -10,8 +10,8 @@ namespace ulel::session {
 namespace {
 
 /// An event with a message built here (not on the RT thread, so std::string is fine); truncated to fit.
-SessionEvent textEvent(double t_s, EventKind kind, const std::string& text) {
-  return makeEvent(t_s, kind, text.c_str());
+SessionEvent textEvent(double t_s, EventKind kind, EventCode code, const std::string& text) {
+  return makeEvent(t_s, kind, code, text.c_str());
 }
 
 std::string fixed(double v, int decimals) {
@@ -83,7 +83,8 @@ bool Recorder::tryCommit(double t_s) {
       fault_since_ = now;
       fault_reason_ = error;
       retry_delay_s_ = config_.retry_min_s;
-      writeEventSafely(textEvent(newest_t_s_, EventKind::Alarm, "storage: commit failed, retrying: " + fault_reason_));
+      writeEventSafely(textEvent(newest_t_s_, EventKind::Alarm, EventCode::StorageRetry,
+                                 "storage: commit failed, retrying: " + fault_reason_));
     } else {
       retry_delay_s_ = std::min(2.0 * retry_delay_s_, config_.retry_max_s);
     }
@@ -99,10 +100,12 @@ bool Recorder::tryCommit(double t_s) {
   if (faulting_.load(std::memory_order_relaxed)) {
     faulting_.store(false, std::memory_order_relaxed);
     // Stored with the next commit.
-    writeEventSafely(textEvent(newest_t_s_, EventKind::Info,
-                               "storage: commits accepted again after " +
-                                   fixed(seconds(last_commit_wall_ - fault_since_), 1) +
-                                   " s; nothing buffered was lost"));
+    const double fault_s = seconds(last_commit_wall_ - fault_since_);
+    SessionEvent e =
+        textEvent(newest_t_s_, EventKind::Info, EventCode::StorageRecovered,
+                  "storage: commits accepted again after " + fixed(fault_s, 1) + " s; nothing buffered was lost");
+    e.value = fault_s;
+    writeEventSafely(e);
   }
   return true;
 }
@@ -119,7 +122,8 @@ void Recorder::checkFaultBound() {
 void Recorder::declareRecordingFault(const std::string& reason, double value, double limit) {
   if (tripped_.exchange(true, std::memory_order_relaxed)) return;
   if (engine_ != nullptr) engine_->reportRecordingFault();
-  SessionEvent e = textEvent(newest_t_s_, EventKind::SafetyTrip, "recording fault, controlled stop: " + reason);
+  SessionEvent e = textEvent(newest_t_s_, EventKind::SafetyTrip, EventCode::RecordingFault,
+                             "recording fault, controlled stop: " + reason);
   e.value = value;
   e.limit = limit;
   writeEventSafely(e);
@@ -252,8 +256,10 @@ void Recorder::finish(const SessionSummary& summary) {
     drainRings(true);
     const std::uint64_t lost = samples_lost_.load(std::memory_order_relaxed);
     if (lost != lost_reported) {
-      writeEventSafely(textEvent(newest_t_s_, EventKind::Alarm,
-                                 "recorder: " + std::to_string(lost) + " samples could not be stored"));
+      SessionEvent e = textEvent(newest_t_s_, EventKind::Alarm, EventCode::SamplesLost,
+                                 "recorder: " + std::to_string(lost) + " samples could not be stored");
+      e.value = static_cast<double>(lost);
+      writeEventSafely(e);
       lost_reported = samples_lost_.load(std::memory_order_relaxed);
     }
     if (tryCommit(newest_t_s_) && telemetry_.sizeApprox() == 0 && events_.sizeApprox() == 0) break;

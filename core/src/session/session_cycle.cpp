@@ -16,6 +16,39 @@ trajectory::ReferenceSample atRest(const Vec3& q) noexcept {
 
 bool following(Phase p) noexcept { return p == Phase::RampIn || p == Phase::Exercise || p == Phase::RampOut; }
 
+/// The event code of a supervisor trip.
+EventCode tripCode(SafetyRule r) noexcept {
+  switch (r) {
+    case SafetyRule::RangeOfMotion:
+      return EventCode::JointLimit;
+    case SafetyRule::Velocity:
+      return EventCode::VelocityLimit;
+    case SafetyRule::TorqueLimit:
+      return EventCode::TorqueLimit;
+    case SafetyRule::TrackingError:
+      return EventCode::TrackingError;
+    case SafetyRule::InteractionTorque:
+      return EventCode::InteractionLimit;
+    case SafetyRule::NonFinite:
+      return EventCode::NonFinite;
+    case SafetyRule::DeadlineWatchdog:
+      return EventCode::Watchdog;
+    case SafetyRule::BackendHealth:
+      return EventCode::BackendHealth;
+    case SafetyRule::LimitSwitch:
+      return EventCode::LimitSwitch;
+    case SafetyRule::EmergencyStop:
+      return EventCode::EmergencyStopInFault;
+    case SafetyRule::Spasm:
+      return EventCode::SpasmTrip;
+    case SafetyRule::TorqueSaturation:
+      return EventCode::SpasmTorqueSaturation;
+    case SafetyRule::None:
+      break;
+  }
+  return EventCode::None;
+}
+
 void copyTo(std::array<double, kJoints>& dst, const Vec3& v) noexcept {
   for (int j = 0; j < kJoints; ++j) dst[static_cast<std::size_t>(j)] = v[j];
 }
@@ -25,7 +58,9 @@ void copyTo(std::array<double, kJoints>& dst, const Vec3& v) noexcept {
 void SessionEngine::emit(const SessionEvent& e) noexcept { (void)events_->tryPush(e); }
 
 void SessionEngine::transition(Phase to, double t_s, const char* reason) noexcept {
-  SessionEvent e = makeEvent(t_s, EventKind::Transition, toString(phase_), " -> ", toString(to));
+  SessionEvent e = makeEvent(t_s, EventKind::Transition, EventCode::Transition, toString(phase_), " -> ", toString(to));
+  e.from = phase_;
+  e.to = to;
   appendMessage(e, ": ");
   appendMessage(e, reason);
   phase_ = to;
@@ -90,7 +125,23 @@ bool SessionEngine::terminal() const noexcept {
 }
 
 void SessionEngine::handleCommand(SessionCommand c, double t_s) noexcept {
-  emit(makeEvent(t_s, EventKind::Command, "command: ", toString(c)));
+  CommandRefusal refusal = commandRefusal(c, phase_);
+  // Faulted and already braked (not holding under a controlled stop): nothing left to stop.
+  if (c == SessionCommand::EmergencyStop && refusal == CommandRefusal::None && terminal())
+    refusal = CommandRefusal::SessionEnded;
+  if (refusal != CommandRefusal::None) {
+    SessionEvent r =
+        makeEvent(t_s, EventKind::Command, EventCode::CommandRefused, "command refused: ", toString(c), " (");
+    appendMessage(r, toString(refusal));
+    appendMessage(r, ")");
+    r.command = c;
+    r.refusal = refusal;
+    emit(r);
+    return;
+  }
+  SessionEvent accepted = makeEvent(t_s, EventKind::Command, EventCode::CommandAccepted, "command: ", toString(c));
+  accepted.command = c;
+  emit(accepted);
   switch (c) {
     case SessionCommand::Start:
       if (phase_ == Phase::Idle) {
@@ -126,10 +177,10 @@ void SessionEngine::handleCommand(SessionCommand c, double t_s) noexcept {
       return;
     case SessionCommand::EmergencyStop:
       sticky_flags_ |= bit(SafetyRule::EmergencyStop);
-      if (terminal()) return;
       engageBrakes();
       if (phase_ == Phase::Faulted) {
-        emit(makeEvent(t_s, EventKind::Alarm, "emergency stop: zero torque, brakes engaged"));
+        emit(makeEvent(t_s, EventKind::Alarm, EventCode::EmergencyStopInFault,
+                       "emergency stop: zero torque, brakes engaged"));
       } else {
         transition(Phase::Stopped, t_s, "emergency stop: zero torque, brakes engaged");
       }
@@ -142,7 +193,8 @@ void SessionEngine::enforceSessionLength(double t_s) noexcept {
     return;
   session_length_reached_ = true;
   if (terminal() || phase_ == Phase::Stopping || phase_ == Phase::Faulted) return;  // already on its way out
-  SessionEvent e = makeEvent(t_s, EventKind::Alarm, "maximum session length reached: controlled stop");
+  SessionEvent e =
+      makeEvent(t_s, EventKind::Alarm, EventCode::SessionMaxLength, "maximum session length reached: controlled stop");
   e.value = t_s;
   e.limit = config_.max_session_s;
   emit(e);
@@ -160,19 +212,24 @@ void SessionEngine::runPreChecks(double t_s) noexcept {
   const JointState& m = measured_;
   const trajectory::ReferenceSample start = plan_.reference->sample(0.0);
   const char* failure = nullptr;
+  EventCode code = EventCode::None;
   int joint = -1;
   double value = 0.0, limit = 0.0;
   if (!m.healthy()) {
     failure = "pre-checks failed: backend reports a fault, timeout or pressed limit switch";
+    code = EventCode::PreChecksBackendFault;
   } else if (!std::isfinite(m.q_rad.sum()) || !std::isfinite(m.dq_radps.sum())) {
     failure = "pre-checks failed: non-finite measurement";
+    code = EventCode::PreChecksNonFinite;
   } else if (!supervisor_.insideRangeOfMotion(m.q_rad, supervisor_.config().rom_tolerance_rad)) {
     failure = "pre-checks failed: arm outside the range of motion";
+    code = EventCode::PreChecksOutsideRange;
   } else {
     for (int j = 0; j < kJoints && failure == nullptr; ++j) {
       const double d = start.q_rad[j] - m.q_rad[j];
       if (std::fabs(d) > config_.start_tolerance_rad) {
         failure = "pre-checks failed: arm not at the trajectory start";
+        code = EventCode::PreChecksNotAtStart;
         joint = j;
         value = d;
         limit = config_.start_tolerance_rad;
@@ -180,7 +237,7 @@ void SessionEngine::runPreChecks(double t_s) noexcept {
     }
   }
   if (failure != nullptr) {
-    SessionEvent e = makeEvent(t_s, EventKind::SafetyTrip, failure);
+    SessionEvent e = makeEvent(t_s, EventKind::SafetyTrip, code, failure);
     e.joint = static_cast<std::int8_t>(joint);
     e.value = value;
     e.limit = limit;
@@ -262,7 +319,8 @@ trajectory::ReferenceSample SessionEngine::reference(double t_s) noexcept {
           case AfterMove::BrakeAfterHold:
             if (t_s + 0.5 * dt >= brake_at_s_) {
               engageBrakes();
-              emit(makeEvent(t_s, EventKind::Info, "controlled stop: held, brakes engaged"));
+              emit(makeEvent(t_s, EventKind::Info, EventCode::ControlledStopBraked,
+                             "controlled stop: held, brakes engaged"));
             }
             break;
         }
@@ -276,7 +334,7 @@ trajectory::ReferenceSample SessionEngine::reference(double t_s) noexcept {
 void SessionEngine::applyVerdict(const SafetyVerdict& v, double t_s) noexcept {
   const bool saturating = (v.flags & bit(SafetyRule::TorqueLimit)) != 0;
   if (saturating && !saturating_) {
-    SessionEvent e = makeEvent(t_s, EventKind::Alarm, "torque-limit: command saturated");
+    SessionEvent e = makeEvent(t_s, EventKind::Alarm, EventCode::TorqueSaturated, "torque-limit: command saturated");
     e.joint = v.joint;
     e.value = v.action == SafetyAction::Saturate ? v.value : 0.0;
     e.limit = v.action == SafetyAction::Saturate ? v.limit : 0.0;
@@ -289,7 +347,7 @@ void SessionEngine::applyVerdict(const SafetyVerdict& v, double t_s) noexcept {
   if (scope() == SupervisionScope::Braking && action >= SafetyAction::Hold) action = SafetyAction::SafeStop;
   if (action == SafetyAction::Hold && !following(phase_)) return;  // already stopped or stopping
 
-  SessionEvent trip = makeEvent(t_s, EventKind::SafetyTrip, toString(v.rule), ": ", toString(action));
+  SessionEvent trip = makeEvent(t_s, EventKind::SafetyTrip, tripCode(v.rule), toString(v.rule), ": ", toString(action));
   trip.joint = v.joint;
   trip.value = v.value;
   trip.limit = v.limit;
@@ -417,6 +475,7 @@ void SessionEngine::cycle(double lateness_s) noexcept {
   s.safety_flags = verdict.flags | sticky_flags_ | spasm_flags;
   telemetry_stall_cycles_ = telemetry_->tryPush(s) ? 0 : telemetry_stall_cycles_ + 1;
   ++cycle_;
+  publish(verdict, s.safety_flags);
 }
 
 }  // namespace ulel::session

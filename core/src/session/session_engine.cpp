@@ -1,5 +1,5 @@
 // Session engine: construction, lifecycle, the two clock loops and the summary.
-// The RT primitives (clock_nanosleep, SCHED_FIFO, mlockall) live here.
+// The RT primitives (clock_nanosleep, SCHED_FIFO, mlock of the RT thread's memory) live here.
 #include "ulel/session/session_engine.hpp"
 
 #include <pthread.h>
@@ -7,6 +7,7 @@
 #include <sys/mman.h>
 #include <time.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <stdexcept>
@@ -114,7 +115,83 @@ void SessionEngine::prepare() {
   if (observer_ != nullptr) observer_->reset(s.q_rad, s.dq_radps);
   if (spasm_) spasm_->reset();
   engageBrakes();
+  publish(SafetyVerdict{}, 0);
   prepared_ = true;
+}
+
+JointCommand SessionEngine::lastCommand() const noexcept {
+  const CommandSnapshot c = command_snapshot_.read();
+  JointCommand out;
+  for (int j = 0; j < kJoints; ++j) out.torque_Nm[j] = c.torque_Nm[static_cast<std::size_t>(j)];
+  out.brake_engaged = c.brake_engaged;
+  return out;
+}
+
+/// RT-safe: two Seqlock writes and one atomic store.
+void SessionEngine::publish(const SafetyVerdict& v, std::uint32_t flags) noexcept {
+  CommandSnapshot c;
+  for (int j = 0; j < kJoints; ++j) c.torque_Nm[static_cast<std::size_t>(j)] = command_.torque_Nm[j];
+  c.brake_engaged = command_.brake_engaged;
+  command_snapshot_.write(c);
+  SupervisorSnapshot sv;
+  sv.cycle = cycle_;
+  sv.phase = phase_;
+  sv.scope = scope();
+  sv.action = v.action;
+  sv.rule = v.rule;
+  sv.joint = v.joint;
+  sv.value = v.value;
+  sv.limit = v.limit;
+  sv.flags = flags;
+  supervisor_snapshot_.write(sv);
+  // Release: a reader that acquires this count also sees the snapshots above.
+  cycles_published_.store(cycle_, std::memory_order_release);
+}
+
+std::size_t SessionEngine::lockRtMemory() noexcept {
+  std::size_t total = 0;
+  int error = 0;
+  bool all = true;
+  auto lock = [&](std::size_t slot, const void* address, std::size_t bytes) {
+    if (address != nullptr && mlock(address, bytes) == 0) {  // mlock also faults the pages in
+      locked_[slot] = {address, bytes};
+      total += bytes;
+    } else {
+      all = false;
+      error = address != nullptr ? errno : EINVAL;
+    }
+  };
+  // The top of this thread's stack (it grows down from stack_addr + stack_size).
+  void* stack_addr = nullptr;
+  std::size_t stack_size = 0;
+  pthread_attr_t attr;
+  if (pthread_getattr_np(pthread_self(), &attr) == 0) {
+    if (pthread_attr_getstack(&attr, &stack_addr, &stack_size) != 0) stack_addr = nullptr;
+    pthread_attr_destroy(&attr);
+  }
+  if (stack_addr != nullptr) {
+    const std::size_t bytes = std::min(stack_size, kRtStackLockBytes);
+    lock(0, static_cast<const unsigned char*>(stack_addr) + (stack_size - bytes), bytes);
+  } else {
+    lock(0, nullptr, 0);
+  }
+  lock(1, this, sizeof(*this));
+  lock(2, telemetry_.get(), sizeof(TelemetryRing));
+  lock(3, events_.get(), sizeof(EventRing));
+  memory_locked_ = all;
+  SessionEvent m = all ? makeEvent(0.0, EventKind::Info, EventCode::MemoryLocked,
+                                   "realtime: RT thread memory locked (stack, engine, rings)")
+                       : makeEvent(0.0, EventKind::Alarm, EventCode::MemlockDenied, "realtime: mlock not permitted");
+  m.value = all ? static_cast<double>(total) : static_cast<double>(error);
+  emit(m);
+  return total;
+}
+
+void SessionEngine::unlockRtMemory() noexcept {
+  for (LockedRegion& r : locked_) {
+    if (r.bytes != 0) (void)munlock(r.address, r.bytes);
+    r = LockedRegion{};
+  }
 }
 
 bool SessionEngine::stepCycle() noexcept {
@@ -179,18 +256,15 @@ void SessionEngine::runWallClock() noexcept {
     sp.sched_priority = config_.rt_priority;
     const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
     realtime_ = rc == 0;
-    SessionEvent e =
-        realtime_ ? makeEvent(0.0, EventKind::Info, "realtime: SCHED_FIFO obtained")
-                  : makeEvent(0.0, EventKind::Alarm, "realtime: SCHED_FIFO not permitted, running under SCHED_OTHER");
+    SessionEvent e = realtime_ ? makeEvent(0.0, EventKind::Info, EventCode::SchedFifo, "realtime: SCHED_FIFO obtained")
+                               : makeEvent(0.0, EventKind::Alarm, EventCode::SchedFifoDenied,
+                                           "realtime: SCHED_FIFO not permitted, running under SCHED_OTHER");
     e.value = realtime_ ? static_cast<double>(config_.rt_priority) : static_cast<double>(rc);
     emit(e);
-    memory_locked_ = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
-    SessionEvent m = memory_locked_ ? makeEvent(0.0, EventKind::Info, "realtime: memory locked (mlockall)")
-                                    : makeEvent(0.0, EventKind::Alarm, "realtime: mlockall not permitted");
-    m.value = memory_locked_ ? 0.0 : static_cast<double>(errno);
-    emit(m);
+    (void)lockRtMemory();
   } else {
-    emit(makeEvent(0.0, EventKind::Info, "realtime: not requested, running under SCHED_OTHER"));
+    emit(makeEvent(0.0, EventKind::Info, EventCode::RealtimeNotRequested,
+                   "realtime: not requested, running under SCHED_OTHER"));
   }
   prefaultStack();
 
@@ -228,7 +302,7 @@ void SessionEngine::runWallClock() noexcept {
     if (config_.max_cycles != 0 && cycle_ >= config_.max_cycles && !terminal()) interrupted_ = true;
     if (terminal() || interrupted_) break;
   }
-  if (memory_locked_) munlockall();
+  unlockRtMemory();
   running_.store(false, std::memory_order_release);
 }
 
@@ -243,6 +317,7 @@ void SessionEngine::fillTiming(TimingStatistics& t) const noexcept {
   t.cycles = cycle_;
   t.overruns = overruns_;
   t.dropped_samples = telemetry_->dropped();
+  t.dropped_events = events_->dropped();
   t.realtime_scheduling = realtime_;
   t.memory_locked = memory_locked_;
 }
@@ -251,7 +326,7 @@ SessionSummary SessionEngine::finish() {
   if (finished_) return summary_;
   finished_ = true;
   if (prepared_ && backend_.state() == BackendState::Active && backend_.deactivate() != BackendStatus::Ok) {
-    emit(makeEvent(static_cast<double>(cycle_) * config_.period_s, EventKind::Alarm,
+    emit(makeEvent(static_cast<double>(cycle_) * config_.period_s, EventKind::Alarm, EventCode::DeactivateFailed,
                    "backend deactivate failed: ", backend_.lastError()));
   }
   SessionSummary& s = summary_;

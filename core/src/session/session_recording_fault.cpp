@@ -9,18 +9,20 @@ namespace ulel::session {
 void SessionEngine::checkRecording(double t_s) noexcept {
   if (recording_fault_handled_) return;
   if (recording_fault_.load(std::memory_order_acquire)) {
-    stopForRecordingFault(t_s, "recording fault reported by the recorder: controlled stop to the rest pose");
+    stopForRecordingFault(t_s, EventCode::RecordingFaultStop,
+                          "recording fault reported by the recorder: controlled stop to the rest pose");
   } else if (config_.clock == ClockMode::WallClock && config_.max_telemetry_stall_cycles != 0 &&
              telemetry_stall_cycles_ >= config_.max_telemetry_stall_cycles) {
     recording_fault_.store(true, std::memory_order_release);
-    stopForRecordingFault(t_s, "recording fault: telemetry not drained (recorder stalled): controlled stop");
+    stopForRecordingFault(t_s, EventCode::RecordingStalled,
+                          "recording fault: telemetry not drained (recorder stalled): controlled stop");
   }
 }
 
 /// RT-safe.
-void SessionEngine::stopForRecordingFault(double t_s, const char* reason) noexcept {
+void SessionEngine::stopForRecordingFault(double t_s, EventCode code, const char* reason) noexcept {
   recording_fault_handled_ = true;
-  SessionEvent e = makeEvent(t_s, EventKind::SafetyTrip, reason);
+  SessionEvent e = makeEvent(t_s, EventKind::SafetyTrip, code, reason);
   e.value = static_cast<double>(telemetry_stall_cycles_);
   emit(e);
   switch (phase_) {

@@ -80,7 +80,8 @@ double SessionEngine::reverseTarget_s(int joint) const noexcept {
 void SessionEngine::closeSpasmEpisode(double t_s) noexcept {
   if (!episode_open_) return;
   episode_open_ = false;
-  SessionEvent e = makeEvent(t_s, EventKind::Info, "spasm on ", jointName(episode_joint_), " subsided: peak ");
+  SessionEvent e =
+      makeEvent(t_s, EventKind::Info, EventCode::SpasmCalm, "spasm on ", jointName(episode_joint_), " subsided: peak ");
   appendFixed(e, episode_peak_Nm_, 2);
   appendMessage(e, " N·m, ");
   appendFixed(e, t_s - spasm_trip_s_, 2);
@@ -97,7 +98,9 @@ void SessionEngine::reactToSpasm(const SpasmVerdict& v, bool interaction_limit, 
   const bool saturation = v.trip == SpasmTrip::TorqueSaturation;
   spasm_flags_ = bit(saturation ? SafetyRule::TorqueSaturation : SafetyRule::Spasm);
   if (interaction_limit) spasm_flags_ |= bit(SafetyRule::InteractionTorque);
-  SessionEvent trip = makeEvent(t_s, EventKind::SafetyTrip, saturation ? "torque-saturation " : "spasm ");
+  SessionEvent trip =
+      makeEvent(t_s, EventKind::SafetyTrip, saturation ? EventCode::SpasmTorqueSaturation : EventCode::SpasmTrip,
+                saturation ? "torque-saturation " : "spasm ");
   appendCount(trip, spasm_count_);
   appendMessage(trip, " of ");
   appendCount(trip, sc.max_spasms);
@@ -117,6 +120,7 @@ void SessionEngine::reactToSpasm(const SpasmVerdict& v, bool interaction_limit, 
 
   if (spasm_count_ >= sc.max_spasms) {
     appendMessage(trip, ": limit reached, stop");
+    trip.code = EventCode::SpasmMaxReached;
     emit(trip);
     spasm_stage_ = SpasmStage::Stopping;
     moveToRest(last_ref_, t_s, AfterMove::Stopped);
@@ -205,8 +209,8 @@ void SessionEngine::superviseSpasm(const Vec3* tau_h, const Vec3& u_requested, c
   }
   const SpasmDetectionConfig& sc = spasm_->config();
   if (t_s - spasm_trip_s_ >= sc.max_hold_s) {
-    SessionEvent e =
-        makeEvent(t_s, EventKind::SafetyTrip, "spasm on ", jointName(episode_joint_), " has not subsided: stop");
+    SessionEvent e = makeEvent(t_s, EventKind::SafetyTrip, EventCode::SpasmNotSubsiding, "spasm on ",
+                               jointName(episode_joint_), " has not subsided: stop");
     e.joint = static_cast<std::int8_t>(episode_joint_);
     e.value = spasm_->filteredResidual_Nm()[episode_joint_ >= 0 ? episode_joint_ : 0];
     e.limit = sc.max_hold_s;

@@ -1,24 +1,26 @@
 #pragma once
-// Operator commands from the GUI/CLI thread to the real-time thread. A small
-// SPSC ring carries them in order; the emergency stop additionally sets a
-// sticky atomic flag so it can never be lost, even if the ring is full.
+// Operator commands from other threads (GUI, CLI, the engine's own destructor and
+// runLockstep, a signal watcher) to the real-time thread. A small bounded MPSC
+// queue carries them, each poster's commands in its order; the emergency stop
+// additionally sets a sticky atomic flag so it can never be lost, even if the
+// queue is full.
 #include <atomic>
 #include <cstdint>
 
-#include "ulel/session/spsc_ring.hpp"
+#include "ulel/session/mpsc_queue.hpp"
+#include "ulel/session/session_command.hpp"
 
 namespace ulel::session {
 
-enum class SessionCommand : std::uint8_t { Start, Pause, Resume, Stop, EmergencyStop };
-[[nodiscard]] const char* toString(SessionCommand c) noexcept;
-
 class CommandMailbox {
  public:
-  /// Producer side (one GUI/CLI thread). False if the ring was full (an
+  /// Producer side: any number of threads. False if the queue was full (an
   /// emergency stop is still delivered through the flag). Lock-free.
   bool post(SessionCommand command) noexcept {
     if (command == SessionCommand::EmergencyStop) {
-      estop_.store(true, std::memory_order_release);  // pairs with the acquire exchange in poll()
+      // Set before the queue entry: a consumer that pops the entry (acquire) also sees the
+      // flag, so skipping the entry there never loses the stop. Pairs with the acquire exchange.
+      estop_.store(true, std::memory_order_release);
     }
     return ring_.tryPush(command);
   }
@@ -31,13 +33,15 @@ class CommandMailbox {
       return true;
     }
     while (ring_.tryPop(out)) {
-      if (out != SessionCommand::EmergencyStop) return true;  // its flag already delivered it
+      if (out != SessionCommand::EmergencyStop) return true;
+      // Its flag was set before the entry was queued: delivered already, or deliver it now.
+      if (estop_.exchange(false, std::memory_order_acquire)) return true;
     }
     return false;
   }
 
  private:
-  SpscRing<SessionCommand, 16> ring_;
+  MpscQueue<SessionCommand, 16> ring_;
   alignas(kCacheLine) std::atomic<bool> estop_{false};
 };
 

@@ -16,8 +16,8 @@
 //                  with the motors; the engine then engages the brakes at once.
 #include <cstdint>
 
-#include "ulel/session/command_mailbox.hpp"
-#include "ulel/session/telemetry.hpp"
+#include "ulel/session/phase.hpp"
+#include "ulel/session/session_command.hpp"
 
 namespace ulel::session {
 

@@ -1,6 +1,7 @@
 #pragma once
 // SessionEvents from the RT thread to the recorder: a small SPSC ring plus an
-// allocation-free builder for the fixed message buffer.
+// allocation-free builder for the fixed message buffer. A full ring drops the
+// event and counts it (SpscRing::dropped(); TimingStatistics::dropped_events).
 #include <cstddef>
 
 #include "ulel/session/spsc_ring.hpp"
@@ -19,12 +20,13 @@ inline void appendMessage(SessionEvent& e, const char* text) noexcept {
   e.message[n < e.message.size() ? n : e.message.size() - 1] = '\0';
 }
 
-/// An event with up to three message parts concatenated. RT-safe.
-[[nodiscard]] inline SessionEvent makeEvent(double t_s, EventKind kind, const char* a, const char* b = nullptr,
-                                            const char* c = nullptr) noexcept {
+/// An event with its stable code and up to three message parts concatenated. RT-safe.
+[[nodiscard]] inline SessionEvent makeEvent(double t_s, EventKind kind, EventCode code, const char* a,
+                                            const char* b = nullptr, const char* c = nullptr) noexcept {
   SessionEvent e;
   e.t_s = t_s;
   e.kind = kind;
+  e.code = code;
   appendMessage(e, a);
   appendMessage(e, b);
   appendMessage(e, c);

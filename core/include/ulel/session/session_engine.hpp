@@ -3,14 +3,29 @@
 //   commands -> read -> reference/phase -> observer -> controller -> safety -> write -> telemetry
 // in one of two clock modes:
 //   WallClock: sleeps with clock_nanosleep on absolute CLOCK_MONOTONIC deadlines,
-//     asks for SCHED_FIFO and mlockall (falls back with an Alarm event when not
-//     permitted) and counts overruns (a cycle that ends after the next deadline).
+//     asks for SCHED_FIFO and locks the RT thread's memory (falls back with an Alarm
+//     event when not permitted) and counts overruns (a cycle that ends after the next
+//     deadline).
+//     Memory locking: not mlockall(), which is process-wide and, with MCL_FUTURE,
+//     would lock every later allocation of the GUI or any other thread. The RT thread
+//     instead prefaults and mlock()s only what it touches every cycle and owns: the
+//     top kRtStackLockBytes of its own stack (found with pthread_getattr_np), the
+//     engine object (its state, the command mailbox, the published snapshots, the
+//     spasm detector) and the telemetry and event rings; it munlock()s them when the
+//     session ends. Info event realtime.memory_locked (value: bytes locked) on
+//     success, Alarm realtime.memlock_denied (value: errno) when a region could not be
+//     locked (no CAP_IPC_LOCK, RLIMIT_MEMLOCK too small); the session runs on either
+//     way. TimingStatistics::memory_locked: every region was locked. Not locked: the
+//     program text and the backend's, controller's and observer's own storage (all
+//     resident after prepare() and the first cycles; they page-fault only if the
+//     system swaps them out).
 //   Lockstep: no sleeping; simulated time advances exactly one period per cycle,
 //     as fast as the CPU allows; bit-for-bit reproducible. runLockstep() runs it
 //     synchronously in the calling thread (tests, batch simulation).
 // Inside the cycle: no allocation, lock, I/O or exception. The engine talks to
 // other threads only through the command mailbox and the telemetry/event rings
-// (all preallocated at construction); phase() is an atomic snapshot.
+// (all preallocated at construction). phase() and cycles() are atomics; lastCommand()
+// and supervisor() are Seqlock copies published at the end of every cycle.
 //
 // State machine (every transition is a SessionEvent "from -> to: reason"):
 //   Idle --Start--> PreChecks --ok--> RampIn --t>=ramp_in_end--> Exercise
@@ -37,7 +52,9 @@
 //     The max_spasms-th trip --> Stopping (ramp-out to the rest pose) --> Stopped;
 //     so does a spasm that has not subsided after max_hold_s.
 // The session ends (the loop exits) once Completed, Stopped or Faulted with brakes engaged.
+#include <array>
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -52,7 +69,9 @@
 #include "ulel/session/latency_histogram.hpp"
 #include "ulel/session/robot_backend.hpp"
 #include "ulel/session/safety_supervisor.hpp"
+#include "ulel/session/seqlock.hpp"
 #include "ulel/session/session_plan.hpp"
+#include "ulel/session/session_snapshots.hpp"
 #include "ulel/session/spasm_detector.hpp"
 #include "ulel/session/spsc_ring.hpp"
 #include "ulel/session/telemetry.hpp"
@@ -69,7 +88,7 @@ enum class ClockMode : std::uint8_t { Lockstep, WallClock };
 struct EngineConfig {
   double period_s = 1e-3;
   ClockMode clock = ClockMode::Lockstep;
-  bool request_realtime = true;  ///< WallClock: try SCHED_FIFO at rt_priority and mlockall
+  bool request_realtime = true;  ///< WallClock: try SCHED_FIFO at rt_priority and lock the RT thread's memory
   int rt_priority = 80;
   double pre_checks_s = 0.02;                    ///< duration of the pre-check phase (brakes on)
   double start_tolerance_rad = 0.05;             ///< |q - q_ref(0)| allowed at the start, per joint
@@ -103,7 +122,9 @@ class SessionEngine {
   SessionEngine& operator=(const SessionEngine&) = delete;
 
   // ---- Control (GUI/CLI thread) ----
-  /// Posts an operator command (lock-free; at most one posting thread).
+  /// Posts an operator command without checking it (lock-free; any number of posting
+  /// threads). False if the mailbox was full (an emergency stop is still delivered).
+  /// Front ends use request().
   bool post(SessionCommand command) noexcept { return mailbox_.post(command); }
   /// Checks the command against phase() (command_rules.hpp) and posts it if it applies.
   /// None: queued. Otherwise the reason it was refused (MailboxFull: the queue was full;
@@ -145,10 +166,19 @@ class SessionEngine {
   [[nodiscard]] EventRing& events() noexcept { return *events_; }
   /// Valid after the session ended (join()/runLockstep()/finish()).
   [[nodiscard]] const SessionSummary& summary() const noexcept { return summary_; }
-  [[nodiscard]] const SafetySupervisor& supervisor() const noexcept { return supervisor_; }
-  [[nodiscard]] const JointCommand& lastCommand() const noexcept { return command_; }
-  [[nodiscard]] std::uint64_t cycles() const noexcept { return cycle_; }
+  /// The supervisor's verdict of the last cycle. Any thread, lock-free (Seqlock copy).
+  [[nodiscard]] SupervisorSnapshot supervisor() const noexcept { return supervisor_snapshot_.read(); }
+  /// The limits the supervisor enforces (immutable after construction). Any thread.
+  [[nodiscard]] const SafetyConfig& safetyConfig() const noexcept { return supervisor_.config(); }
+  /// The command last written to the backend. Any thread, lock-free (Seqlock copy).
+  [[nodiscard]] JointCommand lastCommand() const noexcept;
+  /// Cycles completed. Any thread: the RT thread publishes it (release) after the
+  /// cycle's telemetry, event and snapshots, so a reader that sees n (acquire) also
+  /// sees lastCommand()/supervisor() of cycle n or later.
+  [[nodiscard]] std::uint64_t cycles() const noexcept { return cycles_published_.load(std::memory_order_acquire); }
   [[nodiscard]] ClockMode clockMode() const noexcept { return config_.clock; }
+  /// Bytes of the RT thread's stack that wall-clock mode locks (the top of the stack).
+  static constexpr std::size_t kRtStackLockBytes = 256 * 1024;
   /// A recording fault was reported (or detected) and is being, or has been, acted on.
   [[nodiscard]] bool recordingFaulted() const noexcept { return recording_fault_.load(std::memory_order_acquire); }
   /// Spasm / torque-saturation trips so far (valid after the session, or between lockstep cycles).
@@ -175,12 +205,16 @@ class SessionEngine {
   void enforceSessionLength(double t_s) noexcept;
   void emit(const SessionEvent& e) noexcept;
   void checkRecording(double t_s) noexcept;
-  void stopForRecordingFault(double t_s, const char* reason) noexcept;
+  void stopForRecordingFault(double t_s, EventCode code, const char* reason) noexcept;
   [[nodiscard]] SupervisionScope scope() const noexcept;
   [[nodiscard]] bool terminal() const noexcept;
   void runWallClock() noexcept;
   void runLockstepThread() noexcept;
   void fillTiming(TimingStatistics& t) const noexcept;
+  void publish(const SafetyVerdict& v, std::uint32_t flags) noexcept;
+  /// Wall-clock: prefaults and mlock()s the RT thread's regions; returns the bytes locked.
+  std::size_t lockRtMemory() noexcept;
+  void unlockRtMemory() noexcept;
   // Spasm rule (session_spasm.cpp).
   void superviseSpasm(const Vec3* tau_h, const Vec3& u_requested, const trajectory::ReferenceSample& ref,
                       const SafetyVerdict& safety_verdict, double t_s, std::uint32_t& flags) noexcept;
@@ -202,6 +236,10 @@ class SessionEngine {
   std::atomic<Phase> phase_snapshot_{Phase::Idle};
   std::atomic<bool> running_{false};
   std::atomic<bool> recording_fault_{false};
+  // Published by the RT thread at the end of every cycle (see cycles()).
+  std::atomic<std::uint64_t> cycles_published_{0};
+  Seqlock<CommandSnapshot> command_snapshot_;
+  Seqlock<SupervisorSnapshot> supervisor_snapshot_;
   std::thread worker_;
 
   // ---- RT state (touched only by the cycle) ----
@@ -226,6 +264,11 @@ class SessionEngine {
   std::uint64_t overruns_ = 0;
   std::uint32_t consecutive_overruns_ = 0;
   bool realtime_ = false, memory_locked_ = false;
+  struct LockedRegion {
+    const void* address = nullptr;
+    std::size_t bytes = 0;
+  };
+  std::array<LockedRegion, 4> locked_{};  ///< wall-clock: regions mlock()ed, munlock()ed at the end
   bool prepared_ = false, finished_ = false, interrupted_ = false;
   bool recording_fault_handled_ = false;
   std::uint32_t telemetry_stall_cycles_ = 0;  ///< consecutive samples the full ring refused

@@ -10,24 +10,13 @@
 #include <type_traits>
 #include <vector>
 
+#include "ulel/session/command_rules.hpp"
+#include "ulel/session/event_code.hpp"
+#include "ulel/session/phase.hpp"
+#include "ulel/session/session_command.hpp"
 #include "ulel/types.hpp"
 
 namespace ulel::session {
-
-/// Session phases of the state machine (pre-checks -> ramp-in -> exercise -> ramp-out -> completed).
-enum class Phase : std::uint8_t {
-  Idle,
-  PreChecks,
-  RampIn,
-  Exercise,
-  Paused,
-  RampOut,
-  Completed,
-  Stopping,
-  Stopped,
-  Faulted
-};
-[[nodiscard]] const char* toString(Phase p) noexcept;
 
 /// How a session ended (stored in sessions.status).
 enum class SessionStatus : std::uint8_t { Running, Completed, Stopped, Faulted, Interrupted };
@@ -50,13 +39,21 @@ static_assert(std::is_trivially_copyable_v<TelemetrySample>);
 enum class EventKind : std::uint8_t { Transition, SafetyTrip, Alarm, Command, Info };
 [[nodiscard]] const char* toString(EventKind k) noexcept;
 
-/// A discrete event. Message is a fixed buffer (no allocation on the RT side).
+/// A discrete event. Message is a fixed buffer (no allocation on the RT side). The
+/// code (event_code.hpp) and the parameters identify the event for front ends, which
+/// turn them into translated text; the message is the English text for logs and for
+/// rows stored before events had codes.
 struct SessionEvent {
   double t_s = 0.0;
   EventKind kind = EventKind::Info;
-  std::int8_t joint = -1;           ///< -1: not joint-specific
-  double value = 0.0;               ///< the offending value, if any (SI)
-  double limit = 0.0;               ///< the bound it broke, if any (SI)
+  std::int8_t joint = -1;  ///< -1: not joint-specific
+  double value = 0.0;      ///< the offending value, if any (SI; event_code.hpp says which)
+  double limit = 0.0;      ///< the bound it broke, if any (SI)
+  EventCode code = EventCode::None;
+  Phase from = Phase::Idle;                        ///< EventCode::Transition: the phase left
+  Phase to = Phase::Idle;                          ///< EventCode::Transition: the phase entered
+  SessionCommand command = SessionCommand::Start;  ///< EventCode::CommandAccepted / CommandRefused
+  CommandRefusal refusal = CommandRefusal::None;   ///< EventCode::CommandRefused: why
   std::array<char, 112> message{};  ///< NUL-terminated English text, e.g. "exercise -> ramp-out: completed"
 };
 static_assert(std::is_trivially_copyable_v<SessionEvent>);
@@ -68,8 +65,9 @@ struct TimingStatistics {
   double compute_p50_us = 0, compute_p99_us = 0, compute_max_us = 0;
   std::uint64_t cycles = 0, overruns = 0;
   std::uint64_t dropped_samples = 0;  ///< telemetry the full ring had to drop
+  std::uint64_t dropped_events = 0;   ///< events the full event ring had to drop
   bool realtime_scheduling = false;   ///< SCHED_FIFO obtained
-  bool memory_locked = false;         ///< mlockall succeeded
+  bool memory_locked = false;         ///< the RT thread's memory (stack, rings, engine) was locked (mlock)
 };
 
 /// Per-joint results of a session, computed over the exercise phase.
