@@ -218,12 +218,25 @@ ALTER TABLE patients ADD COLUMN spasm_sensitivity TEXT NOT NULL DEFAULT 'medium'
 ALTER TABLE session_joint_results ADD COLUMN passive_fit_note TEXT;
 )sql";
 
+// Version 6 (issue 8): stable event codes and their parameters (NULL for rows stored
+// before; front ends then show the stored English message), and the number of events
+// the engine's full event ring had to drop.
+constexpr const char* kV6EventCodes = R"sql(
+ALTER TABLE session_events ADD COLUMN code TEXT;
+ALTER TABLE session_events ADD COLUMN from_phase TEXT;
+ALTER TABLE session_events ADD COLUMN to_phase TEXT;
+ALTER TABLE session_events ADD COLUMN command TEXT;
+ALTER TABLE session_events ADD COLUMN refusal TEXT;
+ALTER TABLE session_timing ADD COLUMN dropped_events INTEGER NOT NULL DEFAULT 0;
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "therapists, patients, protocols, audit log", kV1People},
     {2, "sessions, per-joint results, timing, events, chunked time series", kV2Sessions},
     {3, "patient identifiers unique without regard to case", kV3PatientKeys},
     {4, "account lockout and login flag, account policy, hash-chained append-only audit log", kV4AccountsAudit},
     {5, "patient spasm sensitivity, passive-fit notes", kV5SpasmProtection},
+    {6, "event codes and parameters, dropped-event count", kV6EventCodes},
 };
 /// Versions 1, 2, ..., kSchemaVersion, each once, in order.
 constexpr bool contiguous() {

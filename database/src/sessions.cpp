@@ -213,14 +213,15 @@ void SessionRepository::setPassiveFitWithheld(std::int64_t session_id, int joint
 
 std::vector<StoredEvent> SessionRepository::events(std::int64_t session_id) const {
   Statement q(db_,
-              "SELECT t_s, kind, joint, value, limit_value, message FROM session_events WHERE session_id = ?1 "
-              "ORDER BY t_s, id");
+              "SELECT t_s, kind, joint, value, limit_value, message, code, from_phase, to_phase, command, refusal "
+              "FROM session_events WHERE session_id = ?1 ORDER BY t_s, id");
   q.bindInt64(1, session_id);
   std::vector<StoredEvent> out;
   while (q.step()) {
+    auto text = [&](int column) { return q.isNull(column) ? std::string() : q.columnText(column); };
     out.push_back({q.columnDouble(0), detail::parseEventKind(q.columnText(1)),
                    q.isNull(2) ? -1 : static_cast<int>(q.columnInt64(2)), q.columnDouble(3), q.columnDouble(4),
-                   q.columnText(5)});
+                   q.columnText(5), text(6), text(7), text(8), text(9), text(10)});
   }
   return out;
 }
@@ -229,7 +230,7 @@ std::optional<session::TimingStatistics> SessionRepository::timing(std::int64_t 
   Statement q(db_,
               "SELECT latency_p50_us, latency_p99_us, latency_p999_us, latency_max_us, compute_p50_us, "
               "compute_p99_us, compute_max_us, cycles, overruns, dropped_samples, realtime_scheduling, "
-              "memory_locked FROM session_timing WHERE session_id = ?1");
+              "memory_locked, dropped_events FROM session_timing WHERE session_id = ?1");
   if (!q.bindInt64(1, session_id).step()) return std::nullopt;
   session::TimingStatistics t;
   t.latency_p50_us = q.columnDouble(0);
@@ -244,6 +245,7 @@ std::optional<session::TimingStatistics> SessionRepository::timing(std::int64_t 
   t.dropped_samples = static_cast<std::uint64_t>(q.columnInt64(9));
   t.realtime_scheduling = q.columnInt64(10) != 0;
   t.memory_locked = q.columnInt64(11) != 0;
+  t.dropped_events = static_cast<std::uint64_t>(q.columnInt64(12));
   return t;
 }
 

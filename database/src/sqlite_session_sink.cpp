@@ -21,6 +21,29 @@ namespace ulel::database {
 using session::SessionEvent;
 using session::TelemetrySample;
 
+namespace {
+
+/// The event's code and the parameters its code uses (?8..?12; NULL where unused).
+void bindEventParameters(Statement& q, const SessionEvent& e) {
+  using session::EventCode;
+  auto optional = [&q](int index, bool used, const char* key) {
+    if (used) {
+      q.bindText(index, key);
+    } else {
+      q.bindNull(index);
+    }
+  };
+  const bool transition = e.code == EventCode::Transition;
+  const bool command = e.code == EventCode::CommandAccepted || e.code == EventCode::CommandRefused;
+  optional(8, e.code != EventCode::None, session::toString(e.code));
+  optional(9, transition, session::toString(e.from));
+  optional(10, transition, session::toString(e.to));
+  optional(11, command, session::toString(e.command));
+  optional(12, e.code == EventCode::CommandRefused, session::toString(e.refusal));
+}
+
+}  // namespace
+
 SqliteSessionSink::SqliteSessionSink(Database& db, std::int64_t session_id, std::size_t max_chunk_samples)
     : db_(db), session_id_(session_id), max_chunk_(max_chunk_samples) {
   if (max_chunk_ == 0 || max_chunk_ > 100000) throw ValidationError("max_chunk_samples must be in 1..100000");
@@ -45,8 +68,8 @@ SqliteSessionSink::SqliteSessionSink(Database& db, std::int64_t session_id, std:
       "channels, marks) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
   insert_event_ = std::make_unique<Statement>(
       db_,
-      "INSERT INTO session_events (session_id, t_s, kind, joint, value, limit_value, message) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+      "INSERT INTO session_events (session_id, t_s, kind, joint, value, limit_value, message, code, from_phase, "
+      "to_phase, command, refusal) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)");
   update_session_ = std::make_unique<Statement>(
       db_,
       "UPDATE sessions SET samples_stored = samples_stored + ?2, last_sample_t_s = COALESCE(?3, last_sample_t_s) "
@@ -129,6 +152,7 @@ void SqliteSessionSink::commit() {
         q.bindNull(4);
       }
       q.bindDouble(5, e.value).bindDouble(6, e.limit).bindText(7, std::string_view(e.message.data(), len));
+      bindEventParameters(q, e);
       q.run();
       q.reset();
       auditEvent(e, std::string_view(e.message.data(), len));
@@ -217,13 +241,14 @@ void SqliteSessionSink::finish(const session::SessionSummary& summary) {
   Statement tim(db_,
                 "INSERT OR REPLACE INTO session_timing (session_id, latency_p50_us, latency_p99_us, latency_p999_us, "
                 "latency_max_us, compute_p50_us, compute_p99_us, compute_max_us, cycles, overruns, dropped_samples, "
-                "realtime_scheduling, memory_locked) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)");
+                "realtime_scheduling, memory_locked, dropped_events) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, "
+                "?11, ?12, ?13, ?14)");
   tim.bindInt64(1, session_id_).bindDouble(2, t.latency_p50_us).bindDouble(3, t.latency_p99_us);
   tim.bindDouble(4, t.latency_p999_us).bindDouble(5, t.latency_max_us).bindDouble(6, t.compute_p50_us);
   tim.bindDouble(7, t.compute_p99_us).bindDouble(8, t.compute_max_us);
   tim.bindInt64(9, static_cast<std::int64_t>(t.cycles)).bindInt64(10, static_cast<std::int64_t>(t.overruns));
   tim.bindInt64(11, static_cast<std::int64_t>(t.dropped_samples)).bindInt64(12, t.realtime_scheduling ? 1 : 0);
-  tim.bindInt64(13, t.memory_locked ? 1 : 0).run();
+  tim.bindInt64(13, t.memory_locked ? 1 : 0).bindInt64(14, static_cast<std::int64_t>(t.dropped_events)).run();
   Statement end(db_,
                 "UPDATE sessions SET status = ?2, duration_s = ?3, samples_produced = ?4, "
                 "ended_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?1 AND status = 'running'");

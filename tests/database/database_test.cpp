@@ -100,7 +100,7 @@ TEST(Database, MigratesVersion2FileToSpasmSensitivityAndPassiveFitNotes) {
   sqlite3_close(raw);
 
   Database db(path);
-  EXPECT_EQ(db.schemaVersion(), 5);
+  EXPECT_EQ(db.schemaVersion(), Database::kSchemaVersion);
   EXPECT_EQ(PatientRepository(db).getByIdentifier("V2-1").data.spasm_sensitivity, session::SpasmSensitivity::Medium);
   Statement col(db, "SELECT 1 FROM pragma_table_info('session_joint_results') WHERE name = 'passive_fit_note'");
   EXPECT_TRUE(col.step());

@@ -71,7 +71,13 @@ struct StoredEvent {
   int joint = -1;
   double value = 0.0;
   double limit = 0.0;
-  std::string message;
+  std::string message;  ///< English text as stored
+  /// Stable keys (session/event_code.hpp, toString of Phase, SessionCommand, CommandRefusal);
+  /// "" for rows stored before events had codes, and for parameters the code does not use.
+  std::string code;
+  std::string from_phase, to_phase;  ///< code "transition"
+  std::string command;               ///< codes "command.accepted", "command.refused"
+  std::string refusal;               ///< code "command.refused", e.g. "command.not_paused"
 };
 
 class SessionRepository {
