@@ -94,4 +94,222 @@
         <translation>ulel: unknown command &apos;%1&apos;</translation>
     </message>
 </context>
+<context>
+    <name>ulel::event</name>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="27"/>
+        <source>idle</source>
+        <translation>idle</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="28"/>
+        <source>pre-checks</source>
+        <translation>pre-checks</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="29"/>
+        <source>ramp-in</source>
+        <translation>ramp-in</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="30"/>
+        <source>exercise</source>
+        <translation>exercise</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="31"/>
+        <source>paused</source>
+        <translation>paused</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="32"/>
+        <source>ramp-out</source>
+        <translation>ramp-out</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="33"/>
+        <source>completed</source>
+        <translation>completed</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="34"/>
+        <source>stopping</source>
+        <translation>stopping</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="35"/>
+        <source>stopped</source>
+        <translation>stopped</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="36"/>
+        <source>faulted</source>
+        <translation>faulted</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="39"/>
+        <source>start</source>
+        <translation>start</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="40"/>
+        <source>pause</source>
+        <translation>pause</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="41"/>
+        <source>resume</source>
+        <translation>resume</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="42"/>
+        <source>stop</source>
+        <translation>stop</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="43"/>
+        <source>emergency stop</source>
+        <translation>emergency stop</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="46"/>
+        <source>the session has not started yet</source>
+        <translation>the session has not started yet</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="47"/>
+        <source>the session has already started</source>
+        <translation>the session has already started</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="48"/>
+        <source>the session is not paused</source>
+        <translation>the session is not paused</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="49"/>
+        <source>the session is already paused</source>
+        <translation>the session is already paused</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="50"/>
+        <source>the arm is not moving yet</source>
+        <translation>the arm is not moving yet</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="51"/>
+        <source>the session is already stopping</source>
+        <translation>the session is already stopping</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="52"/>
+        <source>the session has ended</source>
+        <translation>the session has ended</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="53"/>
+        <source>too many commands at once</source>
+        <translation>too many commands at once</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="56"/>
+        <source>shoulder</source>
+        <translation>shoulder</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="57"/>
+        <source>elbow</source>
+        <translation>elbow</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="58"/>
+        <source>wrist</source>
+        <translation>wrist</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="62"/>
+        <source>arm</source>
+        <translation>arm</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="72"/>
+        <source>%1 → %2</source>
+        <translation>%1 → %2</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="75"/>
+        <source>Command: %1</source>
+        <translation>Command: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="77"/>
+        <source>Command refused: %1 (%2)</source>
+        <translation>Command refused: %1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="80"/>
+        <source>Range of motion exceeded on the %1: %2° (limit %3°)</source>
+        <translation>Range of motion exceeded on the %1: %2° (limit %3°)</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="83"/>
+        <source>Speed limit exceeded on the %1: %2°/s (limit %3°/s)</source>
+        <translation>Speed limit exceeded on the %1: %2°/s (limit %3°/s)</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="86"/>
+        <source>Torque limit exceeded on the %1: %2 N·m (limit %3 N·m)</source>
+        <translation>Torque limit exceeded on the %1: %2 N·m (limit %3 N·m)</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="89"/>
+        <source>Tracking error too large on the %1: %2° (limit %3°)</source>
+        <translation>Tracking error too large on the %1: %2° (limit %3°)</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="92"/>
+        <source>Interaction torque too large on the %1: %2 N·m (limit %3 N·m)</source>
+        <translation>Interaction torque too large on the %1: %2 N·m (limit %3 N·m)</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="95"/>
+        <source>Control cycle late: %1 ms (limit %2 ms)</source>
+        <translation>Control cycle late: %1 ms (limit %2 ms)</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="98"/>
+        <source>Torque command limited on the %1 (limit %2 N·m)</source>
+        <translation>Torque command limited on the %1 (limit %2 N·m)</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="101"/>
+        <source>Spasm on the %1: %2 N·m (threshold %3 N·m)</source>
+        <translation>Spasm on the %1: %2 N·m (threshold %3 N·m)</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="104"/>
+        <source>; spasm limit reached, session stopped</source>
+        <translation>; spasm limit reached, session stopped</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="107"/>
+        <source>Spasm on the %1 subsided (peak %2 N·m)</source>
+        <translation>Spasm on the %1 subsided (peak %2 N·m)</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="110"/>
+        <source>Spasm on the %1 did not subside: session stopped</source>
+        <translation>Spasm on the %1 did not subside: session stopped</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="113"/>
+        <source>Pre-checks failed: the %1 is %2° from the start position (tolerance %3°)</source>
+        <translation>Pre-checks failed: the %1 is %2° from the start position (tolerance %3°)</translation>
+    </message>
+    <message>
+        <location filename="../app/text/event_text.cpp" line="117"/>
+        <source>Maximum session length reached (%1 s): controlled stop</source>
+        <translation>Maximum session length reached (%1 s): controlled stop</translation>
+    </message>
+</context>
 </TS>

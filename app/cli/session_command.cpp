@@ -19,6 +19,7 @@
 #include "session/passive_resistance_tap.hpp"
 #include "session/session_recording.hpp"
 #include "session/session_setup.hpp"
+#include "text/event_text.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/protocols_store.hpp"
 #include "ulel/database/sessions.hpp"
@@ -96,6 +97,8 @@ QString report(std::int64_t id, const session::SessionSummary& s, const database
            .arg(tm.compute_max_us, 0, 'f', 1)
            .arg(tm.dropped_samples ? QStringLiteral(", %1 telemetry samples dropped").arg(tm.dropped_samples)
                                    : QString());
+  if (tm.dropped_events != 0)
+    t += QStringLiteral("events: %1 dropped (the event ring was full)\n").arg(tm.dropped_events);
   return t;
 }
 
@@ -246,16 +249,12 @@ int run(const QStringList& args) {
     o["message"] = QString::fromStdString(e.message);
     spasm_events.append(o);
     if (summary.status == session::SessionStatus::Completed)
-      printErr(QStringLiteral("  t = %1 s: %2 (residual %3 N·m, threshold %4 N·m)\n")
-                   .arg(e.t_s, 0, 'f', 3)
-                   .arg(QString::fromStdString(e.message))
-                   .arg(e.value, 0, 'f', 2)
-                   .arg(e.limit, 0, 'f', 2));
+      printErr(QStringLiteral("  t = %1 s: %2\n").arg(e.t_s, 0, 'f', 3).arg(app::eventText(e)));
   }
   if (summary.status != session::SessionStatus::Completed) {
     for (const auto& e : sessions.events(session_id))
       if (e.kind == session::EventKind::SafetyTrip || e.kind == session::EventKind::Transition)
-        printErr(QStringLiteral("  t = %1 s: %2\n").arg(e.t_s, 0, 'f', 3).arg(QString::fromStdString(e.message)));
+        printErr(QStringLiteral("  t = %1 s: %2\n").arg(e.t_s, 0, 'f', 3).arg(app::eventText(e)));
   }
   if (p.isSet("json")) {
     QJsonObject o;
