@@ -7,7 +7,7 @@ file(GLOB app_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.
 list(REMOVE_ITEM app_test_sources ${app_unit_test_sources})
 
 ulel_add_test_suite(app_tests LABEL integration SOURCES ${app_test_sources}
-                    LIBS ulel::core ulel::hardware ulel::database SQLite::SQLite3 nlohmann_json::nlohmann_json Qt6::Core)
+                    LIBS ulel::app ulel::core ulel::hardware ulel::database SQLite::SQLite3 nlohmann_json::nlohmann_json Qt6::Core)
 target_compile_definitions(app_tests PRIVATE ULEL_EXECUTABLE="$<TARGET_FILE:ulel>"
                                              ULEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              ULEL_TRANSLATIONS_DIR="${CMAKE_SOURCE_DIR}/translations"

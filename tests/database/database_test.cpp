@@ -134,7 +134,10 @@ TEST(Database, RefusesNewerSchemaAndLeavesFileUntouched) {
   const std::string path = dir.file("future.db");
   sqlite3* raw = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
-  rawExec(raw, "CREATE TABLE future_thing (x INTEGER); INSERT INTO future_thing VALUES (42); PRAGMA user_version = 7");
+  const int newer = Database::kSchemaVersion + 1;  // one version this build does not know
+  rawExec(raw, ("CREATE TABLE future_thing (x INTEGER); INSERT INTO future_thing VALUES (42); PRAGMA user_version = " +
+                std::to_string(newer))
+                   .c_str());
   sqlite3_close(raw);
   const std::string before = readBytes(path);
   ASSERT_FALSE(before.empty());
@@ -144,7 +147,7 @@ TEST(Database, RefusesNewerSchemaAndLeavesFileUntouched) {
     FAIL() << "a newer schema must be refused";
   } catch (const SchemaVersionError& e) {
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("schema version 7"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("schema version " + std::to_string(newer)), std::string::npos) << msg;
     EXPECT_NE(msg.find("not modified"), std::string::npos) << msg;
   }
   EXPECT_EQ(readBytes(path), before);
