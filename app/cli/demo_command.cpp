@@ -1,7 +1,7 @@
 // `ulel demo`: the README's main job. On the database (default: the per-user file) it
 // creates a demo patient and a short elbow protocol if they are missing, runs one
 // real-time-paced session on the simulated robot, and prints the patient's report.
-// It goes through the same commands a therapist uses.
+// It goes through the same commands and the same SessionService a therapist uses.
 //
 // Accounts: on a database without login accounts (a fresh one) the demo acts as its
 // own account 'demo', a system account (role therapist) that can never log in, so the
@@ -16,6 +16,7 @@
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
 #include "cli/patient_identifier.hpp"
+#include "cli/session_run.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/patients.hpp"
 #include "ulel/database/protocols_store.hpp"
@@ -67,9 +68,16 @@ int runDemoCommand(const QStringList& args) {
                                    "--joint", "elbow:30:80:8", "--repetitions", "3", "--progressive", "0.5",
                                    "--controller", "aitsmc", "--observer", "sm-momentum"} +
                        db);
-  QStringList run{"run", "--patient", "DEMO-1", "--protocol", "demo-elbow", "--backend", "sim"};
-  if (!p.isSet("lockstep")) run << QStringLiteral("--realtime");
-  const int status = runSessionCommand(run + db);
+  SessionRequest request;  // the simulated arm from the patient's height and mass, default device
+  request.patient_identifier = "DEMO-1";
+  request.protocol_id = "demo-elbow";
+  request.clock = p.isSet("lockstep") ? session::ClockMode::Lockstep : session::ClockMode::WallClock;
+  int status = 0;
+  {
+    auto handle = openDatabase(p, DatabaseAccess::Write);
+    requireSoundDatabase(*handle);
+    status = runSessionAndReport(*handle, authenticate(p, *handle), request, /*json=*/false);
+  }
   printOut(QStringLiteral("\n"));
   runReportCommand(QStringList{"--patient", "DEMO-1"} + db);
   return status;

@@ -1,21 +1,27 @@
 #include "session/session_recording.hpp"
 
 #include <chrono>
+#include <utility>
 
 #include "cli/cli_support.hpp"
 #include "ulel/database/error.hpp"
 
 namespace ulel::app {
 
-SessionRecording::SessionRecording(database::Database& db, const database::NewSession& session,
-                                   const std::string& device, const std::string& holder_description) {
+database::DeviceLock SessionRecording::lockDevice(const database::Database& db, const std::string& backend,
+                                                  const std::string& device, const std::string& holder) {
   if (db.path().empty() || db.path() == ":memory:")
     throw UsageError("a recorded session needs a database file (the recorder opens a connection of its own)");
   try {
-    device_lock_ = database::DeviceLock::acquire(db.path(), session.backend, device, holder_description);
+    return database::DeviceLock::acquire(db.path(), backend, device, holder);
   } catch (const database::DatabaseError& e) {
     throw UsageError(e.what());  // busy robot, or no write access beside the database: nothing was written
   }
+}
+
+SessionRecording::SessionRecording(database::Database& db, database::DeviceLock device_lock,
+                                   const database::NewSession& session, const std::string& holder_description)
+    : device_lock_(std::move(device_lock)) {
   lease_ = database::SessionRepository(db).createOwned(session);
   device_lock_.describe(holder_description + ", session " + std::to_string(lease_.sessionId()));
   database::DatabaseOptions options;

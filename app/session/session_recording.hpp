@@ -1,8 +1,9 @@
 #pragma once
 // The storage side of one session run, in the order a station needs it:
 //  1. the station's device lock for the backend and device (a second session on
-//     the same robot is refused with a UsageError naming the running one);
-//  2. the session row, owned by this process through its lease (no other
+//     the same robot is refused with a UsageError naming the running one),
+//     taken with lockDevice() before the backend is activated;
+//  2. once the backend is active, the session row, owned by this process through its lease (no other
 //     process or connection marks it interrupted while this one lives);
 //  3. a connection of the recorder's own (SQLite connections are not shared
 //     between threads here), with a short busy timeout: a busy database is
@@ -24,10 +25,16 @@ namespace ulel::app {
 
 class SessionRecording {
  public:
-  /// db: the command's connection (creates the row). backend/device: what the session drives,
-  /// e.g. "simulation"/"sim". Throws UsageError if another session drives that robot, or if the
-  /// database directory does not allow the lock files; DatabaseError as SessionRepository::create.
-  SessionRecording(database::Database& db, const database::NewSession& session, const std::string& device,
+  /// The station's lock on the robot `backend`/`device` (e.g. "simulation"/"sim"); nothing is
+  /// written. Throws UsageError for a database without a file (the recorder needs a connection
+  /// of its own), if another session drives that robot, or if the database directory does not
+  /// allow the lock files.
+  [[nodiscard]] static database::DeviceLock lockDevice(const database::Database& db, const std::string& backend,
+                                                       const std::string& device, const std::string& holder);
+
+  /// db: the command's connection (creates the row). device_lock: lockDevice()'s, for
+  /// session.backend. Throws DatabaseError as SessionRepository::create; the lock is released then.
+  SessionRecording(database::Database& db, database::DeviceLock device_lock, const database::NewSession& session,
                    const std::string& holder_description);
 
   [[nodiscard]] std::int64_t id() const noexcept { return lease_.sessionId(); }

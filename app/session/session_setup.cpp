@@ -139,6 +139,7 @@ SessionSetup buildSimulatedSession(const database::Patient& patient, const proto
   rc.plant.arm = s.simulated_arm;
   rc.plant.seed = options.seed;
   rc.plant.spasms = options.spasms;
+  rc.fail_activation = options.fail_activation;
   if (options.spasms.count > 0 && !s.simulated_arm)
     throw UsageError("--spasm needs a simulated arm (--subject, or the patient's height and mass)");
   rc.q0_rad = options.start_pose_rad.value_or(prescription.rest_pose_rad);

@@ -34,7 +34,8 @@ struct SessionOptions {
   double spasticity_gain_Nmsprad = 0.0;  ///< stretch-reflex gain of the simulated arm (all joints)
   std::optional<Vec3> start_pose_rad;    ///< where the simulated arm starts; default: the rest pose
   std::uint64_t seed = 1;
-  sim::SpasmSchedule spasms;  ///< spasms the simulated arm makes (--spasm)
+  sim::SpasmSchedule spasms;     ///< spasms the simulated arm makes (--spasm)
+  bool fail_activation = false;  ///< fault injection: the simulated drives refuse to activate
 };
 
 struct SessionSetup {

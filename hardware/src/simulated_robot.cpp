@@ -77,6 +77,11 @@ BackendStatus SimulatedRobot::activate() {
     last_error_ = std::string("activate() needs the inactive state, not ") + session::toString(state_);
     return BackendStatus::NotActive;
   }
+  if (config_.fail_activation) {
+    last_error_ = "the simulated drives did not reach operation enabled (injected activation fault)";
+    state_ = BackendState::Error;
+    return BackendStatus::Error;
+  }
   last_command_ = session::JointCommand{};  // zero torque, brakes engaged
   state_ = BackendState::Active;
   return BackendStatus::Ok;

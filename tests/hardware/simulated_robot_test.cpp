@@ -37,6 +37,21 @@ JointCommand released(const Vec3& torque = Vec3::Zero()) {
   return c;
 }
 
+TEST(SimulatedRobot, InjectedActivationFaultLeavesTheRobotInErrorWithBrakesOn) {
+  SimulatedRobotConfig c = config();
+  c.fail_activation = true;
+  SimulatedRobot r(c);
+  ASSERT_EQ(r.configure(), BackendStatus::Ok);
+  EXPECT_EQ(r.activate(), BackendStatus::Error);
+  EXPECT_EQ(r.state(), BackendState::Error);
+  EXPECT_NE(std::string(r.lastError()).find("activation"), std::string::npos) << r.lastError();
+  JointState s;
+  EXPECT_EQ(r.read(s), BackendStatus::NotActive);  // never active: no cyclic exchange
+  EXPECT_EQ(r.recover(), BackendStatus::Ok);
+  EXPECT_EQ(r.state(), BackendState::Inactive);
+  EXPECT_EQ(r.activate(), BackendStatus::Error);  // the fault persists: every attempt fails
+}
+
 TEST(SimulatedRobot, LifecycleFollowsTheDocumentedStates) {
   SimulatedRobot r(config());
   JointState s;

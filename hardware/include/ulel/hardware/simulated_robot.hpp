@@ -19,6 +19,8 @@
 //   LimitSwitch     the joint's switch reads pressed (value >= 0: high side, < 0: low side)
 //   ExternalTorque  value N·m acts on the joint (a spasm or the patient resisting);
 //                   sinusoidal disturbances and reflexes are set in PlantConfig instead
+// and, in the configuration, drives that never reach "operation enabled":
+//   fail_activation activate() fails with Error (state Error, lastError() says why)
 // Real switches also trip when the true position passes the device's limit-switch positions.
 #include <array>
 #include <cstdint>
@@ -55,6 +57,7 @@ struct SimulatedRobotConfig {
   sim::PlantConfig plant{};
   Vec3 q0_rad = Vec3(0.3, 1.0, 0.0);    ///< initial true position (at rest)
   double brake_bandwidth_radps = 40.0;  ///< brake emulation stiffness
+  bool fail_activation = false;         ///< fault injection: activate() fails (see above)
 };
 
 class SimulatedRobot final : public session::RobotBackend {

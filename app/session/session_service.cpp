@@ -1,0 +1,252 @@
+#include "session/session_service.hpp"
+
+#include <QString>
+#include <cmath>
+#include <thread>
+#include <utility>
+
+#include "cli/cli_support.hpp"
+#include "cli/patient_identifier.hpp"
+#include "session/display_tap.hpp"
+#include "session/passive_resistance_tap.hpp"
+#include "session/session_recording.hpp"
+#include "ulel/database/error.hpp"
+#include "ulel/database/protocols_store.hpp"
+#include "ulel/hardware/device_config_file.hpp"
+#include "ulel/identify/passive_resistance.hpp"
+#include "ulel/protocols/protocol_file.hpp"
+#include "ulel/session/recorder.hpp"
+
+namespace ulel::app {
+namespace {
+
+// What the session row and the station's device lock call the simulated robot.
+constexpr const char* kSimulatedBackend = "simulation";
+constexpr const char* kSimulatedDevice = "sim";
+
+SessionOptions simulatedOptions(const SimulatedArmBackend& b, const model::DeviceConfig& device) {
+  SessionOptions o;
+  o.device = device;
+  o.subject = b.subject;
+  o.spasticity_gain_Nmsprad = b.spasticity_gain_Nmsprad;
+  o.start_pose_rad = b.start_pose_rad;
+  o.seed = b.seed;
+  o.spasms = b.spasms;
+  o.fail_activation = b.fail_activation;
+  return o;
+}
+
+}  // namespace
+
+const char* toString(ServiceState s) noexcept {
+  switch (s) {
+    case ServiceState::Ready:
+      return "ready";
+    case ServiceState::Running:
+      return "running";
+    case ServiceState::Ended:
+      return "ended";
+    case ServiceState::Finished:
+      return "finished";
+  }
+  return "unknown";
+}
+
+SessionService::SessionService(database::Database& db, const Actor& actor, const SessionRequest& request)
+    : db_(db), clock_(request.clock) {
+  // 1. Who may.
+  AccessControl access(db);
+  access.require(actor, Permission::RunSessions);
+  if (request.device) access.require(actor, Permission::ManageDeviceConfig);
+
+  // 2. What: the patient, the protocol, and everything built from them (validated there).
+  protocols::Prescription prescription;
+  try {
+    patient_ = patientRepository(db).getByIdentifier(
+        normalizePatientIdentifier(QString::fromStdString(request.patient_identifier)));
+    prescription = protocols::parseProtocol(database::ProtocolStore(db).get(request.protocol_id).document_json);
+  } catch (const database::NotFoundError& e) {
+    throw UsageError(e.what());
+  }
+  const model::DeviceConfig device = request.device.value_or(model::defaultDeviceConfig());
+  const SessionOptions options = simulatedOptions(std::get<SimulatedArmBackend>(request.backend), device);
+  setup_ = buildSimulatedSession(patient_, prescription, options);
+
+  session::EngineConfig ec;
+  ec.clock = request.clock;
+  ec.max_session_s = device.max_session_s;
+  try {
+    engine_ = std::make_unique<session::SessionEngine>(*setup_.robot, *setup_.controller, setup_.observer.get(),
+                                                       setup_.plan, setup_.safety, ec);
+  } catch (const std::invalid_argument& e) {  // a plan the supervisor would not follow
+    throw UsageError(std::string("the session cannot be planned: ") + e.what());
+  }
+
+  // 3. The robot is this station's: lock it before touching it.
+  const std::string holder = "patient " + patient_.data.identifier + ", protocol " + prescription.id;
+  database::DeviceLock lock = SessionRecording::lockDevice(db, kSimulatedBackend, kSimulatedDevice, holder);
+
+  // 4. Configure and activate the backend (brakes on, zero torque).
+  try {
+    engine_->prepare();
+  } catch (const std::exception& e) {
+    throw SessionBackendError(e.what());
+  }
+
+  // 5. Only now, with the backend active, is the session stored and its recording wired:
+  //    Recorder -> DisplayTap -> PassiveResistanceTap -> SqliteSessionSink.
+  try {
+    database::NewSession ns;
+    ns.patient_id = patient_.id;
+    ns.therapist_id = actor.therapistId();
+    ns.protocol_id = prescription.id;
+    ns.backend = kSimulatedBackend;
+    ns.device_config_json = hardware::serializeDeviceConfig(device);
+    ns.controller = prescription.controller;
+    ns.observer = setup_.observer_name;
+    if (request.recording.lossless) ns.stored_rate_hz = 1000.0;
+    if (request.recording.float64) ns.encoding = database::SampleEncoding::Float64;
+    recording_ = std::make_unique<SessionRecording>(db, std::move(lock), ns, holder);
+    session_id_ = recording_->id();
+    passive_tap_ = std::make_unique<PassiveResistanceTap>(
+        recording_->sink(), device.geometry, setup_.expected_arm_chi, setup_.fit_reference_rad,
+        [this](const identify::PassiveResistanceAccumulator& acc) { storePassiveFits(acc); });
+    const auto stride = static_cast<std::uint64_t>(std::max(1.0, std::round(1.0 / (kDisplayRate_Hz * ec.period_s))));
+    display_ = std::make_unique<DisplayTap>(*passive_tap_, stride);
+    recorder_ = std::make_unique<session::Recorder>(*engine_, *display_);
+  } catch (...) {
+    (void)engine_->finish();  // the backend goes back to inactive, brakes on
+    throw;
+  }
+}
+
+SessionService::~SessionService() {
+  const std::lock_guard<std::mutex> lock(finish_mutex_);
+  if (end_stored_) return;
+  try {
+    // A session nobody finished: a Ready one ends Stopped without motion, a running one is
+    // emergency-stopped (the front end is gone); either way its end is stored.
+    if (!launched_.load(std::memory_order_acquire)) {
+      (void)command(session::SessionCommand::Stop);
+    } else if (!ended()) {
+      (void)command(session::SessionCommand::EmergencyStop);
+    }
+    (void)endSession();
+  } catch (...) {
+    // Nothing to tell anyone here: the row stays 'running' and the next open marks it interrupted.
+  }
+}
+
+void SessionService::launch(bool auto_start) {
+  recorder_->start();
+  try {
+    engine_->start(auto_start);
+  } catch (...) {
+    recorder_->stop();
+    throw;
+  }
+  launched_.store(true, std::memory_order_release);
+}
+
+bool SessionService::ended() const noexcept { return launched_.load(std::memory_order_acquire) && !engine_->running(); }
+
+session::CommandRefusal SessionService::command(session::SessionCommand c) {
+  using session::CommandRefusal;
+  using session::SessionCommand;
+  const std::lock_guard<std::mutex> lock(command_mutex_);
+  if (!launched_.load(std::memory_order_acquire)) {
+    switch (c) {
+      case SessionCommand::Start:
+        launch(true);
+        return CommandRefusal::None;
+      case SessionCommand::Stop:
+      case SessionCommand::EmergencyStop: {
+        // Queued before the first cycle: the engine ends the session at once (brakes on).
+        const CommandRefusal r = session::requestCommand(*engine_, c);
+        if (r == CommandRefusal::None) launch(false);
+        return r;
+      }
+      case SessionCommand::Pause:
+      case SessionCommand::Resume:
+        return CommandRefusal::NotStarted;
+    }
+  }
+  if (ended()) return CommandRefusal::SessionEnded;
+  return session::requestCommand(*engine_, c);
+}
+
+session::CommandRefusal SessionService::start() { return command(session::SessionCommand::Start); }
+session::CommandRefusal SessionService::pause() { return command(session::SessionCommand::Pause); }
+session::CommandRefusal SessionService::resume() { return command(session::SessionCommand::Resume); }
+session::CommandRefusal SessionService::stop() { return command(session::SessionCommand::Stop); }
+session::CommandRefusal SessionService::emergencyStop() { return command(session::SessionCommand::EmergencyStop); }
+
+session::Phase SessionService::phase() const noexcept { return engine_->phase(); }
+
+ServiceState SessionService::state() const noexcept {
+  if (finished_.load(std::memory_order_acquire)) return ServiceState::Finished;
+  if (!launched_.load(std::memory_order_acquire)) return ServiceState::Ready;
+  return engine_->running() ? ServiceState::Running : ServiceState::Ended;
+}
+
+std::size_t SessionService::drainTelemetry(std::vector<session::TelemetrySample>& out) {
+  return display_->drainTelemetry(out);
+}
+
+std::size_t SessionService::drainEvents(std::vector<session::SessionEvent>& out) { return display_->drainEvents(out); }
+
+std::uint64_t SessionService::droppedDisplaySamples() const noexcept { return display_->droppedSamples(); }
+std::uint64_t SessionService::droppedDisplayEvents() const noexcept { return display_->droppedEvents(); }
+
+bool SessionService::waitUntilEnded(std::chrono::milliseconds timeout) const {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!ended()) {
+    if (!launched_.load(std::memory_order_acquire) || std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
+session::SessionSummary SessionService::endSession() {
+  const session::SessionSummary summary = engine_->join();  // the worker ends; the backend deactivates
+  end_stored_ = true;
+  try {
+    recorder_->finish(summary);  // the recorder's thread stops; everything left is stored, then the end
+  } catch (...) {
+    end_error_ = std::current_exception();
+    throw;
+  }
+  return summary;
+}
+
+SessionOutcome SessionService::finish() {
+  const std::lock_guard<std::mutex> lock(finish_mutex_);
+  if (outcome_) return *outcome_;
+  if (end_error_) std::rethrow_exception(end_error_);
+  if (!launched_.load(std::memory_order_acquire)) (void)command(session::SessionCommand::Stop);
+  SessionOutcome o;
+  o.session_id = session_id_;
+  o.summary = endSession();
+  database::SessionRepository sessions(db_);
+  o.record = sessions.get(session_id_);
+  o.events = sessions.events(session_id_);
+  outcome_ = std::move(o);
+  finished_.store(true, std::memory_order_release);
+  return *outcome_;
+}
+
+void SessionService::storePassiveFits(const identify::PassiveResistanceAccumulator& acc) {
+  // Runs in Recorder::finish() (the finishing thread), on the recorder's connection.
+  database::SessionRepository sessions(recording_->recorderConnection());
+  for (int j = 0; j < kJoints; ++j) {
+    if (!setup_.prescription.joints[static_cast<size_t>(j)]) continue;  // not exercised
+    const auto fit = acc.fit(j);
+    if (const char* reason = identify::passiveFitRejection(fit)) {
+      sessions.setPassiveFitWithheld(session_id_, j, reason);
+    } else {
+      sessions.setPassiveProperties(session_id_, j, fit.stiffness_Nmprad, fit.viscosity_Nmsprad);
+    }
+  }
+}
+
+}  // namespace ulel::app

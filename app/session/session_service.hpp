@@ -1,0 +1,184 @@
+#pragma once
+// One therapy session, for every front end (the CLI's `session run` and `demo`,
+// the GUI): the only place that wires backend, controller, observer, safety
+// configuration, engine, recorder and storage together.
+//
+// Construction validates and prepares, in this order, and throws before anything
+// is stored if any step fails:
+//   1. the actor may run sessions (AccessControl: RunSessions; a custom device
+//      configuration also needs ManageDeviceConfig);
+//   2. the patient and the protocol exist, and the protocol fits the device and
+//      the patient (session_setup.hpp: controller, observer, safety
+//      configuration, simulated robot, trajectory, plan);
+//   3. the station's device lock on the robot (another session on it is refused);
+//   4. the backend is configured and activated (SessionEngine::prepare());
+//   5. only then the session row (status 'running', audit 'session.start' by the
+//      actor), the recorder's own connection, the storage sink, the
+//      passive-resistance tap and the display tap (display_tap.hpp).
+// The session then waits, brakes on, in phase Idle (state Ready) until start().
+//
+// Errors (front ends show what()):
+//   AccessError / AccessDenied   the actor may not do this;
+//   UsageError                   the request cannot run (unknown patient or protocol, a
+//                                protocol outside the device or patient range, bad
+//                                simulated arm, busy robot, no database file);
+//   SessionBackendError          the backend did not configure or activate;
+//   database::DatabaseError      storage failed.
+//
+// Threads. Commands (start, pause, resume, stop, emergencyStop) and observation
+// (phase, state, drain*) may be called from any thread; they never wait on the
+// engine or the recorder (commands take a short service-side lock that serialises
+// the command producers of the engine's mailbox, and nothing else takes it). The
+// constructor and finish() use `db`, the caller's connection: call them from the
+// thread that owns it. finish() blocks until the session has ended; a GUI calls it
+// once state() says Ended (it then only stores the end), or from a worker.
+//
+// Lifecycle: Ready --start()--> Running --(the engine's state machine,
+// session_engine.hpp, ends Completed, Stopped or Faulted)--> Ended --finish()-->
+// Finished. stop() or emergencyStop() while Ready ends the session Stopped without
+// motion; so does finish() while Ready. Destroyed without finish(): a running
+// session is emergency-stopped, and every session is stored as it ended.
+//
+// Lockstep sessions run in the engine's worker thread, which never lets the
+// telemetry ring fill (it waits for the recorder's thread): the same request gives
+// the same numbers as SessionEngine::runLockstep(), while other threads command it.
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "access/access_control.hpp"
+#include "session/command_refusal_shim.hpp"
+#include "session/session_request.hpp"
+#include "session/session_setup.hpp"
+#include "ulel/database/patients.hpp"
+#include "ulel/database/sessions.hpp"
+#include "ulel/session/session_engine.hpp"
+
+namespace ulel::database {
+class Database;
+}
+namespace ulel::identify {
+class PassiveResistanceAccumulator;
+}
+namespace ulel::session {
+class Recorder;
+}
+
+namespace ulel::app {
+
+class DisplayTap;
+class PassiveResistanceTap;
+class SessionRecording;
+
+/// The backend did not configure or activate; nothing was stored.
+class SessionBackendError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class ServiceState : std::uint8_t {
+  Ready,    ///< prepared, row stored, brakes on, waiting for start()
+  Running,  ///< the engine's worker runs the session
+  Ended,    ///< the session ended (Completed, Stopped or Faulted); finish() stores the end
+  Finished  ///< finish() has stored the end
+};
+[[nodiscard]] const char* toString(ServiceState s) noexcept;
+
+/// What finish() returns: the engine's summary and what the database holds.
+struct SessionOutcome {
+  std::int64_t session_id = 0;
+  session::SessionSummary summary;
+  database::SessionRecord record;
+  std::vector<database::StoredEvent> events;
+};
+
+class SessionService {
+ public:
+  /// Display telemetry rate: every 10th cycle, 100 Hz of session time at 1 kHz.
+  static constexpr double kDisplayRate_Hz = 100.0;
+
+  /// Validates and prepares as described above. db must be a file database; it and the
+  /// service's other arguments need not outlive the constructor except db (used by finish()).
+  SessionService(database::Database& db, const Actor& actor, const SessionRequest& request);
+  ~SessionService();
+  SessionService(const SessionService&) = delete;
+  SessionService& operator=(const SessionService&) = delete;
+
+  // ---- Commands (any thread) ----
+  /// Ready: starts the recorder and the engine (pre-checks, ramp-in, ...). Otherwise the engine's
+  /// answer (AlreadyStarted while it runs, SessionEnded after it).
+  [[nodiscard]] session::CommandRefusal start();
+  [[nodiscard]] session::CommandRefusal pause();
+  [[nodiscard]] session::CommandRefusal resume();
+  /// Controlled stop: a ramp to the rest pose, then Stopped with the brakes on. Ready: Stopped at once.
+  [[nodiscard]] session::CommandRefusal stop();
+  /// Zero torque and brakes at once, then Stopped. Never lost (the engine's sticky flag).
+  [[nodiscard]] session::CommandRefusal emergencyStop();
+
+  // ---- Observation (any thread, lock-free except the drains' try_lock) ----
+  [[nodiscard]] session::Phase phase() const noexcept;
+  [[nodiscard]] ServiceState state() const noexcept;
+  /// Appends the display samples queued since the last call (every 10th cycle, cycles increasing).
+  /// Any thread, one at a time: a concurrent second call returns 0 instead of waiting.
+  std::size_t drainTelemetry(std::vector<session::TelemetrySample>& out);
+  /// Appends the session's events queued since the last call (transitions, commands, alarms,
+  /// safety trips, storage faults), in order. Same threading as drainTelemetry().
+  std::size_t drainEvents(std::vector<session::SessionEvent>& out);
+  /// Display samples / events dropped because nobody drained them in time.
+  [[nodiscard]] std::uint64_t droppedDisplaySamples() const noexcept;
+  [[nodiscard]] std::uint64_t droppedDisplayEvents() const noexcept;
+  /// Blocks the caller (not the engine) until the session has ended or timeout passed; true if
+  /// ended. False at once while Ready.
+  bool waitUntilEnded(std::chrono::milliseconds timeout) const;
+
+  // ---- Fixed at construction (any thread) ----
+  [[nodiscard]] std::int64_t sessionId() const noexcept { return session_id_; }
+  [[nodiscard]] const database::Patient& patient() const noexcept { return patient_; }
+  [[nodiscard]] const protocols::Prescription& prescription() const noexcept { return setup_.prescription; }
+  /// The observer that estimates tau_h, and whether it is the device default (the protocol names none).
+  [[nodiscard]] const std::string& observerName() const noexcept { return setup_.observer_name; }
+  [[nodiscard]] bool observerDefaulted() const noexcept { return setup_.observer_defaulted; }
+  [[nodiscard]] session::ClockMode clockMode() const noexcept { return clock_; }
+
+  // ---- The end (the thread that owns db) ----
+  /// Waits for the session to end (Ready: stops it first), stores its end (summary, passive
+  /// resistance, status; audit 'session.completed/stopped/faulted') and returns what is stored.
+  /// Idempotent. Throws what Recorder::finish() throws when storage cannot take the end (the row
+  /// then stays 'running' and the next open marks it interrupted).
+  SessionOutcome finish();
+
+ private:
+  void launch(bool auto_start);
+  [[nodiscard]] session::CommandRefusal command(session::SessionCommand c);
+  [[nodiscard]] bool ended() const noexcept;
+  session::SessionSummary endSession();
+  void storePassiveFits(const identify::PassiveResistanceAccumulator& acc);
+
+  database::Database& db_;
+  database::Patient patient_;
+  SessionSetup setup_;
+  session::ClockMode clock_ = session::ClockMode::Lockstep;
+  std::unique_ptr<session::SessionEngine> engine_;
+  std::unique_ptr<SessionRecording> recording_;
+  std::unique_ptr<PassiveResistanceTap> passive_tap_;
+  std::unique_ptr<DisplayTap> display_;
+  std::unique_ptr<session::Recorder> recorder_;
+  std::int64_t session_id_ = 0;
+
+  std::mutex command_mutex_;  ///< serialises the mailbox's producers (front-end threads only)
+  std::atomic<bool> launched_{false};
+  std::mutex finish_mutex_;
+  bool end_stored_ = false;       ///< the recorder's finish() was attempted (guarded by finish_mutex_)
+  std::exception_ptr end_error_;  ///< what it threw, if it did (guarded by finish_mutex_)
+  std::atomic<bool> finished_{false};
+  std::optional<SessionOutcome> outcome_;
+};
+
+}  // namespace ulel::app
