@@ -1,4 +1,5 @@
 target_sources(ulel_core PRIVATE
+  command_rules.cpp
   latency_histogram.cpp
   recorder.cpp
   safety_supervisor.cpp

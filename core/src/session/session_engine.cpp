@@ -90,6 +90,13 @@ SessionEngine::~SessionEngine() {
   }
 }
 
+CommandRefusal SessionEngine::request(SessionCommand c) noexcept {
+  const CommandRefusal r = commandRefusal(c, phase());
+  if (r != CommandRefusal::None) return r;
+  if (!mailbox_.post(c) && c != SessionCommand::EmergencyStop) return CommandRefusal::MailboxFull;
+  return CommandRefusal::None;
+}
+
 void SessionEngine::prepare() {
   if (prepared_) return;
   if (backend_.state() == BackendState::Error && backend_.recover() != BackendStatus::Ok)

@@ -47,6 +47,7 @@
 #include "ulel/metrics/tracking_metrics.hpp"
 #include "ulel/observe/observer.hpp"
 #include "ulel/session/command_mailbox.hpp"
+#include "ulel/session/command_rules.hpp"
 #include "ulel/session/event_ring.hpp"
 #include "ulel/session/latency_histogram.hpp"
 #include "ulel/session/robot_backend.hpp"
@@ -104,6 +105,13 @@ class SessionEngine {
   // ---- Control (GUI/CLI thread) ----
   /// Posts an operator command (lock-free; at most one posting thread).
   bool post(SessionCommand command) noexcept { return mailbox_.post(command); }
+  /// Checks the command against phase() (command_rules.hpp) and posts it if it applies.
+  /// None: queued. Otherwise the reason it was refused (MailboxFull: the queue was full;
+  /// an emergency stop is still delivered). The RT thread checks again when it handles
+  /// the command and emits an EventCode::CommandRefused event if the phase has changed
+  /// meanwhile. An emergency stop is never refused while the session is not over.
+  /// Any thread, lock-free.
+  [[nodiscard]] CommandRefusal request(SessionCommand c) noexcept;
   /// Prepares (configure/activate the backend, reset controller and observer) and
   /// starts the worker thread in the configured clock mode. With auto_start a Start
   /// command is posted. Throws std::runtime_error if the backend does not activate.
