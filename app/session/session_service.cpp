@@ -162,7 +162,7 @@ session::CommandRefusal SessionService::command(session::SessionCommand c) {
       case SessionCommand::Stop:
       case SessionCommand::EmergencyStop: {
         // Queued before the first cycle: the engine ends the session at once (brakes on).
-        const CommandRefusal r = session::requestCommand(*engine_, c);
+        const CommandRefusal r = engine_->request(c);
         if (r == CommandRefusal::None) launch(false);
         return r;
       }
@@ -172,7 +172,9 @@ session::CommandRefusal SessionService::command(session::SessionCommand c) {
     }
   }
   if (ended()) return CommandRefusal::SessionEnded;
-  return session::requestCommand(*engine_, c);
+  // Started means launched, even before the worker has handled the Start (phase still Idle).
+  if (c == SessionCommand::Start) return CommandRefusal::AlreadyStarted;
+  return engine_->request(c);  // the rule table (command_rules.hpp) against the phase, then the mailbox
 }
 
 session::CommandRefusal SessionService::start() { return command(session::SessionCommand::Start); }

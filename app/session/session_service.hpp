@@ -54,11 +54,11 @@
 #include <vector>
 
 #include "access/access_control.hpp"
-#include "session/command_refusal_shim.hpp"
 #include "session/session_request.hpp"
 #include "session/session_setup.hpp"
 #include "ulel/database/patients.hpp"
 #include "ulel/database/sessions.hpp"
+#include "ulel/session/command_rules.hpp"
 #include "ulel/session/session_engine.hpp"
 
 namespace ulel::database {
@@ -112,8 +112,10 @@ class SessionService {
   SessionService& operator=(const SessionService&) = delete;
 
   // ---- Commands (any thread) ----
-  /// Ready: starts the recorder and the engine (pre-checks, ramp-in, ...). Otherwise the engine's
-  /// answer (AlreadyStarted while it runs, SessionEnded after it).
+  /// Ready: starts the recorder and the engine (pre-checks, ramp-in, ...). Otherwise AlreadyStarted,
+  /// or SessionEnded once the session is over. The other commands: NotStarted (pause, resume)
+  /// while Ready, SessionEnded once over, otherwise SessionEngine::request()'s answer
+  /// (command_rules.hpp: None when queued, or why the command does not apply in this phase).
   [[nodiscard]] session::CommandRefusal start();
   [[nodiscard]] session::CommandRefusal pause();
   [[nodiscard]] session::CommandRefusal resume();
