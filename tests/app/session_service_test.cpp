@@ -190,6 +190,41 @@ TEST_F(SessionServiceTest, EmergencyStopFromAnotherThreadDuringAWallClockSession
             (std::vector<std::string>{"session.start", "session.estop", "session.stopped"}));
 }
 
+TEST_F(SessionServiceTest, CommandsFromSeveralThreadsAtOnceAreSerialisedAndTheEmergencyStopWins) {
+  SessionService service(*db_conn_, *actor_, request("long", session::ClockMode::Lockstep));
+  ASSERT_EQ(service.start(), CommandRefusal::None);
+  ASSERT_TRUE(waitForPhase(service, {Phase::Exercise}));
+  std::atomic<int> accepted_pauses{0}, answers{0};
+  std::vector<std::thread> operators;
+  for (int t = 0; t < 4; ++t) {
+    operators.emplace_back([&, t] {
+      for (int i = 0; i < 200; ++i) {
+        const CommandRefusal r = (i + t) % 2 == 0 ? service.pause() : service.resume();
+        if (r == CommandRefusal::None && (i + t) % 2 == 0) accepted_pauses.fetch_add(1);
+        answers.fetch_add(1);
+        std::this_thread::yield();
+      }
+    });
+  }
+  for (auto& t : operators) t.join();
+  EXPECT_EQ(answers.load(), 800);  // every call answered, none waited on the engine for long
+  ASSERT_EQ(service.emergencyStop(), CommandRefusal::None);
+  ASSERT_TRUE(service.waitUntilEnded(120s));
+  const app::SessionOutcome o = service.finish();
+  EXPECT_EQ(o.record.status, session::SessionStatus::Stopped);
+  EXPECT_TRUE(hasEvent(o, "-> stopped: emergency stop"));
+  const std::vector<std::string> actions = auditActions(o.session_id);
+  ASSERT_GE(actions.size(), 3u);
+  EXPECT_EQ(actions.front(), "session.start");
+  EXPECT_EQ(actions.back(), "session.stopped");
+  // The e-stop overtakes commands still queued (the mailbox's sticky flag), so its row need not
+  // come last; it is there once. No pause is audited beyond those the service accepted.
+  EXPECT_EQ(std::count(actions.begin(), actions.end(), std::string("session.estop")), 1);
+  const auto pauses = std::count(actions.begin(), actions.end(), std::string("session.pause"));
+  EXPECT_GE(pauses, 1);
+  EXPECT_LE(pauses, accepted_pauses.load());
+}
+
 TEST_F(SessionServiceTest, NoSessionRowWhenTheBackendFailsToActivate) {
   app::SessionRequest r = request("short", session::ClockMode::Lockstep);
   app::SimulatedArmBackend failing;
