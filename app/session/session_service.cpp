@@ -1,6 +1,7 @@
 #include "session/session_service.hpp"
 
 #include <QString>
+#include <algorithm>
 #include <cmath>
 #include <thread>
 #include <utility>

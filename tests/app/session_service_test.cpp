@@ -239,8 +239,11 @@ TEST_F(SessionServiceTest, NoSessionRowWhenTheBackendFailsToActivate) {
   EXPECT_EQ(count("SELECT COUNT(*) FROM sessions"), 0);
   EXPECT_EQ(count("SELECT COUNT(*) FROM audit_log WHERE action LIKE 'session.%'"), 0);
   // The device lock went with the failed attempt: the next session on the robot runs.
-  SessionService next(*db_conn_, *actor_, request("short", session::ClockMode::Lockstep));
-  EXPECT_EQ(count("SELECT COUNT(*) FROM sessions"), 1);
+  {
+    SessionService next(*db_conn_, *actor_, request("short", session::ClockMode::Lockstep));
+    EXPECT_EQ(count("SELECT COUNT(*) FROM sessions"), 1);
+  }  // destroyed while Ready: stored as stopped, not left running
+  EXPECT_EQ(count("SELECT COUNT(*) FROM sessions WHERE status = 'stopped'"), 1);
 }
 
 TEST_F(SessionServiceTest, RefusedRequestsStoreNothing) {
