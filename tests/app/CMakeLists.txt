@@ -1,5 +1,6 @@
-# Integration tests: run the real `ulel` executable as a user would (app_tests); unit tests of the
-# app library itself (app_unit_tests: the access_control tests, no process started).
+# Integration tests: run the real `ulel` executable as a user would and the app library's
+# SessionService in-process (app_tests); unit tests of the app library itself (app_unit_tests: the
+# access_control tests, no process started).
 find_package(SQLite3 REQUIRED)
 find_package(Qt6 REQUIRED COMPONENTS Core)
 set(app_unit_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/access_control_test.cpp)
