@@ -110,13 +110,17 @@ TEST(Database, MigratesVersion5FileWithEveryPatientActive) {
   TempDir dir;
   const std::string path = dir.file("v5.db");
   {
-    Database db(path);  // today's schema, then taken back to version 5 by hand
+    Database db(path);  // today's schema, then taken back to version 5 by hand (versions 6 and 7 undone)
     PatientRepository(db).add(testing::examplePatient("V5-1"));
   }
   sqlite3* raw = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
   rawExec(raw,
           "DROP TRIGGER sessions_not_for_archived_patients; ALTER TABLE patients DROP COLUMN archived_at; "
+          // version 7's event codes
+          "ALTER TABLE session_events DROP COLUMN code; ALTER TABLE session_events DROP COLUMN from_phase; "
+          "ALTER TABLE session_events DROP COLUMN to_phase; ALTER TABLE session_events DROP COLUMN command; "
+          "ALTER TABLE session_events DROP COLUMN refusal; ALTER TABLE session_timing DROP COLUMN dropped_events; "
           "PRAGMA user_version = 5");
   sqlite3_close(raw);
 
