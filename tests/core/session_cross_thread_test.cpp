@@ -40,16 +40,18 @@ TEST(SessionCrossThread, ObserversReadConsistentPublishedStateWhileTheWorkerRuns
   ThreadedSession s;
   s.recorder.start();
   std::atomic<bool> stop_reading{false};
-  std::uint64_t reads = 0, backwards = 0, torn = 0, ahead = 0;
+  std::uint64_t reads = 0, backwards = 0, torn = 0, behind = 0;
   std::thread reader([&] {
     std::uint64_t last_cycles = 0, last_sv_cycle = 0;
     while (!stop_reading.load(std::memory_order_acquire)) {
+      // The count first: a reader that acquires n then sees the snapshots of cycle n or later
+      // (they are published before the count, session_engine.hpp).
+      const std::uint64_t n = s.engine.cycles();
       const SupervisorSnapshot sv = s.engine.supervisor();
       const JointCommand c = s.engine.lastCommand();
-      const std::uint64_t n = s.engine.cycles();
       ++reads;
       if (n < last_cycles || sv.cycle < last_sv_cycle) ++backwards;
-      if (sv.cycle > n) ++ahead;  // published before the count, so never ahead of it
+      if (sv.cycle < n) ++behind;
       const bool all_braked = c.brake_engaged[0] && c.brake_engaged[1] && c.brake_engaged[2];
       const bool none_braked = !c.brake_engaged[0] && !c.brake_engaged[1] && !c.brake_engaged[2];
       // The engine writes the brakes of all joints together, and zero torque with them.
@@ -66,7 +68,7 @@ TEST(SessionCrossThread, ObserversReadConsistentPublishedStateWhileTheWorkerRuns
   EXPECT_EQ(summary.status, SessionStatus::Completed);
   EXPECT_GT(reads, 0u);
   EXPECT_EQ(backwards, 0u);
-  EXPECT_EQ(ahead, 0u);
+  EXPECT_EQ(behind, 0u);
   EXPECT_EQ(torn, 0u);
   // After the session: the published copies equal the final state.
   EXPECT_EQ(s.engine.cycles(), summary.timing.cycles);
