@@ -29,6 +29,39 @@ constexpr std::uint16_t kNegativeLimitSwitch = 0x8A84;
 constexpr std::uint16_t kPositiveLimitSwitch = 0x8A85;
 }  // namespace
 
+const char* toString(SafeStopCause c) noexcept {
+  switch (c) {
+    case SafeStopCause::None:
+      return "none";
+    case SafeStopCause::DriveFault:
+      return "drive fault";
+    case SafeStopCause::Emcy:
+      return "emergency message";
+    case SafeStopCause::CommTimeout:
+      return "communication timeout";
+    case SafeStopCause::BusOff:
+      return "CAN bus-off";
+    case SafeStopCause::TxStall:
+      return "CAN TX queue stalled";
+  }
+  return "?";
+}
+
+void CanopenRobot::latchSafeStop(SafeStopCause cause, int joint) noexcept {
+  if (safe_stop_.active()) return;
+  safe_stop_.cause = cause;
+  safe_stop_.joint = joint;
+  safe_stop_.emcy_code = joint >= 0 ? emcy_code_[joint] : 0;
+  if (joint >= 0) {
+    std::snprintf(safe_stop_text_, sizeof safe_stop_text_,
+                  "safe stop: %s on drive node %d (EMCY 0x%04X); drives quick-stopped with zero torque",
+                  toString(cause), config_.nodes[joint], safe_stop_.emcy_code);
+  } else {
+    std::snprintf(safe_stop_text_, sizeof safe_stop_text_, "safe stop: %s; drives quick-stopped with zero torque",
+                  toString(cause));
+  }
+}
+
 CanopenRobot::CanopenRobot(can::SocketCanTransport bus, const CanopenRobotConfig& config)
     : bus_(std::move(bus)), config_(config), exchange_(config.nodes, kJoints) {
   if (!(config_.period_s >= 1e-3 && config_.period_s <= 0.1)) {
@@ -91,7 +124,9 @@ void CanopenRobot::dispatch(const can::RxFrame& rx, std::int64_t now_ns) noexcep
   }
   if (const auto e = decodeEmcy(f)) {
     for (int j = 0; j < kJoints; ++j) {
-      if (config_.nodes[j] == e->node) emcy_code_[j] = e->error_code;
+      if (config_.nodes[j] != e->node) continue;
+      emcy_code_[j] = e->error_code;
+      if (e->error_code != 0) emcy_error_[j] = true;
     }
   }
 }
@@ -264,6 +299,10 @@ BackendStatus CanopenRobot::activate() {
     last_error_ = std::string("activate() in state ") + toString(state_);
     return BackendStatus::NotActive;
   }
+  if (safe_stop_.active()) {
+    last_error_ = std::string(safe_stop_text_) + "; acknowledge it (recover) before enabling the drives";
+    return BackendStatus::Error;
+  }
   std::string why;
   const std::array<Cia402Goal, kJoints> on{Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn};
   if (!runUntil(on, false, why)) return fail(why, false);
@@ -288,8 +327,9 @@ BackendStatus CanopenRobot::deactivate() {
   const std::array<Cia402Goal, kJoints> on{Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn};
   const std::array<Cia402Goal, kJoints> off{Cia402Goal::Disabled, Cia402Goal::Disabled, Cia402Goal::Disabled};
   state_ = BackendState::Inactive;
-  // Brakes first (Switched on engages them), then the power stage off.
-  if (!runUntil(on, false, why) || !runUntil(off, false, why)) return fail(why, true);
+  // Brakes first (Switched on engages them), then the power stage off. After a safe stop the drives are
+  // quick-stopped or disabled already: never power them up again on the way out.
+  if ((!safe_stop_.active() && !runUntil(on, false, why)) || !runUntil(off, false, why)) return fail(why, true);
   last_error_.clear();
   return BackendStatus::Ok;
 }
@@ -310,6 +350,9 @@ BackendStatus CanopenRobot::recover() {
   const std::array<Cia402Goal, kJoints> off{Cia402Goal::Disabled, Cia402Goal::Disabled, Cia402Goal::Disabled};
   if (!runUntil(on, true, why) || !runUntil(off, false, why)) return fail(why, true);
   emcy_code_ = {};
+  emcy_error_ = {};
+  safe_stop_ = SafeStop{};
+  tx_stalled_cycles_ = 0;
   last_error_.clear();
   state_ = BackendState::Inactive;
   return BackendStatus::Ok;
@@ -361,6 +404,16 @@ BackendStatus CanopenRobot::read(session::JointState& out) noexcept {
     ++missed_total_;
   }
   s.comm_timeout = lost || missed_ > config_.max_missed_cycles;
+  // The master's safe stop (header comment): the first cause found is latched.
+  for (int j = 0; j < kJoints; ++j) {
+    if (s.joints[static_cast<std::size_t>(j)].drive_fault) latchSafeStop(SafeStopCause::DriveFault, j);
+    if (emcy_error_[j]) latchSafeStop(SafeStopCause::Emcy, j);
+  }
+  if (bus_.controllerState() == can::ControllerState::BusOff) latchSafeStop(SafeStopCause::BusOff, -1);
+  if (tx_stalled_cycles_ > config_.max_tx_dropped_cycles) latchSafeStop(SafeStopCause::TxStall, -1);
+  if (s.comm_timeout) latchSafeStop(SafeStopCause::CommTimeout, -1);
+  if (safe_stop_.cause == SafeStopCause::BusOff || safe_stop_.cause == SafeStopCause::TxStall) s.comm_timeout = true;
+  if (safe_stop_.cause == SafeStopCause::Emcy) s.joints[static_cast<std::size_t>(safe_stop_.joint)].drive_fault = true;
   last_ = s;
   out = s;
   return fresh && !s.comm_timeout ? BackendStatus::Ok : BackendStatus::Timeout;
@@ -372,12 +425,17 @@ BackendStatus CanopenRobot::write(const session::JointCommand& command) noexcept
   std::array<Cia402Goal, kJoints> goals{};
   for (int j = 0; j < kJoints; ++j) {
     const bool brake = command.brake_engaged[static_cast<std::size_t>(j)];
-    goals[j] = brake ? Cia402Goal::SwitchedOn : Cia402Goal::OperationEnabled;
-    torque[j] = brake ? std::int16_t{0} : scaling_[j].torqueToPermille(command.torque_Nm[j]);
+    goals[j] = safe_stop_.active() ? Cia402Goal::QuickStop
+               : brake             ? Cia402Goal::SwitchedOn
+                                   : Cia402Goal::OperationEnabled;
+    torque[j] = brake || safe_stop_.active() ? std::int16_t{0} : scaling_[j].torqueToPermille(command.torque_Nm[j]);
   }
   ++cycles_;
   const bool hb = cycles_ % static_cast<std::uint64_t>(heartbeat_every_) == 0;
-  if (!sendCycle(torque, goals, false, hb)) {
+  const std::uint64_t dropped_before = bus_.counters().tx_dropped;
+  const bool sent = sendCycle(torque, goals, false, hb);
+  tx_stalled_cycles_ = bus_.counters().tx_dropped > dropped_before ? tx_stalled_cycles_ + 1 : 0;
+  if (!sent) {
     last_error_ = "CAN transport failed in write()";
     state_ = BackendState::Error;
     return BackendStatus::Error;

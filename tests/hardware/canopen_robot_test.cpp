@@ -11,6 +11,7 @@
 #include <cmath>
 #include <memory>
 
+#include "canopen_robot_rig.hpp"
 #include "ulel/hardware/canopen_sim/simulated_drives.hpp"
 #include "ulel/hardware/simulated_robot.hpp"
 #include "ulel/model/dynamics.hpp"
@@ -23,41 +24,8 @@ using canopen_sim::SimulatedDrives;
 using canopen_sim::SimulatedDrivesConfig;
 using session::BackendState;
 using session::BackendStatus;
-
-const Vec3 kQ0(0.3, 1.0, 0.0);
-
-struct Rig {
-  explicit Rig(CanopenRobotConfig master = {}, SimulatedDrivesConfig drives_config = {}) {
-    int fds[2];
-    EXPECT_EQ(socketpair(AF_UNIX, SOCK_SEQPACKET, 0, fds), 0);
-    drives_config.q0_rad = kQ0;
-    drives =
-        std::make_unique<SimulatedDrives>(can::SocketCanTransport::adopt(fds[1]), drives_config, can::monotonicNowNs());
-    robot = std::make_unique<CanopenRobot>(can::SocketCanTransport::adopt(fds[0]), master);
-  }
-  // configure() + activate() with the drives in their thread, then lockstep from the drives' clock.
-  void startUp() {
-    drives->start();
-    ASSERT_EQ(robot->configure(), BackendStatus::Ok) << robot->lastError();
-    ASSERT_EQ(robot->activate(), BackendStatus::Ok) << robot->lastError();
-    drives->stop();
-    t_ns = drives->now();
-    (void)drives->poll(t_ns);
-  }
-  // One lockstep cycle: master read, the law, master write, the drives at the next SYNC.
-  template <class Law>
-  BackendStatus cycle(Law&& law, session::JointState& js) {
-    const BackendStatus r = robot->read(js);
-    session::JointCommand cmd = law(js);
-    EXPECT_EQ(robot->write(cmd), BackendStatus::Ok);
-    t_ns += 1'000'000;
-    (void)drives->poll(t_ns);
-    return r;
-  }
-  std::unique_ptr<SimulatedDrives> drives;
-  std::unique_ptr<CanopenRobot> robot;
-  std::int64_t t_ns = 0;
-};
+using test::kQ0;
+using test::Rig;
 
 // PD + nominal gravity about a cosine excursion from kQ0 (1 s period).
 session::JointCommand law(const session::JointState& js, long k) {

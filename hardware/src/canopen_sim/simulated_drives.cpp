@@ -144,7 +144,10 @@ SimulatedDrives::SimulatedDrives(can::SocketCanTransport bus, const SimulatedDri
 
 SimulatedDrives::~SimulatedDrives() { stop(); }
 
-void SimulatedDrives::send(const can_frame& f) { (void)bus_.send(f); }
+void SimulatedDrives::send(const can_frame& f) {
+  if (bus_off_ || stalled_) return;
+  (void)bus_.send(f);
+}
 
 void SimulatedDrives::emcy(Drive& d, std::uint16_t code, std::uint8_t reg) {
   d.error_register = reg;
@@ -288,10 +291,10 @@ int SimulatedDrives::poll(std::int64_t now_ns) {
   now_ns_ = now_ns;
   int handled = 0;
   can::RxFrame rx;
-  for (int guard = 0; guard < 10'000; ++guard) {
+  for (int guard = 0; !stalled_ && guard < 10'000; ++guard) {
     const can::RxStatus st = bus_.receive(rx, 0);
     if (st == can::RxStatus::Frame) {
-      handle(rx.frame, now_ns);
+      if (!bus_off_) handle(rx.frame, now_ns);
       ++handled;
     } else if (st != can::RxStatus::ErrorFrame && st != can::RxStatus::Malformed) {
       break;
@@ -302,7 +305,7 @@ int SimulatedDrives::poll(std::int64_t now_ns) {
 }
 
 int SimulatedDrives::pollBlocking(std::int64_t timeout_ns) {
-  pollfd p{bus_.fd(), POLLIN, 0};
+  pollfd p{bus_.fd(), stalled_ ? short{0} : short{POLLIN}, 0};
   (void)::poll(&p, 1, static_cast<int>((timeout_ns + 999'999) / 1'000'000));
   return poll(can::monotonicNowNs() + clock_offset_ns_);
 }
@@ -378,7 +381,7 @@ void SimulatedDrives::handle(const can_frame& f, std::int64_t now_ns) {
       if (ccs == 1 || ccs == 2) {
         bool aborted = false;
         for (const auto& r : d.aborts) {
-          if (r.index == index && r.sub == f.data[3]) {
+          if (r.index == 0 || (r.index == index && r.sub == f.data[3])) {
             send(sdoAbortFrame(d.node, index, f.data[3], r.code));
             aborted = true;
           }
@@ -584,6 +587,37 @@ void SimulatedDrives::forceLimitSwitch(int drive, bool high, bool pressed) {
   Drive& d = *drives_[checked(drive)];
   (high ? d.force_high : d.force_low) = pressed;
   refresh(d);
+}
+
+void SimulatedDrives::setBusOff(bool off) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (off != bus_off_) {  // bus-off, or the controller's restart after it
+    can_frame f{};
+    f.can_id = CAN_ERR_FLAG | (off ? CAN_ERR_BUSOFF : CAN_ERR_RESTARTED);
+    f.len = CAN_ERR_DLC;
+    (void)bus_.send(f);
+  }
+  bus_off_ = off;
+}
+
+void SimulatedDrives::setRxTxStalled(bool stalled) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stalled_ = stalled;
+}
+
+void SimulatedDrives::clearInjections() {
+  setBusOff(false);
+  std::lock_guard<std::mutex> lock(mutex_);
+  stalled_ = false;
+  for (auto& dp : drives_) {
+    Drive& d = *dp;
+    d.heartbeat_silenced = false;
+    d.drop_tpdos = 0;
+    d.delay_tpdos = 0;
+    d.aborts.clear();
+    d.force_low = d.force_high = false;
+    refresh(d);
+  }
 }
 
 NmtState SimulatedDrives::nmtState(int drive) const {

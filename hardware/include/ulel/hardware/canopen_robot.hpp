@@ -31,8 +31,21 @@
 //   consumer time, comm_timeout is set. A drive in Fault (or in fault reaction)
 //   is a drive_fault; a limit-switch fault (EMCY 0x8A84 / 0x8A85) sets the
 //   joint's limit switch.
+// Safe stop (the master's own reaction, independent of the engine's). read()
+//   latches a safe stop at the first of: a drive in Fault or fault reaction
+//   (statusword), an EMCY with an error code other than 0x0000 (error reset), a
+//   comm timeout (missed cycles or a drive heartbeat), the CAN controller in
+//   bus-off (error frame), or more than max_tx_dropped_cycles consecutive
+//   write()s whose frames the TX queue dropped (bounded waits, never a block). From then on write() ignores the
+//   command: every drive gets zero torque and the CiA 402 quick stop (0x605A decides the ramp; with the default option
+//   2 the drive ends in Switch on disabled, where the brake function holds the brake), and read() keeps comm_timeout
+//   set (bus-off, TX stall) or the joint's drive_fault (fault, EMCY) so the engine sees an unhealthy sample. safeStop()
+//   names the cause. The latch survives deactivate(); activate() refuses while it is set; only recover() (the
+//   operator's acknowledgement) clears it.
 // deactivate() (not RT): zero torque and Switched on (brakes engage), then
-//   Switch on disabled. recover(): fault reset (edge) to Switch on disabled.
+//   Switch on disabled (after a safe stop: straight to Switch on disabled).
+//   recover(): fault reset (edge) to Switch on disabled, and the safe stop latch
+//   cleared.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -66,7 +79,19 @@ struct CanopenRobotConfig {
   std::int64_t lifecycle_timeout_ns = 2'000'000'000;  ///< boot-up, NMT start, CiA 402 transitions
   std::int64_t tpdo_wait_ns = 0;                      ///< read(): longest wait for missing TPDOs
   int max_missed_cycles = 3;
+  int max_tx_dropped_cycles = 3;  ///< consecutive write()s with dropped frames before the safe stop (TX stall)
   double velocity_filter_cutoff_hz = 50.0;
+};
+
+/// Why the master stopped the drives on its own (see the header comment).
+enum class SafeStopCause : std::uint8_t { None, DriveFault, Emcy, CommTimeout, BusOff, TxStall };
+[[nodiscard]] const char* toString(SafeStopCause c) noexcept;
+
+struct SafeStop {
+  SafeStopCause cause = SafeStopCause::None;
+  int joint = -1;               ///< the joint whose drive caused it (-1: the bus)
+  std::uint16_t emcy_code = 0;  ///< the drive's last EMCY error code at the time (0: none)
+  [[nodiscard]] bool active() const noexcept { return cause != SafeStopCause::None; }
 };
 
 /// What configure() found on each drive (for `hardware check` and the logs).
@@ -87,7 +112,9 @@ class CanopenRobot final : public session::RobotBackend {
   [[nodiscard]] session::BackendStatus deactivate() override;
   [[nodiscard]] session::BackendStatus recover() override;
   [[nodiscard]] session::BackendState state() const noexcept override { return state_; }
-  [[nodiscard]] const char* lastError() const noexcept override { return last_error_.c_str(); }
+  [[nodiscard]] const char* lastError() const noexcept override {
+    return last_error_.empty() && safe_stop_.active() ? safe_stop_text_ : last_error_.c_str();
+  }
   /// RT-safe.
   [[nodiscard]] session::BackendStatus read(session::JointState& out) noexcept override;
   /// RT-safe.
@@ -100,6 +127,8 @@ class CanopenRobot final : public session::RobotBackend {
   [[nodiscard]] std::uint16_t lastEmcyCode(int joint) const noexcept { return emcy_code_[joint]; }
   [[nodiscard]] std::uint64_t missedCycles() const noexcept { return missed_total_; }
   [[nodiscard]] const can::SocketCanTransport& bus() const noexcept { return bus_; }
+  /// The latched safe stop (cause None when none). RT-safe.
+  [[nodiscard]] const SafeStop& safeStop() const noexcept { return safe_stop_; }
 
  private:
   session::BackendStatus fail(const std::string& message, bool to_error);
@@ -111,6 +140,7 @@ class CanopenRobot final : public session::RobotBackend {
                                const std::array<canopen::Cia402Goal, kJoints>& goals, bool fault_reset,
                                bool heartbeat) noexcept;
   void resetMonitors() noexcept;
+  void latchSafeStop(SafeStopCause cause, int joint) noexcept;
 
   can::SocketCanTransport bus_;
   CanopenRobotConfig config_;
@@ -131,6 +161,10 @@ class CanopenRobot final : public session::RobotBackend {
   int missed_ = 0;
   std::uint64_t missed_total_ = 0;
   std::int64_t last_master_heartbeat_ns_ = 0;
+  SafeStop safe_stop_{};
+  std::array<bool, kJoints> emcy_error_{};  ///< an EMCY other than error reset since the last recover()
+  int tx_stalled_cycles_ = 0;               ///< consecutive write()s with frames dropped
+  char safe_stop_text_[160] = {};           ///< lastError() while a safe stop is latched (written RT-safe)
 };
 
 }  // namespace ulel::hardware

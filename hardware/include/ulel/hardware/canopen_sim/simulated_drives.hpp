@@ -38,8 +38,13 @@
 //   pressed switch in Operation enabled faults the drive (EPOS4 EMCY 0x8A85
 //   positive / 0x8A84 negative limit switch error).
 //
-// Failure injection (on command, between polls): heartbeat loss, EMCY, a drive
-// fault, missing or late TPDOs, an SDO abort on a chosen object.
+// Failure injection (on command, between polls; failure_injection.hpp parses
+// them from text): heartbeat loss, EMCY, a drive fault, missing or late TPDOs,
+// an SDO abort on a chosen object (or every object), bus-off (an error frame
+// CAN_ERR_BUSOFF to the master, then the drives neither send nor take frames:
+// off the bus, their master-heartbeat consumers run out and 0x6007 applies), and
+// a stalled TX queue (the drives stop reading the bus, so the master's socket
+// buffer fills and its bounded sends drop, and send nothing).
 //
 // Threading. poll() from one thread at a time; start() runs it in a
 // background thread on CLOCK_MONOTONIC until stop(). Not RT (the drives are the
@@ -136,8 +141,19 @@ class SimulatedDrives {
   void delayTpdos(int drive, int count);
   /// Every SDO request for index:sub on the drive is aborted with `code` (0 clears).
   void abortSdo(int drive, std::uint16_t index, std::uint8_t sub, std::uint32_t code);
+  /// Every SDO request on the drive is aborted with `code` (0 clears). index 0 in abortSdo() means the same.
+  void abortEverySdo(int drive, std::uint32_t code) { abortSdo(drive, 0, 0, code); }
   /// Forces a limit switch (positive: high side) pressed or released.
   void forceLimitSwitch(int drive, bool high, bool pressed);
+  /// Bus-off (true): sends one error frame with CAN_ERR_BUSOFF (what the master's controller would report),
+  /// then the drives are off the bus: they send nothing and discard what arrives; their timers still run
+  /// (the master-heartbeat consumer expires and 0x6007 applies). false: back on the bus.
+  void setBusOff(bool off);
+  /// A stalled bus (true): the drives stop reading frames (the peer's TX queue fills) and send nothing.
+  void setRxTxStalled(bool stalled);
+  /// Heals every injected failure (heartbeat, TPDO drops/delays, SDO aborts, bus-off, stall, forced
+  /// switches). A drive fault stays latched in the drive until a fault reset, as on an EPOS.
+  void clearInjections();
 
   // ---- inspection (between polls) ----
   [[nodiscard]] canopen::NmtState nmtState(int drive) const;
@@ -177,6 +193,8 @@ class SimulatedDrives {
   mutable std::mutex mutex_;
   std::thread thread_;
   std::atomic<bool> running_{false};
+  std::atomic<bool> bus_off_{false};
+  std::atomic<bool> stalled_{false};
 };
 
 }  // namespace ulel::hardware::canopen_sim
