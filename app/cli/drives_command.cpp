@@ -1,24 +1,68 @@
 // `ulel drives simulate`: three simulated EPOS4 drives (CiA 402, CST) on a CAN
-// interface, with the simulated plant behind them, until SIGINT/SIGTERM or
-// --duration-s. A separate process, so that the master can be killed under it.
+// interface, with the simulated plant (and optionally a human arm) behind them,
+// until SIGINT/SIGTERM or --duration-s. A separate process, so that the master
+// can be killed under it. Failures are injected on a schedule (--fail
+// AT_S:KIND[:NODE], repeatable) and on command: one line on stdin, KIND[:NODE]
+// (failure_injection.hpp), or `status` (one line per drive: NMT and CiA 402
+// state, brake, applied torque, 0x6071).
+#include <poll.h>
+#include <unistd.h>
+
 #include <QCommandLineParser>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <thread>
+#include <string>
+#include <vector>
 
 #include "cli/can_options.hpp"
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "ulel/hardware/canopen/cob_id.hpp"
+#include "ulel/hardware/canopen_sim/failure_injection.hpp"
 #include "ulel/hardware/canopen_sim/simulated_drives.hpp"
 #include "ulel/hardware/device_config_file.hpp"
+#include "ulel/sim/human_arm.hpp"
 
 namespace ulel::app {
 
 namespace {
 std::atomic<bool> g_stop{false};  // set by the signal handler of this command only
 void onDrivesStopSignal(int) { g_stop.store(true); }
+
+QString driveStatus(const hardware::canopen_sim::SimulatedDrives& drives) {
+  QString out;
+  for (int i = 0; i < hardware::canopen_sim::kDrives; ++i) {
+    const std::int16_t target = drives.targetTorquePermille(i);
+    out += QStringLiteral("node %1: %2, %3, brake %4, torque %5 N·m, 0x6071 %6\n")
+               .arg(drives.config().nodes[static_cast<std::size_t>(i)])
+               .arg(hardware::canopen::toString(drives.nmtState(i)))
+               .arg(hardware::canopen::toString(drives.cia402State(i)))
+               .arg(drives.brakeEngaged(i) ? "engaged" : "released")
+               .arg(drives.appliedTorqueNm(i), 0, 'f', 3)
+               .arg(target);
+  }
+  return out;
+}
+
+// One stdin line: `status`, or a failure. Errors are reported and the drives go on.
+void onCommandLine(const std::string& line, hardware::canopen_sim::SimulatedDrives& drives) {
+  if (line.empty()) return;
+  if (line == "status") {
+    printOut(driveStatus(drives));
+    return;
+  }
+  try {
+    const auto f = hardware::canopen_sim::parseFailure(line, drives.config().nodes);
+    hardware::canopen_sim::inject(drives, f, drives.now());
+    printOut(QStringLiteral("injected %1 on node %2\n")
+                 .arg(hardware::canopen_sim::toString(f.kind))
+                 .arg(drives.config().nodes[static_cast<std::size_t>(f.drive)]));
+  } catch (const std::invalid_argument& e) {
+    printErr(QStringLiteral("ulel drives: %1\n").arg(e.what()));
+  }
+}
 }  // namespace
 
 std::array<std::uint8_t, 3> parseNodes(const QString& text) {
@@ -52,6 +96,13 @@ int runDrivesCommand(const QStringList& args) {
       {"heartbeat-ms", "Heartbeat period 0x1017 after a reset, ms (0: off until the master sets it).", "N", "100"});
   p.addOption({"duration-s", "Stop after this many seconds (0: until a signal).", "S", "0"});
   p.addOption({"device-config", "Device configuration file (JSON).", "FILE"});
+  p.addOption({"subject", "Simulated arm behind the drives: none, A, B or H,M (height m, mass kg).", "S", "none"});
+  p.addOption({"spasticity", "Spastic stretch-reflex gain of the simulated arm, N·m·s/rad.", "GAIN"});
+  p.addOption({"fail",
+               "Inject a failure AT_S seconds after the start: heartbeat-loss, emcy, fault, bus-off, tpdo-missing, "
+               "tpdo-late, tx-stall, sdo-abort or clear, on NODE (default: the first). Repeatable. The same "
+               "KIND[:NODE] on a stdin line injects it at once; `status` prints the drives.",
+               "AT_S:KIND[:NODE]"});
   parseArguments(p, QStringList{"ulel drives"} + args);
   if (p.positionalArguments() != QStringList{"simulate"}) throw UsageError("expected: ulel drives simulate ...");
   if (!p.isSet("interface")) throw UsageError("--interface is required");
@@ -68,6 +119,27 @@ int runDrivesCommand(const QStringList& args) {
       throw UsageError(e.what());
     }
   }
+  try {
+    c.plant.arm = sim::parseSubject(p.value("subject").toStdString());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--subject: ") + e.what());
+  }
+  if (p.isSet("spasticity")) {
+    const double gain = parseDouble(p.value("spasticity"), "--spasticity");
+    if (!(gain > 0.0)) throw UsageError("--spasticity must be a positive gain in N·m·s/rad");
+    if (!c.plant.arm) throw UsageError("--spasticity needs a simulated arm (--subject A, B or H,M)");
+    c.plant.arm->reflex_gain_Nmsprad = Vec3::Constant(gain);
+  }
+  std::vector<hardware::canopen_sim::ScheduledFailure> schedule;
+  for (const QString& f : p.values("fail")) {
+    try {
+      schedule.push_back(hardware::canopen_sim::parseScheduledFailure(f.toStdString(), c.nodes));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--fail: ") + e.what());
+    }
+  }
+  std::stable_sort(schedule.begin(), schedule.end(),
+                   [](const auto& a, const auto& b) { return a.at_s < b.at_s; });
   const long long master = parseInteger(p.value("master-node"), "--master-node");
   if (master < 1 || master > 127) throw UsageError("--master-node must be within 1..127");
   const long long heartbeat_ms = parseInteger(p.value("heartbeat-ms"), "--heartbeat-ms");
@@ -95,9 +167,35 @@ int runDrivesCommand(const QStringList& args) {
                .arg(period_ms));
   drives.start();
   const auto t0 = std::chrono::steady_clock::now();
+  std::size_t next = 0;
+  bool stdin_open = true;
+  std::string line;
   while (!g_stop.load()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    if (duration_s > 0 && std::chrono::steady_clock::now() - t0 >= std::chrono::duration<double>(duration_s)) break;
+    pollfd in{STDIN_FILENO, POLLIN, 0};
+    const int ready = ::poll(&in, stdin_open ? 1 : 0, 10);
+    if (ready > 0) {
+      char buf[256];
+      const ssize_t n = ::read(STDIN_FILENO, buf, sizeof buf);
+      if (n <= 0) stdin_open = false;  // end of input: the schedule and the signals still work
+      for (ssize_t i = 0; i < n; ++i) {
+        if (buf[i] != '\n') {
+          if (line.size() < 200) line += buf[i];
+          continue;
+        }
+        onCommandLine(line, drives);
+        line.clear();
+      }
+    }
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (; next < schedule.size() && schedule[next].at_s <= elapsed_s; ++next) {
+      const auto& f = schedule[next].failure;
+      hardware::canopen_sim::inject(drives, f, drives.now());
+      printOut(QStringLiteral("t = %1 s: injected %2 on node %3\n")
+                   .arg(elapsed_s, 0, 'f', 3)
+                   .arg(hardware::canopen_sim::toString(f.kind))
+                   .arg(c.nodes[static_cast<std::size_t>(f.drive)]));
+    }
+    if (duration_s > 0 && elapsed_s >= duration_s) break;
   }
   drives.stop();
   const auto k = drives.counters();
@@ -108,6 +206,7 @@ int runDrivesCommand(const QStringList& args) {
                   .arg(toString(drives.nmtState(i)))
                   .arg(toString(drives.cia402State(i)));
   }
+  printOut(driveStatus(drives));
   printOut(
       QStringLiteral("stopped: %1 SYNC, %2 TPDO, %3 RPDO, %4 heartbeats, %5 EMCY, %6 master heartbeat timeouts;%7\n")
           .arg(k.syncs)

@@ -637,6 +637,10 @@ bool SimulatedDrives::brakeEngaged(int drive) const {
   std::lock_guard<std::mutex> lock(mutex_);
   return drives_[checked(drive)]->braked;
 }
+std::int16_t SimulatedDrives::targetTorquePermille(int drive) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return static_cast<std::int16_t>(drives_[checked(drive)]->od.number(0x6071, 0).value_or(0));
+}
 double SimulatedDrives::appliedTorqueNm(int drive) const {
   std::lock_guard<std::mutex> lock(mutex_);
   return drives_[checked(drive)]->applied_torque_Nm;

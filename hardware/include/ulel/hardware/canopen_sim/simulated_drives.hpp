@@ -162,7 +162,9 @@ class SimulatedDrives {
   [[nodiscard]] const sim::Plant& plant() const noexcept { return *plant_; }
   [[nodiscard]] DriveCounters counters() const;
   [[nodiscard]] bool brakeEngaged(int drive) const;
-  [[nodiscard]] double appliedTorqueNm(int drive) const;  ///< the torque the drive commanded in the last SYNC
+  [[nodiscard]] double appliedTorqueNm(int drive) const;
+  /// The drive's target torque 0x6071 (per mille of 0x6076), read under the lock (safe while started).
+  [[nodiscard]] std::int16_t targetTorquePermille(int drive) const;  ///< the torque the drive commanded in the last SYNC
   [[nodiscard]] const SimulatedDrivesConfig& config() const noexcept { return config_; }
   /// The drives' clock at the last poll, ns. The background thread runs on CLOCK_MONOTONIC shifted so that
   /// it never goes back behind a lockstep clock used before start().
