@@ -4,7 +4,8 @@
 // can be killed under it. Failures are injected on a schedule (--fail
 // AT_S:KIND[:NODE], repeatable) and on command: one line on stdin, KIND[:NODE]
 // (failure_injection.hpp), or `status` (one line per drive: NMT and CiA 402
-// state, brake, applied torque, 0x6071).
+// state, brake, the torque at the joint from the motor or the brake, and the
+// set-point 0x6071 per mille or 0x2030 mA).
 #include <poll.h>
 #include <unistd.h>
 
@@ -35,7 +36,7 @@ QString driveStatus(const hardware::canopen_sim::SimulatedDrives& drives) {
   QString out;
   for (int i = 0; i < hardware::canopen_sim::kDrives; ++i) {
     const std::int16_t target = drives.targetTorquePermille(i);
-    out += QStringLiteral("node %1: %2, %3, brake %4, torque %5 N·m, 0x6071 %6\n")
+    out += QStringLiteral("node %1: %2, %3, brake %4, joint torque %5 N·m (motor or brake), set-point %6\n")
                .arg(drives.config().nodes[static_cast<std::size_t>(i)])
                .arg(hardware::canopen::toString(drives.nmtState(i)))
                .arg(hardware::canopen::toString(drives.cia402State(i)))
@@ -83,7 +84,8 @@ std::array<std::uint8_t, 3> parseNodes(const QString& text) {
 int runDrivesCommand(const QStringList& args) {
   QCommandLineParser p;
   p.setApplicationDescription(
-      "ulel drives simulate: answer as three maxon EPOS4 drives (CiA 301/402, cyclic synchronous torque)\n"
+      "ulel drives simulate: answer as three maxon EPOS4 (cyclic synchronous torque) or EPOS2 (current mode)\n"
+      "drives (CiA 301/402)\n"
       "on a CAN interface, with the simulated plant behind them. Each SYNC advances the plant by one\n"
       "period. Runs until SIGINT/SIGTERM or --duration-s.");
   p.addHelpOption();
@@ -96,6 +98,10 @@ int runDrivesCommand(const QStringList& args) {
       {"heartbeat-ms", "Heartbeat period 0x1017 after a reset, ms (0: off until the master sets it).", "N", "100"});
   p.addOption({"duration-s", "Stop after this many seconds (0: until a signal).", "S", "0"});
   p.addOption({"device-config", "Device configuration file (JSON).", "FILE"});
+  p.addOption({"profile",
+               "Drive profile: epos4 (cyclic synchronous torque, 0x6071) or epos2 (maxon current mode -3, 0x2030 "
+               "mA), for all three drives or per drive (e.g. epos2,epos2,epos4).",
+               "P", "epos4"});
   p.addOption({"subject", "Simulated arm behind the drives: none, A, B or H,M (height m, mass kg).", "S", "none"});
   p.addOption({"spasticity", "Spastic stretch-reflex gain of the simulated arm, N·m·s/rad.", "GAIN"});
   p.addOption({"fail",
@@ -109,6 +115,18 @@ int runDrivesCommand(const QStringList& args) {
 
   hardware::canopen_sim::SimulatedDrivesConfig c;
   c.nodes = parseNodes(p.value("nodes"));
+  {
+    const QStringList names = p.value("profile").split(',');
+    if (names.size() != 1 && names.size() != 3) throw UsageError("--profile: expected epos4, epos2 or three of them");
+    for (int i = 0; i < 3; ++i) {
+      const auto profile =
+          hardware::canopen::parseDriveProfile(names[names.size() == 1 ? 0 : i].trimmed().toStdString());
+      if (!profile)
+        throw UsageError("--profile: '" + names[names.size() == 1 ? 0 : i].toStdString() +
+                         "' is neither epos4 nor epos2");
+      c.profiles[static_cast<std::size_t>(i)] = *profile;
+    }
+  }
   const long long period_ms = parseInteger(p.value("period-ms"), "--period-ms");
   if (period_ms < 1 || period_ms > 100) throw UsageError("--period-ms must be within 1..100");
   c.plant.control_period_s = static_cast<double>(period_ms) * 1e-3;
@@ -138,8 +156,7 @@ int runDrivesCommand(const QStringList& args) {
       throw UsageError(std::string("--fail: ") + e.what());
     }
   }
-  std::stable_sort(schedule.begin(), schedule.end(),
-                   [](const auto& a, const auto& b) { return a.at_s < b.at_s; });
+  std::stable_sort(schedule.begin(), schedule.end(), [](const auto& a, const auto& b) { return a.at_s < b.at_s; });
   const long long master = parseInteger(p.value("master-node"), "--master-node");
   if (master < 1 || master > 127) throw UsageError("--master-node must be within 1..127");
   const long long heartbeat_ms = parseInteger(p.value("heartbeat-ms"), "--heartbeat-ms");
@@ -159,12 +176,13 @@ int runDrivesCommand(const QStringList& args) {
   hardware::canopen_sim::SimulatedDrives drives(std::move(bus), c, hardware::can::monotonicNowNs());
   std::signal(SIGINT, onDrivesStopSignal);
   std::signal(SIGTERM, onDrivesStopSignal);
-  printOut(QStringLiteral("simulated EPOS4 drives on %1: nodes %2,%3,%4, plant period %5 ms\n")
+  printOut(QStringLiteral("simulated drives (%6,%7,%8) on %1: nodes %2,%3,%4, plant period %5 ms\n")
                .arg(p.value("interface"))
                .arg(c.nodes[0])
                .arg(c.nodes[1])
                .arg(c.nodes[2])
-               .arg(period_ms));
+               .arg(period_ms)
+               .arg(toString(c.profiles[0]), toString(c.profiles[1]), toString(c.profiles[2])));
   drives.start();
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t next = 0;

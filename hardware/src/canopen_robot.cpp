@@ -86,6 +86,12 @@ CanopenRobot::CanopenRobot(can::SocketCanTransport bus, const CanopenRobotConfig
     if (config_.directions[j] != 1 && config_.directions[j] != -1) {
       throw std::invalid_argument("directions[" + std::to_string(j) + "] must be +1 or -1");
     }
+    if (config_.profiles[j] == DriveProfile::Epos2Current &&
+        !(config_.device.joints[static_cast<std::size_t>(j)].torque_constant_NmpA > 0.0)) {
+      throw std::invalid_argument("joints[" + std::to_string(j) +
+                                  "].torque_constant_NmpA must be positive for the epos2 profile (current = torque / "
+                                  "(N K_c))");
+    }
     scaling_[j] = JointScaling::fromJoint(config_.device.joints[static_cast<std::size_t>(j)], config_.counts_per_rev,
                                           config_.directions[j], config_.offsets_rad[j]);
   }
@@ -158,34 +164,43 @@ bool CanopenRobot::configureDrive(int i) {
     return false;
   }
   if (!up(0x1018, 1, info.vendor_id) || !up(0x1018, 2, info.product_code) || !up(0x1018, 3, info.revision) ||
-      !up(0x1018, 4, info.serial) || !up(0x6076, 0, info.rated_torque_uNm)) {
+      !up(0x1018, 4, info.serial)) {
     return false;
   }
+  const DriveProfile profile = config_.profiles[i];
+  const ProfileObjects objects = profileObjects(profile);
   const auto expected = scaling_[i].rated_torque_uNm;
-  if (info.rated_torque_uNm != expected) {
+  if (profile == DriveProfile::Epos4Cst && !up(0x6076, 0, info.rated_torque_uNm)) return false;
+  if (profile == DriveProfile::Epos4Cst && info.rated_torque_uNm != expected) {
     last_error_ = "drive node " + std::to_string(node) +
                   ": rated torque 0x6076 = " + std::to_string(info.rated_torque_uNm) +
                   " uN·m, the device configuration gives " + std::to_string(expected) + " uN·m (joints[" +
                   std::to_string(i) + "])";
     return false;
   }
-  std::vector<SdoWrite> writes = pdoConfigurationWrites(cyclicTorqueRpdo1(), node, 1);
-  const auto t = pdoConfigurationWrites(cyclicTorqueTpdo1(), node, 1);
+  std::vector<SdoWrite> writes = pdoConfigurationWrites(profileRpdo1(profile), node, 1);
+  const auto t = pdoConfigurationWrites(profileTpdo1(profile), node, 1);
   writes.insert(writes.end(), t.begin(), t.end());
   writes.push_back({0x1017, 0, config_.drive_heartbeat_ms, 2});
   writes.push_back({0x1016, 1, (static_cast<std::uint32_t>(config_.master_node) << 16) | config_.drive_consumer_ms, 4});
   writes.push_back({0x605A, 0, static_cast<std::uint16_t>(config_.quick_stop_option), 2});
   writes.push_back({0x6007, 0, static_cast<std::uint16_t>(config_.abort_connection_option), 2});
-  writes.push_back({0x6071, 0, 0, 2});
-  writes.push_back({0x6060, 0, 10, 1});
+  writes.push_back({objects.setpoint_index, 0, 0, 2});
+  writes.push_back({0x6060, 0, static_cast<std::uint8_t>(objects.mode), 1});
   for (const auto& w : writes) {
-    if (!down(w.index, w.sub, w.value, w.size)) return false;
+    if (!down(w.index, w.sub, w.value, w.size)) {
+      last_error_ += std::string(" (joints[") + std::to_string(i) + "] profile " + toString(profile) + ")";
+      return false;
+    }
   }
   std::uint32_t mode = 0;
   if (!up(0x6061, 0, mode)) return false;
-  if (mode != 10) {
-    last_error_ = "drive node " + std::to_string(node) + ": mode display 0x6061 = " + std::to_string(mode) +
-                  " after selecting cyclic synchronous torque (10)";
+  if (static_cast<std::int8_t>(mode & 0xFF) != objects.mode) {
+    last_error_ =
+        "drive node " + std::to_string(node) +
+        ": mode display 0x6061 = " + std::to_string(static_cast<std::int8_t>(mode & 0xFF)) + " after selecting " +
+        (profile == DriveProfile::Epos2Current ? "maxon current mode (-3)" : "cyclic synchronous torque (10)") +
+        " (joints[" + std::to_string(i) + "] profile " + toString(profile) + ")";
     return false;
   }
   return true;
@@ -428,7 +443,10 @@ BackendStatus CanopenRobot::write(const session::JointCommand& command) noexcept
     goals[j] = safe_stop_.active() ? Cia402Goal::QuickStop
                : brake             ? Cia402Goal::SwitchedOn
                                    : Cia402Goal::OperationEnabled;
-    torque[j] = brake || safe_stop_.active() ? std::int16_t{0} : scaling_[j].torqueToPermille(command.torque_Nm[j]);
+    const bool epos2 = config_.profiles[j] == DriveProfile::Epos2Current;
+    torque[j] = brake || safe_stop_.active() ? std::int16_t{0}
+                : epos2                      ? scaling_[j].torqueToMilliamps(command.torque_Nm[j])
+                                             : scaling_[j].torqueToPermille(command.torque_Nm[j]);
   }
   ++cycles_;
   const bool hb = cycles_ % static_cast<std::uint64_t>(heartbeat_every_) == 0;

@@ -83,12 +83,12 @@ TEST_P(SafeStopOnInjectedFailure, MasterLatchesZeroTorqueQuickStopAndTheDrivesSt
           << "drive " << j << ": controlword " << cw << " is neither quick stop nor disable voltage";
     }
   }
-  if (c.bus_alive) {  // off the bus no SYNC reaches the drives, so their plant does not advance
-    for (int i = 0; i < 300 && !(rig.drives->brakeEngaged(0) && rig.drives->brakeEngaged(2)); ++i)
-      (void)rig.cycle(holdPose, js);
-    EXPECT_TRUE(rig.drives->brakeEngaged(0));
-    EXPECT_TRUE(rig.drives->brakeEngaged(2));
-  }
+  // Off the bus the drives step the arm on their own clock (kFreeRunAfterPeriods): the brakes engage too.
+  for (int i = 0; i < 300 && !(rig.drives->brakeEngaged(0) && rig.drives->brakeEngaged(2)); ++i)
+    (void)rig.cycle(holdPose, js);
+  EXPECT_TRUE(rig.drives->brakeEngaged(0));
+  EXPECT_TRUE(rig.drives->brakeEngaged(2));
+  EXPECT_LT(rig.drives->plant().state().dq_radps.cwiseAbs().maxCoeff(), 0.05) << "the arm is held";
   if (c.kind == FailureKind::DriveFault) {
     EXPECT_TRUE(js.joints[1].drive_fault);
     EXPECT_EQ(rig.drives->cia402State(1), Cia402State::Fault);

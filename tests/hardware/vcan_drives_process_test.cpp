@@ -221,6 +221,7 @@ bool allStopped(const CanopenRobot& robot) {
 struct ProcessCase {
   const char* command;
   std::vector<SafeStopCause> causes;
+  bool bus_alive = true;  // the drives still take the master's RPDOs (zero torque) after the failure
 };
 
 class VcanDrivesProcess : public ::testing::TestWithParam<ProcessCase> {};
@@ -273,7 +274,10 @@ TEST_P(VcanDrivesProcess, InjectedFailureEndsInTheSafeStop) {
                          line.find("switch on disabled") != std::string::npos ||
                          line.find(", fault,") != std::string::npos;
     EXPECT_TRUE(stopped) << line;
-    EXPECT_NE(line.find("0x6071 0"), std::string::npos) << line;
+    EXPECT_NE(line.find("brake engaged"), std::string::npos) << line;
+    if (c.bus_alive) {
+      EXPECT_NE(line.find("set-point 0"), std::string::npos) << line;
+    }
   }
   EXPECT_EQ(checked, 3) << status;
 }
@@ -282,9 +286,9 @@ INSTANTIATE_TEST_SUITE_P(Failures, VcanDrivesProcess,
                          ::testing::Values(ProcessCase{"heartbeat-loss:2", {SafeStopCause::CommTimeout}},
                                            ProcessCase{"emcy:2", {SafeStopCause::Emcy}},
                                            ProcessCase{"fault:2", {SafeStopCause::Emcy, SafeStopCause::DriveFault}},
-                                           ProcessCase{"bus-off", {SafeStopCause::BusOff}},
+                                           ProcessCase{"bus-off", {SafeStopCause::BusOff}, false},
                                            ProcessCase{"tpdo-missing:3", {SafeStopCause::CommTimeout}},
-                                           ProcessCase{"tx-stall", {SafeStopCause::CommTimeout}}),
+                                           ProcessCase{"tx-stall", {SafeStopCause::CommTimeout}, false}),
                          [](const ::testing::TestParamInfo<ProcessCase>& i) {
                            std::string n = i.param.command;
                            std::erase_if(n, [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); });
@@ -308,7 +312,8 @@ TEST(VcanDrivesProcessKill, SigkillOfTheMasterQuickStopsTheDrivesWithinTheirHear
     for (;;) {
       runCycles(*robot, 10, js, q0, [] { return false; });
       bool enabled = true;
-      for (int j = 0; j < 3; ++j) enabled = enabled && robot->exchange().tracker(j).state() == Cia402State::OperationEnabled;
+      for (int j = 0; j < 3; ++j)
+        enabled = enabled && robot->exchange().tracker(j).state() == Cia402State::OperationEnabled;
       if (enabled && !told) {
         (void)!::write(ready[1], "1", 1);
         told = true;
@@ -343,8 +348,8 @@ TEST(VcanDrivesProcessKill, SigkillOfTheMasterQuickStopsTheDrivesWithinTheirHear
   for (int j = 0; j < 3; ++j) {
     ASSERT_NE(emcy_ns[j], 0) << "node " << j + 1 << " sent no heartbeat-consumer EMCY\n" << drives.output();
     const double after_ms = 1e-6 * static_cast<double>(emcy_ns[j] - killed_ns);
-    std::cout << "[          ] node " << j + 1 << ": EMCY 0x8130 " << after_ms << " ms after SIGKILL (0x1016: "
-              << kDriveConsumerMs << " ms)\n";
+    std::cout << "[          ] node " << j + 1 << ": EMCY 0x8130 " << after_ms
+              << " ms after SIGKILL (0x1016: " << kDriveConsumerMs << " ms)\n";
     // Not before the consumer time less the master's last heartbeat period; within it plus the VM's slack.
     EXPECT_GE(after_ms, kDriveConsumerMs - kHeartbeatMs - 20);
     EXPECT_LE(after_ms, kDriveConsumerMs + 2000.0);
@@ -362,6 +367,7 @@ TEST(VcanDrivesProcessKill, SigkillOfTheMasterQuickStopsTheDrivesWithinTheirHear
     EXPECT_TRUE(line.find("quick stop active") != std::string::npos ||
                 line.find("switch on disabled") != std::string::npos)
         << line;
+    EXPECT_NE(line.find("brake engaged"), std::string::npos) << line;
   }
 }
 
@@ -444,14 +450,23 @@ TEST(VcanDrivesProcessBus, CandumpFrameCountsMatchTheBusLoadAndSyncJitterIsRecor
   std::cout << "[          ] candump over " << window_s << " s (" << periods << " periods): " << count["sync"]
             << " SYNC, " << count["rpdo"] << " RPDO, " << count["tpdo"] << " TPDO, " << count["heartbeat"]
             << " heartbeats, " << count["other"] << " other; worst-case load " << 100.0 * measured_load
-            << " % (computed " << 100.0 * expected.load << " %)\n";
-  // Every cycle is SYNC + 3 RPDO + 3 TPDO; the window's ends cut at most one cycle each.
-  EXPECT_NEAR(count["sync"], periods, 0.05 * periods + 2);
-  EXPECT_NEAR(count["rpdo"], 3 * count["sync"], 3);
-  EXPECT_NEAR(count["tpdo"], 3 * count["sync"], 0.05 * 3 * count["sync"] + 3);
-  EXPECT_NEAR(count["heartbeat"], 4 * window_s / lc.heartbeat_period_s, 0.2 * 4 * window_s / lc.heartbeat_period_s + 4);
+            << " % at the SYNC rate candump saw (computed at the nominal 10 ms: " << 100.0 * expected.load << " %)\n";
+  // The frames on the wire are the ones the computation counts: per SYNC 3 RPDOs and 3 TPDOs, the
+  // heartbeats at their periods (the master's every kHeartbeatMs / period cycles), nothing else, and their
+  // worst-case bits add up to the computed cycle bits per SYNC plus the heartbeat bits. (The master's pacing
+  // in the VM is not the product's: the SYNC rate is what candump saw, printed above.)
+  const double syncs = count["sync"];
+  EXPECT_GE(syncs, kCycles - 2);
+  EXPECT_LE(syncs, kCycles + 2);
+  EXPECT_NEAR(count["rpdo"], 3 * syncs, 3);
+  EXPECT_NEAR(count["tpdo"], 3 * syncs, 0.05 * 3 * syncs + 3);
+  const double master_heartbeats = syncs / (kHeartbeatMs / (1e-6 * kPeriodNs));
+  const double heartbeats = master_heartbeats + 3 * window_s / lc.heartbeat_period_s;
+  EXPECT_NEAR(count["heartbeat"], heartbeats, 0.25 * heartbeats + 4);
   EXPECT_EQ(count["other"], 0);
-  EXPECT_NEAR(measured_load, expected.load, 0.1 * expected.load);
+  const double predicted_bits = expected.cycle_bits * syncs + count["heartbeat"] * canopen::worstCaseFrameBits(1);
+  EXPECT_NEAR(bits, predicted_bits, 0.03 * predicted_bits)
+      << "candump's frames do not have the sizes the bus-load computation assumes";
 
   // The SYNC period as the bus saw it (recorded, not asserted: the VM's timing is not the product's).
   std::vector<double> period_ms, jitter_ms;

@@ -27,8 +27,9 @@ struct Mappable {
   bool rpdo;  // mappable into RPDOs only (the set-points) or TPDOs only (the actual values)
 };
 constexpr Mappable kMappable[] = {
-    {0x6040, 16, true},  {0x6071, 16, true},  {0x6060, 8, true},  {0x6041, 16, false}, {0x6064, 32, false},
-    {0x606C, 32, false}, {0x6077, 16, false}, {0x6061, 8, false}, {0x60FD, 32, false}, {0x603F, 16, false},
+    {0x6040, 16, true},  {0x6071, 16, true},  {0x6060, 8, true},   {0x6041, 16, false},
+    {0x6064, 32, false}, {0x606C, 32, false}, {0x6077, 16, false}, {0x6061, 8, false},
+    {0x60FD, 32, false}, {0x603F, 16, false}, {0x2030, 16, true},  {0x6078, 16, false},
 };
 
 const Mappable* findMappable(std::uint16_t index) {
@@ -107,6 +108,16 @@ int SimulatedDrives::checked(int drive) const {
   return drive;
 }
 
+DriveProfile SimulatedDrives::profile(const Drive& d) const {
+  return config_.profiles[static_cast<std::size_t>(d.index)];
+}
+double SimulatedDrives::nominal_torque_Nm(const Drive& d) const {
+  return config_.plant.device.joints[static_cast<std::size_t>(d.index)].nominal_torque_Nm;
+}
+double SimulatedDrives::peak_torque_Nm(const Drive& d) const {
+  return config_.plant.device.joints[static_cast<std::size_t>(d.index)].peak_torque_Nm;
+}
+
 SimulatedDrives::SimulatedDrives(can::SocketCanTransport bus, const SimulatedDrivesConfig& config, std::int64_t now_ns)
     : config_(config), bus_(std::move(bus)), now_ns_(now_ns) {
   for (int i = 0; i < kDrives; ++i) {
@@ -170,14 +181,15 @@ void SimulatedDrives::resetCommunication(Drive& d, std::int64_t now_ns) {
   const std::uint32_t serial = config_.identity.serial != 0 ? config_.identity.serial : 0x5100U + d.node;
   od.addNumber(0x1000, 0, 0x00020192, 4, OdAccess::ReadOnly);  // CiA 402 servo drive
   od.addNumber(0x1001, 0, 0, 1, OdAccess::ReadOnly);
-  const char name[] = "EPOS4 (simulated)";
-  od.add(0x1008, 0, std::vector<std::uint8_t>(name, name + sizeof(name) - 1), OdAccess::ReadOnly, false);
+  const bool epos2 = profile(d) == DriveProfile::Epos2Current;
+  const std::string name = epos2 ? "EPOS2 (simulated)" : "EPOS4 (simulated)";
+  od.add(0x1008, 0, std::vector<std::uint8_t>(name.begin(), name.end()), OdAccess::ReadOnly, false);
   od.addNumber(0x1016, 0, 1, 1, OdAccess::ReadOnly);
   od.addNumber(0x1016, 1, 0, 4, OdAccess::ReadWrite);
   od.addNumber(0x1017, 0, config_.default_heartbeat_ms, 2, OdAccess::ReadWrite);
   od.addNumber(0x1018, 0, 4, 1, OdAccess::ReadOnly);
   od.addNumber(0x1018, 1, config_.identity.vendor_id, 4, OdAccess::ReadOnly);
-  od.addNumber(0x1018, 2, config_.identity.product_code, 4, OdAccess::ReadOnly);
+  od.addNumber(0x1018, 2, epos2 ? kEpos2ProductCode : config_.identity.product_code, 4, OdAccess::ReadOnly);
   od.addNumber(0x1018, 3, config_.identity.revision, 4, OdAccess::ReadOnly);
   od.addNumber(0x1018, 4, serial, 4, OdAccess::ReadOnly);
 
@@ -209,7 +221,8 @@ void SimulatedDrives::resetCommunication(Drive& d, std::int64_t now_ns) {
                      if (dp->od.number(map, 0).value_or(1) != 0) return sdo_abort::kDeviceState;
                      const PdoEntry e = decodeMappingEntry(static_cast<std::uint32_t>(fromLeBytes(v)));
                      const Mappable* m = findMappable(e.index);
-                     if (m == nullptr || e.sub != 0 || e.bits != m->bits || rpdo != m->rpdo) {
+                     if (m == nullptr || e.sub != 0 || e.bits != m->bits || rpdo != m->rpdo ||
+                         !dp->od.number(e.index, e.sub).has_value()) {  // an object this profile lacks
                        return sdo_abort::kCannotBeMapped;
                      }
                      return 0U;
@@ -243,15 +256,27 @@ void SimulatedDrives::resetCommunication(Drive& d, std::int64_t now_ns) {
                  dp->device.setConfig(c);
                  return 0U;
                });
-  od.addNumber(0x6060, 0, keep(0x6060, 0), 1, OdAccess::ReadWrite, [](const std::vector<std::uint8_t>& v) {
-    return v[0] == 0 || v[0] == 10 ? 0U : sdo_abort::kInvalidValue;  // this simulation implements CST only
+  // The one torque mode of the profile (and 0, no mode): CST 10 on an EPOS4, current mode -3 on an EPOS2.
+  const std::uint8_t torque_mode = static_cast<std::uint8_t>(profileObjects(profile(d)).mode);
+  od.addNumber(0x6060, 0, keep(0x6060, 0), 1, OdAccess::ReadWrite, [torque_mode](const std::vector<std::uint8_t>& v) {
+    return v[0] == 0 || v[0] == torque_mode ? 0U : sdo_abort::kInvalidValue;
   });
   od.addNumber(0x6061, 0, keep(0x6060, 0), 1, OdAccess::ReadOnly);
   od.addNumber(0x6064, 0, 0, 4, OdAccess::ReadOnly);
   od.addNumber(0x606C, 0, 0, 4, OdAccess::ReadOnly);
-  od.addNumber(0x6071, 0, keep(0x6071, 0), 2, OdAccess::ReadWrite);
-  od.addNumber(0x6076, 0, scaling_[d.index].rated_torque_uNm, 4, OdAccess::ReadOnly);
-  od.addNumber(0x6077, 0, 0, 2, OdAccess::ReadOnly);
+  if (epos2) {  // maxon current mode: 0x2030 set-point, 0x6078 actual, both mA; motor data 0x6410
+    od.addNumber(0x2030, 0, keep(0x2030, 0), 2, OdAccess::ReadWrite);
+    od.addNumber(0x6078, 0, 0, 2, OdAccess::ReadOnly);
+    od.addNumber(0x6410, 0, 2, 1, OdAccess::ReadOnly);
+    od.addNumber(0x6410, 1, static_cast<std::uint16_t>(scaling_[d.index].torqueToMilliamps(nominal_torque_Nm(d))), 2,
+                 OdAccess::ReadWrite);  // continuous current limit, mA
+    od.addNumber(0x6410, 2, static_cast<std::uint16_t>(scaling_[d.index].torqueToMilliamps(peak_torque_Nm(d))), 2,
+                 OdAccess::ReadWrite);  // output current limit, mA
+  } else {
+    od.addNumber(0x6071, 0, keep(0x6071, 0), 2, OdAccess::ReadWrite);
+    od.addNumber(0x6076, 0, scaling_[d.index].rated_torque_uNm, 4, OdAccess::ReadOnly);
+    od.addNumber(0x6077, 0, 0, 2, OdAccess::ReadOnly);
+  }
   od.addNumber(0x60FD, 0, 0, 4, OdAccess::ReadOnly);
   d.od = std::move(od);
   d.sdo = std::make_unique<SdoServer>(d.node, d.od);
@@ -280,7 +305,11 @@ void SimulatedDrives::refresh(Drive& d) {
   const double rpm = s.direction * m.dq_radps[d.index] * s.transmission_ratio * 60.0 / (2.0 * std::numbers::pi);
   d.od.setNumber(0x606C, 0, static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(rpm))));
   const double tau_actual = d.motor_active ? truth.tau_motor_Nm[d.index] : 0.0;
-  d.od.setNumber(0x6077, 0, static_cast<std::uint16_t>(s.torqueToPermille(tau_actual)));
+  if (profile(d) == DriveProfile::Epos2Current) {
+    d.od.setNumber(0x6078, 0, static_cast<std::uint16_t>(s.torqueToMilliamps(tau_actual)));
+  } else {
+    d.od.setNumber(0x6077, 0, static_cast<std::uint16_t>(s.torqueToPermille(tau_actual)));
+  }
   const bool low = d.force_low || truth.q_rad[d.index] <= spec.q_min_rad;
   const bool high = d.force_high || truth.q_rad[d.index] >= spec.q_max_rad;
   d.od.setNumber(0x60FD, 0, (low ? 1U : 0U) | (high ? 2U : 0U));
@@ -483,8 +512,12 @@ void SimulatedDrives::onSync(std::int64_t now_ns) {
     }
   }
   if (!any_operational) return;
+  last_sync_ns_ = now_ns;
+  stepPlant();
+}
 
-  // Torques for the coming period, then the plant advances one period.
+// Torques for the coming period, then the plant advances one period.
+void SimulatedDrives::stepPlant() {
   const sim::PlantState& truth = plant_->state();
   const model::Geometry& geo = config_.plant.device.geometry;
   const Chi chi = plant_->trueExoskeletonChi() + plant_->armChi();
@@ -497,12 +530,15 @@ void SimulatedDrives::onSync(std::int64_t now_ns) {
     Drive& d = *dp;
     const int j = d.index;
     const Cia402State st = d.device.state();
-    const bool cst = d.od.number(0x6061, 0).value_or(0) == 10;
+    const ProfileObjects po = profileObjects(profile(d));
+    const bool cst = d.od.number(0x6061, 0).value_or(0) == static_cast<std::uint8_t>(po.mode);
     d.motor_active = false;
     if (d.nmt == NmtState::Operational && st == Cia402State::OperationEnabled && cst) {
       d.braked = false;
       d.motor_active = true;
-      tau[j] = scaling_[j].permilleToTorqueNm(static_cast<std::int16_t>(d.od.number(0x6071, 0).value_or(0)));
+      const auto setpoint = static_cast<std::int16_t>(d.od.number(po.setpoint_index, 0).value_or(0));
+      tau[j] = profile(d) == DriveProfile::Epos2Current ? scaling_[j].milliampsToTorqueNm(setpoint)
+                                                        : scaling_[j].permilleToTorqueNm(setpoint);
     } else if (st == Cia402State::QuickStopActive || st == Cia402State::FaultReactionActive) {
       d.braked = false;
       d.motor_active = true;
@@ -518,6 +554,16 @@ void SimulatedDrives::onSync(std::int64_t now_ns) {
 }
 
 void SimulatedDrives::timers(std::int64_t now_ns) {
+  // Without SYNC (the master silent, the bus off) the drives and the arm go on at the plant's period.
+  const auto period_ns = static_cast<std::int64_t>(std::llround(config_.plant.control_period_s * 1e9));
+  if (last_sync_ns_ != 0 && now_ns - last_sync_ns_ > kFreeRunAfterPeriods * period_ns) {
+    while (now_ns - last_sync_ns_ > kFreeRunAfterPeriods * period_ns) {
+      for (auto& dp : drives_) dp->device.step(last_sync_ns_);
+      last_sync_ns_ += period_ns;
+      stepPlant();
+    }
+    for (auto& dp : drives_) refresh(*dp);
+  }
   for (auto& dp : drives_) {
     Drive& d = *dp;
     if (d.device.state() == Cia402State::NotReadyToSwitchOn) {
@@ -639,7 +685,8 @@ bool SimulatedDrives::brakeEngaged(int drive) const {
 }
 std::int16_t SimulatedDrives::targetTorquePermille(int drive) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return static_cast<std::int16_t>(drives_[checked(drive)]->od.number(0x6071, 0).value_or(0));
+  const Drive& d = *drives_[checked(drive)];
+  return static_cast<std::int16_t>(d.od.number(profileObjects(profile(d)).setpoint_index, 0).value_or(0));
 }
 double SimulatedDrives::appliedTorqueNm(int drive) const {
   std::lock_guard<std::mutex> lock(mutex_);

@@ -1,6 +1,9 @@
 #pragma once
-// The real robot's backend: three CiA 402 drives (maxon EPOS4, Cyclic
-// Synchronous Torque) over one SocketCAN transport, behind session::RobotBackend.
+// The real robot's backend: three CiA 402 drives over one SocketCAN transport,
+// behind session::RobotBackend. Per joint a drive profile (drive_profile.hpp):
+// maxon EPOS4 in Cyclic Synchronous Torque, or EPOS2 in maxon's Current Mode
+// (0x6060 = -3, 0x2030 in mA; no 0x6076 to check, its place in the description
+// below is taken by 0x2030 / 0x6078).
 //
 // configure() (not RT): NMT reset communication, wait for the three boot-ups;
 //   per drive, over SDO: device type 0x1000 must be CiA 402, identity 0x1018
@@ -53,6 +56,7 @@
 #include "ulel/hardware/can/socketcan_transport.hpp"
 #include "ulel/hardware/canopen/cst_scaling.hpp"
 #include "ulel/hardware/canopen/cyclic_exchange.hpp"
+#include "ulel/hardware/canopen/drive_profile.hpp"
 #include "ulel/hardware/canopen/nmt.hpp"
 #include "ulel/model/device_config.hpp"
 #include "ulel/session/robot_backend.hpp"
@@ -63,6 +67,8 @@ struct CanopenRobotConfig {
   std::array<std::uint8_t, kJoints> nodes{1, 2, 3};
   model::DeviceConfig device = model::defaultDeviceConfig();
   double counts_per_rev = 16384.0;  ///< motor encoder increments per revolution
+  std::array<canopen::DriveProfile, kJoints> profiles{canopen::DriveProfile::Epos4Cst, canopen::DriveProfile::Epos4Cst,
+                                                      canopen::DriveProfile::Epos4Cst};
   std::array<int, kJoints> directions{1, 1, 1};
   Vec3 offsets_rad = Vec3::Zero();  ///< joint position at increment 0
   double period_s = 1e-3;

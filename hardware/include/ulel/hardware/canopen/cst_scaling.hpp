@@ -8,6 +8,7 @@
 //   target torque       0x6071 [per mille of 0x6076] = round(1000 d tau_joint / (N 0x6076)),
 //                                       saturated to the int16 range
 //   torque actual       0x6077 [per mille of 0x6076], same scaling
+//   EPOS2 current mode  0x2030 / 0x6078 [mA] = round(1000 d tau_joint / (N K_c)) (eq. 4.30), saturated
 //   position actual     0x6064 [increments] = round(d (q - q_offset) / dQ),  dQ = 2 pi / (counts N)
 //
 // with N the transmission ratio, d = +1 or -1 the direction (motor turning positive for a positive
@@ -28,6 +29,7 @@ struct JointScaling {
   double counts_per_rev = 16384.0;     ///< motor-side encoder increments per revolution (quadrature counts)
   int direction = 1;                   ///< +1 or -1
   double offset_rad = 0.0;             ///< joint position at increment 0
+  double torque_constant_NmpA = 1.0;   ///< K_c, motor side (EPOS2 current mode)
 
   /// From the device data of one joint. counts_per_rev > 0.
   [[nodiscard]] static JointScaling fromJoint(const model::JointSpec& j, double counts_per_rev, int direction = 1,
@@ -39,6 +41,7 @@ struct JointScaling {
     s.counts_per_rev = counts_per_rev;
     s.direction = direction >= 0 ? 1 : -1;
     s.offset_rad = offset_rad;
+    s.torque_constant_NmpA = j.torque_constant_NmpA;
     return s;
   }
 
@@ -55,6 +58,17 @@ struct JointScaling {
   }
   [[nodiscard]] double permilleToTorqueNm(std::int16_t permille) const noexcept {
     return direction * static_cast<double>(permille) * torquePerPermilleNm();
+  }
+  /// EPOS2 current mode: motor current for a joint torque, mA (eq. 4.30), saturated to int16.
+  [[nodiscard]] std::int16_t torqueToMilliamps(double tau_joint_Nm) const noexcept {
+    const double v = 1e3 * direction * tau_joint_Nm / (transmission_ratio * torque_constant_NmpA);
+    if (!std::isfinite(v)) return 0;
+    if (v >= 32767.0) return 32767;
+    if (v <= -32768.0) return -32768;
+    return static_cast<std::int16_t>(std::lround(v));
+  }
+  [[nodiscard]] double milliampsToTorqueNm(std::int16_t mA) const noexcept {
+    return direction * 1e-3 * static_cast<double>(mA) * transmission_ratio * torque_constant_NmpA;
   }
   /// Joint angle per increment dQ, rad.
   [[nodiscard]] double radPerIncrement() const noexcept {

@@ -1,5 +1,6 @@
 #pragma once
-// Three simulated maxon EPOS4 drives on one CAN transport, with the core plant
+// Three simulated maxon EPOS4 (or EPOS2, per drive: SimulatedDrivesConfig::
+// profiles, drive_profile.hpp) drives on one CAN transport, with the core plant
 // (sim::Plant) behind them: what `ulel drives simulate` runs, and what the
 // master's tests talk to over a socketpair. Each drive i (node nodes[i]) moves
 // joint i of the plant. The drives follow CiA 301 / CiA 402 as an EPOS4 does:
@@ -22,6 +23,8 @@
 //   3. TPDO1 (its mapping, read from the object dictionary) is sent with the
 //      plant's measurement at this SYNC instant;
 //   4. the plant advances one period with the latched torques.
+//   Without SYNC for kFreeRunAfterPeriods periods (the master silent, bus-off)
+//   the drives step the plant on their own clock at its period.
 //   So a command sent between SYNC k and SYNC k+1 acts from SYNC k+1 on: the
 //   bus itself is the one-period command delay, and the plant behind the drives
 //   runs with PlantConfig::command_delay off (forced in the constructor).
@@ -62,6 +65,7 @@
 #include "ulel/hardware/can/socketcan_transport.hpp"
 #include "ulel/hardware/canopen/cia402_device.hpp"
 #include "ulel/hardware/canopen/cst_scaling.hpp"
+#include "ulel/hardware/canopen/drive_profile.hpp"
 #include "ulel/hardware/canopen/nmt.hpp"
 #include "ulel/hardware/canopen/pdo_mapping.hpp"
 #include "ulel/hardware/canopen/sdo_server.hpp"
@@ -70,6 +74,9 @@
 namespace ulel::hardware::canopen_sim {
 
 inline constexpr int kDrives = kJoints;
+/// Periods without SYNC after which the drives step the plant on their own clock (the arm does not stop
+/// because the master did: the brakes, quick stops and 0x6007 reactions then act on a moving arm).
+inline constexpr int kFreeRunAfterPeriods = 5;
 
 /// EPOS4-style identity (0x1018). maxon's CiA vendor id is 0x000000FB.
 struct DriveIdentity {
@@ -84,8 +91,13 @@ inline constexpr std::uint16_t kHeartbeatConsumerError = 0x8130;    ///< CiA 301
 inline constexpr std::uint16_t kPositiveLimitSwitchError = 0x8A85;  ///< EPOS4 "positive limit switch error"
 inline constexpr std::uint16_t kNegativeLimitSwitchError = 0x8A84;  ///< EPOS4 "negative limit switch error"
 
+inline constexpr std::uint32_t kEpos2ProductCode = 0x63500000;  ///< simulated EPOS2 (0x1018 sub 2)
+
 struct SimulatedDrivesConfig {
   std::array<std::uint8_t, kDrives> nodes{1, 2, 3};
+  /// Per drive: EPOS4 in CST (0x6071 per mille of 0x6076) or EPOS2 in current mode (0x2030 mA, no 0x6076).
+  std::array<canopen::DriveProfile, kDrives> profiles{canopen::DriveProfile::Epos4Cst, canopen::DriveProfile::Epos4Cst,
+                                                      canopen::DriveProfile::Epos4Cst};
   sim::PlantConfig plant{};
   Vec3 q0_rad = Vec3(0.3, 1.0, 0.0);
   std::array<canopen::JointScaling, kDrives> scaling{};  ///< default: from plant.device, 16384 counts, +1, 0 rad
@@ -163,8 +175,10 @@ class SimulatedDrives {
   [[nodiscard]] DriveCounters counters() const;
   [[nodiscard]] bool brakeEngaged(int drive) const;
   [[nodiscard]] double appliedTorqueNm(int drive) const;
-  /// The drive's target torque 0x6071 (per mille of 0x6076), read under the lock (safe while started).
-  [[nodiscard]] std::int16_t targetTorquePermille(int drive) const;  ///< the torque the drive commanded in the last SYNC
+  /// The drive's set-point: 0x6071 (per mille of 0x6076) on an EPOS4, 0x2030 (mA) on an EPOS2; read under
+  /// the lock (safe while started).
+  [[nodiscard]] std::int16_t targetTorquePermille(
+      int drive) const;  ///< the torque the drive commanded in the last SYNC
   [[nodiscard]] const SimulatedDrivesConfig& config() const noexcept { return config_; }
   /// The drives' clock at the last poll, ns. The background thread runs on CLOCK_MONOTONIC shifted so that
   /// it never goes back behind a lockstep clock used before start().
@@ -176,6 +190,7 @@ class SimulatedDrives {
   void handle(const can_frame& f, std::int64_t now_ns);
   void timers(std::int64_t now_ns);
   void onSync(std::int64_t now_ns);
+  void stepPlant();
   void applyRpdo(Drive& d, std::int64_t now_ns);
   void refresh(Drive& d);
   void resetCommunication(Drive& d, std::int64_t now_ns);
@@ -183,6 +198,9 @@ class SimulatedDrives {
   void send(const can_frame& f);
   void emcy(Drive& d, std::uint16_t code, std::uint8_t reg);
   [[nodiscard]] int checked(int drive) const;
+  [[nodiscard]] canopen::DriveProfile profile(const Drive& d) const;
+  [[nodiscard]] double nominal_torque_Nm(const Drive& d) const;
+  [[nodiscard]] double peak_torque_Nm(const Drive& d) const;
 
   SimulatedDrivesConfig config_;
   can::SocketCanTransport bus_;
@@ -195,6 +213,7 @@ class SimulatedDrives {
   mutable std::mutex mutex_;
   std::thread thread_;
   std::atomic<bool> running_{false};
+  std::int64_t last_sync_ns_ = 0;  ///< the last SYNC (or free-running step) that advanced the plant
   std::atomic<bool> bus_off_{false};
   std::atomic<bool> stalled_{false};
 };
