@@ -29,7 +29,7 @@ function(ulel_add_test_suite target)
       set_tests_properties(${t} PROPERTIES LABELS "${ARG_LABEL};slow" TIMEOUT ${ULEL_SLOW_TEST_TIMEOUT_S})
     elseif(t MATCHES "^Vcan" OR t MATCHES "^\\*/Vcan")
       set_tests_properties(${t} PROPERTIES LABELS "${ARG_LABEL};vcan" TIMEOUT ${ULEL_SLOW_TEST_TIMEOUT_S}
-                                            RESOURCE_LOCK vcan0)
+                                            RESOURCE_LOCK vcan0 SKIP_REGULAR_EXPRESSION "vcan test skipped")
     else()
       set_tests_properties(${t} PROPERTIES LABELS "${ARG_LABEL}" TIMEOUT ${ULEL_TEST_TIMEOUT_S})
     endif()

@@ -64,7 +64,7 @@ model::DeviceConfig parseDeviceConfig(const std::string& text) {
   if (!doc.is_object()) throw DeviceConfigError("the device configuration must be a JSON object");
   rejectUnknown(doc,
                 {"format", "version", "geometry", "chi", "joints", "nominal_model_includes_reflected_inertia",
-                 "max_session_s", "default_observer"},
+                 "max_session_s", "default_observer", "can"},  // "can": can_device_config_file.hpp
                 "");
   if (!doc.contains("format") || doc.at("format") != kFormat)
     throw DeviceConfigError(std::string("field 'format' must be \"") + kFormat + "\"");

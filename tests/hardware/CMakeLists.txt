@@ -8,3 +8,4 @@ set_tests_properties(VcanDrivesCli.SimulateThenHardwareCheck PROPERTIES LABELS "
 if(TARGET ulel)
   target_compile_definitions(hardware_tests PRIVATE ULEL_CLI_PATH="$<TARGET_FILE:ulel>")
 endif()
+target_compile_definitions(hardware_tests PRIVATE ULEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

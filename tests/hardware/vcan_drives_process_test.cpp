@@ -37,6 +37,7 @@
 #include "ulel/hardware/canopen/cob_id.hpp"
 #include "ulel/hardware/canopen/emcy.hpp"
 #include "ulel/hardware/canopen_robot.hpp"
+#include "ulel/hardware/canopen_robot_factory.hpp"
 #include "ulel/hardware/canopen_sim/simulated_drives.hpp"
 #include "ulel/model/dynamics.hpp"
 
@@ -156,17 +157,7 @@ CanopenRobotConfig masterConfig() {
   return m;
 }
 
-std::unique_ptr<CanopenRobot> openMaster(const CanopenRobotConfig& m) {
-  can::OpenOptions o;
-  o.cob_ids = {};
-  for (auto n : m.nodes) {
-    o.cob_ids.push_back(canopen::sdoResponseCobId(n));
-    o.cob_ids.push_back(canopen::tpdoCobId(1, n));
-    o.cob_ids.push_back(canopen::heartbeatCobId(n));
-    o.cob_ids.push_back(canopen::emcyCobId(n));
-  }
-  return std::make_unique<CanopenRobot>(can::SocketCanTransport::open("vcan0", o), m);
-}
+std::unique_ptr<CanopenRobot> openMaster(const CanopenRobotConfig& m) { return openCanopenRobot("vcan0", m); }
 
 // configure() until the drives' process answers (it may still be starting), then activate().
 bool startMaster(CanopenRobot& robot, std::string& why) {
@@ -462,7 +453,9 @@ TEST(VcanDrivesProcessBus, CandumpFrameCountsMatchTheBusLoadAndSyncJitterIsRecor
   EXPECT_NEAR(count["tpdo"], 3 * syncs, 0.05 * 3 * syncs + 3);
   const double master_heartbeats = syncs / (kHeartbeatMs / (1e-6 * kPeriodNs));
   const double heartbeats = master_heartbeats + 3 * window_s / lc.heartbeat_period_s;
-  EXPECT_NEAR(count["heartbeat"], heartbeats, 0.25 * heartbeats + 4);
+  // A producer's timer restarts when it fires, so a late poll (the VM) stretches its period, never shortens it.
+  EXPECT_LE(count["heartbeat"], 1.1 * heartbeats + 4);
+  EXPECT_GE(count["heartbeat"], 0.5 * heartbeats);
   EXPECT_EQ(count["other"], 0);
   const double predicted_bits = expected.cycle_bits * syncs + count["heartbeat"] * canopen::worstCaseFrameBits(1);
   EXPECT_NEAR(bits, predicted_bits, 0.03 * predicted_bits)

@@ -9,7 +9,8 @@
 //                "motor_inertia_kgm2": 5.42e-5, "torque_constant_NmpA": 0.0385}, {...}, {...} ],
 //   "nominal_model_includes_reflected_inertia": false,
 //   "max_session_s": 3600                                // longest session, ramps included (0, 8 h]
-//   "default_observer": "smo"    // run when a protocol names no observer
+//   "default_observer": "smo",   // run when a protocol names no observer
+//   "can": {...}                 // the CAN side, read by can_device_config_file.hpp (ignored here)
 // }
 // Every field is optional and defaults to defaultDeviceConfig(); unknown fields,
 // wrong types and physically implausible values are refused with a message that

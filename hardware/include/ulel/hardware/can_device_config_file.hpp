@@ -1,0 +1,39 @@
+#pragma once
+// The CAN side of a device configuration file: its optional "can" object. The
+// rest of the file (geometry, chi, joints with the gear ratio N, K_c, torques
+// and limits) is read by device_config_file.hpp and becomes the backend's
+// model::DeviceConfig.
+//
+//   "can": {
+//     "interface": "can0", "bitrate_bps": 1000000, "period_ms": 1,    // 1, 2, 5 or 10
+//     "master_node": 127,
+//     "heartbeat_ms": {"master": 20, "drives": 20},                   // producers
+//     "timeouts_ms": {"drive_consumer": 100,  // 0x1016 on the drives: the master's heartbeat timeout
+//                     "master_consumer": 100, // the master's timeout for a drive's heartbeat
+//                     "sdo": 200, "lifecycle": 2000},
+//     "max_missed_cycles": 3,
+//     "joints": [ {"node": 1, "profile": "epos4", "direction": 1, "offset_rad": 0.0,
+//                  "counts_per_rev": 16384}, {...}, {...} ]         // shoulder, elbow, wrist
+//   }
+//
+// Every field is optional and defaults to CanopenRobotConfig's; unknown fields, wrong types and
+// out-of-range values are refused with DeviceConfigError naming the field ("can.joints[1].profile ...").
+// Not RT.
+#include <string>
+
+#include "ulel/hardware/canopen_robot.hpp"
+#include "ulel/hardware/device_config_file.hpp"
+
+namespace ulel::hardware {
+
+struct CanDeviceConfig {
+  std::string interface = "can0";
+  CanopenRobotConfig robot{};  ///< robot.device: the file's device configuration
+};
+
+/// Parses the whole file's JSON text (the device part and the "can" object). Throws DeviceConfigError.
+[[nodiscard]] CanDeviceConfig parseCanDeviceConfig(const std::string& json_text);
+/// Reads and parses a file. Throws DeviceConfigError (with the path) on failure.
+[[nodiscard]] CanDeviceConfig loadCanDeviceConfig(const std::string& path);
+
+}  // namespace ulel::hardware
