@@ -211,6 +211,7 @@ BackendStatus CanopenRobot::configure() {
     last_error_ = std::string("configure() in state ") + toString(state_);
     return BackendStatus::NotActive;
   }
+  emcy_error_ = {};  // what the drives reported before this start-up (the safe stop latch is separate)
   // Reset communication, then wait for the three boot-ups.
   if (bus_.send(nmtFrame(NmtCommand::ResetCommunication, 0)) != can::SendStatus::Ok) {
     return fail("NMT reset communication could not be sent", false);
