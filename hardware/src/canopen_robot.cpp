@@ -29,6 +29,39 @@ constexpr std::uint16_t kNegativeLimitSwitch = 0x8A84;
 constexpr std::uint16_t kPositiveLimitSwitch = 0x8A85;
 }  // namespace
 
+const char* toString(SafeStopCause c) noexcept {
+  switch (c) {
+    case SafeStopCause::None:
+      return "none";
+    case SafeStopCause::DriveFault:
+      return "drive fault";
+    case SafeStopCause::Emcy:
+      return "emergency message";
+    case SafeStopCause::CommTimeout:
+      return "communication timeout";
+    case SafeStopCause::BusOff:
+      return "CAN bus-off";
+    case SafeStopCause::TxStall:
+      return "CAN TX queue stalled";
+  }
+  return "?";
+}
+
+void CanopenRobot::latchSafeStop(SafeStopCause cause, int joint) noexcept {
+  if (safe_stop_.active()) return;
+  safe_stop_.cause = cause;
+  safe_stop_.joint = joint;
+  safe_stop_.emcy_code = joint >= 0 ? emcy_code_[joint] : 0;
+  if (joint >= 0) {
+    std::snprintf(safe_stop_text_, sizeof safe_stop_text_,
+                  "safe stop: %s on drive node %d (EMCY 0x%04X); drives quick-stopped with zero torque",
+                  toString(cause), config_.nodes[joint], safe_stop_.emcy_code);
+  } else {
+    std::snprintf(safe_stop_text_, sizeof safe_stop_text_, "safe stop: %s; drives quick-stopped with zero torque",
+                  toString(cause));
+  }
+}
+
 CanopenRobot::CanopenRobot(can::SocketCanTransport bus, const CanopenRobotConfig& config)
     : bus_(std::move(bus)), config_(config), exchange_(config.nodes, kJoints) {
   if (!(config_.period_s >= 1e-3 && config_.period_s <= 0.1)) {
@@ -52,6 +85,12 @@ CanopenRobot::CanopenRobot(can::SocketCanTransport bus, const CanopenRobotConfig
   for (int j = 0; j < kJoints; ++j) {
     if (config_.directions[j] != 1 && config_.directions[j] != -1) {
       throw std::invalid_argument("directions[" + std::to_string(j) + "] must be +1 or -1");
+    }
+    if (config_.profiles[j] == DriveProfile::Epos2Current &&
+        !(config_.device.joints[static_cast<std::size_t>(j)].torque_constant_NmpA > 0.0)) {
+      throw std::invalid_argument("joints[" + std::to_string(j) +
+                                  "].torque_constant_NmpA must be positive for the epos2 profile (current = torque / "
+                                  "(N K_c))");
     }
     scaling_[j] = JointScaling::fromJoint(config_.device.joints[static_cast<std::size_t>(j)], config_.counts_per_rev,
                                           config_.directions[j], config_.offsets_rad[j]);
@@ -91,7 +130,9 @@ void CanopenRobot::dispatch(const can::RxFrame& rx, std::int64_t now_ns) noexcep
   }
   if (const auto e = decodeEmcy(f)) {
     for (int j = 0; j < kJoints; ++j) {
-      if (config_.nodes[j] == e->node) emcy_code_[j] = e->error_code;
+      if (config_.nodes[j] != e->node) continue;
+      emcy_code_[j] = e->error_code;
+      if (e->error_code != 0) emcy_error_[j] = true;
     }
   }
 }
@@ -123,34 +164,43 @@ bool CanopenRobot::configureDrive(int i) {
     return false;
   }
   if (!up(0x1018, 1, info.vendor_id) || !up(0x1018, 2, info.product_code) || !up(0x1018, 3, info.revision) ||
-      !up(0x1018, 4, info.serial) || !up(0x6076, 0, info.rated_torque_uNm)) {
+      !up(0x1018, 4, info.serial)) {
     return false;
   }
+  const DriveProfile profile = config_.profiles[i];
+  const ProfileObjects objects = profileObjects(profile);
   const auto expected = scaling_[i].rated_torque_uNm;
-  if (info.rated_torque_uNm != expected) {
+  if (profile == DriveProfile::Epos4Cst && !up(0x6076, 0, info.rated_torque_uNm)) return false;
+  if (profile == DriveProfile::Epos4Cst && info.rated_torque_uNm != expected) {
     last_error_ = "drive node " + std::to_string(node) +
                   ": rated torque 0x6076 = " + std::to_string(info.rated_torque_uNm) +
                   " uN·m, the device configuration gives " + std::to_string(expected) + " uN·m (joints[" +
                   std::to_string(i) + "])";
     return false;
   }
-  std::vector<SdoWrite> writes = pdoConfigurationWrites(cyclicTorqueRpdo1(), node, 1);
-  const auto t = pdoConfigurationWrites(cyclicTorqueTpdo1(), node, 1);
+  std::vector<SdoWrite> writes = pdoConfigurationWrites(profileRpdo1(profile), node, 1);
+  const auto t = pdoConfigurationWrites(profileTpdo1(profile), node, 1);
   writes.insert(writes.end(), t.begin(), t.end());
   writes.push_back({0x1017, 0, config_.drive_heartbeat_ms, 2});
   writes.push_back({0x1016, 1, (static_cast<std::uint32_t>(config_.master_node) << 16) | config_.drive_consumer_ms, 4});
   writes.push_back({0x605A, 0, static_cast<std::uint16_t>(config_.quick_stop_option), 2});
   writes.push_back({0x6007, 0, static_cast<std::uint16_t>(config_.abort_connection_option), 2});
-  writes.push_back({0x6071, 0, 0, 2});
-  writes.push_back({0x6060, 0, 10, 1});
+  writes.push_back({objects.setpoint_index, 0, 0, 2});
+  writes.push_back({0x6060, 0, static_cast<std::uint8_t>(objects.mode), 1});
   for (const auto& w : writes) {
-    if (!down(w.index, w.sub, w.value, w.size)) return false;
+    if (!down(w.index, w.sub, w.value, w.size)) {
+      last_error_ += std::string(" (joints[") + std::to_string(i) + "] profile " + toString(profile) + ")";
+      return false;
+    }
   }
   std::uint32_t mode = 0;
   if (!up(0x6061, 0, mode)) return false;
-  if (mode != 10) {
-    last_error_ = "drive node " + std::to_string(node) + ": mode display 0x6061 = " + std::to_string(mode) +
-                  " after selecting cyclic synchronous torque (10)";
+  if (static_cast<std::int8_t>(mode & 0xFF) != objects.mode) {
+    last_error_ =
+        "drive node " + std::to_string(node) +
+        ": mode display 0x6061 = " + std::to_string(static_cast<std::int8_t>(mode & 0xFF)) + " after selecting " +
+        (profile == DriveProfile::Epos2Current ? "maxon current mode (-3)" : "cyclic synchronous torque (10)") +
+        " (joints[" + std::to_string(i) + "] profile " + toString(profile) + ")";
     return false;
   }
   return true;
@@ -161,6 +211,7 @@ BackendStatus CanopenRobot::configure() {
     last_error_ = std::string("configure() in state ") + toString(state_);
     return BackendStatus::NotActive;
   }
+  emcy_error_ = {};  // what the drives reported before this start-up (the safe stop latch is separate)
   // Reset communication, then wait for the three boot-ups.
   if (bus_.send(nmtFrame(NmtCommand::ResetCommunication, 0)) != can::SendStatus::Ok) {
     return fail("NMT reset communication could not be sent", false);
@@ -264,6 +315,10 @@ BackendStatus CanopenRobot::activate() {
     last_error_ = std::string("activate() in state ") + toString(state_);
     return BackendStatus::NotActive;
   }
+  if (safe_stop_.active()) {
+    last_error_ = std::string(safe_stop_text_) + "; acknowledge it (recover) before enabling the drives";
+    return BackendStatus::Error;
+  }
   std::string why;
   const std::array<Cia402Goal, kJoints> on{Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn};
   if (!runUntil(on, false, why)) return fail(why, false);
@@ -288,8 +343,9 @@ BackendStatus CanopenRobot::deactivate() {
   const std::array<Cia402Goal, kJoints> on{Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn};
   const std::array<Cia402Goal, kJoints> off{Cia402Goal::Disabled, Cia402Goal::Disabled, Cia402Goal::Disabled};
   state_ = BackendState::Inactive;
-  // Brakes first (Switched on engages them), then the power stage off.
-  if (!runUntil(on, false, why) || !runUntil(off, false, why)) return fail(why, true);
+  // Brakes first (Switched on engages them), then the power stage off. After a safe stop the drives are
+  // quick-stopped or disabled already: never power them up again on the way out.
+  if ((!safe_stop_.active() && !runUntil(on, false, why)) || !runUntil(off, false, why)) return fail(why, true);
   last_error_.clear();
   return BackendStatus::Ok;
 }
@@ -310,6 +366,9 @@ BackendStatus CanopenRobot::recover() {
   const std::array<Cia402Goal, kJoints> off{Cia402Goal::Disabled, Cia402Goal::Disabled, Cia402Goal::Disabled};
   if (!runUntil(on, true, why) || !runUntil(off, false, why)) return fail(why, true);
   emcy_code_ = {};
+  emcy_error_ = {};
+  safe_stop_ = SafeStop{};
+  tx_stalled_cycles_ = 0;
   last_error_.clear();
   state_ = BackendState::Inactive;
   return BackendStatus::Ok;
@@ -361,6 +420,16 @@ BackendStatus CanopenRobot::read(session::JointState& out) noexcept {
     ++missed_total_;
   }
   s.comm_timeout = lost || missed_ > config_.max_missed_cycles;
+  // The master's safe stop (header comment): the first cause found is latched.
+  for (int j = 0; j < kJoints; ++j) {
+    if (s.joints[static_cast<std::size_t>(j)].drive_fault) latchSafeStop(SafeStopCause::DriveFault, j);
+    if (emcy_error_[j]) latchSafeStop(SafeStopCause::Emcy, j);
+  }
+  if (bus_.controllerState() == can::ControllerState::BusOff) latchSafeStop(SafeStopCause::BusOff, -1);
+  if (tx_stalled_cycles_ > config_.max_tx_dropped_cycles) latchSafeStop(SafeStopCause::TxStall, -1);
+  if (s.comm_timeout) latchSafeStop(SafeStopCause::CommTimeout, -1);
+  if (safe_stop_.cause == SafeStopCause::BusOff || safe_stop_.cause == SafeStopCause::TxStall) s.comm_timeout = true;
+  if (safe_stop_.cause == SafeStopCause::Emcy) s.joints[static_cast<std::size_t>(safe_stop_.joint)].drive_fault = true;
   last_ = s;
   out = s;
   return fresh && !s.comm_timeout ? BackendStatus::Ok : BackendStatus::Timeout;
@@ -372,12 +441,20 @@ BackendStatus CanopenRobot::write(const session::JointCommand& command) noexcept
   std::array<Cia402Goal, kJoints> goals{};
   for (int j = 0; j < kJoints; ++j) {
     const bool brake = command.brake_engaged[static_cast<std::size_t>(j)];
-    goals[j] = brake ? Cia402Goal::SwitchedOn : Cia402Goal::OperationEnabled;
-    torque[j] = brake ? std::int16_t{0} : scaling_[j].torqueToPermille(command.torque_Nm[j]);
+    goals[j] = safe_stop_.active() ? Cia402Goal::QuickStop
+               : brake             ? Cia402Goal::SwitchedOn
+                                   : Cia402Goal::OperationEnabled;
+    const bool epos2 = config_.profiles[j] == DriveProfile::Epos2Current;
+    torque[j] = brake || safe_stop_.active() ? std::int16_t{0}
+                : epos2                      ? scaling_[j].torqueToMilliamps(command.torque_Nm[j])
+                                             : scaling_[j].torqueToPermille(command.torque_Nm[j]);
   }
   ++cycles_;
   const bool hb = cycles_ % static_cast<std::uint64_t>(heartbeat_every_) == 0;
-  if (!sendCycle(torque, goals, false, hb)) {
+  const std::uint64_t dropped_before = bus_.counters().tx_dropped;
+  const bool sent = sendCycle(torque, goals, false, hb);
+  tx_stalled_cycles_ = bus_.counters().tx_dropped > dropped_before ? tx_stalled_cycles_ + 1 : 0;
+  if (!sent) {
     last_error_ = "CAN transport failed in write()";
     state_ = BackendState::Error;
     return BackendStatus::Error;
