@@ -4,7 +4,8 @@
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Charts)
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/access/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
                           ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp
-                          ${CMAKE_CURRENT_SOURCE_DIR}/session/*.cpp)
+                          ${CMAKE_CURRENT_SOURCE_DIR}/session/*.cpp
+                          ${CMAKE_CURRENT_SOURCE_DIR}/text/*.cpp)
 add_library(ulel_app STATIC ${app_sources})
 add_library(ulel::app ALIAS ulel_app)
 target_include_directories(ulel_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -22,5 +23,7 @@ target_link_libraries(ulel PRIVATE ulel::app ulel::project_options)
 # `cmake --build <dir> --target update_translations` refreshes the .ts files from the sources.
 find_package(Qt6 REQUIRED COMPONENTS LinguistTools)
 file(GLOB ulel_ts_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/translations/ulel_*.ts)
-qt_add_translations(ulel TS_FILES ${ulel_ts_files} LUPDATE_OPTIONS -no-obsolete)
+# lupdate reads main.cpp (the executable's source) and the front end's text tables in app/text.
+file(GLOB ulel_text_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/text/*.cpp)
+qt_add_translations(ulel TS_FILES ${ulel_ts_files} SOURCES main.cpp ${ulel_text_sources} LUPDATE_OPTIONS -no-obsolete)
 set_target_properties(ulel PROPERTIES ULEL_QM_DIR ${CMAKE_CURRENT_BINARY_DIR})

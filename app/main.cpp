@@ -11,6 +11,7 @@
 #include "access/access_control.hpp"
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "text/error_text.hpp"
 
 namespace {
 
@@ -102,8 +103,12 @@ int main(int argc, char** argv) {
       ulel::app::printOut(QString::fromUtf8(e.what()));
       return 0;
     } catch (const ulel::app::UsageError& e) {
-      ulel::app::printErr(QStringLiteral("ulel %1: %2\n").arg(name, QString::fromUtf8(e.what())));
+      const QString text = e.cause() != nullptr ? ulel::app::errorText(*e.cause()) : QString::fromUtf8(e.what());
+      ulel::app::printErr(QStringLiteral("ulel %1: %2\n").arg(name, text));
       return 2;
+    } catch (const ulel::CodedError& e) {  // a lower layer's error no command turned into a UsageError
+      ulel::app::printErr(QStringLiteral("ulel %1: error: %2\n").arg(name, ulel::app::errorText(e)));
+      return 1;
     } catch (const std::exception& e) {
       ulel::app::printErr(QStringLiteral("ulel %1: error: %2\n").arg(name, QString::fromUtf8(e.what())));
       return 1;

@@ -50,7 +50,7 @@ std::vector<database::AuditEntry> entries(database::Database& db, const database
   try {
     return database::AuditLog(db).list(f);
   } catch (const database::ValidationError& e) {
-    throw UsageError(e.what());
+    throw UsageError(e);
   }
 }
 

@@ -8,16 +8,27 @@
 #include <QStringList>
 #include <functional>
 #include <initializer_list>
+#include <memory>
 #include <stdexcept>
 
+#include "ulel/error.hpp"
 #include "ulel/types.hpp"
 
 namespace ulel::app {
 
-/// A user error: printed as "ulel <command>: <message>" with exit code 2.
+/// A user error: printed as "ulel <command>: <message>" with exit code 2. Made from a coded
+/// error of a lower layer (ulel/error.hpp), it keeps that error and is printed in the user's
+/// language (text/error_text.hpp).
 class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  explicit UsageError(const CodedError& cause)
+      : std::runtime_error(cause.what()), cause_(std::make_shared<const CodedError>(cause)) {}
+  /// The coded error this one reports, or nullptr.
+  [[nodiscard]] const CodedError* cause() const noexcept { return cause_.get(); }
+
+ private:
+  std::shared_ptr<const CodedError> cause_;
 };
 
 /// "--help" was given: main prints the text to stdout and exits with 0.

@@ -7,16 +7,17 @@
 #include "cli/cli_support.hpp"
 #include "ulel/control/adaptive_controller.hpp"
 #include "ulel/control/aitsmc.hpp"
+#include "ulel/control/controller_kind.hpp"
 #include "ulel/control/pd_gravity.hpp"
 #include "ulel/observe/extended_kalman_filter.hpp"
 #include "ulel/observe/momentum_observer.hpp"
+#include "ulel/observe/observer_kind.hpp"
 #include "ulel/observe/sliding_mode_observer.hpp"
 #include "ulel/observe/sm_momentum_observer.hpp"
 #include "ulel/observe/velocity_cascade_observer.hpp"
 
 namespace ulel::app {
 namespace {
-const std::string kControllerNames = "aitsmc, adaptive, adaptive-noest, pd";
 constexpr double kObserverFrictionWidth_radps = 0.01;
 // The drives' command path as sm-momentum models it: one control period of delay and a
 // 0.5 ms current loop (the simulated plant's defaults, sim::PlantConfig).
@@ -25,27 +26,37 @@ constexpr double kDriveCurrentLoopTimeConstant_s = 0.0005;
 }  // namespace
 
 std::unique_ptr<control::Controller> makeController(const std::string& name, const model::NominalModel& nominal) {
-  if (name == "pd") return std::make_unique<control::PdGravityController>(nominal);
-  if (name == "aitsmc") {
-    // A nominal model with the reflected inertia needs the retuned wrist gain (model card).
-    const bool with_ia = nominal.reflected_inertia_kgm2.squaredNorm() > 0.0;
-    return std::make_unique<control::AitsmcController>(
-        nominal, with_ia ? control::AitsmcGains::withReflectedInertiaModel() : control::AitsmcGains{});
+  using control::ControllerKind;
+  const auto kind = control::parseController(name);
+  if (!kind) throw UsageError("unknown controller '" + name + "' (valid: " + control::controllerNameList() + ")");
+  switch (*kind) {
+    case ControllerKind::Pd:
+      return std::make_unique<control::PdGravityController>(nominal);
+    case ControllerKind::Aitsmc: {
+      // A nominal model with the reflected inertia needs the retuned wrist gain (model card).
+      const bool with_ia = nominal.reflected_inertia_kgm2.squaredNorm() > 0.0;
+      return std::make_unique<control::AitsmcController>(
+          nominal, with_ia ? control::AitsmcGains::withReflectedInertiaModel() : control::AitsmcGains{});
+    }
+    case ControllerKind::Adaptive:  // ch. 3, with (gamma = 20) or without the estimator
+    case ControllerKind::AdaptiveNoEstimator:
+      return std::make_unique<control::AdaptiveController>(
+          control::thesisE1AdaptiveConfig(nominal, *kind == ControllerKind::Adaptive ? 20.0 : 0.0));
   }
-  if (name == "adaptive" || name == "adaptive-noest")  // ch. 3, with (gamma = 20) or without the estimator
-    return std::make_unique<control::AdaptiveController>(
-        control::thesisE1AdaptiveConfig(nominal, name == "adaptive" ? 20.0 : 0.0));
-  throw UsageError("unknown controller '" + name + "' (valid: " + kControllerNames + ")");
+  throw UsageError("unknown controller '" + name + "'");
 }
 
 std::unique_ptr<observe::InteractionObserver> makeObserver(const std::string& name, const model::DeviceConfig& device,
                                                            double encoder_counts_per_rev,
                                                            const Vec3& position_noise_std_rad) {
-  if (name == "none") return nullptr;
+  using observe::ObserverKind;
+  const auto kind = observe::parseObserver(name);
+  if (!kind) throw UsageError("unknown observer '" + name + "' (valid: " + observe::observerNameList() + ")");
+  if (*kind == ObserverKind::None) return nullptr;
   model::DeviceConfig with_ia = device;
   with_ia.nominal_model_includes_reflected_inertia = true;
   const model::NominalModel m = model::NominalModel::fromDevice(with_ia);
-  if (name == "smo") {
+  if (*kind == ObserverKind::Smo) {
     observe::SlidingModeObserverConfig c;
     c.friction_width_radps = kObserverFrictionWidth_radps;
     c.model_velocity = observe::SmoModelVelocity::Measured;
@@ -59,17 +70,17 @@ std::unique_ptr<observe::InteractionObserver> makeObserver(const std::string& na
     }
     return std::make_unique<observe::SlidingModeObserver>(m, c);
   }
-  if (name == "ekf") {
+  if (*kind == ObserverKind::Ekf) {
     observe::ExtendedKalmanFilterConfig c;
     c.friction_width_radps = kObserverFrictionWidth_radps;
     return std::make_unique<observe::ExtendedKalmanFilter>(m, c);
   }
-  if (name == "momentum") {
+  if (*kind == ObserverKind::Momentum) {
     observe::MomentumObserverConfig c;
     c.friction_width_radps = kObserverFrictionWidth_radps;
     return std::make_unique<observe::MomentumObserver>(m, c);
   }
-  if (name == "sm-momentum") {
+  if (*kind == ObserverKind::SmMomentum) {
     observe::SmMomentumObserverConfig c;
     c.friction_width_radps = kObserverFrictionWidth_radps;
     c.command_delay_periods = kDriveCommandDelayPeriods;
@@ -77,7 +88,7 @@ std::unique_ptr<observe::InteractionObserver> makeObserver(const std::string& na
     c.beta_at_observer_velocity = {false, false, true};  // the wrist (EXPERIMENTS.md, robustness)
     return std::make_unique<observe::SmMomentumObserver>(m, c);
   }
-  if (name == "ekf-sm-momentum") {
+  {  // ObserverKind::EkfSmMomentum
     // Velocity stage: the EKF on the positions only, R from the encoder's quantization and the
     // position noise; Q tuned on the 40 dB closed loop (subject B, EXPERIMENTS.md).
     observe::ExtendedKalmanFilterConfig e;
@@ -99,9 +110,8 @@ std::unique_ptr<observe::InteractionObserver> makeObserver(const std::string& na
     c.actuator_time_constant_s = kDriveCurrentLoopTimeConstant_s;
     return std::make_unique<observe::VelocityCascadeObserver>(std::make_unique<observe::ExtendedKalmanFilter>(m, e),
                                                               std::make_unique<observe::SmMomentumObserver>(m, c),
-                                                              "ekf-sm-momentum");
+                                                              observe::toString(ObserverKind::EkfSmMomentum).data());
   }
-  throw UsageError("unknown observer '" + name + "' (valid: sm-momentum, ekf-sm-momentum, smo, ekf, momentum, none)");
 }
 
 }  // namespace ulel::app

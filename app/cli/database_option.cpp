@@ -31,7 +31,7 @@ UsageError describe(const QString& path, const database::DatabaseError& e) {
   const std::string p = path.toStdString();
   if (dynamic_cast<const database::SchemaVersionError*>(&e) != nullptr ||
       dynamic_cast<const database::ForeignDatabaseError*>(&e) != nullptr)
-    return UsageError(e.what());
+    return UsageError(e);
   switch (database::failureOf(e)) {
     case database::Failure::NotADatabase:
       return UsageError("'" + p + "' is not a ULEL database (it is not a database file at all); it was not modified");
@@ -48,7 +48,7 @@ UsageError describe(const QString& path, const database::DatabaseError& e) {
     case database::Failure::IoError:
       return UsageError("database '" + p + "': input/output error");
     default:
-      return UsageError("database '" + p + "' cannot be used: " + database::resultCodeText(e.code()));
+      return UsageError("database '" + p + "' cannot be used: " + database::resultCodeText(e.sqliteCode()));
   }
 }
 
@@ -136,7 +136,7 @@ void requireSoundDatabase(const database::Database& db) {
       throw UsageError("database '" + db.path() + "' is damaged (integrity check: " + problem->substr(0, 200) +
                        "); no session is started on it. Restore it from a backup");
   } catch (const database::DatabaseError& e) {
-    throw UsageError("database '" + db.path() + "' is damaged (" + database::resultCodeText(e.code()) +
+    throw UsageError("database '" + db.path() + "' is damaged (" + database::resultCodeText(e.sqliteCode()) +
                      "); no session is started on it. Restore it from a backup");
   }
 }

@@ -19,6 +19,7 @@
 #include "ulel/database/error.hpp"
 #include "ulel/database/patients.hpp"
 #include "ulel/database/protocols_store.hpp"
+#include "ulel/session/backend_kind.hpp"
 
 namespace ulel::app {
 
@@ -67,7 +68,13 @@ int runDemoCommand(const QStringList& args) {
                                    "--joint", "elbow:30:80:8", "--repetitions", "3", "--progressive", "0.5",
                                    "--controller", "aitsmc", "--observer", "sm-momentum"} +
                        db);
-  QStringList run{"run", "--patient", "DEMO-1", "--protocol", "demo-elbow", "--backend", "sim"};
+  QStringList run{"run",
+                  "--patient",
+                  "DEMO-1",
+                  "--protocol",
+                  "demo-elbow",
+                  "--backend",
+                  QString::fromLatin1(session::toString(session::BackendKind::Sim).data())};
   if (!p.isSet("lockstep")) run << QStringLiteral("--realtime");
   const int status = runSessionCommand(run + db);
   printOut(QStringLiteral("\n"));

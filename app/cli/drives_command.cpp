@@ -65,7 +65,7 @@ int runDrivesCommand(const QStringList& args) {
     try {
       c.plant.device = hardware::loadDeviceConfig(p.value("device-config").toStdString());
     } catch (const hardware::DeviceConfigError& e) {
-      throw UsageError(e.what());
+      throw UsageError(e);
     }
   }
   const long long master = parseInteger(p.value("master-node"), "--master-node");

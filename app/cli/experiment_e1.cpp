@@ -3,6 +3,7 @@
 
 #include "cli/cli_support.hpp"
 #include "cli/experiments_command.hpp"
+#include "text/joint_text.hpp"
 #include "ulel/experiments/thesis_e1.hpp"
 
 namespace ulel::app {
@@ -32,7 +33,6 @@ ExperimentOutput runExperimentE1(const QString& /*plot_dir*/) {
                   .arg(QStringLiteral("thesis"), 22)
                   .arg(QStringLiteral("with: ours"), 24)
                   .arg(QStringLiteral("thesis"), 22);
-  const char* names[] = {"shoulder", "elbow", "wrist"};
   auto cell = [](const experiments::ThesisE1Column& c, int j, int width) {
     return QStringLiteral("%1 %, %2 N·m")
         .arg(c.rte_percent[j], 0, 'f', 2)
@@ -41,7 +41,7 @@ ExperimentOutput runExperimentE1(const QString& /*plot_dir*/) {
   };
   for (int j = 0; j < kJoints; ++j)
     out.table += QStringLiteral("%1 %2 %3 %4 %5\n")
-                     .arg(QString::fromLatin1(names[j]), -9)
+                     .arg(jointKey(j), -9)
                      .arg(cell(r.without_estimator, j, 24), cell(r.thesis_without_estimator, j, 22),
                           cell(r.with_estimator, j, 24), cell(r.thesis_with_estimator, j, 22));
   out.table += r.estimator_better_on_every_joint ? QStringLiteral("with the estimator better on every joint: yes\n")

@@ -1,17 +1,16 @@
 // E2 of `ulel experiments thesis`: thesis Table 4.1 (AITSMC, ch. 4).
 #include <QDir>
 #include <QJsonArray>
-#include <numbers>
 
 #include "cli/cli_support.hpp"
 #include "cli/experiments_command.hpp"
 #include "plots/line_chart.hpp"
+#include "text/joint_text.hpp"
+#include "ulel/angles.hpp"
 #include "ulel/experiments/thesis_e2.hpp"
 
 namespace ulel::app {
 namespace {
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-const char* kJointNames[] = {"shoulder", "elbow", "wrist"};
 
 const char* subjectKey(experiments::E2Subject s) {
   switch (s) {
@@ -51,14 +50,14 @@ ExperimentOutput runExperimentE2(const QString& plot_dir) {
       options.on_cycle = [&err](double t, const sim::PlantState& st, const trajectory::ReferenceSample& ref,
                                 const Vec3&, const observe::ObserverEstimate*) {
         if (static_cast<long>(t * 1000.0 + 0.5) % 10 != 0) return;  // 100 Hz is plenty for a plot
-        for (int i = 0; i < kJoints; ++i) err[i].append(QPointF(t, (ref.q_rad[i] - st.q_rad[i]) * kRadToDeg));
+        for (int i = 0; i < kJoints; ++i) err[i].append(QPointF(t, (ref.q_rad[i] - st.q_rad[i]) * kDegPerRad));
       };
     }
     const experiments::ThesisE2Row row = experiments::runThesisE2Trial(subject, options);
     for (int i = 0; i < kJoints; ++i) {
       out.table += QStringLiteral("%1 %2 %3 %4 %5 %6\n")
                        .arg(i == 0 ? QString::fromLatin1(row.label) : QString(), -16)
-                       .arg(QString::fromLatin1(kJointNames[i]), -9)
+                       .arg(jointKey(i), -9)
                        .arg(row.rte_percent[i], 13, 'f', 3)
                        .arg(row.thesis_rte_percent[i], 15, 'f', 2)
                        .arg(row.mcv_Nm[i], 15, 'f', 2)
@@ -73,7 +72,7 @@ ExperimentOutput runExperimentE2(const QString& plot_dir) {
     r["thesis_mcv_Nm"] = toJson(row.thesis_mcv_Nm);
     rows.append(r);
     if (!err[0].isEmpty())
-      for (int i = 0; i < kJoints; ++i) error_plot.series.append({QString::fromLatin1(kJointNames[i]), err[i]});
+      for (int i = 0; i < kJoints; ++i) error_plot.series.append({jointKey(i), err[i]});
   }
   out.json["E2"] = rows;
   if (!plot_dir.isEmpty())

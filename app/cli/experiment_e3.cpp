@@ -6,6 +6,7 @@
 #include "cli/cli_support.hpp"
 #include "cli/experiments_command.hpp"
 #include "plots/line_chart.hpp"
+#include "text/joint_text.hpp"
 #include "ulel/experiments/thesis_e3.hpp"
 
 namespace ulel::app {
@@ -92,7 +93,6 @@ ExperimentOutput runExperimentE3(const QString& plot_dir) {
   clean.snr_db.reset();
   // Plots: the true tau_h and the estimates of the thesis SMO, the product SMO and the EKF, per joint;
   // the errors of the EKF, the momentum observer and sm_momentum at 40 dB; the onset transient noise-free.
-  const char* joint_names[] = {"shoulder", "elbow"};
   QVector<QPointF> truth[2], thesis_smo[2], smo[2], ekf[2];
   QVector<QPointF> err40[3][2], err0[3][2];  // ekf, momentum, sm_momentum
   constexpr int kErrorIndex[3] = {kEkf, kMomentum, kSmMomentum};
@@ -116,7 +116,7 @@ ExperimentOutput runExperimentE3(const QString& plot_dir) {
   }
   const auto r40 = experiments::runThesisE3(noisy);
   for (int j = 0; j < 2 && !plot_dir.isEmpty(); ++j) {
-    const QString name = QString::fromLatin1(joint_names[j]);
+    const QString name = jointKey(j);
     saveLineChart({QStringLiteral("E3: interaction torque at the %1, 40 dB (eqs. 5.18, 5.19)").arg(name),
                    QStringLiteral("t (s)"),
                    QStringLiteral("τ_h (N·m)"),
@@ -139,7 +139,7 @@ ExperimentOutput runExperimentE3(const QString& plot_dir) {
   }
   const auto r0 = experiments::runThesisE3(clean);
   for (int j = 0; j < 2 && !plot_dir.isEmpty(); ++j) {
-    const QString name = QString::fromLatin1(joint_names[j]);
+    const QString name = jointKey(j);
     saveLineChart({QStringLiteral("E3: error after the τ_ext onset (5 s) at the %1, noise-free").arg(name),
                    QStringLiteral("t (s)"),
                    QStringLiteral("τ̂_h − τ_h (N·m)"),

@@ -61,7 +61,7 @@ int runIdentifyCommand(const QStringList& args) {
     try {
       hardware::saveDeviceConfig(*r.identified_device, p.value("save").toStdString());
     } catch (const hardware::DeviceConfigError& e) {
-      throw UsageError(e.what());
+      throw UsageError(e);
     }
   }
   if (p.isSet("json")) {

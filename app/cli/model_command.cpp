@@ -31,7 +31,7 @@ int runModelCommand(const QStringList& args) {
     try {
       config = hardware::loadDeviceConfig(p.value("config").toStdString());
     } catch (const hardware::DeviceConfigError& e) {
-      throw UsageError(e.what());
+      throw UsageError(e);
     }
   }
   const auto& geo = config.geometry;

@@ -4,7 +4,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <cmath>
-#include <numbers>
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
@@ -13,14 +12,13 @@
 #include "cli/patient_identifier.hpp"
 #include "cli/patient_json.hpp"
 #include "cli/terminal_text.hpp"
+#include "text/joint_text.hpp"
+#include "ulel/angles.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/patients.hpp"
 
 namespace ulel::app {
 namespace {
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-const char* kJointNames[] = {"shoulder", "elbow", "wrist"};
 
 template <typename Enum, size_t N>
 Enum parseChoice(const QString& text, const char* option, const std::array<Enum, N>& values) {
@@ -46,9 +44,9 @@ QString describe(const database::Patient& p) {
     const auto& r = d.prescribed_range[static_cast<size_t>(j)];
     if (r)
       t += QStringLiteral("  %1 range %2° to %3°\n")
-               .arg(QString::fromLatin1(kJointNames[j]), -8)
-               .arg(r->min_rad * kRadToDeg, 0, 'f', 1)
-               .arg(r->max_rad * kRadToDeg, 0, 'f', 1);
+               .arg(jointKey(j), -8)
+               .arg(r->min_rad * kDegPerRad, 0, 'f', 1)
+               .arg(r->max_rad * kDegPerRad, 0, 'f', 1);
   }
   const Vec3 thr = session::spasmThresholds_Nm(d.spasm_sensitivity);
   t += QStringLiteral("  spasm sensitivity %1 (thresholds shoulder/elbow/wrist %2/%3/%4 N·m)\n")
@@ -75,9 +73,9 @@ int add(const QStringList& args) {
   p.addOption({"birth-date", "Birth date, YYYY-MM-DD, from 1900-01-01 to today.", "DATE"});
   p.addOption({"sex", "female, male, other or unspecified.", "SEX", "unspecified"});
   p.addOption({"side", "Affected side: left, right, both or none.", "SIDE", "none"});
-  for (const char* j : kJointNames)
-    p.addOption({QStringLiteral("range-%1").arg(QString::fromLatin1(j)),
-                 QStringLiteral("Prescribed %1 range, degrees: MIN,MAX.").arg(QString::fromLatin1(j)), "MIN,MAX"});
+  for (int j = 0; j < kJoints; ++j)
+    p.addOption({QStringLiteral("range-%1").arg(jointKey(j)),
+                 QStringLiteral("Prescribed %1 range, degrees: MIN,MAX.").arg(jointKey(j)), "MIN,MAX"});
   p.addOption({"notes", "Free-text notes.", "TEXT"});
   p.addOption({"spasm-sensitivity",
                "How readily a session reacts to a spasm: low, medium or high (thresholds in SAFETY.md).", "LEVEL",
@@ -100,12 +98,12 @@ int add(const QStringList& args) {
                                 std::array{database::AffectedSide::Left, database::AffectedSide::Right,
                                            database::AffectedSide::Both, database::AffectedSide::None});
   for (int j = 0; j < kJoints; ++j) {
-    const QString opt = QStringLiteral("range-%1").arg(QString::fromLatin1(kJointNames[j]));
+    const QString opt = QStringLiteral("range-%1").arg(jointKey(j));
     if (!p.isSet(opt)) continue;
     const QStringList parts = p.value(opt).split(QLatin1Char(','));
     if (parts.size() != 2) throw UsageError("--" + opt.toStdString() + " expects MIN,MAX in degrees");
     d.prescribed_range[static_cast<size_t>(j)] =
-        database::JointRange{parseDouble(parts[0], opt) * kDegToRad, parseDouble(parts[1], opt) * kDegToRad};
+        database::JointRange{parseDouble(parts[0], opt) * kRadPerDeg, parseDouble(parts[1], opt) * kRadPerDeg};
   }
   if (p.isSet("notes")) d.notes = p.value("notes").toStdString();
   const auto sensitivity = session::parseSpasmSensitivity(p.value("spasm-sensitivity").toStdString());
@@ -120,7 +118,7 @@ int add(const QStringList& args) {
   try {
     repo.add(d, actor.therapistId());
   } catch (const database::DatabaseError& e) {  // validation, duplicate id: nothing was written
-    throw UsageError(e.what());
+    throw UsageError(e);
   }
   printOut(QStringLiteral("added patient %1\n").arg(escapeForTerminal(d.identifier)));
   return 0;
@@ -167,7 +165,7 @@ int show(const QStringList& args) {
   try {
     pt = patientRepository(*db).getByIdentifier(normalizePatientIdentifier(p.value("id")));
   } catch (const database::NotFoundError& e) {
-    throw UsageError(e.what());
+    throw UsageError(e);
   }
   printOut(p.isSet("json") ? QString::fromUtf8(QJsonDocument(toJson(pt)).toJson(QJsonDocument::Indented))
                            : describe(pt));

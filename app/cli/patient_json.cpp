@@ -1,12 +1,11 @@
 #include "cli/patient_json.hpp"
+#include "text/joint_text.hpp"
 
 #include <QJsonValue>
 #include <QString>
 
 namespace ulel::app {
-namespace {
-const char* kJointNames[] = {"shoulder", "elbow", "wrist"};
-}  // namespace
+namespace {}  // namespace
 
 QJsonObject toJson(const database::Patient& p) {
   const auto& d = p.data;
@@ -21,8 +20,7 @@ QJsonObject toJson(const database::Patient& p) {
   QJsonObject ranges;
   for (int j = 0; j < kJoints; ++j) {
     const auto& r = d.prescribed_range[static_cast<size_t>(j)];
-    ranges[QString::fromLatin1(kJointNames[j])] =
-        r ? QJsonValue(QJsonObject{{"min_rad", r->min_rad}, {"max_rad", r->max_rad}}) : QJsonValue();
+    ranges[jointKey(j)] = r ? QJsonValue(QJsonObject{{"min_rad", r->min_rad}, {"max_rad", r->max_rad}}) : QJsonValue();
   }
   o["prescribed_range"] = ranges;
   o["notes"] = QString::fromStdString(d.notes);

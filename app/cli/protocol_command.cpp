@@ -6,13 +6,13 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <numbers>
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
 #include "cli/terminal_text.hpp"
+#include "ulel/angles.hpp"
 #include "ulel/database/audit.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/protocols_store.hpp"
@@ -23,8 +23,6 @@
 
 namespace ulel::app {
 namespace {
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 /// Validates against the default device and stores; nothing is written on error.
 void store(database::Database& db, const protocols::Prescription& pr, const Actor& actor,
@@ -33,9 +31,9 @@ void store(database::Database& db, const protocols::Prescription& pr, const Acto
     protocols::validateOrThrow(pr, model::defaultDeviceConfig());
     database::ProtocolStore(db).add(pr.id, pr.name, protocols::serializeProtocol(pr), actor.therapistId(), origin);
   } catch (const protocols::ProtocolError& e) {
-    throw UsageError(e.what());
+    throw UsageError(e);
   } catch (const database::DatabaseError& e) {
-    throw UsageError(e.what());
+    throw UsageError(e);
   }
 }
 
@@ -53,10 +51,10 @@ QString summary(const protocols::Prescription& pr) {
     if (!m) continue;
     t += QStringLiteral("  %1 %2° to %3°, %4\n")
              .arg(QString::fromLatin1(protocols::jointName(j)), -9)
-             .arg(m->min_rad * kRadToDeg, 0, 'f', 1)
-             .arg(m->max_rad * kRadToDeg, 0, 'f', 1)
+             .arg(m->min_rad * kDegPerRad, 0, 'f', 1)
+             .arg(m->max_rad * kDegPerRad, 0, 'f', 1)
              .arg(m->period_s ? QStringLiteral("period %1 s").arg(*m->period_s)
-                              : QStringLiteral("peak speed %1°/s").arg(*m->peak_speed_radps * kRadToDeg, 0, 'f', 1));
+                              : QStringLiteral("peak speed %1°/s").arg(*m->peak_speed_radps * kDegPerRad, 0, 'f', 1));
   }
   if (!pr.notes.empty()) t += QStringLiteral("  %1\n").arg(escapeForTerminal(pr.notes));
   return t;
@@ -66,7 +64,7 @@ protocols::Prescription loadStored(database::Database& db, const QString& id) {
   try {
     return protocols::parseProtocol(database::ProtocolStore(db).get(id.toStdString()).document_json);
   } catch (const database::NotFoundError& e) {
-    throw UsageError(e.what());
+    throw UsageError(e);
   }
 }
 
@@ -83,9 +81,14 @@ int add(const QStringList& args) {
   p.addOption({"sets", "Sets.", "N", "1"});
   p.addOption({"rest", "Rest between sets, s.", "S", "0"});
   p.addOption({"progressive", "Start at this fraction of the range and widen over 3 cycles.", "FRACTION"});
-  p.addOption({"controller", "aitsmc, adaptive, adaptive-noest or pd.", "NAME", "aitsmc"});
-  p.addOption(
-      {"observer", "sm-momentum (default), ekf-sm-momentum, smo, ekf, momentum or none.", "NAME", "sm-momentum"});
+  const protocols::Prescription defaults;
+  p.addOption({"controller",
+               QStringLiteral("Controller: %1.").arg(QString::fromStdString(control::controllerNameList())), "NAME",
+               QString::fromStdString(defaults.controller)});
+  p.addOption({"observer",
+               QStringLiteral("Observer: %1 (none: the device's default).")
+                   .arg(QString::fromStdString(observe::observerNameList())),
+               "NAME", QString::fromStdString(defaults.observer)});
   p.addOption({"rest-pose", "Pose to rest in before and after, degrees: shoulder,elbow,wrist.", "A,B,C", "10,30,0"});
   p.addOption({"notes", "Free text.", "TEXT"});
   parseArguments(p, QStringList{"ulel protocol add"} + args);
@@ -107,8 +110,8 @@ int add(const QStringList& args) {
     const auto joint = protocols::jointFromName(f[0].toStdString());
     if (!joint) throw UsageError("--joint: unknown joint '" + f[0].toStdString() + "' (shoulder, elbow or wrist)");
     protocols::JointMotion m;
-    m.min_rad = parseDouble(f[1], "joint") * kDegToRad;
-    m.max_rad = parseDouble(f[2], "joint") * kDegToRad;
+    m.min_rad = parseDouble(f[1], "joint") * kRadPerDeg;
+    m.max_rad = parseDouble(f[2], "joint") * kRadPerDeg;
     m.period_s = parseDouble(f[3], "joint");
     if (pr.moves(*joint)) throw UsageError("--joint: " + f[0].toStdString() + " given twice");
     pr.joints[static_cast<size_t>(*joint)] = m;
@@ -121,7 +124,7 @@ int add(const QStringList& args) {
     pr.progressive = protocols::ProgressiveRange{parseDouble(p.value("progressive"), "progressive"), 3};
   pr.controller = p.value("controller").toStdString();
   pr.observer = p.value("observer").toStdString();
-  pr.rest_pose_rad = parseVec3(p.value("rest-pose"), "rest-pose") * kDegToRad;
+  pr.rest_pose_rad = parseVec3(p.value("rest-pose"), "rest-pose") * kRadPerDeg;
   auto db = openDatabase(p, DatabaseAccess::Write);
   const Actor actor = authorize(p, *db, Permission::ManageProtocols);
   store(*db, pr, actor, database::ProtocolOrigin::Created);
@@ -140,7 +143,7 @@ int import(const QStringList& args) {
   try {
     pr = protocols::loadProtocol(p.positionalArguments().first().toStdString());
   } catch (const protocols::ProtocolError& e) {
-    throw UsageError(e.what());
+    throw UsageError(e);
   }
   auto db = openDatabase(p, DatabaseAccess::Write);
   const Actor actor = authorize(p, *db, Permission::ManageProtocols);
@@ -198,7 +201,7 @@ int exportProtocol(const QStringList& args) {
     try {
       protocols::saveProtocol(pr, p.value("out").toStdString());
     } catch (const protocols::ProtocolError& e) {
-      throw UsageError(e.what());
+      throw UsageError(e);
     }
   } else {
     printOut(QString::fromStdString(protocols::serializeProtocol(pr)));

@@ -11,13 +11,13 @@
 #include "cli/patient_identifier.hpp"
 #include "cli/patient_json.hpp"
 #include "cli/terminal_text.hpp"
+#include "text/joint_text.hpp"
 #include "ulel/database/audit.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/progress_report.hpp"
 
 namespace ulel::app {
 namespace {
-const char* kJointNames[] = {"shoulder", "elbow", "wrist"};
 
 QJsonValue orNull(const std::optional<double>& v) { return v ? QJsonValue(*v) : QJsonValue(); }
 
@@ -63,10 +63,9 @@ QJsonObject toJson(const database::ProgressReport& r) {
   QJsonObject trend;
   for (int j = 0; j < kJoints; ++j) {
     const auto& t = r.trend[static_cast<size_t>(j)];
-    trend[QString::fromLatin1(kJointNames[j])] =
-        QJsonObject{{"rte_percent", toJson(t.rte_percent)},
-                    {"stiffness_Nm_per_rad", toJson(t.stiffness_Nm_per_rad)},
-                    {"viscosity_Nms_per_rad", toJson(t.viscosity_Nms_per_rad)}};
+    trend[jointKey(j)] = QJsonObject{{"rte_percent", toJson(t.rte_percent)},
+                                     {"stiffness_Nm_per_rad", toJson(t.stiffness_Nm_per_rad)},
+                                     {"viscosity_Nms_per_rad", toJson(t.viscosity_Nms_per_rad)}};
   }
   return QJsonObject{{"patient", app::toJson(r.patient)}, {"sessions", sessions}, {"trend", trend}};
 }
@@ -99,16 +98,14 @@ QString toText(const database::ProgressReport& r) {
     for (int j = 0; j < kJoints; ++j) {
       const auto& jr = s.joints[static_cast<size_t>(j)];
       t += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7\n")
-               .arg(QString::fromLatin1(kJointNames[j]), -9)
+               .arg(jointKey(j), -9)
                .arg(cell(jr.rte_percent, 8, 3), cell(jr.mcv_Nm, 9, 2), cell(jr.tau_h_peak_Nm, 12, 3),
                     cell(jr.tau_h_rms_Nm, 11, 3), cell(jr.stiffness_Nm_per_rad, 10, 3),
                     cell(jr.viscosity_Nms_per_rad, 12, 4));
     }
     for (int j = 0; j < kJoints; ++j) {
       const auto& note = s.joints[static_cast<size_t>(j)].passive_fit_note;
-      if (note)
-        t += QStringLiteral("  %1 k, b withheld: %2\n")
-                 .arg(QString::fromLatin1(kJointNames[j]), QString::fromStdString(*note));
+      if (note) t += QStringLiteral("  %1 k, b withheld: %2\n").arg(jointKey(j), QString::fromStdString(*note));
     }
   }
   t += QStringLiteral("\nTrend across sessions (least-squares slope per session; first → last):\n");
@@ -123,7 +120,7 @@ QString toText(const database::ProgressReport& r) {
           .arg(m.slope_per_session ? QString::number(*m.slope_per_session, 'f', precision + 1) : QStringLiteral("—"));
     };
     t += QStringLiteral("  %1 %2; %3; %4\n")
-             .arg(QString::fromLatin1(kJointNames[j]), -9)
+             .arg(jointKey(j), -9)
              .arg(line("RTE %", tr.rte_percent, 3), line("k N·m/rad", tr.stiffness_Nm_per_rad, 3),
                   line("b N·m·s/rad", tr.viscosity_Nms_per_rad, 4));
   }
@@ -150,7 +147,7 @@ int runReportCommand(const QStringList& args) {
     const auto patient = patientRepository(*db).getByIdentifier(normalizePatientIdentifier(p.value("patient")));
     report = database::buildProgressReport(*db, patient.id);
   } catch (const database::NotFoundError& e) {
-    throw UsageError(e.what());
+    throw UsageError(e);
   }
   // A read-only file is opened only while it has no accounts (setup mode: nobody to attribute it to).
   if (!db->readOnly())

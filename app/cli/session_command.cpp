@@ -7,7 +7,6 @@
 #include <chrono>
 #include <csignal>
 #include <memory>
-#include <numbers>
 #include <stdexcept>
 #include <thread>
 
@@ -19,18 +18,19 @@
 #include "session/passive_resistance_tap.hpp"
 #include "session/session_recording.hpp"
 #include "session/session_setup.hpp"
+#include "text/joint_text.hpp"
+#include "ulel/angles.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/protocols_store.hpp"
 #include "ulel/database/sessions.hpp"
 #include "ulel/hardware/device_config_file.hpp"
 #include "ulel/protocols/protocol_file.hpp"
+#include "ulel/session/backend_kind.hpp"
 #include "ulel/session/recorder.hpp"
 #include "ulel/session/session_engine.hpp"
 
 namespace ulel::app {
 namespace {
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-const char* kJointNames[] = {"shoulder", "elbow", "wrist"};
 
 std::atomic<bool> g_stop_requested{false};  // set by SIGINT/SIGTERM during a session
 extern "C" void onStopSignal(int) { g_stop_requested.store(true); }
@@ -72,15 +72,14 @@ QString report(std::int64_t id, const session::SessionSummary& s, const database
       return v ? QStringLiteral("%1").arg(*v, w, 'f', prec) : QStringLiteral("%1").arg(QStringLiteral("—"), w);
     };
     t += QStringLiteral("%1 %2 %3 %4 %5 %6 %7\n")
-             .arg(QString::fromLatin1(kJointNames[j]), -9)
+             .arg(jointKey(j), -9)
              .arg(num(r.rte_percent, 8, 3), num(r.mcv_Nm, 9, 2), num(r.tau_h_rms_Nm, 11, 3),
                   num(r.tau_h_peak_Nm, 12, 3), num(r.stiffness_Nm_per_rad, 10, 3), num(r.viscosity_Nms_per_rad, 12, 4));
   }
   for (int j = 0; j < kJoints; ++j) {
     const auto& note = rec.joints[static_cast<size_t>(j)].passive_fit_note;
     if (note)
-      t += QStringLiteral("%1 passive resistance withheld: %2\n")
-               .arg(QString::fromLatin1(kJointNames[j]), QString::fromStdString(*note));
+      t += QStringLiteral("%1 passive resistance withheld: %2\n").arg(jointKey(j), QString::fromStdString(*note));
   }
   const auto& tm = s.timing;
   t += QStringLiteral(
@@ -108,7 +107,9 @@ int run(const QStringList& args) {
   addDatabaseOption(p);
   p.addOption({"patient", "Patient identifier.", "ID"});
   p.addOption({"protocol", "Protocol identifier.", "ID"});
-  p.addOption({"backend", "Robot backend: sim.", "NAME", "sim"});
+  const std::string sim(session::toString(session::BackendKind::Sim));  // the one backend `session run` drives
+  p.addOption({"backend", QStringLiteral("Robot backend: %1.").arg(QString::fromStdString(sim)), "NAME",
+               QString::fromStdString(sim)});
   p.addOption({"subject", "Simulated arm: none, A, B or H,M (default: the patient's height and mass).", "S"});
   p.addOption({"spasticity", "Spastic stretch-reflex gain of the simulated arm, N·m·s/rad (above 0.3 rad/s).", "GAIN"});
   p.addOption({"start-pose", "Where the simulated arm starts, degrees (default: the protocol's rest pose).", "A,B,C"});
@@ -126,20 +127,20 @@ int run(const QStringList& args) {
   addLoginOptions(p);
   parseArguments(p, QStringList{"ulel session run"} + args);
   if (!p.isSet("patient") || !p.isSet("protocol")) throw UsageError("--patient and --protocol are required");
-  if (p.value("backend") != QLatin1String("sim"))
-    throw UsageError("unknown backend '" + p.value("backend").toStdString() + "' (valid: sim)");
+  if (p.value("backend").toStdString() != sim)
+    throw UsageError("unknown backend '" + p.value("backend").toStdString() + "' (valid: " + sim + ")");
 
   SessionOptions opt;
   if (p.isSet("config")) {
     try {
       opt.device = hardware::loadDeviceConfig(p.value("config").toStdString());
     } catch (const hardware::DeviceConfigError& e) {
-      throw UsageError(e.what());
+      throw UsageError(e);
     }
   }
   if (p.isSet("subject")) opt.subject = p.value("subject").toStdString();
   if (p.isSet("spasticity")) opt.spasticity_gain_Nmsprad = parseDouble(p.value("spasticity"), "spasticity");
-  if (p.isSet("start-pose")) opt.start_pose_rad = parseVec3(p.value("start-pose"), "start-pose") * kDegToRad;
+  if (p.isSet("start-pose")) opt.start_pose_rad = parseVec3(p.value("start-pose"), "start-pose") * kRadPerDeg;
   for (const QString& spec : p.values("spasm")) {
     try {
       opt.spasms.add(sim::parseSpasm(spec.toStdString()));
@@ -162,7 +163,7 @@ int run(const QStringList& args) {
     prescription =
         protocols::parseProtocol(database::ProtocolStore(*db).get(p.value("protocol").toStdString()).document_json);
   } catch (const database::NotFoundError& e) {
-    throw UsageError(e.what());
+    throw UsageError(e);
   }
   SessionSetup setup = buildSimulatedSession(patient, prescription, opt);
 
@@ -184,7 +185,7 @@ int run(const QStringList& args) {
   ns.patient_id = patient.id;
   ns.therapist_id = actor.therapistId();
   ns.protocol_id = prescription.id;
-  ns.backend = "simulation";
+  ns.backend = sim;
   ns.device_config_json = hardware::serializeDeviceConfig(opt.device);
   ns.controller = prescription.controller;
   ns.observer = setup.observer_name;
@@ -193,7 +194,7 @@ int run(const QStringList& args) {
   // From the moment the session's row exists, Ctrl-C and SIGTERM stop it under control.
   const StopSignals signals;
   // The robot is this station's; the row is owned by this process; the recorder has its own connection.
-  SessionRecording recording(*db, ns, "sim", "patient " + patient.data.identifier + ", protocol " + prescription.id);
+  SessionRecording recording(*db, ns, sim, "patient " + patient.data.identifier + ", protocol " + prescription.id);
   const std::int64_t session_id = recording.id();
   PassiveResistanceTap tap(recording.sink(), opt.device.geometry, setup.expected_arm_chi, setup.fit_reference_rad,
                            [&](const identify::PassiveResistanceAccumulator& acc) {
@@ -239,8 +240,7 @@ int run(const QStringList& args) {
     if (!spasm) continue;
     QJsonObject o;
     o["t_s"] = e.t_s;
-    o["joint"] =
-        e.joint >= 0 && e.joint < kJoints ? QJsonValue(QString::fromLatin1(kJointNames[e.joint])) : QJsonValue();
+    o["joint"] = e.joint >= 0 && e.joint < kJoints ? QJsonValue(jointKey(e.joint)) : QJsonValue();
     o["value"] = e.value;
     o["limit"] = e.limit;
     o["message"] = QString::fromStdString(e.message);

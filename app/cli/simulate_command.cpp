@@ -8,14 +8,17 @@
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/controller_factory.hpp"
+#include "text/joint_text.hpp"
+#include "ulel/angles.hpp"
+#include "ulel/control/controller_kind.hpp"
 #include "ulel/hardware/device_config_file.hpp"
+#include "ulel/observe/observer_kind.hpp"
 #include "ulel/sim/closed_loop.hpp"
 #include "ulel/sim/plant.hpp"
 #include "ulel/trajectory/thesis_trajectories.hpp"
 
 namespace ulel::app {
 namespace {
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 QString formatTable(const sim::ClosedLoopResult& r, const QString& header, bool with_observer) {
   QString t = header + QStringLiteral("\n\n%1 %2 %3 %4 %5\n")
@@ -24,20 +27,19 @@ QString formatTable(const sim::ClosedLoopResult& r, const QString& header, bool 
                            .arg(QStringLiteral("MCV (N·m)"), 11)
                            .arg(QStringLiteral("max |e| (°)"), 12)
                            .arg(QStringLiteral("RMS e (°)"), 10);
-  const char* names[] = {"shoulder", "elbow", "wrist"};
   for (int i = 0; i < kJoints; ++i) {
     t += QStringLiteral("%1 %2 %3 %4 %5\n")
-             .arg(QString::fromLatin1(names[i]), -10)
+             .arg(jointKey(i), -10)
              .arg(r.tracking.rte_percent[i], 10, 'f', 3)
              .arg(r.tracking.mcv_Nm[i], 11, 'f', 2)
-             .arg(r.tracking.max_abs_error_rad[i] * kRadToDeg, 12, 'f', 3)
-             .arg(r.tracking.rms_error_rad[i] * kRadToDeg, 10, 'f', 3);
+             .arg(r.tracking.max_abs_error_rad[i] * kDegPerRad, 12, 'f', 3)
+             .arg(r.tracking.rms_error_rad[i] * kDegPerRad, 10, 'f', 3);
   }
   if (with_observer) {
     t += QStringLiteral("\ninteraction-torque estimate vs the plant's true tau_h (N·m): RMS error / peak error\n");
     for (int i = 0; i < kJoints; ++i)
       t += QStringLiteral("%1 %2 / %3\n")
-               .arg(QString::fromLatin1(names[i]), -10)
+               .arg(jointKey(i), -10)
                .arg(r.tau_h_rms_error_Nm[i], 8, 'f', 4)
                .arg(r.tau_h_peak_error_Nm[i], 8, 'f', 4);
   }
@@ -54,19 +56,24 @@ int runSimulateCommand(const QStringList& args) {
   p.addHelpOption();
   p.addOption({"duration", "Simulated duration, s.", "S", "60"});
   p.addOption({"trajectory", "Reference: thesis-4.29 (eq. 4.29, from q(0) = [0, 90°, 0]).", "NAME", "thesis-4.29"});
-  p.addOption({"controller",
-               "Controller: aitsmc (thesis ch. 4), adaptive, adaptive-noest (ch. 3) or pd (PD + gravity).", "NAME",
-               "pd"});
+  QString controllers;
+  for (const auto& c : control::kControllers)
+    controllers +=
+        QStringLiteral("\n  %1: %2").arg(QString::fromLatin1(c.name.data()), QString::fromLatin1(c.description.data()));
+  p.addOption({"controller", QStringLiteral("Controller:%1").arg(controllers), "NAME",
+               QString::fromLatin1(control::toString(control::ControllerKind::Pd).data())});
   p.addOption({"subject", "Simulated arm: none, A (1.71 m, 74 kg), B (1.69 m, 70 kg) or H,M (m, kg).", "S", "none"});
   p.addOption({"seed", "Random seed of the plant (noise, parameter perturbation).", "N", "1"});
   p.addOption({"snr-db", "Additive white noise on the measured positions at this SNR, dB (default: none).", "DB"});
   p.addOption({"perturbation", "Relative 1-sigma perturbation of the plant's true parameters.", "FRACTION", "0"});
   p.addOption({"metrics-from", "Start of the metrics window, s.", "T0", "10"});
   p.addOption({"metrics-to", "End of the metrics window, s (default: the end).", "T1"});
-  p.addOption({"observer",
-               "Interaction-torque observer: sm-momentum, ekf-sm-momentum (for noisy positions), smo, ekf,\n"
-               "momentum or none.",
-               "NAME", "none"});
+  QString observers;
+  for (const auto& o : observe::kObservers)
+    observers +=
+        QStringLiteral("\n  %1: %2").arg(QString::fromLatin1(o.name.data()), QString::fromLatin1(o.description.data()));
+  p.addOption({"observer", QStringLiteral("Interaction-torque observer:%1").arg(observers), "NAME",
+               QString::fromLatin1(observe::toString(observe::ObserverKind::None).data())});
   p.addOption(
       {"external", "External torque on the joints: thesis-5.18 (eq. 5.18, from t = 5 s) or none.", "NAME", "none"});
   p.addOption({"observer-velocity", "Feed the observer's velocity estimate to the controller."});
@@ -82,7 +89,7 @@ int runSimulateCommand(const QStringList& args) {
     try {
       pc.device = hardware::loadDeviceConfig(p.value("config").toStdString());
     } catch (const hardware::DeviceConfigError& e) {
-      throw UsageError(e.what());
+      throw UsageError(e);
     }
   }
   const double duration = parseDouble(p.value("duration"), "duration");

@@ -26,11 +26,11 @@ void asUsage(F&& f) {
   try {
     f();
   } catch (const database::ValidationError& e) {
-    throw UsageError(e.what());
+    throw UsageError(e);
   } catch (const database::ConstraintError& e) {
-    throw UsageError(e.what());
+    throw UsageError(e);
   } catch (const database::NotFoundError& e) {
-    throw UsageError(e.what());
+    throw UsageError(e);
   }
 }
 

@@ -14,7 +14,7 @@ SessionRecording::SessionRecording(database::Database& db, const database::NewSe
   try {
     device_lock_ = database::DeviceLock::acquire(db.path(), session.backend, device, holder_description);
   } catch (const database::DatabaseError& e) {
-    throw UsageError(e.what());  // busy robot, or no write access beside the database: nothing was written
+    throw UsageError(e);  // busy robot, or no write access beside the database: nothing was written
   }
   lease_ = database::SessionRepository(db).createOwned(session);
   device_lock_.describe(holder_description + ", session " + std::to_string(lease_.sessionId()));

@@ -25,7 +25,7 @@ namespace ulel::app {
 class SessionRecording {
  public:
   /// db: the command's connection (creates the row). backend/device: what the session drives,
-  /// e.g. "simulation"/"sim". Throws UsageError if another session drives that robot, or if the
+  /// e.g. "sim"/"sim" (session/backend_kind.hpp). Throws UsageError if another session drives that robot, or if the
   /// database directory does not allow the lock files; DatabaseError as SessionRepository::create.
   SessionRecording(database::Database& db, const database::NewSession& session, const std::string& device,
                    const std::string& holder_description);

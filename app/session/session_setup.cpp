@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
 #include "cli/cli_support.hpp"
 #include "cli/controller_factory.hpp"
+#include "ulel/angles.hpp"
+#include "ulel/joints.hpp"
 #include "ulel/model/dynamics.hpp"
 #include "ulel/model/nominal_model.hpp"
 #include "ulel/protocols/protocol_error.hpp"
@@ -63,9 +64,7 @@ session::SpasmDetectionConfig spasmDetection(const model::DeviceConfig& device, 
 /// The arm must start where the supervisor lets the session move it: inside the limit
 /// switches less the safety margin, and inside the patient's prescribed range.
 void checkStartPose(const Vec3& q0_rad, const model::DeviceConfig& device, const database::PatientData& d) {
-  constexpr double kRadToDeg = 180.0 / std::numbers::pi;
   const session::SafetyConfig rom = session::SafetyConfig::fromDevice(device);
-  const char* names[kJoints] = {"shoulder", "elbow", "wrist"};
   for (size_t j = 0; j < kJoints; ++j) {
     double lo = rom.joints[j].device_min_rad, hi = rom.joints[j].device_max_rad;
     const auto& pr = d.prescribed_range[j];
@@ -79,8 +78,9 @@ void checkStartPose(const Vec3& q0_rad, const model::DeviceConfig& device, const
       std::snprintf(buf, sizeof buf,
                     "the arm's start pose: %s %.1f° is outside %.1f° to %.1f°, the range the session may use (the "
                     "limit switches %.1f° to %.1f° less the safety margin%s)",
-                    names[j], q * kRadToDeg, lo * kRadToDeg, hi * kRadToDeg, device.joints[j].q_min_rad * kRadToDeg,
-                    device.joints[j].q_max_rad * kRadToDeg, pr ? ", and the patient's prescribed range" : "");
+                    kJointNames[j].data(), radToDeg(q), radToDeg(lo), radToDeg(hi),
+                    radToDeg(device.joints[j].q_min_rad), radToDeg(device.joints[j].q_max_rad),
+                    pr ? ", and the patient's prescribed range" : "");
       throw UsageError(buf);
     }
   }
@@ -147,7 +147,7 @@ SessionSetup buildSimulatedSession(const database::Patient& patient, const proto
     s.robot = std::make_unique<hardware::SimulatedRobot>(rc);
     s.trajectory = std::make_unique<protocols::ProtocolTrajectory>(prescription, rc.q0_rad, options.device, range);
   } catch (const protocols::ProtocolError& e) {
-    throw UsageError(e.what());
+    throw UsageError(e);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }

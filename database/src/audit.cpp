@@ -144,7 +144,7 @@ std::int64_t AuditLog::record(std::optional<std::int64_t> therapist_id, const st
   } catch (const ConstraintError& e) {
     throw ConstraintError(
         "audit entry refers to unknown therapist id " + std::to_string(therapist_id.value_or(0)) + ": " + e.what(),
-        e.code());
+        e.sqliteCode());
   }
   if (db_.changes() != 1) throw DatabaseError("audit_head is missing: the audit log cannot be extended");
   return db_.lastInsertRowId();

@@ -56,11 +56,16 @@ Database::Database(const std::string& path, const DatabaseOptions& options) : pa
     // Read-only check first: a newer schema is refused before anything is written.
     const int version = readUserVersion(db_);
     if (version > kSchemaVersion) {
-      throw SchemaVersionError("database '" + path + "' has schema version " + std::to_string(version) +
-                               ", newer than version " + std::to_string(kSchemaVersion) +
-                               " supported by this build; it was not modified (update the application)");
+      throw SchemaVersionError(
+          "database.schema.newer",
+          {{"path", path}, {"version", std::int64_t{version}}, {"supported", std::int64_t{kSchemaVersion}}},
+          "database '" + path + "' has schema version " + std::to_string(version) + ", newer than version " +
+              std::to_string(kSchemaVersion) +
+              " supported by this build; it was not modified (update the application)");
     }
-    if (version < 0) throw DatabaseError("database '" + path + "' has an invalid negative schema version");
+    if (version < 0)
+      throw DatabaseError("database.schema.negative", {{"path", path}, {"version", std::int64_t{version}}},
+                          "database '" + path + "' has an invalid negative schema version");
     checkApplicationId(version, options.read_only);
     if (options.read_only) {  // as it is: an older schema is not upgraded (schemaVersion() tells)
       execute("PRAGMA foreign_keys = ON");
@@ -156,7 +161,10 @@ void Database::checkApplicationId(int user_version, bool read_only) {
   std::snprintf(hex, sizeof hex, "0x%08X", static_cast<unsigned>(id));
   const std::string refused = "database '" + path_ + "' is not a ULEL database";
   const std::string untouched = "; it was not modified";
-  if (id != 0) throw ForeignDatabaseError(refused + " (its application_id is " + hex + ")" + untouched);
+  if (id != 0)
+    throw ForeignDatabaseError("database.foreign.application_id",
+                               {{"path", path_}, {"application_id", std::string(hex)}},
+                               refused + " (its application_id is " + hex + ")" + untouched);
   const std::int64_t tables = readInteger(db_, "SELECT count(*) FROM sqlite_schema");
   if (tables == 0 && user_version == 0) {  // a new, empty file: ULEL's from now on
     if (!read_only) execute("PRAGMA application_id = " + std::to_string(kApplicationId));
@@ -171,7 +179,8 @@ void Database::checkApplicationId(int user_version, bool read_only) {
     if (!read_only) execute("PRAGMA application_id = " + std::to_string(kApplicationId));
     return;
   }
-  throw ForeignDatabaseError(refused + " (it holds tables of another application)" + untouched);
+  throw ForeignDatabaseError("database.foreign.tables", {{"path", path_}},
+                             refused + " (it holds tables of another application)" + untouched);
 }
 std::int64_t Database::lastInsertRowId() const { return sqlite3_last_insert_rowid(db_); }
 int Database::changes() const { return sqlite3_changes(db_); }
@@ -188,7 +197,10 @@ void Database::migrate() {
       execute("PRAGMA user_version = " + std::to_string(m.version));
     } catch (const DatabaseError& e) {
       throw DatabaseError(
-          "schema migration " + std::to_string(m.version) + " (" + m.description + ") failed: " + e.what(), e.code());
+          "database.migration.failed",
+          {{"version", std::int64_t{m.version}}, {"description", std::string(m.description)}, {"message", e.what()}},
+          "schema migration " + std::to_string(m.version) + " (" + m.description + ") failed: " + e.what(),
+          e.sqliteCode());
     }
     tx.commit();
   }

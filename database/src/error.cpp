@@ -5,7 +5,7 @@
 namespace ulel::database {
 
 Failure failureOf(const DatabaseError& error) noexcept {
-  switch (error.code() & 0xff) {
+  switch (error.sqliteCode() & 0xff) {
     case SQLITE_NOTADB:
       return Failure::NotADatabase;
     case SQLITE_CORRUPT:

@@ -10,11 +10,11 @@
 #include "ulel/database/error.hpp"
 #include "ulel/database/statement.hpp"
 #include "ulel/database/transaction.hpp"
+#include "ulel/joints.hpp"
 
 namespace ulel::database {
 namespace {
 
-constexpr const char* kJointNames[kJoints] = {"shoulder", "elbow", "wrist"};
 constexpr const char* kColumns =
     "id, identifier, name, birth_date, sex, height_m, mass_kg, affected_side, shoulder_min_rad, shoulder_max_rad, "
     "elbow_min_rad, elbow_max_rad, wrist_min_rad, wrist_max_rad, notes, created_at, spasm_sensitivity";
@@ -57,10 +57,13 @@ std::string todayUtc() {
   return buf;
 }
 
-void checkPositive(const std::optional<double>& v, const char* field, double max, const char* range_text) {
+// code: patient.height.out_of_range {value_m, max_m} or patient.mass.out_of_range {value_kg, max_kg}.
+void checkPositive(const std::optional<double>& v, const char* field, double max, const char* range_text,
+                   const char* code, const char* unit) {
   if (v && !(std::isfinite(*v) && *v > 0.0 && *v <= max)) {
-    throw ValidationError(std::string("patient ") + field + " must be a finite value in " + range_text + ", got " +
-                          std::to_string(*v));
+    throw ValidationError(
+        code, {{std::string("value_") + unit, *v}, {std::string("max_") + unit, max}},
+        std::string("patient ") + field + " must be a finite value in " + range_text + ", got " + std::to_string(*v));
   }
 }
 
@@ -121,34 +124,42 @@ const char* toText(AffectedSide side) noexcept {
 
 void PatientRepository::validate(const PatientData& d) {
   if (const auto problem = identifierProblem(d.identifier)) {
-    throw ValidationError("patient identifier " + *problem + " (an identifier is 1 to " +
-                          std::to_string(kMaxIdentifierCharacters) +
-                          " characters, without control or invisible characters or white space at either end)");
+    throw ValidationError(
+        "patient.identifier.invalid",
+        {{"problem", *problem}, {"max_characters", static_cast<std::int64_t>(kMaxIdentifierCharacters)}},
+        "patient identifier " + *problem + " (an identifier is 1 to " + std::to_string(kMaxIdentifierCharacters) +
+            " characters, without control or invisible characters or white space at either end)");
   }
-  if (d.name.empty()) throw ValidationError("patient name must not be empty");
-  if (!utf8Length(d.name)) throw ValidationError("patient name is not valid UTF-8 text");
+  if (d.name.empty()) throw ValidationError("patient.name.empty", {}, "patient name must not be empty");
+  if (!utf8Length(d.name)) throw ValidationError("patient.name.not_utf8", {}, "patient name is not valid UTF-8 text");
   if (d.birth_date && !validDate(*d.birth_date)) {
-    throw ValidationError("patient birth_date must be a date YYYY-MM-DD from 1900-01-01 on, got '" + *d.birth_date +
-                          "'");
+    throw ValidationError(
+        "patient.birth_date.invalid", {{"value", *d.birth_date}},
+        "patient birth_date must be a date YYYY-MM-DD from 1900-01-01 on, got '" + *d.birth_date + "'");
   }
   if (d.birth_date && *d.birth_date > todayUtc()) {
-    throw ValidationError("patient birth_date " + *d.birth_date + " is in the future (today is " + todayUtc() + ")");
+    throw ValidationError("patient.birth_date.future", {{"value", *d.birth_date}, {"today", todayUtc()}},
+                          "patient birth_date " + *d.birth_date + " is in the future (today is " + todayUtc() + ")");
   }
-  checkPositive(d.height_m, "height_m", 3.0, "(0, 3] m");
-  checkPositive(d.mass_kg, "mass_kg", 500.0, "(0, 500] kg");
+  checkPositive(d.height_m, "height_m", 3.0, "(0, 3] m", "patient.height.out_of_range", "m");
+  checkPositive(d.mass_kg, "mass_kg", 500.0, "(0, 500] kg", "patient.mass.out_of_range", "kg");
   for (std::size_t j = 0; j < kJoints; ++j) {
     const auto& r = d.prescribed_range[j];
     if (!r) continue;
-    const std::string joint = kJointNames[j];
+    const std::string joint(kJointNames[j]);
     constexpr double kMax = 2.0 * std::numbers::pi;
     if (!std::isfinite(r->min_rad) || !std::isfinite(r->max_rad) || std::abs(r->min_rad) > kMax ||
         std::abs(r->max_rad) > kMax) {
-      throw ValidationError("patient " + joint + " prescribed range must be finite and within +-2 pi rad, got [" +
-                            std::to_string(r->min_rad) + ", " + std::to_string(r->max_rad) + "] rad");
+      throw ValidationError("patient.range.out_of_bounds",
+                            {{"joint", joint}, {"min_rad", r->min_rad}, {"max_rad", r->max_rad}, {"bound_rad", kMax}},
+                            "patient " + joint + " prescribed range must be finite and within +-2 pi rad, got [" +
+                                std::to_string(r->min_rad) + ", " + std::to_string(r->max_rad) + "] rad");
     }
     if (!(r->min_rad < r->max_rad)) {
-      throw ValidationError("patient " + joint + " prescribed range min " + std::to_string(r->min_rad) +
-                            " rad must be below max " + std::to_string(r->max_rad) + " rad");
+      throw ValidationError("patient.range.min_not_below_max",
+                            {{"joint", joint}, {"min_rad", r->min_rad}, {"max_rad", r->max_rad}},
+                            "patient " + joint + " prescribed range min " + std::to_string(r->min_rad) +
+                                " rad must be below max " + std::to_string(r->max_rad) + " rad");
     }
   }
 }
@@ -161,8 +172,9 @@ std::int64_t PatientRepository::add(const PatientData& d, std::optional<std::int
     Statement dup(db_, "SELECT identifier FROM patients WHERE identifier_key = ?1 OR identifier = ?2");
     if (dup.bindText(1, key).bindText(2, d.identifier).step()) {
       const std::string existing = dup.columnText(0);
-      throw ConstraintError("a patient with identifier '" + existing + "' already exists" +
-                            (existing == d.identifier ? "" : " (identifiers are compared without regard to case)"));
+      throw ConstraintError("patient.identifier.duplicate", {{"identifier", d.identifier}, {"existing", existing}},
+                            "a patient with identifier '" + existing + "' already exists" +
+                                (existing == d.identifier ? "" : " (identifiers are compared without regard to case)"));
     }
   }
   Statement ins(
@@ -187,7 +199,8 @@ std::int64_t PatientRepository::add(const PatientData& d, std::optional<std::int
 
 Patient PatientRepository::get(std::int64_t id) const {
   Statement q(db_, std::string("SELECT ") + kColumns + " FROM patients WHERE id = ?1");
-  if (!q.bindInt64(1, id).step()) throw NotFoundError("no patient with id " + std::to_string(id));
+  if (!q.bindInt64(1, id).step())
+    throw NotFoundError("database.not_found.patient", {{"id", id}}, "no patient with id " + std::to_string(id));
   return readPatient(q);
 }
 
@@ -198,7 +211,8 @@ Patient PatientRepository::getByIdentifier(const std::string& identifier) const 
                        " FROM patients WHERE identifier_key = ?1 OR identifier = ?2 "
                        "ORDER BY identifier = ?2 DESC LIMIT 1");
   if (!q.bindText(1, key_(identifier)).bindText(2, identifier).step())
-    throw NotFoundError("no patient with identifier '" + identifier + "'");
+    throw NotFoundError("database.not_found.patient_identifier", {{"identifier", identifier}},
+                        "no patient with identifier '" + identifier + "'");
   return readPatient(q);
 }
 

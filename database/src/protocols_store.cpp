@@ -41,7 +41,7 @@ void ProtocolStore::add(const std::string& id, const std::string& name, const st
   } catch (const ConstraintError& e) {
     throw ConstraintError("protocol '" + id + "': created_by refers to unknown therapist id " +
                               std::to_string(created_by.value_or(0)) + " (" + e.what() + ")",
-                          e.code());
+                          e.sqliteCode());
   }
   AuditLog(db_).record(
       created_by, origin == ProtocolOrigin::Imported ? audit_action::kProtocolImport : audit_action::kProtocolCreate,
@@ -51,7 +51,8 @@ void ProtocolStore::add(const std::string& id, const std::string& name, const st
 
 StoredProtocol ProtocolStore::get(const std::string& id) const {
   Statement q(db_, std::string("SELECT ") + kColumns + " FROM protocols WHERE id = ?1");
-  if (!q.bindText(1, id).step()) throw NotFoundError("no protocol with id '" + id + "'");
+  if (!q.bindText(1, id).step())
+    throw NotFoundError("database.not_found.protocol", {{"id", id}}, "no protocol with id '" + id + "'");
   return readProtocol(q);
 }
 

@@ -13,7 +13,9 @@ namespace {
 
 void requireSession(Database& db, std::int64_t session_id) {
   Statement q(db, "SELECT 1 FROM sessions WHERE id = ?1");
-  if (!q.bindInt64(1, session_id).step()) throw NotFoundError("no session with id " + std::to_string(session_id));
+  if (!q.bindInt64(1, session_id).step())
+    throw NotFoundError("database.not_found.session", {{"id", session_id}},
+                        "no session with id " + std::to_string(session_id));
 }
 
 }  // namespace

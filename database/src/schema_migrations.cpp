@@ -218,12 +218,19 @@ ALTER TABLE patients ADD COLUMN spasm_sensitivity TEXT NOT NULL DEFAULT 'medium'
 ALTER TABLE session_joint_results ADD COLUMN passive_fit_note TEXT;
 )sql";
 
+// Version 6 (issue 8, one backend name): the simulated backend was stored as 'simulation' (and
+// 'simulated' by RobotBackend::name()); it is 'sim' everywhere now (session/backend_kind.hpp).
+constexpr const char* kV6BackendNames = R"sql(
+UPDATE sessions SET backend = 'sim' WHERE backend IN ('simulation', 'simulated');
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "therapists, patients, protocols, audit log", kV1People},
     {2, "sessions, per-joint results, timing, events, chunked time series", kV2Sessions},
     {3, "patient identifiers unique without regard to case", kV3PatientKeys},
     {4, "account lockout and login flag, account policy, hash-chained append-only audit log", kV4AccountsAudit},
     {5, "patient spasm sensitivity, passive-fit notes", kV5SpasmProtection},
+    {6, "one name per robot backend: 'simulation' becomes 'sim'", kV6BackendNames},
 };
 /// Versions 1, 2, ..., kSchemaVersion, each once, in order.
 constexpr bool contiguous() {

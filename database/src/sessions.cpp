@@ -108,14 +108,17 @@ std::int64_t SessionRepository::insert(const NewSession& s, SessionLease* lease)
   }
   Transaction tx(db_);
   if (!exists(db_, "SELECT 1 FROM patients WHERE id = ?1", [&](Statement& q) { q.bindInt64(1, s.patient_id); })) {
-    throw NotFoundError("cannot create session: no patient with id " + std::to_string(s.patient_id));
+    throw NotFoundError("database.not_found.patient", {{"id", s.patient_id}},
+                        "cannot create session: no patient with id " + std::to_string(s.patient_id));
   }
   if (!exists(db_, "SELECT 1 FROM protocols WHERE id = ?1", [&](Statement& q) { q.bindText(1, s.protocol_id); })) {
-    throw NotFoundError("cannot create session: no protocol with id '" + s.protocol_id + "'");
+    throw NotFoundError("database.not_found.protocol", {{"id", s.protocol_id}},
+                        "cannot create session: no protocol with id '" + s.protocol_id + "'");
   }
   if (s.therapist_id &&
       !exists(db_, "SELECT 1 FROM therapists WHERE id = ?1", [&](Statement& q) { q.bindInt64(1, *s.therapist_id); })) {
-    throw NotFoundError("cannot create session: no therapist with id " + std::to_string(*s.therapist_id));
+    throw NotFoundError("database.not_found.therapist", {{"id", *s.therapist_id}},
+                        "cannot create session: no therapist with id " + std::to_string(*s.therapist_id));
   }
   Statement ins(db_,
                 "INSERT INTO sessions (patient_id, therapist_id, protocol_id, backend, started_at, "
@@ -137,7 +140,8 @@ std::int64_t SessionRepository::insert(const NewSession& s, SessionLease* lease)
 
 SessionRecord SessionRepository::get(std::int64_t id) const {
   Statement q(db_, std::string(kSelect) + "WHERE s.id = ?1");
-  if (!q.bindInt64(1, id).step()) throw NotFoundError("no session with id " + std::to_string(id));
+  if (!q.bindInt64(1, id).step())
+    throw NotFoundError("database.not_found.session", {{"id", id}}, "no session with id " + std::to_string(id));
   SessionRecord r = readSession(q);
   loadJointResults(db_, r);
   return r;
@@ -145,7 +149,8 @@ SessionRecord SessionRepository::get(std::int64_t id) const {
 
 std::vector<SessionRecord> SessionRepository::listByPatient(std::int64_t patient_id) const {
   if (!exists(db_, "SELECT 1 FROM patients WHERE id = ?1", [&](Statement& q) { q.bindInt64(1, patient_id); })) {
-    throw NotFoundError("no patient with id " + std::to_string(patient_id));
+    throw NotFoundError("database.not_found.patient", {{"id", patient_id}},
+                        "no patient with id " + std::to_string(patient_id));
   }
   Statement q(db_, std::string(kSelect) + "WHERE s.patient_id = ?1 ORDER BY s.started_at, s.id");
   q.bindInt64(1, patient_id);
@@ -172,7 +177,7 @@ void SessionRepository::saveJointResult(std::int64_t session_id, int joint, cons
   try {
     q.run();
   } catch (const ConstraintError& e) {
-    throw ConstraintError("no session with id " + std::to_string(session_id) + " (" + e.what() + ")", e.code());
+    throw ConstraintError("no session with id " + std::to_string(session_id) + " (" + e.what() + ")", e.sqliteCode());
   }
 }
 
@@ -192,7 +197,7 @@ void SessionRepository::setPassiveProperties(std::int64_t session_id, int joint,
   try {
     q.run();
   } catch (const ConstraintError& e) {
-    throw ConstraintError("no session with id " + std::to_string(session_id) + " (" + e.what() + ")", e.code());
+    throw ConstraintError("no session with id " + std::to_string(session_id) + " (" + e.what() + ")", e.sqliteCode());
   }
 }
 
@@ -207,7 +212,7 @@ void SessionRepository::setPassiveFitWithheld(std::int64_t session_id, int joint
   try {
     q.run();
   } catch (const ConstraintError& e) {
-    throw ConstraintError("no session with id " + std::to_string(session_id) + " (" + e.what() + ")", e.code());
+    throw ConstraintError("no session with id " + std::to_string(session_id) + " (" + e.what() + ")", e.sqliteCode());
   }
 }
 

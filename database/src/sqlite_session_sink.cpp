@@ -27,7 +27,9 @@ SqliteSessionSink::SqliteSessionSink(Database& db, std::int64_t session_id, std:
   Statement q(db_,
               "SELECT status, sample_rate_hz, stored_rate_hz, sample_encoding, samples_stored, therapist_id "
               "FROM sessions WHERE id = ?1");
-  if (!q.bindInt64(1, session_id).step()) throw NotFoundError("no session with id " + std::to_string(session_id));
+  if (!q.bindInt64(1, session_id).step())
+    throw NotFoundError("database.not_found.session", {{"id", session_id}},
+                        "no session with id " + std::to_string(session_id));
   if (q.columnText(0) != "running") {
     throw ValidationError("session " + std::to_string(session_id) + " is '" + q.columnText(0) +
                           "', a recorder can only attach to a 'running' session");
@@ -149,9 +151,10 @@ void SqliteSessionSink::commit() {
     insert_chunk_->reset();
     insert_event_->reset();
     update_session_->reset();
-    if (e.code() == 0 || dynamic_cast<const ValidationError*>(&e) != nullptr) throw;
+    if (e.sqliteCode() == 0 || dynamic_cast<const ValidationError*>(&e) != nullptr) throw;
     // SQLite's own words, without the SQL text: the recorder stores this as the fault's reason.
-    throw DatabaseError("session " + std::to_string(session_id_) + ": " + sqlite3_errstr(e.code()), e.code());
+    throw DatabaseError("session " + std::to_string(session_id_) + ": " + sqlite3_errstr(e.sqliteCode()),
+                        e.sqliteCode());
   } catch (...) {
     insert_chunk_->reset();
     insert_event_->reset();

@@ -170,7 +170,8 @@ std::int64_t TherapistRepository::createSystemAccount(const std::string& usernam
 
 Therapist TherapistRepository::get(std::int64_t id) const {
   Statement q(db_, std::string("SELECT ") + kColumns + " FROM therapists WHERE id = ?1");
-  if (!q.bindInt64(1, id).step()) throw NotFoundError("no therapist with id " + std::to_string(id));
+  if (!q.bindInt64(1, id).step())
+    throw NotFoundError("database.not_found.therapist", {{"id", id}}, "no therapist with id " + std::to_string(id));
   return readTherapist(q);
 }
 
@@ -182,7 +183,9 @@ std::optional<Therapist> TherapistRepository::findByUsername(const std::string& 
 
 Therapist TherapistRepository::getByUsername(const std::string& username) const {
   auto t = findByUsername(username);
-  if (!t) throw NotFoundError("no therapist with username '" + username + "'");
+  if (!t)
+    throw NotFoundError("database.not_found.username", {{"username", username}},
+                        "no therapist with username '" + username + "'");
   return *t;
 }
 

@@ -6,22 +6,31 @@
 #include <set>
 #include <sstream>
 
+#include "ulel/observe/observer_kind.hpp"
+
 namespace ulel::hardware {
 namespace {
 using nlohmann::json;
 constexpr const char* kFormat = "ulel-device-config";
 constexpr int kVersion = 1;
 
+[[noreturn]] void typeError(const std::string& field, const char* expected, const std::string& what) {
+  throw DeviceConfigError("device_config.field_type", {{"field", field}, {"expected", std::string(expected)}},
+                          "field '" + field + "' " + what);
+}
+
 void rejectUnknown(const json& obj, const std::set<std::string>& known, const std::string& where) {
   for (const auto& [key, _] : obj.items()) {
-    if (!known.count(key)) throw DeviceConfigError("unknown field '" + where + key + "'");
+    if (!known.count(key))
+      throw DeviceConfigError("device_config.unknown_field", {{"field", where + key}},
+                              "unknown field '" + where + key + "'");
   }
 }
 
 void readNumber(const json& obj, const char* key, const std::string& where, double& out) {
   if (!obj.contains(key)) return;
   const json& v = obj.at(key);
-  if (!v.is_number()) throw DeviceConfigError("field '" + where + key + "' must be a number");
+  if (!v.is_number()) typeError(where + key, "number", "must be a number");
   out = v.get<double>();
 }
 
@@ -59,25 +68,29 @@ model::DeviceConfig parseDeviceConfig(const std::string& text) {
     std::string what = e.what();
     if (const auto end = what.find("] "); what.rfind("[json.exception.", 0) == 0 && end != std::string::npos)
       what.erase(0, end + 2);
-    throw DeviceConfigError("malformed JSON: " + what);
+    throw DeviceConfigError("device_config.malformed_json", {{"detail", what}}, "malformed JSON: " + what);
   }
-  if (!doc.is_object()) throw DeviceConfigError("the device configuration must be a JSON object");
+  if (!doc.is_object())
+    throw DeviceConfigError("device_config.not_an_object", {}, "the device configuration must be a JSON object");
   rejectUnknown(doc,
                 {"format", "version", "geometry", "chi", "joints", "nominal_model_includes_reflected_inertia",
                  "max_session_s", "default_observer"},
                 "");
   if (!doc.contains("format") || doc.at("format") != kFormat)
-    throw DeviceConfigError(std::string("field 'format' must be \"") + kFormat + "\"");
+    throw DeviceConfigError("device_config.format", {{"expected", std::string(kFormat)}},
+                            std::string("field 'format' must be \"") + kFormat + "\"");
   if (!doc.contains("version") || !doc.at("version").is_number_integer())
-    throw DeviceConfigError("field 'version' must be an integer");
+    typeError("version", "integer", "must be an integer");
   if (doc.at("version").get<int>() != kVersion)
-    throw DeviceConfigError("unsupported device configuration version " + doc.at("version").dump() +
-                            " (this build reads version " + std::to_string(kVersion) + ")");
+    throw DeviceConfigError("device_config.version",
+                            {{"version", doc.at("version").dump()}, {"supported", std::int64_t{kVersion}}},
+                            "unsupported device configuration version " + doc.at("version").dump() +
+                                " (this build reads version " + std::to_string(kVersion) + ")");
 
   model::DeviceConfig c = model::defaultDeviceConfig();
   if (doc.contains("geometry")) {
     const json& g = doc.at("geometry");
-    if (!g.is_object()) throw DeviceConfigError("field 'geometry' must be an object");
+    if (!g.is_object()) typeError("geometry", "object", "must be an object");
     std::set<std::string> known;
     for (const auto& f : kGeometryFields) {
       known.insert(f.name);
@@ -87,7 +100,7 @@ model::DeviceConfig parseDeviceConfig(const std::string& text) {
   }
   if (doc.contains("chi")) {
     const json& chi = doc.at("chi");
-    if (!chi.is_object()) throw DeviceConfigError("field 'chi' must be an object of the 19 named base parameters");
+    if (!chi.is_object()) typeError("chi", "object", "must be an object of the 19 named base parameters");
     std::set<std::string> known;
     for (int i = 0; i < kParams; ++i) {
       const char* name = model::chiNames()[static_cast<size_t>(i)];
@@ -99,11 +112,10 @@ model::DeviceConfig parseDeviceConfig(const std::string& text) {
   if (doc.contains("joints")) {
     const json& joints = doc.at("joints");
     if (!joints.is_array() || joints.size() != kJoints)
-      throw DeviceConfigError("field 'joints' must be an array of exactly 3 objects (shoulder, elbow, wrist)");
+      typeError("joints", "three_objects", "must be an array of exactly 3 objects (shoulder, elbow, wrist)");
     for (size_t j = 0; j < kJoints; ++j) {
       const std::string where = "joints[" + std::to_string(j) + "].";
-      if (!joints[j].is_object())
-        throw DeviceConfigError("field '" + where.substr(0, where.size() - 1) + "' must be an object");
+      if (!joints[j].is_object()) typeError(where.substr(0, where.size() - 1), "object", "must be an object");
       std::set<std::string> known;
       for (const auto& f : kJointFields) {
         known.insert(f.name);
@@ -114,32 +126,36 @@ model::DeviceConfig parseDeviceConfig(const std::string& text) {
   }
   if (doc.contains("nominal_model_includes_reflected_inertia")) {
     const json& b = doc.at("nominal_model_includes_reflected_inertia");
-    if (!b.is_boolean())
-      throw DeviceConfigError("field 'nominal_model_includes_reflected_inertia' must be true or false");
+    if (!b.is_boolean()) typeError("nominal_model_includes_reflected_inertia", "boolean", "must be true or false");
     c.nominal_model_includes_reflected_inertia = b.get<bool>();
   }
   readNumber(doc, "max_session_s", "", c.max_session_s);
   if (doc.contains("default_observer")) {
     const json& o = doc.at("default_observer");
     if (!o.is_string())
-      throw DeviceConfigError(
-          "field 'default_observer' must be a string naming an observer (sm-momentum, ekf-sm-momentum, smo, ekf or "
-          "momentum)");
+      typeError("default_observer", "observer",
+                "must be a string naming an observer (" + observe::observerNameList(false) + ")");
     c.default_observer = o.get<std::string>();
   }
-  if (auto problem = model::validate(c)) throw DeviceConfigError("invalid device configuration: " + *problem);
+  if (auto problem = model::validate(c))
+    throw DeviceConfigError("device_config.invalid", {{"problem", *problem}},
+                            "invalid device configuration: " + *problem);
   return c;
 }
 
 model::DeviceConfig loadDeviceConfig(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw DeviceConfigError("cannot read device configuration '" + path + "'");
+  if (!in)
+    throw DeviceConfigError("device_config.cannot_read", {{"path", path}},
+                            "cannot read device configuration '" + path + "'");
   std::stringstream ss;
   ss << in.rdbuf();
   try {
     return parseDeviceConfig(ss.str());
   } catch (const DeviceConfigError& e) {
-    throw DeviceConfigError(path + ": " + e.what());
+    std::vector<ErrorParam> params{{"path", path}};
+    params.insert(params.end(), e.params().begin(), e.params().end());
+    throw DeviceConfigError(e.code(), std::move(params), path + ": " + e.what());
   }
 }
 
@@ -165,13 +181,18 @@ void saveDeviceConfig(const model::DeviceConfig& c, const std::string& path) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw DeviceConfigError("cannot write device configuration '" + tmp + "'");
+    if (!out)
+      throw DeviceConfigError("device_config.cannot_write", {{"path", tmp}},
+                              "cannot write device configuration '" + tmp + "'");
     out << serializeDeviceConfig(c);
     out.flush();
-    if (!out) throw DeviceConfigError("failed writing device configuration '" + tmp + "'");
+    if (!out)
+      throw DeviceConfigError("device_config.cannot_write", {{"path", tmp}},
+                              "failed writing device configuration '" + tmp + "'");
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw DeviceConfigError("cannot move '" + tmp + "' to '" + path + "'");
+    throw DeviceConfigError("device_config.cannot_write", {{"path", path}},
+                            "cannot move '" + tmp + "' to '" + path + "'");
 }
 
 }  // namespace ulel::hardware

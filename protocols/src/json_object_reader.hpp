@@ -6,6 +6,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "ulel/protocols/protocol_error.hpp"
 
@@ -28,7 +29,10 @@ class JsonObjectReader {
 
   [[nodiscard]] bool has(const std::string& key);
   [[nodiscard]] std::string field(const std::string& key) const { return path_ + key; }
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  /// Throws ProtocolError `code` with parameters {field: the full path of key, extra...} and
+  /// the message "field '<path>' <what>".
+  [[noreturn]] void fail(const std::string& key, const std::string& code, const std::string& what,
+                         std::vector<ErrorParam> extra = {}) const;
 
   [[nodiscard]] const nlohmann::json& required(const std::string& key);
   [[nodiscard]] double number(const std::string& key);
@@ -47,7 +51,9 @@ class JsonObjectReader {
     for (const Unit& u : units) {
       const std::string key = base + u.suffix;
       if (const auto v = optionalNumber(key)) {
-        if (value) fail(key, "conflicts with '" + field(found) + "': give the quantity once");
+        if (value)
+          fail(key, "protocol.file.field_conflict", "conflicts with '" + field(found) + "': give the quantity once",
+               {{"other", field(found)}});
         value = *v * u.to_si;
         found = key;
       }

@@ -1,22 +1,18 @@
 #include "ulel/protocols/prescription.hpp"
+#include "ulel/joints.hpp"
 
 #include <limits>
 
 namespace ulel::protocols {
 namespace {
-constexpr std::array<const char*, kJoints> kJointNames = {"shoulder", "elbow", "wrist"};
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
-const char* jointName(int i) noexcept {
-  return (i >= 0 && i < kJoints) ? kJointNames[static_cast<size_t>(i)] : "unknown joint";
-}
+const char* jointName(int i) noexcept { return jointNameOf(i).data(); }
 const char* jointName(Joint j) noexcept { return jointName(static_cast<int>(j)); }
 
 std::optional<Joint> jointFromName(std::string_view name) noexcept {
-  for (int i = 0; i < kJoints; ++i) {
-    if (name == kJointNames[static_cast<size_t>(i)]) return static_cast<Joint>(i);
-  }
+  if (const auto i = jointIndex(name)) return static_cast<Joint>(*i);
   return std::nullopt;
 }
 
@@ -37,17 +33,6 @@ double JointMotion::effectivePeakSpeed_radps() const noexcept {
   if (peak_speed_radps) return *peak_speed_radps;
   if (period_s) return kPeakSpeedPerRangeOverPeriod * (max_rad - min_rad) / *period_s;
   return kNaN;
-}
-
-const std::array<const char*, 4>& knownControllers() noexcept {
-  static constexpr std::array<const char*, 4> names = {"aitsmc", "adaptive", "adaptive-noest", "pd"};
-  return names;
-}
-
-const std::array<const char*, 6>& knownObservers() noexcept {
-  static constexpr std::array<const char*, 6> names = {"sm-momentum", "ekf-sm-momentum", "smo",
-                                                       "ekf",         "momentum",        "none"};
-  return names;
 }
 
 std::vector<Joint> Prescription::effectiveOrder() const {

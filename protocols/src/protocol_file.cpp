@@ -1,6 +1,5 @@
 #include "ulel/protocols/protocol_file.hpp"
-
-#include <numbers>
+#include "ulel/angles.hpp"
 
 #include "file_io.hpp"
 #include "json_object_reader.hpp"
@@ -11,10 +10,10 @@ using detail::JsonObjectReader;
 using detail::Unit;
 using nlohmann::json;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr Unit kAngle[] = {{"_rad", 1.0}, {"_deg", kDeg}};
-constexpr Unit kSpeed[] = {{"_radps", 1.0}, {"_degps", kDeg}};
-constexpr Unit kAccel[] = {{"_radps2", 1.0}, {"_degps2", kDeg}};
+constexpr const char* kMissing = "protocol.file.field_missing";
+constexpr Unit kAngle[] = {{"_rad", 1.0}, {"_deg", kRadPerDeg}};
+constexpr Unit kSpeed[] = {{"_radps", 1.0}, {"_degps", kRadPerDeg}};
+constexpr Unit kAccel[] = {{"_radps2", 1.0}, {"_degps2", kRadPerDeg}};
 
 JointMotion readJoint(const json& obj, const std::string& path) {
   JsonObjectReader r(obj, path);
@@ -25,20 +24,21 @@ JointMotion readJoint(const json& obj, const std::string& path) {
   const auto amplitude = r.optionalQuantity("amplitude", kAngle);
   if (lo || hi) {
     if (centre || amplitude)
-      r.fail("min_rad", "and centre/amplitude are exclusive: give either min/max or centre/amplitude");
-    if (!lo) r.fail("min_rad", "is missing (or min_deg)");
-    if (!hi) r.fail("max_rad", "is missing (or max_deg)");
+      r.fail("min_rad", "protocol.file.range_exclusive",
+             "and centre/amplitude are exclusive: give either min/max or centre/amplitude");
+    if (!lo) r.fail("min_rad", kMissing, "is missing (or min_deg)");
+    if (!hi) r.fail("max_rad", kMissing, "is missing (or max_deg)");
     m.min_rad = *lo;
     m.max_rad = *hi;
   } else {
-    if (!centre) r.fail("min_rad", "is missing: give min/max or centre/amplitude (in _rad or _deg)");
-    if (!amplitude) r.fail("amplitude_rad", "is missing (or amplitude_deg)");
+    if (!centre) r.fail("min_rad", kMissing, "is missing: give min/max or centre/amplitude (in _rad or _deg)");
+    if (!amplitude) r.fail("amplitude_rad", kMissing, "is missing (or amplitude_deg)");
     m = JointMotion::fromCentreAmplitude(*centre, *amplitude);
   }
   m.period_s = r.optionalNumber("period_s");
   m.peak_speed_radps = r.optionalQuantity("peak_speed", kSpeed);
   if (m.period_s.has_value() == m.peak_speed_radps.has_value())
-    r.fail("period_s", "or peak_speed_radps/peak_speed_degps: give exactly one");
+    r.fail("period_s", "protocol.file.one_pace", "or peak_speed_radps/peak_speed_degps: give exactly one");
   r.finish();
   return m;
 }
@@ -56,15 +56,18 @@ RampLimits readRamp(const json& obj, const std::string& path) {
 Vec3 readPose(JsonObjectReader& r, const std::string& base) {
   const json* rad = r.optionalArray(base + "_rad");
   const json* dg = r.optionalArray(base + "_deg");
-  if (rad && dg) r.fail(base + "_deg", "conflicts with '" + r.field(base + "_rad") + "': give the pose once");
-  if (!rad && !dg) r.fail(base + "_rad", "is missing (or " + base + "_deg)");
+  if (rad && dg)
+    r.fail(base + "_deg", "protocol.file.field_conflict",
+           "conflicts with '" + r.field(base + "_rad") + "': give the pose once", {{"other", r.field(base + "_rad")}});
+  if (!rad && !dg) r.fail(base + "_rad", kMissing, "is missing (or " + base + "_deg)");
   const json& a = rad ? *rad : *dg;
   const std::string key = base + (rad ? "_rad" : "_deg");
-  if (a.size() != kJoints) r.fail(key, "must hold 3 angles (shoulder, elbow, wrist)");
+  if (a.size() != kJoints) r.fail(key, "protocol.file.pose_size", "must hold 3 angles (shoulder, elbow, wrist)");
   Vec3 q;
   for (int i = 0; i < kJoints; ++i) {
-    if (!a[static_cast<size_t>(i)].is_number()) r.fail(key, "must hold numbers");
-    q[i] = a[static_cast<size_t>(i)].get<double>() * (rad ? 1.0 : kDeg);
+    if (!a[static_cast<size_t>(i)].is_number())
+      r.fail(key, "protocol.file.field_type", "must hold numbers", {{"expected", "numbers"}});
+    q[i] = a[static_cast<size_t>(i)].get<double>() * (rad ? 1.0 : kRadPerDeg);
   }
   return q;
 }
@@ -81,15 +84,20 @@ Prescription parseProtocol(const std::string& text) {
   try {
     doc = json::parse(text);
   } catch (const json::exception& e) {  // parse_error, and out_of_range for a number such as 1e999
-    throw ProtocolError("malformed JSON: " + detail::describeJsonError(e));
+    const std::string detail = detail::describeJsonError(e);
+    throw ProtocolError("protocol.file.malformed_json", {{"detail", detail}}, "malformed JSON: " + detail);
   }
-  if (!doc.is_object()) throw ProtocolError("a protocol file must be a JSON object");
+  if (!doc.is_object()) throw ProtocolError("protocol.file.not_an_object", {}, "a protocol file must be a JSON object");
   JsonObjectReader r(doc, "");
   if (r.string("format") != kProtocolFormat)
-    r.fail("format", std::string("must be \"") + kProtocolFormat + "\" (this is not a ULEL protocol file)");
+    r.fail("format", "protocol.file.format",
+           std::string("must be \"") + kProtocolFormat + "\" (this is not a ULEL protocol file)",
+           {{"expected", kProtocolFormat}});
   if (const int v = r.integer("version"); v != kProtocolVersion)
-    r.fail("version", "is " + std::to_string(v) + ": unsupported (this build reads version " +
-                          std::to_string(kProtocolVersion) + ")");
+    r.fail(
+        "version", "protocol.file.version",
+        "is " + std::to_string(v) + ": unsupported (this build reads version " + std::to_string(kProtocolVersion) + ")",
+        {{"version", std::int64_t{v}}, {"supported", std::int64_t{kProtocolVersion}}});
 
   Prescription p;
   p.id = r.string("id");
@@ -101,17 +109,21 @@ Prescription parseProtocol(const std::string& text) {
   } else if (mode == "simultaneous") {
     p.ordering = Ordering::Simultaneous;
   } else {
-    r.fail("mode", "must be \"sequential\" or \"simultaneous\" (got \"" + mode + "\")");
+    r.fail("mode", "protocol.file.mode", "must be \"sequential\" or \"simultaneous\" (got \"" + mode + "\")",
+           {{"value", mode}});
   }
   if (const json* order = r.optionalArray("order")) {
     for (const json& name : *order) {
       const auto j = name.is_string() ? jointFromName(name.get<std::string>()) : std::nullopt;
-      if (!j) r.fail("order", "must list joint names \"shoulder\", \"elbow\", \"wrist\" (got " + name.dump() + ")");
+      if (!j)
+        r.fail("order", "protocol.file.order_joint",
+               "must list joint names \"shoulder\", \"elbow\", \"wrist\" (got " + name.dump() + ")",
+               {{"value", name.dump()}});
       p.order.push_back(*j);
     }
   }
   const json* joints = r.optionalObject("joints");
-  if (!joints) r.fail("joints", "is missing");
+  if (!joints) r.fail("joints", kMissing, "is missing");
   JsonObjectReader jr(*joints, "joints.");
   for (int i = 0; i < kJoints; ++i) {
     if (const json* m = jr.optionalObject(jointName(i)))
@@ -176,7 +188,7 @@ Prescription loadProtocol(const std::string& path) {
   try {
     return parseProtocol(text);
   } catch (const ProtocolError& e) {
-    throw ProtocolError(path + ": " + e.what());
+    throw withPath(e, path);
   }
 }
 

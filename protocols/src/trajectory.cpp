@@ -1,4 +1,5 @@
 #include "ulel/protocols/trajectory.hpp"
+#include "ulel/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,22 +10,27 @@
 
 namespace ulel::protocols {
 namespace {
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kNegligible_rad = 1e-12;  // displacements below this need no ramp
 
 std::string deg(double rad) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f°", rad * kRadToDeg);
+  std::snprintf(buf, sizeof buf, "%.1f°", radToDeg(rad));
   return buf;
 }
 
 void checkStartPose(const Vec3& q, const model::DeviceConfig& device) {
   for (int i = 0; i < kJoints; ++i) {
     const auto& spec = device.joints[static_cast<size_t>(i)];
-    if (!std::isfinite(q[i])) throw ProtocolError(std::string(jointName(i)) + ": the arm's start pose is not finite");
+    const std::string joint = jointName(i);
+    if (!std::isfinite(q[i]))
+      throw ProtocolError("protocol.start_pose.not_finite", {{"joint", joint}},
+                          joint + ": the arm's start pose is not finite");
     if (q[i] < spec.q_min_rad || q[i] > spec.q_max_rad) {
-      throw ProtocolError(std::string(jointName(i)) + ": the arm's start pose " + deg(q[i]) +
-                          " is outside the device range " + deg(spec.q_min_rad) + " .. " + deg(spec.q_max_rad));
+      throw ProtocolError(
+          "protocol.start_pose.outside_device_range",
+          {{"joint", joint}, {"value_rad", q[i]}, {"min_rad", spec.q_min_rad}, {"max_rad", spec.q_max_rad}},
+          joint + ": the arm's start pose " + deg(q[i]) + " is outside the device range " + deg(spec.q_min_rad) +
+              " .. " + deg(spec.q_max_rad));
     }
   }
 }

@@ -112,7 +112,7 @@ TEST_F(CliDatabaseFile, AReadOnlyCopyWithARunningSessionCanBeListedAndReported) 
     database::NewSession ns;
     ns.patient_id = database::PatientRepository(db).getByIdentifier("P-1").id;
     ns.protocol_id = "elbow-gentle-cpm";
-    ns.backend = "simulation";
+    ns.backend = "sim";
     (void)database::SessionRepository(db).create(ns);  // a copy taken while a session ran
     db.execute("PRAGMA wal_checkpoint(TRUNCATE)");
   }

@@ -10,7 +10,8 @@ namespace {
 
 TEST(ObserverFactory, BuildsEachObserverByItsName) {
   const auto m = ulel::test::exactNominalModel();
-  for (const std::string name : {"sm-momentum", "smo", "ekf", "momentum"}) {
+  for (const auto kind : ulel::observe::kFactoryObservers) {
+    const std::string name(ulel::observe::toString(kind));
     const auto obs = ulel::observe::makeObserver(name, m);
     ASSERT_NE(obs, nullptr);
     EXPECT_EQ(std::string(obs->name()), name);
@@ -22,7 +23,7 @@ TEST(ObserverFactory, UnknownNameIsRejectedWithTheChoices) {
     (void)ulel::observe::makeObserver("kalman", ulel::test::exactNominalModel());
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("sm-momentum, smo, ekf or momentum"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("(expected sm-momentum, smo, ekf, momentum)"), std::string::npos);
   }
 }
 

@@ -113,7 +113,7 @@ TEST(DatabaseFile, ReadOnlyOpenReadsARunningSessionWithoutWritingAnything) {
     NewSession ns;
     ns.patient_id = patient;
     ns.protocol_id = "elbow-v1";
-    ns.backend = "simulation";
+    ns.backend = "sim";
     (void)SessionRepository(db).create(ns);  // left 'running', as a copy taken mid-session
     db.execute("PRAGMA wal_checkpoint(TRUNCATE)");
   }

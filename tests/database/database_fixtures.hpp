@@ -66,7 +66,7 @@ inline NewSession exampleSession(std::int64_t patient_id, double stored_rate_hz 
   NewSession s;
   s.patient_id = patient_id;
   s.protocol_id = "elbow-v1";
-  s.backend = "simulation";
+  s.backend = "sim";
   s.device_config_json = R"({"name":"ulel"})";
   s.controller = "computed-torque";
   s.observer = "momentum";

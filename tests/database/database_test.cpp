@@ -100,7 +100,7 @@ TEST(Database, MigratesVersion2FileToSpasmSensitivityAndPassiveFitNotes) {
   sqlite3_close(raw);
 
   Database db(path);
-  EXPECT_EQ(db.schemaVersion(), 5);
+  EXPECT_EQ(db.schemaVersion(), Database::kSchemaVersion);
   EXPECT_EQ(PatientRepository(db).getByIdentifier("V2-1").data.spasm_sensitivity, session::SpasmSensitivity::Medium);
   Statement col(db, "SELECT 1 FROM pragma_table_info('session_joint_results') WHERE name = 'passive_fit_note'");
   EXPECT_TRUE(col.step());
@@ -185,7 +185,7 @@ TEST(Database, StatementErrorsCarrySqliteMessage) {
     FAIL();
   } catch (const DatabaseError& e) {
     EXPECT_NE(std::string(e.what()).find("no such table: no_such_table"), std::string::npos) << e.what();
-    EXPECT_EQ(e.code() & 0xff, SQLITE_ERROR);
+    EXPECT_EQ(e.sqliteCode() & 0xff, SQLITE_ERROR);
   }
   Statement q(db, "SELECT ?1, ?2, ?3, ?4");
   const std::byte blob[] = {std::byte{1}, std::byte{0}, std::byte{255}};

@@ -117,10 +117,10 @@ TEST(SessionOwnership, LockFileThatCannotBeCreatedIsAClearErrorAndNoRowIsLeft) {
 TEST(DeviceLock, SecondSessionOnTheSameRobotIsRefusedNamingTheFirst) {
   TempDir dir;
   const std::string path = dir.file("station.db");
-  DeviceLock first = DeviceLock::acquire(path, "simulation", "sim", "patient P-001, protocol elbow");
+  DeviceLock first = DeviceLock::acquire(path, "sim", "sim", "patient P-001, protocol elbow");
   first.describe("patient P-001, protocol elbow, session 12");
   try {
-    (void)DeviceLock::acquire(path, "simulation", "sim", "patient P-002");
+    (void)DeviceLock::acquire(path, "sim", "sim", "patient P-002");
     FAIL() << "expected DeviceBusyError";
   } catch (const DeviceBusyError& e) {
     const std::string m = e.what();
@@ -130,15 +130,15 @@ TEST(DeviceLock, SecondSessionOnTheSameRobotIsRefusedNamingTheFirst) {
   }
   // Another robot of the station, or another station (database), is free.
   EXPECT_TRUE(DeviceLock::acquire(path, "socketcan", "can0", "x").held());
-  EXPECT_TRUE(DeviceLock::acquire(dir.file("other.db"), "simulation", "sim", "x").held());
+  EXPECT_TRUE(DeviceLock::acquire(dir.file("other.db"), "sim", "sim", "x").held());
   first.release();
-  const DeviceLock again = DeviceLock::acquire(path, "simulation", "sim", "patient P-002");
+  const DeviceLock again = DeviceLock::acquire(path, "sim", "sim", "patient P-002");
   EXPECT_TRUE(again.held());
   EXPECT_EQ(deviceLockPath(path, "a/b", "c d"), canonicalDatabasePath(path) + "-device-a_b-c_d.lock");
   // Another name for the same file finds the same lock.
   { Database create(path); }
   std::filesystem::create_symlink(path, dir.file("alias.db"));
-  EXPECT_THROW((void)DeviceLock::acquire(dir.file("alias.db"), "simulation", "sim", "via a symlink"), DeviceBusyError);
+  EXPECT_THROW((void)DeviceLock::acquire(dir.file("alias.db"), "sim", "sim", "via a symlink"), DeviceBusyError);
 }
 
 }  // namespace

@@ -127,7 +127,7 @@ class DiskFillingSink final : public session::SessionSink {
     try {
       inner_.commit();
     } catch (const DatabaseError& e) {
-      EXPECT_EQ(e.code() & 0xff, 13) << "SQLITE_FULL expected: " << e.what();
+      EXPECT_EQ(e.sqliteCode() & 0xff, 13) << "SQLITE_FULL expected: " << e.what();
       if (++failed == failures_) freeDisk(db_);
       throw;
     }

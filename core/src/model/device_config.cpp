@@ -1,11 +1,13 @@
 #include "ulel/model/device_config.hpp"
+#include "ulel/angles.hpp"
+#include "ulel/observe/observer_kind.hpp"
 
 #include <cmath>
 #include <numbers>
 
 namespace ulel::model {
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = kRadPerDeg;
 constexpr double kRpm = 2.0 * std::numbers::pi / 60.0;
 
 bool finite(double x) { return std::isfinite(x); }
@@ -44,8 +46,10 @@ DeviceConfig defaultDeviceConfig() {
 
 std::optional<std::string> validate(const DeviceConfig& c) {
   const auto& g = c.geometry;
-  if (c.default_observer.empty() || c.default_observer == "none")
-    return std::string("default_observer must name an observer (a clinical session always runs one)");
+  const auto observer = observe::parseObserver(c.default_observer);
+  if (!observer || *observer == observe::ObserverKind::None)
+    return "default_observer must name an observer (" + observe::observerNameList(false) +
+           "; a clinical session always runs one), not \"" + c.default_observer + "\"";
   const std::pair<const char*, double> lengths[] = {
       {"geometry.l1_m", g.l1_m}, {"geometry.l2_m", g.l2_m}, {"geometry.r3_m", g.r3_m},
       {"geometry.l3_m", g.l3_m}, {"geometry.l4_m", g.l4_m}, {"geometry.gravity_mps2", g.gravity_mps2}};

@@ -3,6 +3,7 @@
 // Nothing here allocates, locks, does I/O or throws.
 #include <cmath>
 
+#include "ulel/joints.hpp"
 #include "ulel/session/session_engine.hpp"
 
 namespace ulel::session {
@@ -10,8 +11,7 @@ namespace ulel::session {
 namespace {
 
 const char* jointName(int j) noexcept {
-  static constexpr const char* kNames[kJoints] = {"shoulder", "elbow", "wrist"};
-  return j >= 0 && j < kJoints ? kNames[j] : "?";
+  return j >= 0 && j < kJoints ? kJointNames[static_cast<std::size_t>(j)].data() : "?";
 }
 
 /// Appends v with `decimals` digits after the point (|v| < 1e9). RT-safe.

@@ -1,4 +1,5 @@
 #include "ulel/sim/human_arm.hpp"
+#include "ulel/angles.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -20,7 +21,7 @@ constexpr DeLevaSegment kDeLeva[kJoints] = {
     {0.0862, 0.0061, 0.7900, 0.628, 0.513, 0.401},  // hand
 };
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = kRadPerDeg;
 
 double parseNumber(const std::string& text, const std::string& whole, const char* what) {
   std::size_t used = 0;

@@ -4,10 +4,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include "ulel/joints.hpp"
+
 namespace ulel::sim {
 namespace {
 
-constexpr const char* kJointNames[kJoints] = {"shoulder", "elbow", "wrist"};
 constexpr const char* kForm = "expected AT_S:JOINT:TORQUE_NM[:DURATION_S], e.g. 12.5:elbow:4:1";
 
 double number(const std::string& field, const std::string& whole, const char* what) {
@@ -60,9 +61,7 @@ SpasmInjection parseSpasm(const std::string& text) {
   if (f.size() != 3 && f.size() != 4) throw std::invalid_argument("spasm \"" + text + "\" not understood: " + kForm);
   SpasmInjection s;
   s.start_s = number(f[0], text, "time");
-  s.joint = -1;
-  for (int j = 0; j < kJoints; ++j)
-    if (f[1] == kJointNames[j]) s.joint = j;
+  s.joint = jointIndex(f[1]).value_or(-1);
   if (s.joint < 0)
     throw std::invalid_argument("spasm \"" + text + "\": joint \"" + f[1] + "\" must be shoulder, elbow or wrist");
   s.torque_Nm = number(f[2], text, "torque");

@@ -3,6 +3,7 @@
 // is RT-safe (no heap, no exceptions); construction may throw on bad arguments.
 #include <array>
 
+#include "ulel/angles.hpp"
 #include "ulel/model/device_config.hpp"
 #include "ulel/trajectory/quintic.hpp"
 #include "ulel/trajectory/reference.hpp"
@@ -41,7 +42,7 @@ class E1Trajectory final : public trajectory::ReferenceTrajectory {
  public:
   static constexpr int kMoves = 7;
   explicit E1Trajectory(double move_s = 4.0, double hold_s = 1.0,
-                        const Vec3& amplitude_rad = Vec3(60.0, 90.0, 30.0) * (3.14159265358979323846 / 180.0));
+                        const Vec3& amplitude_rad = Vec3(60.0, 90.0, 30.0) * kRadPerDeg);
   [[nodiscard]] trajectory::ReferenceSample sample(double t_s) const noexcept override;
   [[nodiscard]] double duration() const noexcept override { return duration_s_; }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ulel/model/geometry.hpp"
+#include "ulel/observe/observer_kind.hpp"
 #include "ulel/types.hpp"
 
 namespace ulel::model {
@@ -44,7 +45,7 @@ struct DeviceConfig {
   /// The interaction observer a session runs when its protocol names none ("none"):
   /// a clinical session always estimates tau_h (spasm protection, passive resistance).
   /// "smo" detects a spasm faster than "momentum" with no more false alarms (SAFETY.md).
-  std::string default_observer = "smo";
+  std::string default_observer = std::string(observe::toString(observe::ObserverKind::Smo));
 
   /// Ia = J_m N^2 for each joint.
   [[nodiscard]] Vec3 reflectedInertia() const noexcept;

@@ -94,7 +94,7 @@ class RobotBackend {
 
   /// The cycle period the backend is configured for, s.
   [[nodiscard]] virtual double period_s() const noexcept = 0;
-  /// Short identifier ("simulated", "canopen").
+  /// The backend's stable name from the one table, backend_kind.hpp ("sim", "canopen").
   [[nodiscard]] virtual const char* name() const noexcept = 0;
 };
 

@@ -1,21 +1,37 @@
 #pragma once
 // Exceptions thrown by ulel::database. Every message names what was wrong
 // (field, bound, identifier) and, for SQLite failures, carries SQLite's own
-// message and extended result code.
-#include <stdexcept>
+// message and extended result code. Each is a CodedError (ulel/error.hpp): a stable code
+// such as "database.not_found.patient" {id} or "database.schema.newer" {path, version,
+// supported}, for front ends to translate; "database.failure" {message} where no finer code
+// applies (an SQLite failure, "database.sqlite" {message, sqlite_code}).
 #include <string>
+#include <utility>
+#include <vector>
+
+#include "ulel/error.hpp"
 
 namespace ulel::database {
 
-/// Any storage failure. code() is SQLite's extended result code (0 if the error is not from SQLite).
-class DatabaseError : public std::runtime_error {
+/// Any storage failure. sqliteCode() is SQLite's extended result code (0 if the error is not from SQLite).
+class DatabaseError : public CodedError {
  public:
   explicit DatabaseError(const std::string& message, int sqlite_code = 0)
-      : std::runtime_error(message), code_(sqlite_code) {}
-  [[nodiscard]] int code() const noexcept { return code_; }
+      : CodedError(sqlite_code != 0 ? "database.sqlite" : "database.failure", plainParams(message, sqlite_code),
+                   message),
+        sqlite_code_(sqlite_code) {}
+  DatabaseError(std::string code, std::vector<ErrorParam> params, const std::string& message, int sqlite_code = 0)
+      : CodedError(std::move(code), std::move(params), message), sqlite_code_(sqlite_code) {}
+  [[nodiscard]] int sqliteCode() const noexcept { return sqlite_code_; }
 
  private:
-  int code_;
+  static std::vector<ErrorParam> plainParams(const std::string& message, int sqlite_code) {
+    std::vector<ErrorParam> params;
+    params.push_back({"message", message});
+    if (sqlite_code != 0) params.push_back({"sqlite_code", std::int64_t{sqlite_code}});
+    return params;
+  }
+  int sqlite_code_;
 };
 
 /// The file's schema (PRAGMA user_version) is newer than this build knows; the file was not modified.

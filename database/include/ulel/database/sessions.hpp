@@ -10,6 +10,7 @@
 
 #include "ulel/database/sample_encoding.hpp"
 #include "ulel/database/session_lease.hpp"
+#include "ulel/session/backend_kind.hpp"
 #include "ulel/session/telemetry.hpp"
 
 namespace ulel::database {
@@ -20,7 +21,8 @@ struct NewSession {
   std::int64_t patient_id = 0;
   std::optional<std::int64_t> therapist_id;
   std::string protocol_id;
-  std::string backend = "simulation";     ///< e.g. "simulation", "hardware"
+  /// The backend's stable name (session/backend_kind.hpp): "sim", "canopen".
+  std::string backend = std::string(session::toString(session::BackendKind::Sim));
   std::string device_config_json = "{}";  ///< device configuration used (JSON object)
   std::string controller;                 ///< e.g. "computed-torque"
   std::string observer;                   ///< e.g. "momentum", "" for none

@@ -42,6 +42,7 @@
 #include "ulel/hardware/canopen/cyclic_exchange.hpp"
 #include "ulel/hardware/canopen/nmt.hpp"
 #include "ulel/model/device_config.hpp"
+#include "ulel/session/backend_kind.hpp"
 #include "ulel/session/robot_backend.hpp"
 
 namespace ulel::hardware {
@@ -93,7 +94,9 @@ class CanopenRobot final : public session::RobotBackend {
   /// RT-safe.
   [[nodiscard]] session::BackendStatus write(const session::JointCommand& command) noexcept override;
   [[nodiscard]] double period_s() const noexcept override { return config_.period_s; }
-  [[nodiscard]] const char* name() const noexcept override { return "canopen"; }
+  [[nodiscard]] const char* name() const noexcept override {
+    return session::toString(session::BackendKind::Canopen).data();
+  }
 
   [[nodiscard]] const std::array<DriveInfo, kJoints>& drives() const noexcept { return info_; }
   [[nodiscard]] const canopen::CyclicExchange& exchange() const noexcept { return exchange_; }

@@ -13,17 +13,20 @@
 // }
 // Every field is optional and defaults to defaultDeviceConfig(); unknown fields,
 // wrong types and physically implausible values are refused with a message that
-// names the field.
-#include <stdexcept>
+// names the field, and a stable code with parameters (ulel/error.hpp):
+// device_config.malformed_json {detail}, .not_an_object, .unknown_field {field},
+// .field_type {field, expected}, .format {expected}, .version {version, supported},
+// .invalid {problem}, .cannot_read {path}, .cannot_write {path}; a file's errors carry its path.
 #include <string>
 
+#include "ulel/error.hpp"
 #include "ulel/model/device_config.hpp"
 
 namespace ulel::hardware {
 
-class DeviceConfigError : public std::runtime_error {
+class DeviceConfigError : public CodedError {
  public:
-  using std::runtime_error::runtime_error;
+  using CodedError::CodedError;
 };
 
 /// Parses JSON text. Throws DeviceConfigError naming the field on any problem.

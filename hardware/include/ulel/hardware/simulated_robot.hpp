@@ -26,6 +26,7 @@
 #include <optional>
 #include <string>
 
+#include "ulel/session/backend_kind.hpp"
 #include "ulel/session/robot_backend.hpp"
 #include "ulel/sim/plant.hpp"
 
@@ -77,7 +78,9 @@ class SimulatedRobot final : public session::RobotBackend {
   [[nodiscard]] session::BackendStatus write(const session::JointCommand& command) noexcept override;
 
   [[nodiscard]] double period_s() const noexcept override { return config_.plant.control_period_s; }
-  [[nodiscard]] const char* name() const noexcept override { return "simulated"; }
+  [[nodiscard]] const char* name() const noexcept override {
+    return session::toString(session::BackendKind::Sim).data();
+  }
 
   /// Schedules a fault. Not RT; call before the session or between lockstep cycles
   /// from the engine's thread. Throws std::invalid_argument for a bad joint/value

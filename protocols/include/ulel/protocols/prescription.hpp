@@ -15,6 +15,8 @@
 #include <string_view>
 #include <vector>
 
+#include "ulel/control/controller_kind.hpp"
+#include "ulel/observe/observer_kind.hpp"
 #include "ulel/types.hpp"
 
 namespace ulel::protocols {
@@ -73,11 +75,6 @@ struct RampLimits {
   bool operator==(const RampLimits&) const = default;
 };
 
-/// Known controller names: "aitsmc", "adaptive", "adaptive-noest", "pd".
-[[nodiscard]] const std::array<const char*, 4>& knownControllers() noexcept;
-/// Known observer names: "sm-momentum", "ekf-sm-momentum", "smo", "ekf", "momentum", "none".
-[[nodiscard]] const std::array<const char*, 6>& knownObservers() noexcept;
-
 struct Prescription {
   std::string id;     ///< stable identifier (file name stem, database key)
   std::string name;   ///< human-readable title
@@ -92,9 +89,11 @@ struct Prescription {
   int sets = 1;                      ///< sets of `repetitions` cycles
   double rest_between_sets_s = 0.0;  ///< hold between sets (s)
   std::optional<ProgressiveRange> progressive;
-  std::string controller = "aitsmc";
-  std::string observer = "sm-momentum";  ///< the device's default observer (EXPERIMENTS.md, closed loop)
-  Vec3 rest_pose_rad = Vec3::Zero();     ///< where ramp-out ends; hold angle of non-moving joints
+  /// A name of the controller table (ulel/control/controller_kind.hpp).
+  std::string controller = std::string(control::toString(control::ControllerKind::Aitsmc));
+  /// A name of the observer table (ulel/observe/observer_kind.hpp); "none": the device's default observer.
+  std::string observer = std::string(observe::toString(observe::ObserverKind::SmMomentum));  ///< EXPERIMENTS.md
+  Vec3 rest_pose_rad = Vec3::Zero();  ///< where ramp-out ends; hold angle of non-moving joints
   RampLimits ramp_in;
   RampLimits ramp_out;
 

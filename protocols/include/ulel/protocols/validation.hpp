@@ -7,11 +7,12 @@
 // Every problem is reported, one issue per violation, each naming the joint and
 // the bound, e.g. "elbow: minimum 6.0° is below the device limit 15.0° (10.0° + 5.0° margin)".
 #include <array>
-#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "ulel/angles.hpp"
+#include "ulel/error.hpp"
 #include "ulel/model/device_config.hpp"
 #include "ulel/protocols/prescription.hpp"
 
@@ -30,11 +31,11 @@ struct PatientRange {
 
 struct ValidationLimits {
   /// Kept clear of each limit switch (rad). Default 5°.
-  double range_margin_rad = 5.0 * std::numbers::pi / 180.0;
+  double range_margin_rad = degToRad(5.0);
   /// Clinical cap on every joint's peak speed (rad/s), applied below the device's nominal
   /// speed. Default 45°/s: well above the 16°/s peak of the thesis's passive exercise
   /// (eq. 4.29), well below the nominal 110°/s of the shoulder drive (Table 2.1).
-  double clinical_speed_cap_radps = 45.0 * std::numbers::pi / 180.0;
+  double clinical_speed_cap_radps = degToRad(45.0);
 };
 
 /// Upper bounds against absurd sessions (and absurd segment tables): a session has at most
@@ -50,8 +51,8 @@ inline constexpr double kMaxRestBetweenSets_s = 600.0;
 /// acceleration (rad/s², 1°/s²) limits: a slower ramp over the device's range would last
 /// longer than a session.
 inline constexpr double kMaxRampMinDuration_s = 60.0;
-inline constexpr double kMinRampSpeed_radps = std::numbers::pi / 180.0;
-inline constexpr double kMinRampAccel_radps2 = std::numbers::pi / 180.0;
+inline constexpr double kMinRampSpeed_radps = degToRad(1.0);
+inline constexpr double kMinRampAccel_radps2 = degToRad(1.0);
 /// Most cycles of a progressive widening.
 inline constexpr int kMaxProgressiveCycles = 1000;
 
@@ -63,9 +64,14 @@ inline constexpr int kMaxProgressiveCycles = 1000;
 /// durations. validate() refuses it above the device's max_session_s.
 [[nodiscard]] double minimumSessionDuration_s(const Prescription& prescription) noexcept;
 
+/// One problem. code and params are stable (ulel/error.hpp), e.g.
+/// "protocol.range.below_device_limit" {joint, quantity ("min", "max", "rest_pose"), value_rad,
+/// limit_rad, device_limit_rad, margin_rad}; the message is the English sentence.
 struct ValidationIssue {
   std::string field;    ///< the prescription field, e.g. "joints.elbow.min_rad"
   std::string message;  ///< human-readable, names joint and bound
+  std::string code;
+  std::vector<ErrorParam> params;
 };
 
 /// The band a joint may be commanded in: device range shrunk by the margin,
@@ -80,7 +86,8 @@ struct ValidationIssue {
                                                     const PatientRange& patient = {},
                                                     const ValidationLimits& limits = {});
 
-/// Throws ProtocolError whose message lists every issue ("; "-separated) if any.
+/// Throws ProtocolError "protocol.refused" {protocol} whose details are the issues (each with
+/// its code and parameters) and whose message lists every issue ("; "-separated), if any.
 void validateOrThrow(const Prescription& prescription, const model::DeviceConfig& device,
                      const PatientRange& patient = {}, const ValidationLimits& limits = {});
 
