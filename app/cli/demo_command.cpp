@@ -20,6 +20,7 @@
 #include "ulel/database/error.hpp"
 #include "ulel/database/patients.hpp"
 #include "ulel/database/protocols_store.hpp"
+#include "ulel/session/backend_kind.hpp"
 
 namespace ulel::app {
 

@@ -4,7 +4,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <cmath>
-#include <numbers>
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
@@ -15,14 +14,14 @@
 #include "cli/patient_json.hpp"
 #include "cli/patient_options.hpp"
 #include "cli/terminal_text.hpp"
+#include "text/joint_text.hpp"
+#include "ulel/angles.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/patient_overview.hpp"
 #include "ulel/database/patients.hpp"
 
 namespace ulel::app {
 namespace {
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-const char* kJointNames[] = {"shoulder", "elbow", "wrist"};
 
 QString describe(const database::Patient& p) {
   const auto& d = p.data;
@@ -36,9 +35,9 @@ QString describe(const database::Patient& p) {
     const auto& r = d.prescribed_range[static_cast<size_t>(j)];
     if (r)
       t += QStringLiteral("  %1 range %2° to %3°\n")
-               .arg(QString::fromLatin1(kJointNames[j]), -8)
-               .arg(r->min_rad * kRadToDeg, 0, 'f', 1)
-               .arg(r->max_rad * kRadToDeg, 0, 'f', 1);
+               .arg(jointKey(j), -8)
+               .arg(r->min_rad * kDegPerRad, 0, 'f', 1)
+               .arg(r->max_rad * kDegPerRad, 0, 'f', 1);
   }
   const Vec3 thr = session::spasmThresholds_Nm(d.spasm_sensitivity);
   t += QStringLiteral("  spasm sensitivity %1 (thresholds shoulder/elbow/wrist %2/%3/%4 N·m)\n")
@@ -73,7 +72,7 @@ int add(const QStringList& args) {
   try {
     repo.add(d, actor.therapistId());
   } catch (const database::DatabaseError& e) {  // validation, duplicate id: nothing was written
-    throw UsageError(e.what());
+    throw UsageError(e);
   }
   printOut(QStringLiteral("added patient %1\n").arg(escapeForTerminal(d.identifier)));
   return 0;
@@ -98,7 +97,7 @@ QString listLine(const database::PatientOverview& o) {
   QString trend;
   for (int j = 0; j < kJoints; ++j)
     trend +=
-        QStringLiteral(" %1 %2").arg(QString::fromLatin1(kJointNames[j]), arrow(o.rte[static_cast<size_t>(j)].trend()));
+        QStringLiteral(" %1 %2").arg(jointKey(j), arrow(o.rte[static_cast<size_t>(j)].trend()));
   return QStringLiteral("%1  %2  last session %3, %4 completed, RTE%5%6\n")
       .arg(escapeForTerminal(o.patient.data.identifier), -12)
       .arg(escapeForTerminal(o.patient.data.name))
@@ -160,7 +159,7 @@ int show(const QStringList& args) {
   try {
     pt = patientRepository(*db).getByIdentifier(normalizePatientIdentifier(p.value("id")));
   } catch (const database::NotFoundError& e) {
-    throw UsageError(e.what());
+    throw UsageError(e);
   }
   printOut(p.isSet("json") ? QString::fromUtf8(QJsonDocument(toJson(pt)).toJson(QJsonDocument::Indented))
                            : describe(pt));

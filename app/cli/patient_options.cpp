@@ -2,15 +2,14 @@
 
 #include <QStringList>
 #include <array>
-#include <numbers>
 
 #include "cli/cli_support.hpp"
 #include "cli/patient_identifier.hpp"
+#include "text/joint_text.hpp"
+#include "ulel/angles.hpp"
 
 namespace ulel::app {
 namespace {
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-const char* kJointNames[] = {"shoulder", "elbow", "wrist"};
 
 template <typename Enum, size_t N>
 Enum parseChoice(const QString& text, const char* option, const std::array<Enum, N>& values) {
@@ -24,7 +23,7 @@ Enum parseChoice(const QString& text, const char* option, const std::array<Enum,
                        .toStdString());
 }
 
-QString rangeOption(int joint) { return QStringLiteral("range-%1").arg(QString::fromLatin1(kJointNames[joint])); }
+QString rangeOption(int joint) { return QStringLiteral("range-%1").arg(jointKey(joint)); }
 
 QStringList fieldOptionNames() {
   QStringList names{"id", "name", "height", "mass", "birth-date", "sex", "side"};
@@ -62,7 +61,7 @@ void addPatientFieldOptions(QCommandLineParser& p, PatientOptionsFor use) {
                "SIDE"});
   for (int j = 0; j < kJoints; ++j)
     p.addOption({rangeOption(j),
-                 QStringLiteral("Prescribed %1 range, degrees: MIN,MAX.").arg(QString::fromLatin1(kJointNames[j])),
+                 QStringLiteral("Prescribed %1 range, degrees: MIN,MAX.").arg(jointKey(j)),
                  "MIN,MAX"});
   p.addOption({"notes", "Free-text notes.", "TEXT"});
   p.addOption({"spasm-sensitivity",
@@ -97,7 +96,7 @@ void applyPatientFieldOptions(const QCommandLineParser& p, database::PatientData
     const QStringList parts = p.value(opt).split(QLatin1Char(','));
     if (parts.size() != 2) throw UsageError("--" + opt.toStdString() + " expects MIN,MAX in degrees");
     d.prescribed_range[static_cast<size_t>(j)] =
-        database::JointRange{parseDouble(parts[0], opt) * kDegToRad, parseDouble(parts[1], opt) * kDegToRad};
+        database::JointRange{parseDouble(parts[0], opt) * kRadPerDeg, parseDouble(parts[1], opt) * kRadPerDeg};
   }
   if (p.isSet("notes")) d.notes = p.value("notes").toStdString();
   if (p.isSet("spasm-sensitivity")) {

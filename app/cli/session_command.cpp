@@ -2,7 +2,6 @@
 // Parses the options into a SessionRequest; the SessionService (session/session_service.hpp)
 // validates, runs and records it (cli/session_run.hpp).
 #include <QCommandLineParser>
-#include <numbers>
 #include <stdexcept>
 
 #include "cli/cli_support.hpp"
@@ -10,11 +9,12 @@
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
 #include "cli/session_run.hpp"
+#include "ulel/angles.hpp"
+#include "ulel/session/backend_kind.hpp"
 #include "ulel/hardware/device_config_file.hpp"
 
 namespace ulel::app {
 namespace {
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 int run(const QStringList& args) {
   QCommandLineParser p;
@@ -25,7 +25,9 @@ int run(const QStringList& args) {
   addDatabaseOption(p);
   p.addOption({"patient", "Patient identifier.", "ID"});
   p.addOption({"protocol", "Protocol identifier.", "ID"});
-  p.addOption({"backend", "Robot backend: sim.", "NAME", "sim"});
+  const std::string sim(session::toString(session::BackendKind::Sim));  // the one backend `session run` drives
+  p.addOption({"backend", QStringLiteral("Robot backend: %1.").arg(QString::fromStdString(sim)), "NAME",
+               QString::fromStdString(sim)});
   p.addOption({"subject", "Simulated arm: none, A, B or H,M (default: the patient's height and mass).", "S"});
   p.addOption({"spasticity", "Spastic stretch-reflex gain of the simulated arm, N·m·s/rad (above 0.3 rad/s).", "GAIN"});
   p.addOption({"start-pose", "Where the simulated arm starts, degrees (default: the protocol's rest pose).", "A,B,C"});
@@ -43,8 +45,8 @@ int run(const QStringList& args) {
   addLoginOptions(p);
   parseArguments(p, QStringList{"ulel session run"} + args);
   if (!p.isSet("patient") || !p.isSet("protocol")) throw UsageError("--patient and --protocol are required");
-  if (p.value("backend") != QLatin1String("sim"))
-    throw UsageError("unknown backend '" + p.value("backend").toStdString() + "' (valid: sim)");
+  if (p.value("backend").toStdString() != sim)
+    throw UsageError("unknown backend '" + p.value("backend").toStdString() + "' (valid: " + sim + ")");
 
   SessionRequest request;
   request.patient_identifier = p.value("patient").toStdString();
@@ -56,13 +58,13 @@ int run(const QStringList& args) {
     try {
       request.device = hardware::loadDeviceConfig(p.value("config").toStdString());
     } catch (const hardware::DeviceConfigError& e) {
-      throw UsageError(e.what());
+      throw UsageError(e);
     }
   }
   SimulatedArmBackend arm;
   if (p.isSet("subject")) arm.subject = p.value("subject").toStdString();
   if (p.isSet("spasticity")) arm.spasticity_gain_Nmsprad = parseDouble(p.value("spasticity"), "spasticity");
-  if (p.isSet("start-pose")) arm.start_pose_rad = parseVec3(p.value("start-pose"), "start-pose") * kDegToRad;
+  if (p.isSet("start-pose")) arm.start_pose_rad = parseVec3(p.value("start-pose"), "start-pose") * kRadPerDeg;
   for (const QString& spec : p.values("spasm")) {
     try {
       arm.spasms.add(sim::parseSpasm(spec.toStdString()));

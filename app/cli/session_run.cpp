@@ -12,10 +12,10 @@
 #include "cli/cli_support.hpp"
 #include "session/session_service.hpp"
 #include "text/event_text.hpp"
+#include "text/joint_text.hpp"
 
 namespace ulel::app {
 namespace {
-const char* kJointNames[] = {"shoulder", "elbow", "wrist"};
 
 std::atomic<bool> g_stop_requested{false};  // set by SIGINT/SIGTERM during a session
 extern "C" void onStopSignal(int) { g_stop_requested.store(true); }
@@ -57,7 +57,7 @@ QString report(std::int64_t id, const session::SessionSummary& s, const database
       return v ? QStringLiteral("%1").arg(*v, w, 'f', prec) : QStringLiteral("%1").arg(QStringLiteral("—"), w);
     };
     t += QStringLiteral("%1 %2 %3 %4 %5 %6 %7\n")
-             .arg(QString::fromLatin1(kJointNames[j]), -9)
+             .arg(jointKey(j), -9)
              .arg(num(r.rte_percent, 8, 3), num(r.mcv_Nm, 9, 2), num(r.tau_h_rms_Nm, 11, 3),
                   num(r.tau_h_peak_Nm, 12, 3), num(r.stiffness_Nm_per_rad, 10, 3), num(r.viscosity_Nms_per_rad, 12, 4));
   }
@@ -65,7 +65,7 @@ QString report(std::int64_t id, const session::SessionSummary& s, const database
     const auto& note = rec.joints[static_cast<size_t>(j)].passive_fit_note;
     if (note)
       t += QStringLiteral("%1 passive resistance withheld: %2\n")
-               .arg(QString::fromLatin1(kJointNames[j]), QString::fromStdString(*note));
+               .arg(jointKey(j), QString::fromStdString(*note));
   }
   const auto& tm = s.timing;
   t += QStringLiteral(
@@ -113,7 +113,7 @@ int runSessionAndReport(database::Database& db, const Actor& actor, const Sessio
     QJsonObject o;
     o["t_s"] = e.t_s;
     o["joint"] =
-        e.joint >= 0 && e.joint < kJoints ? QJsonValue(QString::fromLatin1(kJointNames[e.joint])) : QJsonValue();
+        e.joint >= 0 && e.joint < kJoints ? QJsonValue(jointKey(e.joint)) : QJsonValue();
     o["value"] = e.value;
     o["limit"] = e.limit;
     o["message"] = QString::fromStdString(e.message);

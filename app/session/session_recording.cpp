@@ -15,7 +15,7 @@ database::DeviceLock SessionRecording::lockDevice(const database::Database& db, 
   try {
     return database::DeviceLock::acquire(db.path(), backend, device, holder);
   } catch (const database::DatabaseError& e) {
-    throw UsageError(e.what());  // busy robot, or no write access beside the database: nothing was written
+    throw UsageError(e);  // busy robot, or no write access beside the database: nothing was written
   }
 }
 

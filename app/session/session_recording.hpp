@@ -25,7 +25,7 @@ namespace ulel::app {
 
 class SessionRecording {
  public:
-  /// The station's lock on the robot `backend`/`device` (e.g. "simulation"/"sim"); nothing is
+  /// The station's lock on the robot `backend`/`device` (e.g. "sim"/"sim", session/backend_kind.hpp); nothing is
   /// written. Throws UsageError for a database without a file (the recorder needs a connection
   /// of its own), if another session drives that robot, or if the database directory does not
   /// allow the lock files.

@@ -16,14 +16,15 @@
 #include "ulel/hardware/device_config_file.hpp"
 #include "ulel/identify/passive_resistance.hpp"
 #include "ulel/protocols/protocol_file.hpp"
+#include "ulel/session/backend_kind.hpp"
 #include "ulel/session/recorder.hpp"
 
 namespace ulel::app {
 namespace {
 
-// What the session row and the station's device lock call the simulated robot.
-constexpr const char* kSimulatedBackend = "simulation";
-constexpr const char* kSimulatedDevice = "sim";
+// What the session row and the station's device lock call the simulated robot (the one table).
+const std::string kSimulatedBackend(session::toString(session::BackendKind::Sim));
+const std::string kSimulatedDevice = kSimulatedBackend;
 
 SessionOptions simulatedOptions(const SimulatedArmBackend& b, const model::DeviceConfig& device) {
   SessionOptions o;

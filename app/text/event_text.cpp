@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <cstring>
-#include <numbers>
 #include <string>
+
+#include "text/joint_text.hpp"
+#include "ulel/angles.hpp"
 
 namespace ulel::app {
 
@@ -52,16 +54,11 @@ constexpr const char* kRefusals[][2] = {
     {"command.session_ended", QT_TRANSLATE_NOOP("ulel::event", "the session has ended")},
     {"command.mailbox_full", QT_TRANSLATE_NOOP("ulel::event", "too many commands at once")},
 };
-constexpr const char* kJoints[][2] = {
-    {"0", QT_TRANSLATE_NOOP("ulel::event", "shoulder")},
-    {"1", QT_TRANSLATE_NOOP("ulel::event", "elbow")},
-    {"2", QT_TRANSLATE_NOOP("ulel::event", "wrist")},
-};
-
+/// The joint's translated name (text/joint_text.hpp); "arm" for an event of no single joint.
 QString joint(int j) {
-  return j >= 0 && j < 3 ? translated(kJoints[j][1]) : QCoreApplication::translate("ulel::event", "arm");
+  return j >= 0 && j < kJoints ? jointLabel(j) : QCoreApplication::translate("ulel::event", "arm");
 }
-QString deg(double rad, int decimals = 1) { return QString::number(rad * 180.0 / std::numbers::pi, 'f', decimals); }
+QString deg(double rad, int decimals = 1) { return QString::number(radToDeg(rad), 'f', decimals); }
 QString fixed(double v, int decimals) { return QString::number(v, 'f', decimals); }
 
 }  // namespace

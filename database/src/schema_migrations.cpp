@@ -240,6 +240,12 @@ ALTER TABLE session_events ADD COLUMN refusal TEXT;
 ALTER TABLE session_timing ADD COLUMN dropped_events INTEGER NOT NULL DEFAULT 0;
 )sql";
 
+// Version 8 (issue 8, one backend name): the simulated backend was stored as 'simulation' (and
+// 'simulated' by RobotBackend::name()); it is 'sim' everywhere now (session/backend_kind.hpp).
+constexpr const char* kV8BackendNames = R"sql(
+UPDATE sessions SET backend = 'sim' WHERE backend IN ('simulation', 'simulated');
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "therapists, patients, protocols, audit log", kV1People},
     {2, "sessions, per-joint results, timing, events, chunked time series", kV2Sessions},
@@ -248,6 +254,7 @@ constexpr Migration kMigrations[] = {
     {5, "patient spasm sensitivity, passive-fit notes", kV5SpasmProtection},
     {6, "patients archived instead of deleted; no session for an archived patient", kV6PatientArchive},
     {7, "event codes and parameters, dropped-event count", kV7EventCodes},
+    {8, "one name per robot backend: 'simulation' becomes 'sim'", kV8BackendNames},
 };
 /// Versions 1, 2, ..., kSchemaVersion, each once, in order.
 constexpr bool contiguous() {

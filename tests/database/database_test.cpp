@@ -215,7 +215,7 @@ TEST(Database, StatementErrorsCarrySqliteMessage) {
     FAIL();
   } catch (const DatabaseError& e) {
     EXPECT_NE(std::string(e.what()).find("no such table: no_such_table"), std::string::npos) << e.what();
-    EXPECT_EQ(e.code() & 0xff, SQLITE_ERROR);
+    EXPECT_EQ(e.sqliteCode() & 0xff, SQLITE_ERROR);
   }
   Statement q(db, "SELECT ?1, ?2, ?3, ?4");
   const std::byte blob[] = {std::byte{1}, std::byte{0}, std::byte{255}};
