@@ -1,12 +1,11 @@
 #include "cli/patient_json.hpp"
-#include "text/joint_text.hpp"
 
 #include <QJsonValue>
 #include <QString>
 
-namespace ulel::app {
-namespace {}  // namespace
+#include "text/joint_text.hpp"
 
+namespace ulel::app {
 QJsonObject toJson(const database::Patient& p) {
   const auto& d = p.data;
   QJsonObject o;
@@ -38,7 +37,7 @@ QJsonObject toJson(const database::PatientOverview& v) {
   QJsonObject trend;
   for (int j = 0; j < kJoints; ++j) {
     const auto& r = v.rte[static_cast<size_t>(j)];
-    trend[QString::fromLatin1(kJointNames[j])] =
+    trend[jointKey(j)] =
         QJsonObject{{"last_percent", r.last_percent ? QJsonValue(*r.last_percent) : QJsonValue()},
                     {"previous_percent", r.previous_percent ? QJsonValue(*r.previous_percent) : QJsonValue()},
                     {"trend", QString::fromLatin1(database::toText(r.trend()))}};

@@ -12,15 +12,22 @@ namespace ulel::hardware {
 namespace {
 using json = nlohmann::json;
 
+/// A CAN-section rule broken: one stable code, the English sentence (naming the field) as its problem.
+[[nodiscard]] DeviceConfigError canInvalid(const std::string& english) {
+  return DeviceConfigError("device_config.invalid", {{"problem", english}}, english);
+}
+
 void rejectUnknown(const json& o, const std::set<std::string>& known, const std::string& where) {
   for (const auto& [key, value] : o.items()) {
-    if (!known.count(key)) throw DeviceConfigError("unknown field '" + where + key + "'");
+    if (!known.count(key))
+      throw DeviceConfigError("device_config.unknown_field", {{"field", where + key}},
+                              "unknown field '" + where + key + "'");
   }
 }
 const json* object(const json& parent, const char* key, const std::string& where) {
   if (!parent.contains(key)) return nullptr;
   const json& v = parent.at(key);
-  if (!v.is_object()) throw DeviceConfigError("field '" + where + key + "' must be an object");
+  if (!v.is_object()) throw canInvalid("field '" + where + key + "' must be an object");
   return &v;
 }
 // An integer field within [lo, hi], if present.
@@ -29,8 +36,8 @@ void readInt(const json& o, const char* key, const std::string& where, long long
   if (!o.contains(key)) return;
   const json& v = o.at(key);
   if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi) {
-    throw DeviceConfigError("field '" + where + key + "' must be an integer within " + std::to_string(lo) + ".." +
-                            std::to_string(hi));
+    throw canInvalid("field '" + where + key + "' must be an integer within " + std::to_string(lo) + ".." +
+                     std::to_string(hi));
   }
   out = static_cast<T>(v.get<long long>());
 }
@@ -50,7 +57,7 @@ CanDeviceConfig parseCanDeviceConfig(const std::string& json_text) {
   if (can->contains("interface")) {
     const json& v = can->at("interface");
     if (!v.is_string() || v.get<std::string>().empty() || v.get<std::string>().size() > 15)
-      throw DeviceConfigError("field 'can.interface' must be an interface name of 1 to 15 characters (can0)");
+      throw canInvalid("field 'can.interface' must be an interface name of 1 to 15 characters (can0)");
     c.interface = v.get<std::string>();
   }
   long long bitrate = static_cast<long long>(c.robot.bitrate_bps);
@@ -59,8 +66,7 @@ CanDeviceConfig parseCanDeviceConfig(const std::string& json_text) {
   if (can->contains("period_ms")) {
     int ms = 0;
     readInt(*can, "period_ms", w, 1, 10, ms);
-    if (ms != 1 && ms != 2 && ms != 5 && ms != 10)
-      throw DeviceConfigError("field 'can.period_ms' must be 1, 2, 5 or 10");
+    if (ms != 1 && ms != 2 && ms != 5 && ms != 10) throw canInvalid("field 'can.period_ms' must be 1, 2, 5 or 10");
     c.robot.period_s = 1e-3 * ms;
   }
   readInt(*can, "master_node", w, 1, 127, c.robot.master_node);
@@ -84,63 +90,67 @@ CanDeviceConfig parseCanDeviceConfig(const std::string& json_text) {
   if (can->contains("joints")) {
     const json& joints = can->at("joints");
     if (!joints.is_array() || joints.size() != kJoints)
-      throw DeviceConfigError("field 'can.joints' must be an array of exactly 3 objects (shoulder, elbow, wrist)");
+      throw canInvalid("field 'can.joints' must be an array of exactly 3 objects (shoulder, elbow, wrist)");
     for (int j = 0; j < kJoints; ++j) {
       const std::string wj = w + "joints[" + std::to_string(j) + "].";
       const json& o = joints.at(static_cast<std::size_t>(j));
-      if (!o.is_object()) throw DeviceConfigError("field '" + wj.substr(0, wj.size() - 1) + "' must be an object");
+      if (!o.is_object()) throw canInvalid("field '" + wj.substr(0, wj.size() - 1) + "' must be an object");
       rejectUnknown(o, {"node", "profile", "direction", "offset_rad", "counts_per_rev"}, wj);
       readInt(o, "node", wj, 1, 127, c.robot.nodes[static_cast<std::size_t>(j)]);
       if (o.contains("profile")) {
         const json& p = o.at("profile");
         const auto profile = p.is_string() ? canopen::parseDriveProfile(p.get<std::string>()) : std::nullopt;
-        if (!profile) throw DeviceConfigError("field '" + wj + "profile' must be \"epos4\" or \"epos2\"");
+        if (!profile) throw canInvalid("field '" + wj + "profile' must be \"epos4\" or \"epos2\"");
         c.robot.profiles[static_cast<std::size_t>(j)] = *profile;
       }
       if (o.contains("direction")) {
         const json& d = o.at("direction");
         if (!d.is_number_integer() || (d.get<int>() != 1 && d.get<int>() != -1))
-          throw DeviceConfigError("field '" + wj + "direction' must be 1 or -1");
+          throw canInvalid("field '" + wj + "direction' must be 1 or -1");
         c.robot.directions[static_cast<std::size_t>(j)] = d.get<int>();
       }
       if (o.contains("offset_rad")) {
         const json& v = o.at("offset_rad");
         if (!v.is_number() || !std::isfinite(v.get<double>()) || std::abs(v.get<double>()) > 10.0)
-          throw DeviceConfigError("field '" + wj + "offset_rad' must be a number within -10..10 rad");
+          throw canInvalid("field '" + wj + "offset_rad' must be a number within -10..10 rad");
         c.robot.offsets_rad[j] = v.get<double>();
       }
       if (o.contains("counts_per_rev")) {  // one value for the three encoders (CanopenRobotConfig)
         long long counts = 0;
         readInt(o, "counts_per_rev", wj, 4, 1 << 24, counts);
         if (j > 0 && static_cast<double>(counts) != c.robot.counts_per_rev)
-          throw DeviceConfigError("field '" + wj + "counts_per_rev' must equal joints[0]'s (one encoder type)");
+          throw canInvalid("field '" + wj + "counts_per_rev' must equal joints[0]'s (one encoder type)");
         c.robot.counts_per_rev = static_cast<double>(counts);
       }
     }
     for (int j = 0; j < kJoints; ++j) {
       for (int k = 0; k < j; ++k) {
         if (c.robot.nodes[static_cast<std::size_t>(j)] == c.robot.nodes[static_cast<std::size_t>(k)])
-          throw DeviceConfigError("field 'can.joints[" + std::to_string(j) + "].node' repeats joints[" +
-                                  std::to_string(k) + "]'s node id");
+          throw canInvalid("field 'can.joints[" + std::to_string(j) + "].node' repeats joints[" + std::to_string(k) +
+                           "]'s node id");
       }
     }
   }
   if (c.robot.drive_consumer_ms <= c.robot.master_heartbeat_ms)
-    throw DeviceConfigError("field 'can.timeouts_ms.drive_consumer' must exceed can.heartbeat_ms.master");
+    throw canInvalid("field 'can.timeouts_ms.drive_consumer' must exceed can.heartbeat_ms.master");
   if (c.robot.master_consumer_ms <= c.robot.drive_heartbeat_ms)
-    throw DeviceConfigError("field 'can.timeouts_ms.master_consumer' must exceed can.heartbeat_ms.drives");
+    throw canInvalid("field 'can.timeouts_ms.master_consumer' must exceed can.heartbeat_ms.drives");
   return c;
 }
 
 CanDeviceConfig loadCanDeviceConfig(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw DeviceConfigError("cannot read device configuration '" + path + "'");
+  if (!in)
+    throw DeviceConfigError("device_config.cannot_read", {{"path", path}},
+                            "cannot read device configuration '" + path + "'");
   std::stringstream ss;
   ss << in.rdbuf();
   try {
     return parseCanDeviceConfig(ss.str());
   } catch (const DeviceConfigError& e) {
-    throw DeviceConfigError(path + ": " + e.what());
+    std::vector<ErrorParam> params{{"path", path}};
+    params.insert(params.end(), e.params().begin(), e.params().end());
+    throw DeviceConfigError(e.code(), std::move(params), path + ": " + e.what());
   }
 }
 

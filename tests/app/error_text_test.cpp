@@ -18,6 +18,7 @@
 #include "ulel/angles.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/model/device_config.hpp"
+#include "ulel/protocols/protocol_error.hpp"
 #include "ulel/protocols/validation.hpp"
 
 namespace {
