@@ -114,18 +114,18 @@ TEST(DatabaseErrorCodes, AnSqliteFailureKeepsItsResultCode) {
 
 TEST(BackendNameMigration, SessionsStoredAsSimulationReadBackAsSim) {
   TempDir dir;
-  const std::string path = dir.file("v5.db");
+  const std::string path = dir.file("v7.db");
   std::int64_t old_session = 0, other_session = 0;
   {
     Database db(path);
     const std::int64_t patient = populate(db);
     NewSession s = exampleSession(patient);
-    s.backend = "simulation";  // as `session run` stored it before version 6
+    s.backend = "simulation";  // as `session run` stored it before version 8
     old_session = SessionRepository(db).create(s);
     s.backend = "canopen";
     other_session = SessionRepository(db).create(s);
   }
-  rawExec(path, "PRAGMA user_version = 5");  // the file as version 5 left it
+  rawExec(path, "PRAGMA user_version = 7");  // the file as version 7 left it (version 8 is data only)
   Database db(path);
   EXPECT_EQ(db.schemaVersion(), Database::kSchemaVersion);
   EXPECT_EQ(SessionRepository(db).get(old_session).backend, "sim");
