@@ -3,6 +3,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <map>
+#include <vector>
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
@@ -11,15 +13,44 @@
 #include "cli/patient_identifier.hpp"
 #include "cli/patient_json.hpp"
 #include "cli/terminal_text.hpp"
+#include "text/event_text.hpp"
 #include "text/joint_text.hpp"
 #include "ulel/database/audit.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/progress_report.hpp"
+#include "ulel/database/sessions.hpp"
 
 namespace ulel::app {
 namespace {
 
 QJsonValue orNull(const std::optional<double>& v) { return v ? QJsonValue(*v) : QJsonValue(); }
+
+/// What a report lists of a session's stored events: safety trips (spasms included) and alarms.
+using SafetyEvents = std::map<std::int64_t, std::vector<database::StoredEvent>>;
+
+SafetyEvents safetyEvents(database::Database& db, const database::ProgressReport& r) {
+  SafetyEvents out;
+  const database::SessionRepository sessions(db);
+  for (const auto& s : r.sessions) {
+    auto& list = out[s.session_id];
+    for (auto& e : sessions.events(s.session_id))
+      if (e.kind == session::EventKind::SafetyTrip || e.kind == session::EventKind::Alarm) list.push_back(std::move(e));
+  }
+  return out;
+}
+
+QJsonArray toJson(const std::vector<database::StoredEvent>& events) {
+  QJsonArray a;
+  for (const auto& e : events)
+    a.append(QJsonObject{{"t_s", e.t_s},
+                         {"kind", QString::fromLatin1(session::toString(e.kind))},
+                         {"code", e.code.empty() ? QJsonValue() : QJsonValue(QString::fromStdString(e.code))},
+                         {"joint", e.joint >= 0 && e.joint < kJoints ? QJsonValue(jointKey(e.joint)) : QJsonValue()},
+                         {"value", e.value},
+                         {"limit", e.limit},
+                         {"text", eventText(e)}});
+  return a;
+}
 
 template <typename Member>
 QJsonArray perJoint(const database::ProgressSessionRow& row, Member member) {
@@ -36,7 +67,7 @@ QJsonObject toJson(const database::MetricTrend& t) {
                      {"change", orNull(t.change)}};
 }
 
-QJsonObject toJson(const database::ProgressReport& r) {
+QJsonObject toJson(const database::ProgressReport& r, const SafetyEvents& events) {
   QJsonArray sessions;
   for (const auto& s : r.sessions) {
     QJsonObject o;
@@ -58,6 +89,7 @@ QJsonObject toJson(const database::ProgressReport& r) {
       notes.append(jr.passive_fit_note ? QJsonValue(QString::fromStdString(*jr.passive_fit_note)) : QJsonValue());
     o["passive_fit_note"] = notes;
     o["samples"] = static_cast<double>(s.samples);
+    o["safety_events"] = toJson(events.at(s.session_id));
     sessions.append(o);
   }
   QJsonObject trend;
@@ -74,7 +106,7 @@ QString cell(const std::optional<double>& v, int width, int precision) {
   return v ? QStringLiteral("%1").arg(*v, width, 'f', precision) : QStringLiteral("%1").arg(QStringLiteral("—"), width);
 }
 
-QString toText(const database::ProgressReport& r) {
+QString toText(const database::ProgressReport& r, const SafetyEvents& events) {
   const auto& p = r.patient.data;
   QString t = QStringLiteral("Progress report — %1 (%2), %3 session(s)\n")
                   .arg(escapeForTerminal(p.name), escapeForTerminal(p.identifier))
@@ -107,6 +139,9 @@ QString toText(const database::ProgressReport& r) {
       const auto& note = s.joints[static_cast<size_t>(j)].passive_fit_note;
       if (note) t += QStringLiteral("  %1 k, b withheld: %2\n").arg(jointKey(j), QString::fromStdString(*note));
     }
+    // Stored safety events, in the reader's language (their codes and parameters; angles in degrees).
+    for (const auto& e : events.at(s.session_id))
+      t += QStringLiteral("  t = %1 s: %2\n").arg(e.t_s, 0, 'f', 3).arg(escapeForTerminal(eventText(e)));
   }
   t += QStringLiteral("\nTrend across sessions (least-squares slope per session; first → last):\n");
   for (int j = 0; j < kJoints; ++j) {
@@ -132,7 +167,8 @@ int runReportCommand(const QStringList& args) {
   QCommandLineParser p;
   p.setApplicationDescription(
       "A patient's progress: per session the date, protocol, duration, status, RTE and MCV, interaction-torque\n"
-      "peak and RMS, passive stiffness and viscosity per joint; and the trend across sessions.");
+      "peak and RMS, passive stiffness and viscosity per joint, its safety events (trips, spasms, alarms) in the\n"
+      "reader's language; and the trend across sessions.");
   p.addHelpOption();
   addDatabaseOption(p);
   p.addOption({"patient", "Patient identifier.", "ID"});
@@ -154,8 +190,9 @@ int runReportCommand(const QStringList& args) {
     database::AuditLog(*db).record(
         actor.therapistId(), database::audit_action::kReportExport, "patient:" + report.patient.data.identifier,
         std::string(p.isSet("json") ? "JSON" : "text") + ", " + std::to_string(report.sessions.size()) + " session(s)");
-  printOut(p.isSet("json") ? QString::fromUtf8(QJsonDocument(toJson(report)).toJson(QJsonDocument::Indented))
-                           : toText(report));
+  const SafetyEvents events = safetyEvents(*db, report);
+  printOut(p.isSet("json") ? QString::fromUtf8(QJsonDocument(toJson(report, events)).toJson(QJsonDocument::Indented))
+                           : toText(report, events));
   return 0;
 }
 

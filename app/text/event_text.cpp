@@ -1,6 +1,7 @@
 #include "text/event_text.hpp"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include <cmath>
 #include <cstring>
@@ -58,8 +59,8 @@ constexpr const char* kRefusals[][2] = {
 QString joint(int j) {
   return j >= 0 && j < kJoints ? jointLabel(j) : QCoreApplication::translate("ulel::event", "arm");
 }
-QString deg(double rad, int decimals = 1) { return QString::number(radToDeg(rad), 'f', decimals); }
-QString fixed(double v, int decimals) { return QString::number(v, 'f', decimals); }
+QString deg(double rad, int decimals = 1) { return QLocale().toString(radToDeg(rad), 'f', decimals); }
+QString fixed(double v, int decimals) { return QLocale().toString(v, 'f', decimals); }
 
 }  // namespace
 

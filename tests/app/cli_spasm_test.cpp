@@ -67,6 +67,34 @@ TEST_F(CliSpasm, AnElbowSpasmIsDetectedWithin150msAndTheSessionCompletes) {
   EXPECT_EQ(subsided, 1);
 }
 
+// The report lists each session's stored safety events from their codes and parameters, in the
+// reader's language (not the stored English sentence).
+TEST_F(CliSpasm, TheReportListsTheStoredSpasmTripInTheReadersLanguage) {
+  const auto r =
+      ulel({"session", "run", "--patient", "A", "--protocol", "elbow-gentle-cpm", "--spasm", "40:elbow:4:1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto report = runUlel({"report", "--db", db_, "--patient", "A", "--json"});
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const auto out = json::parse(report.out);
+  ASSERT_EQ(out["sessions"].size(), 1u);
+  const auto& events = out["sessions"][0]["safety_events"];
+  int trips = 0;
+  for (const auto& e : events) {
+    if (e["code"] != "spasm.trip") continue;
+    ++trips;
+    EXPECT_EQ(e["joint"], "elbow");
+    EXPECT_GE(e["t_s"].get<double>(), 40.0);
+    EXPECT_NE(e["text"].get<std::string>().find("Spasm on the elbow"), std::string::npos) << e.dump();
+  }
+  EXPECT_EQ(trips, 1) << events.dump(2);
+
+  const auto fr = runUlel({"report", "--db", db_, "--patient", "A"},
+                          {.stdin_text = "", .environment = {{"LC_ALL", "fr_FR.UTF-8"}, {"LANG", "fr_FR.UTF-8"}}});
+  ASSERT_EQ(fr.exit_code, 0) << fr.err;
+  EXPECT_NE(fr.out.find("Spasme (coude)"), std::string::npos) << fr.out;
+  EXPECT_EQ(fr.out.find("spasm 1 of 3 on elbow"), std::string::npos) << "the stored English text leaked:\n" << fr.out;
+}
+
 TEST_F(CliSpasm, ThreeSpasmsStopTheSession) {
   const auto r = ulel({"session", "run", "--patient", "A", "--protocol", "elbow-gentle-cpm", "--spasm", "30:elbow:4",
                        "--spasm", "60:elbow:4", "--spasm", "90:elbow:4", "--json"});
