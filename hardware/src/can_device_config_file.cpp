@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "config_file_loading.hpp"
 #include "ulel/hardware/canopen/drive_profile.hpp"
 
 namespace ulel::hardware {
@@ -139,19 +140,7 @@ CanDeviceConfig parseCanDeviceConfig(const std::string& json_text) {
 }
 
 CanDeviceConfig loadCanDeviceConfig(const std::string& path) {
-  std::ifstream in(path);
-  if (!in)
-    throw DeviceConfigError("device_config.cannot_read", {{"path", path}},
-                            "cannot read device configuration '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  try {
-    return parseCanDeviceConfig(ss.str());
-  } catch (const DeviceConfigError& e) {
-    std::vector<ErrorParam> params{{"path", path}};
-    params.insert(params.end(), e.params().begin(), e.params().end());
-    throw DeviceConfigError(e.code(), std::move(params), path + ": " + e.what());
-  }
+  return detail::loadConfigFile(path, [](const std::string& text) { return parseCanDeviceConfig(text); });
 }
 
 }  // namespace ulel::hardware

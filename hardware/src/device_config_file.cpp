@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "config_file_loading.hpp"
 #include "ulel/observe/observer_kind.hpp"
 
 namespace ulel::hardware {
@@ -144,19 +145,7 @@ model::DeviceConfig parseDeviceConfig(const std::string& text) {
 }
 
 model::DeviceConfig loadDeviceConfig(const std::string& path) {
-  std::ifstream in(path);
-  if (!in)
-    throw DeviceConfigError("device_config.cannot_read", {{"path", path}},
-                            "cannot read device configuration '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  try {
-    return parseDeviceConfig(ss.str());
-  } catch (const DeviceConfigError& e) {
-    std::vector<ErrorParam> params{{"path", path}};
-    params.insert(params.end(), e.params().begin(), e.params().end());
-    throw DeviceConfigError(e.code(), std::move(params), path + ": " + e.what());
-  }
+  return detail::loadConfigFile(path, [](const std::string& text) { return parseDeviceConfig(text); });
 }
 
 std::string serializeDeviceConfig(const model::DeviceConfig& c) {
