@@ -84,15 +84,18 @@ class CliSharedDatabase : public ::testing::Test {
   /// The session ran to its own end: completed, or, on a machine too loaded to wake the 1 kHz
   /// thread within 50 ms, faulted by the deadline watchdog (scheduling, not storage; it is
   /// printed so that it shows). Never interrupted, never cut short by storage.
-  void expectRanToItsEnd(int exit_code, const db::SessionRecord& r) {
+  /// True if it completed; false if the deadline watchdog ended it (then what depends on the
+  /// session's length cannot be checked).
+  bool expectRanToItsEnd(int exit_code, const db::SessionRecord& r) {
     if (r.status == ulel::session::SessionStatus::Faulted && hasEvent("deadline-watchdog") &&
         !hasEvent("recording fault")) {
       std::printf("note: the machine was too loaded for the real-time thread (deadline watchdog)\n");
       EXPECT_EQ(exit_code, 3);
-      return;
+      return false;
     }
     EXPECT_EQ(r.status, ulel::session::SessionStatus::Completed);
     EXPECT_EQ(exit_code, 0);
+    return true;
   }
   /// 100 Hz storage keeps cycles 0, 10, 20, ...: every one of them, to the end.
   void expectEverySampleStored(const db::SessionRecord& r) {
@@ -165,9 +168,11 @@ TEST_F(SlowCliSharedDatabase, WriteLockHeldEightSecondsByAnotherProcessLosesNoth
   }
   const int exit_code = waitForSession();
   const auto r = storedSession();
-  expectRanToItsEnd(exit_code, r);
+  const bool completed = expectRanToItsEnd(exit_code, r);
+  expectEverySampleStored(r);  // whatever ended it, nothing recorded is lost
+  if (!completed && *r.duration_s <= 8.0)
+    GTEST_SKIP() << "the deadline watchdog ended the session before the lock was released (loaded machine)";
   EXPECT_GT(*r.duration_s, 8.0);
-  expectEverySampleStored(r);
   EXPECT_TRUE(hasEvent("storage: commit failed, retrying"));
   EXPECT_TRUE(hasEvent("database is locked"));
   EXPECT_TRUE(hasEvent("storage: commits accepted again after"));
