@@ -180,5 +180,28 @@ TEST(SessionStateMachine, PlanOutsideTheRangeOfMotionIsRejectedWithItsJoint) {
                std::invalid_argument);
 }
 
+// A latched backend fault is never cleared by the engine on its own: prepare() refuses, naming
+// it, and only the operator's acknowledgement (recover()) lets a session start.
+TEST(SessionStateMachine, ALatchedBackendFaultNeedsTheOperatorsAcknowledgementBeforeASession) {
+  FakeBackend backend(kStartPose);
+  ASSERT_EQ(backend.configure(), BackendStatus::Ok);
+  backend.latchFault();
+  TestPdController controller;
+  CosineExercise trajectory{kStartPose, Vec3(0.2, 0.3, 0.2), 4.0, 2};
+  SessionEngine engine(backend, controller, nullptr, cosinePlan(trajectory),
+                       SafetyConfig::fromDevice(model::defaultDeviceConfig()), EngineConfig{});
+  EXPECT_THROW(engine.prepare(), LatchedBackendFault);
+  EXPECT_EQ(backend.state(), BackendState::Error);  // still latched
+  EXPECT_EQ(backend.recovers, 0);
+  EXPECT_EQ(backend.writes(), 0);  // and nothing was commanded
+
+  EXPECT_EQ(engine.acknowledgeBackendFault(), BackendStatus::Ok);
+  EXPECT_EQ(backend.recovers, 1);
+  EXPECT_EQ(backend.state(), BackendState::Inactive);
+  const SessionSummary summary = engine.runLockstep();
+  EXPECT_EQ(summary.status, SessionStatus::Completed);
+  EXPECT_THROW((void)engine.acknowledgeBackendFault(), std::logic_error);  // not once the session ran
+}
+
 }  // namespace
 }  // namespace ulel::session::testing

@@ -36,11 +36,17 @@ class FakeBackend final : public RobotBackend {
   double jump_rad = 0.0;
   Vec3 external_Nm = Vec3::Zero();
   std::atomic<double> stall_s{0.0};  ///< the next read() blocks this long (once); settable from any thread
+  /// A fault the backend latched (e.g. a drive fault before this session): state Error until recover().
+  void latchFault() { state_ = BackendState::Error; }
+  int recovers = 0;  ///< recover() calls
 
   BackendStatus configure() override { return to(BackendState::Unconfigured, BackendState::Inactive); }
   BackendStatus activate() override { return to(BackendState::Inactive, BackendState::Active); }
   BackendStatus deactivate() override { return to(BackendState::Active, BackendState::Inactive); }
-  BackendStatus recover() override { return to(BackendState::Error, BackendState::Inactive); }
+  BackendStatus recover() override {
+    ++recovers;
+    return to(BackendState::Error, BackendState::Inactive);
+  }
   BackendState state() const noexcept override { return state_; }
   const char* lastError() const noexcept override { return ""; }
   double period_s() const noexcept override { return 1e-3; }

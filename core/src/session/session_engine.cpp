@@ -100,8 +100,9 @@ CommandRefusal SessionEngine::request(SessionCommand c) noexcept {
 
 void SessionEngine::prepare() {
   if (prepared_) return;
-  if (backend_.state() == BackendState::Error && backend_.recover() != BackendStatus::Ok)
-    throw std::runtime_error(std::string("backend recover failed: ") + backend_.lastError());
+  if (backend_.state() == BackendState::Error)
+    throw LatchedBackendFault(std::string("the robot reports a latched fault that needs acknowledging first: ") +
+                              backend_.lastError());
   if (backend_.state() == BackendState::Unconfigured && backend_.configure() != BackendStatus::Ok)
     throw std::runtime_error(std::string("backend configure failed: ") + backend_.lastError());
   if (backend_.state() == BackendState::Inactive && backend_.activate() != BackendStatus::Ok)
@@ -192,6 +193,13 @@ void SessionEngine::unlockRtMemory() noexcept {
     if (r.bytes != 0) (void)munlock(r.address, r.bytes);
     r = LockedRegion{};
   }
+}
+
+BackendStatus SessionEngine::acknowledgeBackendFault() {
+  if (worker_.joinable() || prepared_)
+    throw std::logic_error("acknowledgeBackendFault: only before the session starts");
+  if (backend_.state() != BackendState::Error) return BackendStatus::Ok;
+  return backend_.recover();
 }
 
 bool SessionEngine::stepCycle() noexcept {

@@ -58,6 +58,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <thread>
 
 #include "ulel/control/controller.hpp"
@@ -111,6 +112,12 @@ struct EngineConfig {
   double max_session_s = 0.0;
 };
 
+/// prepare() found the backend in Error: a latched fault needs the operator's acknowledgement.
+class LatchedBackendFault : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class SessionEngine {
  public:
   /// Validates plan and config (std::invalid_argument naming the field). The
@@ -153,7 +160,14 @@ class SessionEngine {
   /// session ramps out to the rest pose and ends Stopped.
   SessionSummary runLockstep(Recorder* recorder = nullptr, const std::atomic<bool>* stop_requested = nullptr);
   /// Configures/activates the backend and resets controller and observer. Not RT.
+  /// A backend in Error (a latched fault: a drive fault, a comm loss, a safe stop) is not cleared
+  /// here: prepare() throws LatchedBackendFault with the backend's lastError(), and the backend
+  /// stays in Error until the operator acknowledges the fault (acknowledgeBackendFault()).
   void prepare();
+  /// The operator's acknowledgement of a latched backend fault, which the front end asks for after
+  /// showing the fault: recover() (Error -> Inactive). Ok if there was nothing to acknowledge. Not RT;
+  /// only before start().
+  [[nodiscard]] BackendStatus acknowledgeBackendFault();
   /// One lockstep cycle. False once the session has ended. RT-safe.
   bool stepCycle() noexcept;
   /// Ends the session: deactivates the backend and returns the summary. Not RT.
