@@ -36,6 +36,9 @@ class FakeBackend final : public RobotBackend {
   double jump_rad = 0.0;
   Vec3 external_Nm = Vec3::Zero();
   std::atomic<double> stall_s{0.0};  ///< the next read() blocks this long (once); settable from any thread
+  /// The next late_reads reads are late: Timeout without comm_timeout, and garbage (NaN) in the
+  /// sample, which the engine must not use.
+  int late_reads = 0;
   /// A fault the backend latched (e.g. a drive fault before this session): state Error until recover().
   void latchFault() { state_ = BackendState::Error; }
   int recovers = 0;  ///< recover() calls
@@ -54,6 +57,13 @@ class FakeBackend final : public RobotBackend {
 
   BackendStatus read(JointState& out) noexcept override {
     if (state_ != BackendState::Active) return BackendStatus::NotActive;
+    if (late_reads > 0) {
+      --late_reads;
+      out.q_rad = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+      out.dq_radps = out.q_rad;
+      out.comm_timeout = false;
+      return BackendStatus::Timeout;
+    }
     if (const double stall = stall_s.exchange(0.0); stall > 0.0) {
       std::this_thread::sleep_for(std::chrono::duration<double>(stall));
     }

@@ -113,6 +113,9 @@ SafetyVerdict SafetySupervisor::check(const SafetyInput& in) const noexcept {
 
   // Backend health.
   if (!in.backend_ok || m.comm_timeout) trip(v, SafetyRule::BackendHealth, SafetyAction::SafeStop, -1, 0.0, 0.0);
+  if (in.consecutive_late_samples > config_.max_consecutive_late_samples)
+    trip(v, SafetyRule::BackendHealth, SafetyAction::SafeStop, -1, static_cast<double>(in.consecutive_late_samples),
+         static_cast<double>(config_.max_consecutive_late_samples));
   for (int j = 0; j < kJoints; ++j) {
     const JointHealth& h = m.joints[static_cast<std::size_t>(j)];
     if (h.drive_fault) trip(v, SafetyRule::BackendHealth, SafetyAction::SafeStop, j, 0.0, 0.0);

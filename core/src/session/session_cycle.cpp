@@ -398,8 +398,17 @@ void SessionEngine::cycle(double lateness_s) noexcept {
   checkRecording(t_s);
   enforceSessionLength(t_s);
 
-  const BackendStatus read_status = backend_.read(measured_);
-  const bool backend_ok = read_status == BackendStatus::Ok && last_write_ok_;
+  // A late sample (Timeout, the link not declared lost) keeps the last good one: what the backend
+  // left in the buffer is not trusted. The supervisor counts the run (max_consecutive_late_samples).
+  const BackendStatus read_status = backend_.read(sample_);
+  const bool late = read_status == BackendStatus::Timeout && !sample_.comm_timeout;
+  if (late) {
+    ++late_samples_;
+  } else {
+    late_samples_ = 0;
+    measured_ = sample_;
+  }
+  const bool backend_ok = (read_status == BackendStatus::Ok || late) && last_write_ok_;
   if (phase_ == Phase::PreChecks) runPreChecks(t_s);
 
   const trajectory::ReferenceSample ref = reference(t_s);
@@ -434,6 +443,7 @@ void SessionEngine::cycle(double lateness_s) noexcept {
   SafetyInput in;
   in.measured = &measured_;
   in.backend_ok = backend_ok;
+  in.consecutive_late_samples = late_samples_;
   in.reference = &ref;
   in.u_Nm = u;
   in.tau_h_hat_Nm = tau_h;

@@ -31,7 +31,8 @@ enum class EventCode : std::uint16_t {
   InteractionLimit,  ///< "safety.interaction_limit": safety trip, interaction torque: joint, value (N·m), limit (N·m)
   NonFinite,         ///< "safety.non_finite": safety trip, non-finite measurement or command
   Watchdog,          ///< "safety.watchdog": safety trip, deadline watchdog: value = lateness (s), limit (s)
-  BackendHealth,     ///< "safety.backend_health": safety trip, backend fault or timeout
+  BackendHealth,     ///< "safety.backend_health": safety trip, backend fault or timeout; for a run of late samples
+                     ///< value = the run, limit = the tolerated run
   LimitSwitch,       ///< "safety.limit_switch": safety trip, limit switch: joint
   ControlledStopBraked,   ///< "safety.controlled_stop_braked": controlled stop: held, brakes engaged
   SessionMaxLength,       ///< "session.max_length": maximum session length reached: value = session time (s), limit (s)

@@ -5,7 +5,9 @@
 //
 // Rule -> action (the engine's reaction in brackets):
 //   NonFinite          any NaN/Inf in q, dq, reference, command or tau_h_hat -> SafeStop
-//   BackendHealth      read/write status not Ok, comm timeout, drive fault    -> SafeStop
+//   BackendHealth      read/write status not Ok, comm timeout, drive fault, or
+//                      more than max_consecutive_late_samples late samples
+//                      in a row (a late one alone is tolerated)             -> SafeStop
 //   LimitSwitch        an end-of-travel switch is pressed                     -> SafeStop
 //   DeadlineWatchdog   a cycle later than max_lateness_s, or a run of
 //                      max_consecutive_overruns overruns                     -> SafeStop
@@ -88,7 +90,11 @@ struct SafetyConfig {
   bool watchdog_enabled = true;
   double max_lateness_s = 0.005;                ///< one cycle this late after its deadline trips
   std::uint32_t max_consecutive_overruns = 10;  ///< or this many overruns in a row
-  SpasmDetectionConfig spasm{};                 ///< off by default; the app enables it for every patient session
+  /// read() returning Timeout without the backend declaring the link lost (comm_timeout) is a late
+  /// sample: up to this many in a row are tolerated (the cycle reuses the last good sample); one
+  /// more trips BackendHealth (value: the run, limit: this). 0: none tolerated.
+  std::uint32_t max_consecutive_late_samples = 2;
+  SpasmDetectionConfig spasm{};  ///< off by default; the app enables it for every patient session
 
   /// Device ROM = limit switches moved inward by margin_rad; patient ROM = device ROM;
   /// speed = nominal joint speed; torque = nominal (continuous) joint torque;
@@ -109,8 +115,9 @@ enum class SupervisionScope : std::uint8_t {
 };
 
 struct SafetyInput {
-  const JointState* measured = nullptr;                    ///< required
-  bool backend_ok = true;                                  ///< read (and last write) returned Ok
+  const JointState* measured = nullptr;  ///< required
+  bool backend_ok = true;  ///< read (and last write) returned Ok, or read returned a late sample (Timeout)
+  std::uint32_t consecutive_late_samples = 0;              ///< the run of late samples this cycle ends (0: on time)
   const trajectory::ReferenceSample* reference = nullptr;  ///< required
   Vec3 u_Nm = Vec3::Zero();                                ///< controller command
   const Vec3* tau_h_hat_Nm = nullptr;                      ///< observer estimate; nullptr without observer

@@ -268,7 +268,9 @@ class SessionEngine {
   bool final_move_planned_ = false;  ///< ramp-out: the move to the rest pose has been planned
   double pre_checks_until_s_ = 0.0;
   trajectory::ReferenceSample last_ref_{};
-  JointState measured_{};
+  JointState measured_{};           ///< the last good sample (what the cycle uses)
+  JointState sample_{};             ///< this cycle's read
+  std::uint32_t late_samples_ = 0;  ///< late samples in a row (read Timeout without comm_timeout)
   JointCommand command_{};
   Vec3 u_prev_ = Vec3::Zero();
   bool last_write_ok_ = true;
