@@ -96,8 +96,7 @@ QString arrow(database::RteTrend t) {
 QString listLine(const database::PatientOverview& o) {
   QString trend;
   for (int j = 0; j < kJoints; ++j)
-    trend +=
-        QStringLiteral(" %1 %2").arg(jointKey(j), arrow(o.rte[static_cast<size_t>(j)].trend()));
+    trend += QStringLiteral(" %1 %2").arg(jointKey(j), arrow(o.rte[static_cast<size_t>(j)].trend()));
   return QStringLiteral("%1  %2  last session %3, %4 completed, RTE%5%6\n")
       .arg(escapeForTerminal(o.patient.data.identifier), -12)
       .arg(escapeForTerminal(o.patient.data.name))

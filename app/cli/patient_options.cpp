@@ -60,9 +60,7 @@ void addPatientFieldOptions(QCommandLineParser& p, PatientOptionsFor use) {
   p.addOption({"side", withDefault("Affected side: left, right, both or none.", database::toText(fresh.affected_side)),
                "SIDE"});
   for (int j = 0; j < kJoints; ++j)
-    p.addOption({rangeOption(j),
-                 QStringLiteral("Prescribed %1 range, degrees: MIN,MAX.").arg(jointKey(j)),
-                 "MIN,MAX"});
+    p.addOption({rangeOption(j), QStringLiteral("Prescribed %1 range, degrees: MIN,MAX.").arg(jointKey(j)), "MIN,MAX"});
   p.addOption({"notes", "Free-text notes.", "TEXT"});
   p.addOption({"spasm-sensitivity",
                withDefault("How readily a session reacts to a spasm: low, medium or high (thresholds in SAFETY.md).",

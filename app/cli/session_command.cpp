@@ -10,8 +10,8 @@
 #include "cli/login_option.hpp"
 #include "cli/session_run.hpp"
 #include "ulel/angles.hpp"
-#include "ulel/session/backend_kind.hpp"
 #include "ulel/hardware/device_config_file.hpp"
+#include "ulel/session/backend_kind.hpp"
 
 namespace ulel::app {
 namespace {

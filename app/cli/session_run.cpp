@@ -64,8 +64,7 @@ QString report(std::int64_t id, const session::SessionSummary& s, const database
   for (int j = 0; j < kJoints; ++j) {
     const auto& note = rec.joints[static_cast<size_t>(j)].passive_fit_note;
     if (note)
-      t += QStringLiteral("%1 passive resistance withheld: %2\n")
-               .arg(jointKey(j), QString::fromStdString(*note));
+      t += QStringLiteral("%1 passive resistance withheld: %2\n").arg(jointKey(j), QString::fromStdString(*note));
   }
   const auto& tm = s.timing;
   t += QStringLiteral(
@@ -112,8 +111,7 @@ int runSessionAndReport(database::Database& db, const Actor& actor, const Sessio
     if (!spasm) continue;
     QJsonObject o;
     o["t_s"] = e.t_s;
-    o["joint"] =
-        e.joint >= 0 && e.joint < kJoints ? QJsonValue(jointKey(e.joint)) : QJsonValue();
+    o["joint"] = e.joint >= 0 && e.joint < kJoints ? QJsonValue(jointKey(e.joint)) : QJsonValue();
     o["value"] = e.value;
     o["limit"] = e.limit;
     o["message"] = QString::fromStdString(e.message);

@@ -21,7 +21,6 @@ const char* const kPatientColumns =
 
 namespace {
 
-
 Sex parseSex(const std::string& s) {
   for (auto v : {Sex::Female, Sex::Male, Sex::Other, Sex::Unspecified}) {
     if (s == toText(v)) return v;
