@@ -6,6 +6,7 @@
 
 #include "ulel/hardware/canopen/cob_id.hpp"
 #include "ulel/hardware/canopen/sdo_abort.hpp"
+#include "ulel/hardware/canopen/sdo_frame.hpp"
 
 namespace ulel::hardware::canopen {
 
@@ -53,14 +54,7 @@ SdoClient::SdoClient(int node, std::int64_t timeout_ns) : node_(checkedNodeId(no
 }
 
 can_frame SdoClient::request(std::uint8_t cs) const noexcept {
-  can_frame f{};
-  f.can_id = sdoRequestCobId(node_);
-  f.len = 8;
-  f.data[0] = cs;
-  f.data[1] = static_cast<std::uint8_t>(index_ & 0xFF);
-  f.data[2] = static_cast<std::uint8_t>(index_ >> 8);
-  f.data[3] = sub_;
-  return f;
+  return sdoFrame(sdoRequestCobId(node_), cs, index_, sub_);
 }
 
 void SdoClient::begin(Phase phase, std::uint16_t index, std::uint8_t sub, std::int64_t now_ns) {

@@ -4,6 +4,7 @@
 
 #include "ulel/hardware/canopen/cob_id.hpp"
 #include "ulel/hardware/canopen/sdo_abort.hpp"
+#include "ulel/hardware/canopen/sdo_frame.hpp"
 
 namespace ulel::hardware::canopen {
 
@@ -75,14 +76,7 @@ void ObjectDictionary::setNumber(std::uint16_t index, std::uint8_t sub, std::uin
 SdoServer::SdoServer(int node, ObjectDictionary& od) : node_(checkedNodeId(node, "SDO server node id")), od_(od) {}
 
 can_frame SdoServer::response(std::uint8_t cs) const noexcept {
-  can_frame f{};
-  f.can_id = sdoResponseCobId(node_);
-  f.len = 8;
-  f.data[0] = cs;
-  f.data[1] = static_cast<std::uint8_t>(index_ & 0xFF);
-  f.data[2] = static_cast<std::uint8_t>(index_ >> 8);
-  f.data[3] = sub_;
-  return f;
+  return sdoFrame(sdoResponseCobId(node_), cs, index_, sub_);
 }
 
 can_frame SdoServer::abort(std::uint16_t index, std::uint8_t sub, std::uint32_t code) {
