@@ -11,6 +11,7 @@
 #include "access/access_control.hpp"
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "session/session_service.hpp"
 #include "text/error_text.hpp"
 
 namespace {
@@ -22,6 +23,8 @@ struct Subcommand {
 };
 
 constexpr std::array kSubcommands{
+    Subcommand{"gui", QT_TRANSLATE_NOOP("ulel", "The therapist's station (Qt Widgets window)."),
+               &ulel::app::runGuiCommand},
     Subcommand{"model", QT_TRANSLATE_NOOP("ulel", "Evaluate the dynamic model (tau, M, C, G) at one state, as JSON."),
                &ulel::app::runModelCommand},
     Subcommand{"simulate",
@@ -44,7 +47,7 @@ constexpr std::array kSubcommands{
     Subcommand{"report", QT_TRANSLATE_NOOP("ulel", "Print a patient's progress report."), &ulel::app::runReportCommand},
     Subcommand{"drives", QT_TRANSLATE_NOOP("ulel", "Simulate three CANopen EPOS4 drives on a CAN interface."),
                &ulel::app::runDrivesCommand},
-    Subcommand{"hardware", QT_TRANSLATE_NOOP("ulel", "Check the CANopen drives on a CAN interface."),
+    Subcommand{"hardware", QT_TRANSLATE_NOOP("ulel", "Check the CANopen drives on a CAN interface, or reference them."),
                &ulel::app::runHardwareCommand},
     Subcommand{"demo",
                QT_TRANSLATE_NOOP("ulel", "Demo patient and protocol, one real-time simulated session, and the report."),
@@ -53,6 +56,9 @@ constexpr std::array kSubcommands{
                &ulel::app::runTherapistCommand},
     Subcommand{"audit", QT_TRANSLATE_NOOP("ulel", "The audit trail: list, export (CSV), verify (admins)."),
                &ulel::app::runAuditCommand},
+    Subcommand{"clinic",
+               QT_TRANSLATE_NOOP("ulel", "The clinic's name and contact line on the reports: show, set (admins)."),
+               &ulel::app::runClinicCommand},
 };
 
 QString usage() {
@@ -74,16 +80,36 @@ QString usage() {
 int main(int argc, char** argv) {
   // Commands that draw plots need a QApplication (Qt Charts); it renders offscreen, so
   // no display is required. Everything else runs on a QCoreApplication.
+  // `ulel gui` opens windows on the display (or wherever QT_QPA_PLATFORM says).
+  const bool opens_windows = argc > 1 && QLatin1String(argv[1]) == QLatin1String("gui");
   bool draws_plots = false;
-  for (int i = 1; i < argc; ++i) draws_plots = draws_plots || QLatin1String(argv[i]) == QLatin1String("--plots");
-  if (draws_plots && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  std::unique_ptr<QCoreApplication> app =
-      draws_plots ? std::make_unique<QApplication>(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
+  for (int i = 1; i < argc; ++i)
+    draws_plots = draws_plots || QLatin1String(argv[i]) == QLatin1String("--plots") ||
+                  QLatin1String(argv[i]) == QLatin1String("--pdf");
+  // `ulel gui --tour DIR` shoots the screens offscreen, display or not (and `ulel gui --help` needs none).
+  bool tour = false;
+  for (int i = 2; opens_windows && i < argc; ++i) {
+    const QLatin1String a(argv[i]);
+    tour = tour || a == QLatin1String("--tour") || a.startsWith(QLatin1String("--tour=")) ||
+           a == QLatin1String("--help") || a == QLatin1String("-h");
+  }
+  if (((draws_plots && !opens_windows) || tour) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+  // Without a display (and no QT_QPA_PLATFORM) a QApplication would abort: `ulel gui` then gets a
+  // QCoreApplication and says so (or, with --demo-clinic, runs the headless demo).
+  const bool has_display = !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") ||
+                           !qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
+  std::unique_ptr<QCoreApplication> app = draws_plots || (opens_windows && has_display)
+                                              ? std::make_unique<QApplication>(argc, argv)
+                                              : std::make_unique<QCoreApplication>(argc, argv);
   QCoreApplication::setApplicationName(QStringLiteral("ulel"));
   QCoreApplication::setApplicationVersion(QStringLiteral("0.1.0"));
-  // User-facing text follows the locale (LANG/LC_ALL); translations are embedded at :/i18n.
+  // User-facing text follows the locale (LANG/LC_ALL); translations are embedded at :/i18n. A locale
+  // without a translation of its own (C, German, ...) gets the English one: the source texts with
+  // their plural forms ("1 session", "2 sessions").
   QTranslator translator;
-  if (translator.load(QLocale(), QStringLiteral("ulel"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+  if (translator.load(QLocale(), QStringLiteral("ulel"), QStringLiteral("_"), QStringLiteral(":/i18n")) ||
+      translator.load(QStringLiteral(":/i18n/ulel_en")))
     QCoreApplication::installTranslator(&translator);
   QStringList args = QCoreApplication::arguments();
   args.removeFirst();
@@ -98,20 +124,27 @@ int main(int argc, char** argv) {
     try {
       return c.run(args);
     } catch (const ulel::app::AccessError& e) {  // wrong credentials, missing login, refused role
-      ulel::app::printErr(QStringLiteral("ulel %1: %2\n").arg(name, QString::fromUtf8(e.what())));
+      ulel::app::printErr(QStringLiteral("ulel %1: %2\n").arg(name, e.text()));
       return 2;
     } catch (const ulel::app::HelpRequested& e) {
       ulel::app::printOut(QString::fromUtf8(e.what()));
       return 0;
-    } catch (const ulel::app::UsageError& e) {
-      const QString text = e.cause() != nullptr ? ulel::app::errorText(*e.cause()) : QString::fromUtf8(e.what());
-      ulel::app::printErr(QStringLiteral("ulel %1: %2\n").arg(name, text));
+    } catch (const ulel::app::UsageError& e) {  // translated here, where it is printed
+      ulel::app::printErr(QStringLiteral("ulel %1: %2\n").arg(name, e.text()));
       return 2;
     } catch (const ulel::CodedError& e) {  // a lower layer's error no command turned into a UsageError
-      ulel::app::printErr(QStringLiteral("ulel %1: error: %2\n").arg(name, ulel::app::errorText(e)));
+      ulel::app::printErr(
+          QCoreApplication::translate("ulel::cli", "ulel %1: error: %2").arg(name, ulel::app::errorText(e)) +
+          QStringLiteral("\n"));
       return 1;
-    } catch (const std::exception& e) {
-      ulel::app::printErr(QStringLiteral("ulel %1: error: %2\n").arg(name, QString::fromUtf8(e.what())));
+    } catch (const ulel::app::SessionBackendError& e) {  // the robot did not start up: in the user's language
+      ulel::app::printErr(QCoreApplication::translate("ulel::cli", "ulel %1: error: %2").arg(name, e.text()) +
+                          QStringLiteral("\n"));
+      return 1;
+    } catch (const std::exception& e) {  // an unexpected failure: its English text, for the service log
+      ulel::app::printErr(
+          QCoreApplication::translate("ulel::cli", "ulel %1: error: %2").arg(name, QString::fromUtf8(e.what())) +
+          QStringLiteral("\n"));
       return 1;
     }
   }

@@ -28,6 +28,8 @@ const char* toString(Permission p) noexcept {
       return "manage device configurations";
     case Permission::ViewAudit:
       return "view the audit trail";
+    case Permission::ManageClinic:
+      return "manage the clinic's identity";
   }
   return "unknown";
 }
@@ -44,6 +46,7 @@ bool roleAllows(Role role, Permission p) noexcept {
     case Permission::ManageAccounts:
     case Permission::ManageDeviceConfig:
     case Permission::ViewAudit:
+    case Permission::ManageClinic:
       return role == Role::Admin;
   }
   return false;
@@ -63,22 +66,27 @@ Actor AccessControl::login(const std::string& username, const std::string& passw
   return Actor::of(std::move(*o.account));
 }
 
-void AccessControl::deny(const Actor& actor, const std::string& what, const std::string& why) {
-  database::AuditLog(db_).record(actor.therapistId(), database::audit_action::kAccessDenied, what, why);
-  throw AccessDenied("permission denied: " + why);
+void AccessControl::deny(const Actor& actor, const std::string& what, const UiText& why) {
+  database::AuditLog(db_).record(actor.therapistId(), database::audit_action::kAccessDenied, what,
+                                 why.english().toStdString());
+  throw AccessDenied(QT_TRANSLATE_NOOP("AccessControl", "permission denied: %1"), {why});
 }
 
 void AccessControl::require(const Actor& actor, Permission p) {
   if (actor.isSetupMode()) {
     if (!loginRequired()) return;
     deny(actor, std::string("permission:") + toString(p),
-         "this database has accounts: log in to " + std::string(toString(p)));
+         UiText("AccessControl", QT_TRANSLATE_NOOP("AccessControl", "this database has accounts: log in to %1"),
+                {QString::fromLatin1(toString(p))}));
   }
   const database::Therapist current = accounts_.get(actor.account()->id);  // disabled since the login?
-  if (!current.active) deny(actor, std::string("permission:") + toString(p), "the account is disabled");
+  if (!current.active)
+    deny(actor, std::string("permission:") + toString(p),
+         UiText("AccessControl", QT_TRANSLATE_NOOP("AccessControl", "the account is disabled")));
   if (!roleAllows(current.role, p)) {
     deny(actor, std::string("permission:") + toString(p),
-         "the role " + std::string(database::toText(current.role)) + " may not " + toString(p));
+         UiText("AccessControl", QT_TRANSLATE_NOOP("AccessControl", "the role %1 may not %2"),
+                {QString::fromLatin1(database::toText(current.role)), QString::fromLatin1(toString(p))}));
   }
 }
 
@@ -86,11 +94,17 @@ void AccessControl::requireMayAddAccount(const Actor& by, const std::string& use
   if (!loginRequired()) {
     if (role != Role::Admin) {
       deny(by, "therapist:" + username,
-           "the first account must be an admin (ulel therapist add --username NAME --role admin)");
+           UiText("AccessControl",
+                  QT_TRANSLATE_NOOP(
+                      "AccessControl",
+                      "the first account must be an admin (ulel therapist add --username NAME --role admin)")));
     }
     return;
   }
-  if (by.isSetupMode()) deny(by, "therapist:" + username, "accounts exist: only an admin may create accounts");
+  if (by.isSetupMode())
+    deny(by, "therapist:" + username,
+         UiText("AccessControl",
+                QT_TRANSLATE_NOOP("AccessControl", "accounts exist: only an admin may create accounts")));
   require(by, Permission::ManageAccounts);
 }
 
@@ -108,7 +122,8 @@ void AccessControl::setAccountActive(const Actor& by, const std::string& usernam
   require(by, Permission::ManageAccounts);
   const database::Therapist t = accounts_.getByUsername(username);
   if (!active && by.account() && by.account()->id == t.id) {
-    deny(by, "therapist:" + username, "an admin cannot disable their own account");
+    deny(by, "therapist:" + username,
+         UiText("AccessControl", QT_TRANSLATE_NOOP("AccessControl", "an admin cannot disable their own account")));
   }
   accounts_.setActive(t.id, active, by.therapistId());
 }
@@ -133,11 +148,15 @@ void AccessControl::setPolicy(const Actor& by, const database::AccountPolicy& po
 
 Actor AccessControl::systemActor(const std::string& username, const std::string& display_name) {
   if (loginRequired()) {
-    deny(Actor::setupMode(), "therapist:" + username, "accounts exist: log in to act as '" + username + "'");
+    deny(Actor::setupMode(), "therapist:" + username,
+         UiText("AccessControl", QT_TRANSLATE_NOOP("AccessControl", "accounts exist: log in to act as '%1'"),
+                {QString::fromStdString(username)}));
   }
   auto existing = accounts_.findByUsername(username);
   if (existing && existing->can_login) {
-    deny(Actor::setupMode(), "therapist:" + username, "'" + username + "' is a login account");
+    deny(Actor::setupMode(), "therapist:" + username,
+         UiText("AccessControl", QT_TRANSLATE_NOOP("AccessControl", "'%1' is a login account"),
+                {QString::fromStdString(username)}));
   }
   if (!existing) {
     accounts_.createSystemAccount(username, display_name, Role::Therapist);

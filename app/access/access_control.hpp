@@ -4,7 +4,8 @@
 //
 // Roles (roleAllows):
 //   therapist  manages patients and protocols, runs sessions, reads reports;
-//   admin      all of that, plus accounts, device configurations and the audit trail.
+//   admin      all of that, plus accounts, device configurations, the audit trail and the
+//              clinic's identity (the reports' header).
 // Setup mode: while the database has no account that can log in, there is nobody to
 // authenticate, and every command is open (as before accounts existed). The only
 // account that can be created then is an admin: the first admin. From then on every
@@ -12,12 +13,15 @@
 // The credential rules themselves (password policy, Argon2id, lockout, disabled
 // accounts, dummy hash) are in database::TherapistRepository; this class adds the
 // role rules on top. Every refusal writes an 'access.denied' audit row.
+#include <QCoreApplication>
 #include <cstdint>
+#include <initializer_list>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "text/ui_text.hpp"
 #include "ulel/database/therapists.hpp"
 
 namespace ulel::database {
@@ -36,6 +40,7 @@ enum class Permission : std::uint8_t {
   ManageAccounts,      ///< create, disable, enable accounts, reset others' passwords, lockout policy
   ManageDeviceConfig,  ///< run with a device configuration other than the default
   ViewAudit,           ///< list, export and verify the audit trail
+  ManageClinic,        ///< set the clinic's name and contact line (the reports' header)
 };
 [[nodiscard]] const char* toString(Permission p) noexcept;
 /// The role table above.
@@ -59,10 +64,19 @@ class Actor {
   std::optional<database::Therapist> account_;
 };
 
-/// Refused by access control; front ends show what() (the CLI exits with 2).
+/// Refused by access control; front ends show text(), in the user's language (the CLI exits with 2).
+/// what() is the English.
 class AccessError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit AccessError(const UiText& message)
+      : std::runtime_error(message.english().toStdString()), message_(message) {}
+  /// A message of access control: `source` marked QT_TRANSLATE_NOOP("AccessControl", …).
+  explicit AccessError(const char* source, std::initializer_list<UiText> args = {})
+      : AccessError(UiText("AccessControl", source, args)) {}
+  [[nodiscard]] QString text() const { return message_.translated(); }
+
+ private:
+  UiText message_;
 };
 /// Wrong credentials of any kind. Always the same message (kLoginFailedMessage): it does not
 /// say whether the user exists, is disabled or locked.
@@ -70,8 +84,8 @@ class AuthenticationFailed : public AccessError {
  public:
   AuthenticationFailed();
 };
-inline constexpr const char* kLoginFailedMessage =
-    "login failed: wrong user name or password, or the account is disabled or locked";
+inline constexpr const char* kLoginFailedMessage = QT_TRANSLATE_NOOP(
+    "AccessControl", "login failed: wrong user name or password, or the account is disabled or locked");
 /// The actor's role does not allow the action (or a first-run rule refused it).
 class AccessDenied : public AccessError {
  public:
@@ -116,7 +130,8 @@ class AccessControl {
   [[nodiscard]] Actor systemActor(const std::string& username, const std::string& display_name);
 
  private:
-  [[noreturn]] void deny(const Actor& actor, const std::string& what, const std::string& why);
+  /// Audits the refusal (its English) and throws AccessDenied("permission denied: <why>").
+  [[noreturn]] void deny(const Actor& actor, const std::string& what, const UiText& why);
 
   database::Database& db_;
   database::TherapistRepository accounts_;

@@ -4,6 +4,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLocale>
 #include <QSaveFile>
 
 #include "access/access_control.hpp"
@@ -11,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
+#include "text/enum_text.hpp"
 #include "ulel/database/audit.hpp"
 #include "ulel/database/error.hpp"
 
@@ -56,10 +58,11 @@ std::vector<database::AuditEntry> entries(database::Database& db, const database
 
 int list(const QStringList& args) {
   QCommandLineParser p;
-  addClinicalCommandOptions(p, "List the audit trail, oldest first (admins only).");
-  p.addOption({"since", "Only entries at or after this UTC date or time (YYYY-MM-DD[THH:MM...]).", "DATE"});
-  p.addOption({"actor", "Only entries by this account.", "NAME"});
-  p.addOption({"json", "Print JSON: a list of objects with \"id\", \"at\", \"actor\", \"action\", \"subject\", ..."});
+  addClinicalCommandOptions(p, Cli::tr("List the audit trail, oldest first (admins only)."));
+  p.addOption({"since", Cli::tr("Only entries at or after this UTC date or time (YYYY-MM-DD[THH:MM...])."), "DATE"});
+  p.addOption({"actor", Cli::tr("Only entries by this account."), "NAME"});
+  p.addOption(
+      {"json", Cli::tr("Print JSON: a list of objects with \"id\", \"at\", \"actor\", \"action\", \"subject\", ...")});
   parseArguments(p, QStringList{"ulel audit list"} + args);
   auto db = openDatabase(p, DatabaseAccess::Read);
   (void)authorize(p, *db, Permission::ViewAudit);
@@ -70,7 +73,7 @@ int list(const QStringList& args) {
     printOut(QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Indented)));
     return 0;
   }
-  if (rows.empty()) printOut(QStringLiteral("no audit entries\n"));
+  if (rows.empty()) printOut(Cli::tr("no audit entries\n"));
   for (const auto& e : rows)
     printOut(QStringLiteral("%1  %2  %3  %4  %5%6\n")
                  .arg(e.id, 6)
@@ -85,14 +88,13 @@ int list(const QStringList& args) {
 int exportCsv(const QStringList& args) {
   QCommandLineParser p;
   addClinicalCommandOptions(
-      p,
-      "Export the audit trail as CSV (admins only): id, at, actor, therapist_id, action, subject, details,\n"
-      "prev_hash, hash. Prints the chain's head hash: keep it to check the trail later.");
-  p.addOption({"out", "The CSV file to write.", "FILE"});
-  p.addOption({"since", "Only entries at or after this UTC date or time.", "DATE"});
-  p.addOption({"actor", "Only entries by this account.", "NAME"});
+      p, Cli::tr("Export the audit trail as CSV (admins only): id, at, actor, therapist_id, action, subject, details,\n"
+                 "prev_hash, hash. Prints the chain's head hash: keep it to check the trail later."));
+  p.addOption({"out", Cli::tr("The CSV file to write."), "FILE"});
+  p.addOption({"since", Cli::tr("Only entries at or after this UTC date or time."), "DATE"});
+  p.addOption({"actor", Cli::tr("Only entries by this account."), "NAME"});
   parseArguments(p, QStringList{"ulel audit export"} + args);
-  if (!p.isSet("out")) throw UsageError("--out FILE is required");
+  if (!p.isSet("out")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--out FILE is required"));
   auto db = openDatabase(p, DatabaseAccess::Read);
   const Actor by = authorize(p, *db, Permission::ViewAudit);
   const auto rows = entries(*db, filterOf(p));
@@ -111,39 +113,36 @@ int exportCsv(const QStringList& args) {
            QStringLiteral("\r\n");
   QSaveFile out(p.value("out"));
   if (!out.open(QIODevice::WriteOnly) || out.write(csv.toUtf8()) < 0 || !out.commit())
-    throw UsageError("cannot write '" + p.value("out").toStdString() + "': " + out.errorString().toStdString());
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "cannot write '%1': %2"), {p.value("out"), out.errorString()});
   // A read-only file is opened only while it has no accounts (setup mode: nobody to attribute it to).
   if (!db->readOnly())
     database::AuditLog(*db).record(by.therapistId(), database::audit_action::kAuditExport, "audit",
                                    std::to_string(rows.size()) + " entries to " + p.value("out").toStdString());
   const auto v = database::AuditLog(*db).verify();
-  printOut(QStringLiteral("exported %1 entries to %2; chain head %3 (%4 entries)\n")
-               .arg(rows.size())
-               .arg(p.value("out"), QString::fromStdString(v.head_hash))
-               .arg(v.entries));
+  printOut(Cli::tr("exported %n entries to %1; chain head %2 (%3 entries)\n", nullptr, static_cast<int>(rows.size()))
+               .arg(p.value("out"), QString::fromStdString(v.head_hash), QLocale().toString(v.entries)));
   return 0;
 }
 
 int verify(const QStringList& args) {
   QCommandLineParser p;
   addClinicalCommandOptions(
-      p,
-      "Recompute the audit trail's hash chain (admins only). Exit 0 if intact; 3 if rows were edited,\n"
-      "inserted or deleted, each listed.");
+      p, Cli::tr("Recompute the audit trail's hash chain (admins only). Exit 0 if intact; 3 if rows were edited,\n"
+                 "inserted or deleted, each listed."));
   parseArguments(p, QStringList{"ulel audit verify"} + args);
   auto db = openDatabase(p, DatabaseAccess::Read);
   (void)authorize(p, *db, Permission::ViewAudit);
   const auto v = database::AuditLog(*db).verify();
   if (v.intact()) {
-    printOut(QStringLiteral("audit trail intact: %1 entries, chain head %2\n")
-                 .arg(v.entries)
+    printOut(Cli::tr("audit trail intact: %n entries, chain head %1\n", nullptr, static_cast<int>(v.entries))
                  .arg(QString::fromStdString(v.head_hash)));
     return 0;
   }
-  printOut(QStringLiteral("audit trail TAMPERED: %1 problem(s) in %2 entries\n").arg(v.problems.size()).arg(v.entries));
+  printOut(Cli::tr("audit trail TAMPERED: %n problem(s) in %1 entries\n", nullptr, static_cast<int>(v.problems.size()))
+               .arg(QLocale().toString(v.entries)));
   for (const auto& problem : v.problems)
-    printOut(QStringLiteral("  %1 at row %2: %3\n")
-                 .arg(QString::fromLatin1(database::toText(problem.kind)))
+    printOut(Cli::tr("  %1 at row %2: %3\n")
+                 .arg(auditProblemText(problem.kind))
                  .arg(problem.row_id)
                  .arg(QString::fromStdString(problem.description)));
   return 3;
@@ -152,7 +151,7 @@ int verify(const QStringList& args) {
 }  // namespace
 
 int runAuditCommand(const QStringList& args) {
-  return dispatchVerb(args, QStringLiteral("usage: ulel audit list|export|verify [options]"), "audit",
+  return dispatchVerb(args, QT_TRANSLATE_NOOP("ulel::cli", "usage: ulel audit list|export|verify [options]"), "audit",
                       {{"list", list}, {"export", exportCsv}, {"verify", verify}});
 }
 

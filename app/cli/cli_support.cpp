@@ -6,9 +6,27 @@
 #include <cstdio>
 #include <string>
 
+#include "text/error_text.hpp"
+
 namespace ulel::app {
 
 namespace {
+// QCommandLineParser's own texts (its help's headings, --help's description, its parse errors), translated
+// by ulel's .qm under Qt's context: Qt's translations (qtbase_*.qm) need not be installed.
+[[maybe_unused]] constexpr const char* kQtParserTexts[] = {
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Usage: %1"),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "[options]"),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Options:"),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Arguments:"),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Displays help on commandline options."),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Displays help including Qt specific options."),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Displays version information."),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Unknown option '%1'."),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Unknown options: %1."),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Missing value after '%1'."),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Unexpected value after '%1'."),
+};
+
 /// QCommandLineParser's help begins "Usage: <executable path> [options]": name the command the
 /// user typed instead (argv.first(), e.g. "ulel session run").
 QString helpTextFor(const QCommandLineParser& parser, const QStringList& argv) {
@@ -23,49 +41,60 @@ QString helpTextFor(const QCommandLineParser& parser, const QStringList& argv) {
 }
 }  // namespace
 
+UsageError::UsageError(const UiText& message)
+    : std::runtime_error(message.english().toStdString()), message_(message) {}
+
+UsageError::UsageError(const CodedError& cause)
+    : std::runtime_error(cause.what()), cause_(std::make_shared<const CodedError>(cause)) {}
+
+QString UsageError::text() const {
+  if (cause_) return errorText(*cause_);
+  return message_.translated();
+}
+
 void parseArguments(QCommandLineParser& parser, const QStringList& argv) {
-  if (!parser.parse(argv))
-    throw UsageError(QStringLiteral("%1 (see '%2 --help')")
-                         .arg(parser.errorText(), argv.isEmpty() ? QStringLiteral("ulel") : argv.first())
-                         .toStdString());
+  if (!parser.parse(argv))  // errorText() is Qt's, already in the user's language
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "%1 (see '%2 --help')"),
+                     {parser.errorText(), argv.isEmpty() ? QStringLiteral("ulel") : argv.first()});
   if (parser.optionNames().contains(QStringLiteral("help")) || parser.optionNames().contains(QStringLiteral("h")))
     throw HelpRequested(helpTextFor(parser, argv).toStdString());
 }
 
-int dispatchVerb(const QStringList& args, const QString& usage, const char* what, std::initializer_list<Verb> verbs) {
-  if (args.isEmpty()) throw UsageError(usage.toStdString());
+int dispatchVerb(const QStringList& args, const char* usage, const char* what, std::initializer_list<Verb> verbs) {
+  if (args.isEmpty()) throw UsageError(usage);
   const QString verb = args.first();
   const QStringList rest = args.mid(1);
   for (const Verb& v : verbs)
     if (verb == QLatin1String(v.name)) return v.run(rest);
   if (verb == QLatin1String("--help") || verb == QLatin1String("-h")) {
-    printOut(usage + QStringLiteral("\n"));
+    printOut(Cli::tr(usage) + QStringLiteral("\n"));
     return 0;
   }
-  throw UsageError(std::string("unknown ") + what + " command '" + verb.toStdString() + "'; " + usage.toStdString());
+  throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "unknown %1 command '%2'; %3"),
+                   {QString::fromLatin1(what), verb, UiText(kCliContext, usage)});
 }
 
 double parseDouble(const QString& text, const QString& option) {
   bool ok = false;
   const double v = text.trimmed().toDouble(&ok);
   if (!ok || !std::isfinite(v))
-    throw UsageError(QStringLiteral("--%1 expects a number, got '%2'").arg(option, text).toStdString());
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--%1 expects a number, got '%2'"), {option, text});
   return v;
 }
 
 long long parseInteger(const QString& text, const QString& option) {
   bool ok = false;
   const long long v = text.trimmed().toLongLong(&ok);
-  if (!ok) throw UsageError(QStringLiteral("--%1 expects an integer, got '%2'").arg(option, text).toStdString());
+  if (!ok) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--%1 expects an integer, got '%2'"), {option, text});
   return v;
 }
 
 Vec3 parseVec3(const QString& text, const QString& option) {
   const QStringList parts = text.split(QLatin1Char(','));
   if (parts.size() != kJoints)
-    throw UsageError(QStringLiteral("--%1 expects three comma-separated numbers (shoulder,elbow,wrist), got '%2'")
-                         .arg(option, text)
-                         .toStdString());
+    throw UsageError(
+        QT_TRANSLATE_NOOP("ulel::cli", "--%1 expects three comma-separated numbers (shoulder,elbow,wrist), got '%2'"),
+        {option, text});
   Vec3 v;
   for (int i = 0; i < kJoints; ++i) v[i] = parseDouble(parts[i], option);
   return v;

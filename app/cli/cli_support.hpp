@@ -2,6 +2,7 @@
 // Small helpers shared by the `ulel` subcommands: argument parsing of vectors,
 // JSON conversion of Eigen types, verb dispatch, and the error type every command reports.
 #include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QString>
@@ -11,27 +12,41 @@
 #include <memory>
 #include <stdexcept>
 
+#include "text/ui_text.hpp"
 #include "ulel/error.hpp"
 #include "ulel/types.hpp"
 
 namespace ulel::app {
 
-/// A user error: printed as "ulel <command>: <message>" with exit code 2. Made from a coded
-/// error of a lower layer (ulel/error.hpp), it keeps that error and is printed in the user's
-/// language (text/error_text.hpp).
+/// The translation context of the command line's own texts (help, messages, errors).
+inline constexpr const char* kCliContext = "ulel::cli";
+
+/// The command line's texts in the user's language: Cli::tr("…") (context "ulel::cli").
+struct Cli {
+  Q_DECLARE_TR_FUNCTIONS(ulel::cli)
+};
+
+/// A user error: printed as "ulel <command>: <message>" with exit code 2, in the user's language
+/// (main translates it where it prints it; what() is the English). Made from a coded error of a
+/// lower layer (ulel/error.hpp), it keeps that error and prints it through text/error_text.hpp.
 class UsageError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
-  explicit UsageError(const CodedError& cause)
-      : std::runtime_error(cause.what()), cause_(std::make_shared<const CodedError>(cause)) {}
+  explicit UsageError(const UiText& message);
+  /// A message of the command line: `source` marked QT_TRANSLATE_NOOP("ulel::cli", …); `args` fill %1, %2, ….
+  explicit UsageError(const char* source, std::initializer_list<UiText> args = {})
+      : UsageError(UiText(kCliContext, source, args)) {}
+  explicit UsageError(const CodedError& cause);
   /// The coded error this one reports, or nullptr.
   [[nodiscard]] const CodedError* cause() const noexcept { return cause_.get(); }
+  /// The message in the user's language.
+  [[nodiscard]] QString text() const;
 
  private:
+  UiText message_;
   std::shared_ptr<const CodedError> cause_;
 };
 
-/// "--help" was given: main prints the text to stdout and exits with 0.
+/// "--help" was given: main prints the text (already in the user's language) to stdout and exits with 0.
 class HelpRequested : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -50,8 +65,8 @@ struct Verb {
 
 /// Runs the verb named by args[0] on args[1..] and returns its exit code. "--help" / "-h" prints
 /// `usage` to stdout and returns 0; no verb, or an unknown one, throws UsageError
-/// ("unknown <what> command '<verb>'; <usage>").
-int dispatchVerb(const QStringList& args, const QString& usage, const char* what, std::initializer_list<Verb> verbs);
+/// ("unknown <what> command '<verb>'; <usage>"). `usage` is marked QT_TRANSLATE_NOOP("ulel::cli", …).
+int dispatchVerb(const QStringList& args, const char* usage, const char* what, std::initializer_list<Verb> verbs);
 
 /// "a,b,c" -> Vec3; throws UsageError naming the option on anything else.
 [[nodiscard]] Vec3 parseVec3(const QString& text, const QString& option);

@@ -17,7 +17,11 @@ int runDemoCommand(const QStringList& args);
 int runIdentifyCommand(const QStringList& args);
 int runTherapistCommand(const QStringList& args);
 int runAuditCommand(const QStringList& args);
+int runClinicCommand(const QStringList& args);
 int runDrivesCommand(const QStringList& args);
 int runHardwareCommand(const QStringList& args);
+/// `ulel hardware reference` (args after "reference"): hardware_reference_command.cpp.
+int runHardwareReference(const QStringList& args);
+int runGuiCommand(const QStringList& args);
 
 }  // namespace ulel::app

@@ -28,7 +28,9 @@ constexpr double kDriveCurrentLoopTimeConstant_s = 0.0005;
 std::unique_ptr<control::Controller> makeController(const std::string& name, const model::NominalModel& nominal) {
   using control::ControllerKind;
   const auto kind = control::parseController(name);
-  if (!kind) throw UsageError("unknown controller '" + name + "' (valid: " + control::controllerNameList() + ")");
+  if (!kind)
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "unknown controller '%1' (valid: %2)"),
+                     {QString::fromStdString(name), QString::fromStdString(control::controllerNameList())});
   switch (*kind) {
     case ControllerKind::Pd:
       return std::make_unique<control::PdGravityController>(nominal);
@@ -43,7 +45,8 @@ std::unique_ptr<control::Controller> makeController(const std::string& name, con
       return std::make_unique<control::AdaptiveController>(
           control::thesisE1AdaptiveConfig(nominal, *kind == ControllerKind::Adaptive ? 20.0 : 0.0));
   }
-  throw UsageError("unknown controller '" + name + "'");
+  throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "unknown controller '%1' (valid: %2)"),
+                   {QString::fromStdString(name), QString::fromStdString(control::controllerNameList())});
 }
 
 std::unique_ptr<observe::InteractionObserver> makeObserver(const std::string& name, const model::DeviceConfig& device,
@@ -51,7 +54,9 @@ std::unique_ptr<observe::InteractionObserver> makeObserver(const std::string& na
                                                            const Vec3& position_noise_std_rad) {
   using observe::ObserverKind;
   const auto kind = observe::parseObserver(name);
-  if (!kind) throw UsageError("unknown observer '" + name + "' (valid: " + observe::observerNameList() + ")");
+  if (!kind)
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "unknown observer '%1' (valid: %2)"),
+                     {QString::fromStdString(name), QString::fromStdString(observe::observerNameList())});
   if (*kind == ObserverKind::None) return nullptr;
   model::DeviceConfig with_ia = device;
   with_ia.nominal_model_includes_reflected_inertia = true;

@@ -15,7 +15,7 @@
 namespace ulel::app {
 namespace {
 
-const char* kCreatingCommands = "patient add, protocol add or import, session run, demo";
+constexpr const char* kCreatingCommands = "patient add, protocol add or import, session run, demo";
 
 /// Writable by this process and not marked read-only: root may write a 0444 file, but a
 /// file its owner made read-only is treated as read-only all the same.
@@ -28,27 +28,32 @@ bool writableFile(const QString& path) {
 
 /// A message for the user: what is wrong with the file, no SQL.
 UsageError describe(const QString& path, const database::DatabaseError& e) {
-  const std::string p = path.toStdString();
+  const QString& p = path;
   if (dynamic_cast<const database::SchemaVersionError*>(&e) != nullptr ||
       dynamic_cast<const database::ForeignDatabaseError*>(&e) != nullptr)
     return UsageError(e);
   switch (database::failureOf(e)) {
     case database::Failure::NotADatabase:
-      return UsageError("'" + p + "' is not a ULEL database (it is not a database file at all); it was not modified");
+      return UsageError(
+          QT_TRANSLATE_NOOP("ulel::cli",
+                            "'%1' is not a ULEL database (it is not a database file at all); it was not modified"),
+          {p});
     case database::Failure::Damaged:
-      return UsageError("database '" + p + "' is damaged; restore it from a backup");
+      return UsageError(QT_TRANSLATE_NOOP("ulel::cli", "database '%1' is damaged; restore it from a backup"), {p});
     case database::Failure::ReadOnly:
-      return UsageError("database '" + p + "' is read-only; this command writes to it");
+      return UsageError(QT_TRANSLATE_NOOP("ulel::cli", "database '%1' is read-only; this command writes to it"), {p});
     case database::Failure::CannotOpen:
-      return UsageError("cannot open database '" + p + "' (check the path and its permissions)");
+      return UsageError(
+          QT_TRANSLATE_NOOP("ulel::cli", "cannot open database '%1' (check the path and its permissions)"), {p});
     case database::Failure::Locked:
-      return UsageError("database '" + p + "' is locked by another process; try again");
+      return UsageError(QT_TRANSLATE_NOOP("ulel::cli", "database '%1' is locked by another process; try again"), {p});
     case database::Failure::DiskFull:
-      return UsageError("database '" + p + "': the disk is full");
+      return UsageError(QT_TRANSLATE_NOOP("ulel::cli", "database '%1': the disk is full"), {p});
     case database::Failure::IoError:
-      return UsageError("database '" + p + "': input/output error");
+      return UsageError(QT_TRANSLATE_NOOP("ulel::cli", "database '%1': input/output error"), {p});
     default:
-      return UsageError("database '" + p + "' cannot be used: " + database::resultCodeText(e.sqliteCode()));
+      return UsageError(QT_TRANSLATE_NOOP("ulel::cli", "database '%1' cannot be used: %2"),
+                        {p, QString::fromStdString(database::resultCodeText(e.sqliteCode()))});
   }
 }
 
@@ -71,14 +76,14 @@ std::unique_ptr<database::Database> openForWriting(const QString& path, bool cre
   o.create_if_missing = create;
   auto db = std::make_unique<database::Database>(path.toStdString(), o);
   for (const auto id : db->interruptedOnOpen())
-    printErr(QStringLiteral("ulel: session %1 was cut short and is now marked interrupted\n").arg(id));
+    printErr(Cli::tr("ulel: session %1 was cut short and is now marked interrupted\n").arg(id));
   return db;
 }
 
 }  // namespace
 
 void addDatabaseOption(QCommandLineParser& parser) {
-  parser.addOption({"db", QStringLiteral("Database file (default: %1).").arg(defaultDatabasePath()), "FILE"});
+  parser.addOption({"db", Cli::tr("Database file (default: %1).").arg(defaultDatabasePath()), "FILE"});
 }
 
 QString defaultDatabasePath() {
@@ -89,13 +94,16 @@ std::unique_ptr<database::Database> openDatabase(const QCommandLineParser& parse
   const QString path = parser.isSet("db") ? parser.value("db") : defaultDatabasePath();
   const std::string p = path.toStdString();
   const QFileInfo info(path);
+  const UiText shown(path);
   if (info.exists() && !info.isFile())
-    throw UsageError("'" + p + "' is not a database file (it is not a regular file)");
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "'%1' is not a database file (it is not a regular file)"), {shown});
   try {
     if (access == DatabaseAccess::Read) {
       if (!info.exists())
-        throw UsageError("there is no database at '" + p +
-                         "' (it is created by a command that adds data: " + kCreatingCommands + ")");
+        throw UsageError(
+            QT_TRANSLATE_NOOP("ulel::cli",
+                              "there is no database at '%1' (it is created by a command that adds data: %2)"),
+            {shown, QString::fromLatin1(kCreatingCommands)});
       database::DatabaseOptions o;
       o.read_only = true;
       o.create_if_missing = false;
@@ -108,22 +116,29 @@ std::unique_ptr<database::Database> openDatabase(const QCommandLineParser& parse
         return openForWriting(path, false);
       }
       if (stale)
-        throw UsageError("database '" + p + "' has schema version " + std::to_string(db->schemaVersion()) +
-                         ", older than version " + std::to_string(database::Database::kSchemaVersion) +
-                         " of this build, and is read-only: it cannot be upgraded");
+        throw UsageError(
+            QT_TRANSLATE_NOOP("ulel::cli",
+                              "database '%1' has schema version %2, older than version %3 of this build, "
+                              "and is read-only: it cannot be upgraded"),
+            {shown, QString::number(db->schemaVersion()), QString::number(database::Database::kSchemaVersion)});
       if (audited)
-        throw UsageError("database '" + p +
-                         "' is read-only, but it has accounts and every access to its clinical data is recorded "
-                         "in its audit trail; use a writable copy");
+        throw UsageError(QT_TRANSLATE_NOOP("ulel::cli",
+                                           "database '%1' is read-only, but it has accounts and every access to its "
+                                           "clinical data is recorded in its audit trail; use a writable copy"),
+                         {shown});
       return db;  // read-only, with a session row still 'running': shown as it is
     }
     if (info.exists() && !writableFile(path))
-      throw UsageError("database '" + p + "' is read-only; this command writes to it (nothing was changed)");
+      throw UsageError(
+          QT_TRANSLATE_NOOP("ulel::cli", "database '%1' is read-only; this command writes to it (nothing was changed)"),
+          {shown});
     if (!info.exists() && !QDir().mkpath(info.absolutePath()))
-      throw UsageError("cannot create the directory of the database '" + p + "'");
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "cannot create the directory of the database '%1'"), {shown});
     auto db = openForWriting(path, true);
     if (db->readOnly())
-      throw UsageError("database '" + p + "' is read-only; this command writes to it (nothing was changed)");
+      throw UsageError(
+          QT_TRANSLATE_NOOP("ulel::cli", "database '%1' is read-only; this command writes to it (nothing was changed)"),
+          {shown});
     return db;
   } catch (const database::DatabaseError& e) {
     throw describe(path, e);
@@ -133,11 +148,15 @@ std::unique_ptr<database::Database> openDatabase(const QCommandLineParser& parse
 void requireSoundDatabase(const database::Database& db) {
   try {
     if (const auto problem = db.quickCheck())
-      throw UsageError("database '" + db.path() + "' is damaged (integrity check: " + problem->substr(0, 200) +
-                       "); no session is started on it. Restore it from a backup");
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli",
+                                         "database '%1' is damaged (integrity check: %2); no session is started on it. "
+                                         "Restore it from a backup"),
+                       {QString::fromStdString(db.path()), QString::fromStdString(problem->substr(0, 200))});
   } catch (const database::DatabaseError& e) {
-    throw UsageError("database '" + db.path() + "' is damaged (" + database::resultCodeText(e.sqliteCode()) +
-                     "); no session is started on it. Restore it from a backup");
+    throw UsageError(
+        QT_TRANSLATE_NOOP("ulel::cli",
+                          "database '%1' is damaged (%2); no session is started on it. Restore it from a backup"),
+        {QString::fromStdString(db.path()), QString::fromStdString(database::resultCodeText(e.sqliteCode()))});
   }
 }
 

@@ -27,11 +27,11 @@ namespace ulel::app {
 int runDemoCommand(const QStringList& args) {
   QCommandLineParser p;
   p.setApplicationDescription(
-      "Demo: create the patient DEMO-1 and the protocol demo-elbow if missing, run one simulated session\n"
-      "(real-time paced unless --lockstep) and print the progress report.");
+      Cli::tr("Demo: create the patient DEMO-1 and the protocol demo-elbow if missing, run one simulated session\n"
+              "(real-time paced unless --lockstep) and print the progress report."));
   p.addHelpOption();
   addDatabaseOption(p);
-  p.addOption({"lockstep", "Run the session as fast as possible instead of in real time."});
+  p.addOption({"lockstep", Cli::tr("Run the session as fast as possible instead of in real time.")});
   addLoginOptions(p);
   parseArguments(p, QStringList{"ulel demo"} + args);
   QStringList db;
@@ -45,7 +45,8 @@ int runDemoCommand(const QStringList& args) {
       (void)authorize(p, *handle, Permission::RunSessions);  // the commands below check their own permission
     } else {
       if (p.isSet("user"))
-        throw UsageError("this database has no accounts yet: the demo runs as 'demo' without --user");
+        throw UsageError(QT_TRANSLATE_NOOP(
+            "ulel::cli", "this database has no accounts yet: the demo runs as 'demo' without --user"));
       setProcessActor(access.systemActor("demo", "Demo therapist (system account, no login)"));
     }
     try {

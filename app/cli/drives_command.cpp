@@ -36,11 +36,11 @@ QString driveStatus(const hardware::canopen_sim::SimulatedDrives& drives) {
   QString out;
   for (int i = 0; i < hardware::canopen_sim::kDrives; ++i) {
     const std::int16_t target = drives.targetTorquePermille(i);
-    out += QStringLiteral("node %1: %2, %3, brake %4, joint torque %5 N·m (motor or brake), set-point %6\n")
+    out += Cli::tr("node %1: %2, %3, brake %4, joint torque %5 N·m (motor or brake), set-point %6\n")
                .arg(drives.config().nodes[static_cast<std::size_t>(i)])
                .arg(hardware::canopen::toString(drives.nmtState(i)))
                .arg(hardware::canopen::toString(drives.cia402State(i)))
-               .arg(drives.brakeEngaged(i) ? "engaged" : "released")
+               .arg(drives.brakeEngaged(i) ? Cli::tr("engaged", "brake") : Cli::tr("released", "brake"))
                .arg(drives.appliedTorqueNm(i), 0, 'f', 3)
                .arg(target);
   }
@@ -57,24 +57,27 @@ void onCommandLine(const std::string& line, hardware::canopen_sim::SimulatedDriv
   try {
     const auto f = hardware::canopen_sim::parseFailure(line, drives.config().nodes);
     hardware::canopen_sim::inject(drives, f, drives.now());
-    printOut(QStringLiteral("injected %1 on node %2\n")
+    printOut(Cli::tr("injected %1 on node %2\n")
                  .arg(hardware::canopen_sim::toString(f.kind))
                  .arg(drives.config().nodes[static_cast<std::size_t>(f.drive)]));
   } catch (const std::invalid_argument& e) {
-    printErr(QStringLiteral("ulel drives: %1\n").arg(e.what()));
+    printErr(Cli::tr("ulel drives: %1\n").arg(e.what()));
   }
 }
 }  // namespace
 
 std::array<std::uint8_t, 3> parseNodes(const QString& text) {
   const QStringList parts = text.split(',');
-  if (parts.size() != 3) throw UsageError("--nodes: expected three node ids, e.g. 1,2,3");
+  if (parts.size() != 3)
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--nodes: expected three node ids, e.g. 1,2,3"));
   std::array<std::uint8_t, 3> nodes{};
   for (int i = 0; i < 3; ++i) {
     const long long n = parseInteger(parts[i].trimmed(), "--nodes");
-    if (n < 1 || n > 127) throw UsageError("--nodes: node id " + std::to_string(n) + " is outside 1..127");
+    if (n < 1 || n > 127)
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--nodes: node id %1 is outside 1..127"), {QString::number(n)});
     for (int j = 0; j < i; ++j) {
-      if (nodes[j] == n) throw UsageError("--nodes: node id " + std::to_string(n) + " appears twice");
+      if (nodes[j] == n)
+        throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--nodes: node id %1 appears twice"), {QString::number(n)});
     }
     nodes[i] = static_cast<std::uint8_t>(n);
   }
@@ -84,51 +87,62 @@ std::array<std::uint8_t, 3> parseNodes(const QString& text) {
 int runDrivesCommand(const QStringList& args) {
   QCommandLineParser p;
   p.setApplicationDescription(
-      "ulel drives simulate: answer as three maxon EPOS4 (cyclic synchronous torque) or EPOS2 (current mode)\n"
-      "drives (CiA 301/402)\n"
-      "on a CAN interface, with the simulated plant behind them. Each SYNC advances the plant by one\n"
-      "period. Runs until SIGINT/SIGTERM or --duration-s.");
+      Cli::tr("ulel drives simulate: answer as three maxon EPOS4 (cyclic synchronous torque) or EPOS2 (current mode)\n"
+              "drives (CiA 301/402)\n"
+              "on a CAN interface, with the simulated plant behind them. Each SYNC advances the plant by one\n"
+              "period. Runs until SIGINT/SIGTERM or --duration-s."));
   p.addHelpOption();
-  p.addPositionalArgument("simulate", "The action (simulate).");
-  p.addOption({"interface", "CAN interface (can0, vcan0).", "IF"});
-  p.addOption({"nodes", "Node ids of the shoulder, elbow and wrist drives.", "a,b,c", "1,2,3"});
-  p.addOption({"period-ms", "The master's SYNC period, ms (the plant's step).", "N", "1"});
-  p.addOption({"master-node", "Node id of the master's heartbeat.", "N", "127"});
+  p.addPositionalArgument("simulate", Cli::tr("The action (simulate)."));
+  p.addOption({"interface", Cli::tr("CAN interface (can0, vcan0)."), "IF"});
+  p.addOption({"nodes", Cli::tr("Node ids of the shoulder, elbow and wrist drives."), "a,b,c", "1,2,3"});
+  p.addOption({"period-ms", Cli::tr("The master's SYNC period, ms (the plant's step)."), "N", "1"});
+  p.addOption({"master-node", Cli::tr("Node id of the master's heartbeat."), "N", "127"});
+  p.addOption({"heartbeat-ms", Cli::tr("Heartbeat period 0x1017 after a reset, ms (0: off until the master sets it)."),
+               "N", "100"});
+  p.addOption({"duration-s", Cli::tr("Stop after this many seconds (0: until a signal)."), "S", "0"});
+  p.addOption({"device-config", Cli::tr("Device configuration file (JSON)."), "FILE"});
   p.addOption(
-      {"heartbeat-ms", "Heartbeat period 0x1017 after a reset, ms (0: off until the master sets it).", "N", "100"});
-  p.addOption({"duration-s", "Stop after this many seconds (0: until a signal).", "S", "0"});
-  p.addOption({"device-config", "Device configuration file (JSON).", "FILE"});
-  p.addOption({"profile",
-               "Drive profile: epos4 (cyclic synchronous torque, 0x6071) or epos2 (maxon current mode -3, 0x2030 "
-               "mA), for all three drives or per drive (e.g. epos2,epos2,epos4).",
-               "P", "epos4"});
-  p.addOption({"subject", "Simulated arm behind the drives: none, A, B or H,M (height m, mass kg).", "S", "none"});
-  p.addOption({"spasticity", "Spastic stretch-reflex gain of the simulated arm, N·m·s/rad.", "GAIN"});
-  p.addOption({"fail",
-               "Inject a failure AT_S seconds after the start: heartbeat-loss, emcy, fault, bus-off, tpdo-missing, "
-               "tpdo-late, tx-stall, sdo-abort or clear, on NODE (default: the first). Repeatable. The same "
-               "KIND[:NODE] on a stdin line injects it at once; `status` prints the drives.",
-               "AT_S:KIND[:NODE]"});
+      {"profile",
+       Cli::tr("Drive profile: epos4 (cyclic synchronous torque, 0x6071) or epos2 (maxon current mode -3, 0x2030 "
+               "mA), for all three drives or per drive (e.g. epos2,epos2,epos4)."),
+       "P", "epos4"});
+  p.addOption(
+      {"subject", Cli::tr("Simulated arm behind the drives: none, A, B or H,M (height m, mass kg)."), "S", "none"});
+  p.addOption({"spasticity", Cli::tr("Spastic stretch-reflex gain of the simulated arm, N·m·s/rad."), "GAIN"});
+  p.addOption(
+      {"fail",
+       Cli::tr(
+           "Inject a failure AT_S seconds after the start: heartbeat-loss, emcy, fault, bus-off, tpdo-missing, "
+           "tpdo-late, tx-stall, sdo-abort, homing-error or clear, on NODE (default: the first). Repeatable. The same "
+           "KIND[:NODE] on a stdin line injects it at once; `status` prints the drives."),
+       "AT_S:KIND[:NODE]"});
+  p.addOption({"sync-clock",
+               Cli::tr("Step on the SYNC clock: one period per SYNC while SYNCs arrive (heartbeats, transitions and "
+                       "--fail times then follow the master's cycles: for `ulel session run --backend can "
+                       "--sync-clock-drives`).")});
   parseArguments(p, QStringList{"ulel drives"} + args);
-  if (p.positionalArguments() != QStringList{"simulate"}) throw UsageError("expected: ulel drives simulate ...");
-  if (!p.isSet("interface")) throw UsageError("--interface is required");
+  if (p.positionalArguments() != QStringList{"simulate"})
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "expected: ulel drives simulate ..."));
+  if (!p.isSet("interface")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--interface is required"));
 
   hardware::canopen_sim::SimulatedDrivesConfig c;
   c.nodes = parseNodes(p.value("nodes"));
   {
     const QStringList names = p.value("profile").split(',');
-    if (names.size() != 1 && names.size() != 3) throw UsageError("--profile: expected epos4, epos2 or three of them");
+    if (names.size() != 1 && names.size() != 3)
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--profile: expected epos4, epos2 or three of them"));
     for (int i = 0; i < 3; ++i) {
       const auto profile =
           hardware::canopen::parseDriveProfile(names[names.size() == 1 ? 0 : i].trimmed().toStdString());
       if (!profile)
-        throw UsageError("--profile: '" + names[names.size() == 1 ? 0 : i].toStdString() +
-                         "' is neither epos4 nor epos2");
+        throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--profile: '%1' is neither epos4 nor epos2"),
+                         {names[names.size() == 1 ? 0 : i]});
       c.profiles[static_cast<std::size_t>(i)] = *profile;
     }
   }
   const long long period_ms = parseInteger(p.value("period-ms"), "--period-ms");
-  if (period_ms < 1 || period_ms > 100) throw UsageError("--period-ms must be within 1..100");
+  if (period_ms < 1 || period_ms > 100)
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--period-ms must be within 1..100"));
   c.plant.control_period_s = static_cast<double>(period_ms) * 1e-3;
   if (p.isSet("device-config")) {
     try {
@@ -140,12 +154,14 @@ int runDrivesCommand(const QStringList& args) {
   try {
     c.plant.arm = sim::parseSubject(p.value("subject").toStdString());
   } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--subject: ") + e.what());
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--subject: %1"), {QString::fromUtf8(e.what())});
   }
   if (p.isSet("spasticity")) {
     const double gain = parseDouble(p.value("spasticity"), "--spasticity");
-    if (!(gain > 0.0)) throw UsageError("--spasticity must be a positive gain in N·m·s/rad");
-    if (!c.plant.arm) throw UsageError("--spasticity needs a simulated arm (--subject A, B or H,M)");
+    if (!(gain > 0.0))
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--spasticity must be a positive gain in N·m·s/rad"));
+    if (!c.plant.arm)
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--spasticity needs a simulated arm (--subject A, B or H,M)"));
     c.plant.arm->reflex_gain_Nmsprad = Vec3::Constant(gain);
   }
   std::vector<hardware::canopen_sim::ScheduledFailure> schedule;
@@ -153,17 +169,20 @@ int runDrivesCommand(const QStringList& args) {
     try {
       schedule.push_back(hardware::canopen_sim::parseScheduledFailure(f.toStdString(), c.nodes));
     } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--fail: ") + e.what());
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--fail: %1"), {QString::fromUtf8(e.what())});
     }
   }
   std::stable_sort(schedule.begin(), schedule.end(), [](const auto& a, const auto& b) { return a.at_s < b.at_s; });
   const long long master = parseInteger(p.value("master-node"), "--master-node");
-  if (master < 1 || master > 127) throw UsageError("--master-node must be within 1..127");
+  if (master < 1 || master > 127)
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--master-node must be within 1..127"));
   const long long heartbeat_ms = parseInteger(p.value("heartbeat-ms"), "--heartbeat-ms");
-  if (heartbeat_ms < 0 || heartbeat_ms > 65535) throw UsageError("--heartbeat-ms must be within 0..65535");
+  if (heartbeat_ms < 0 || heartbeat_ms > 65535)
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--heartbeat-ms must be within 0..65535"));
   c.default_heartbeat_ms = static_cast<std::uint16_t>(heartbeat_ms);
+  c.sync_clock = p.isSet("sync-clock");
   const double duration_s = parseDouble(p.value("duration-s"), "--duration-s");
-  if (duration_s < 0) throw UsageError("--duration-s must not be negative");
+  if (duration_s < 0) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--duration-s must not be negative"));
 
   using namespace hardware::canopen;
   hardware::can::OpenOptions o;
@@ -176,7 +195,7 @@ int runDrivesCommand(const QStringList& args) {
   hardware::canopen_sim::SimulatedDrives drives(std::move(bus), c, hardware::can::monotonicNowNs());
   std::signal(SIGINT, onDrivesStopSignal);
   std::signal(SIGTERM, onDrivesStopSignal);
-  printOut(QStringLiteral("simulated drives (%6,%7,%8) on %1: nodes %2,%3,%4, plant period %5 ms\n")
+  printOut(Cli::tr("simulated drives (%6,%7,%8) on %1: nodes %2,%3,%4, plant period %5 ms\n")
                .arg(p.value("interface"))
                .arg(c.nodes[0])
                .arg(c.nodes[1])
@@ -185,6 +204,7 @@ int runDrivesCommand(const QStringList& args) {
                .arg(toString(c.profiles[0]), toString(c.profiles[1]), toString(c.profiles[2])));
   drives.start();
   const auto t0 = std::chrono::steady_clock::now();
+  const std::int64_t t0_ns = drives.now();  // --fail times: on the drives' clock (the SYNC clock with --sync-clock)
   std::size_t next = 0;
   bool stdin_open = true;
   std::string line;
@@ -205,11 +225,12 @@ int runDrivesCommand(const QStringList& args) {
       }
     }
     const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    for (; next < schedule.size() && schedule[next].at_s <= elapsed_s; ++next) {
+    const double drives_s = 1e-9 * static_cast<double>(drives.now() - t0_ns);
+    for (; next < schedule.size() && schedule[next].at_s <= drives_s; ++next) {
       const auto& f = schedule[next].failure;
       hardware::canopen_sim::inject(drives, f, drives.now());
-      printOut(QStringLiteral("t = %1 s: injected %2 on node %3\n")
-                   .arg(elapsed_s, 0, 'f', 3)
+      printOut(Cli::tr("t = %1 s: injected %2 on node %3\n")
+                   .arg(drives_s, 0, 'f', 3)
                    .arg(hardware::canopen_sim::toString(f.kind))
                    .arg(c.nodes[static_cast<std::size_t>(f.drive)]));
     }
@@ -219,21 +240,20 @@ int runDrivesCommand(const QStringList& args) {
   const auto k = drives.counters();
   QString states;
   for (int i = 0; i < 3; ++i) {
-    states += QStringLiteral(" node %1: %2, %3;")
+    states += Cli::tr(" node %1: %2, %3;")
                   .arg(c.nodes[i])
                   .arg(toString(drives.nmtState(i)))
                   .arg(toString(drives.cia402State(i)));
   }
   printOut(driveStatus(drives));
-  printOut(
-      QStringLiteral("stopped: %1 SYNC, %2 TPDO, %3 RPDO, %4 heartbeats, %5 EMCY, %6 master heartbeat timeouts;%7\n")
-          .arg(k.syncs)
-          .arg(k.tpdos_sent)
-          .arg(k.rpdos_received)
-          .arg(k.heartbeats_sent)
-          .arg(k.emcys_sent)
-          .arg(k.master_heartbeat_timeouts)
-          .arg(states));
+  printOut(Cli::tr("stopped: %1 SYNC, %2 TPDO, %3 RPDO, %4 heartbeats, %5 EMCY, %6 master heartbeat timeouts;%7\n")
+               .arg(k.syncs)
+               .arg(k.tpdos_sent)
+               .arg(k.rpdos_received)
+               .arg(k.heartbeats_sent)
+               .arg(k.emcys_sent)
+               .arg(k.master_heartbeat_timeouts)
+               .arg(states));
   return 0;
 }
 

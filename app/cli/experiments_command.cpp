@@ -13,24 +13,25 @@ namespace ulel::app {
 int runExperimentsCommand(const QStringList& args) {
   QCommandLineParser p;
   p.setApplicationDescription(
-      "Reproduce the thesis's results in lockstep simulation and print each table beside the\n"
-      "thesis's numbers: E1 (Table 3.1, adaptive control), E2 (Table 4.1, AITSMC), E3 (§5.6, observers).");
+      Cli::tr("Reproduce the thesis's results in lockstep simulation and print each table beside the\n"
+              "thesis's numbers: E1 (Table 3.1, adaptive control), E2 (Table 4.1, AITSMC), E3 (§5.6, observers)."));
   p.addHelpOption();
-  p.addPositionalArgument("suite", "Which experiments: thesis.");
-  p.addOption({"json", "Print JSON (keys E2, ...) instead of tables."});
-  p.addOption({"plots", "Also draw PNG plots into DIR (created if missing).", "DIR"});
-  p.addOption({"only", "Run only these experiments, comma-separated (E1, E2, E3).", "LIST", "E1,E2,E3"});
+  p.addPositionalArgument("suite", Cli::tr("Which experiments: thesis."));
+  p.addOption({"json", Cli::tr("Print JSON (keys E2, ...) instead of tables.")});
+  p.addOption({"plots", Cli::tr("Also draw PNG plots into DIR (created if missing)."), "DIR"});
+  p.addOption({"only", Cli::tr("Run only these experiments, comma-separated (E1, E2, E3)."), "LIST", "E1,E2,E3"});
   parseArguments(p, QStringList{"ulel experiments"} + args);
   if (p.positionalArguments() != QStringList{QStringLiteral("thesis")})
-    throw UsageError("expected exactly one suite: thesis");
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "expected exactly one suite: thesis"));
   const QStringList only = p.value("only").split(QLatin1Char(','), Qt::SkipEmptyParts);
   for (const QString& e : only)
     if (e != QLatin1String("E1") && e != QLatin1String("E2") && e != QLatin1String("E3"))
-      throw UsageError("unknown experiment '" + e.toStdString() + "' in --only (valid: E1, E2, E3)");
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "unknown experiment '%1' in --only (valid: E1, E2, E3)"), {e});
   QString plot_dir;
   if (p.isSet("plots")) {
     plot_dir = p.value("plots");
-    if (!QDir().mkpath(plot_dir)) throw UsageError("cannot create plot directory '" + plot_dir.toStdString() + "'");
+    if (!QDir().mkpath(plot_dir))
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "cannot create plot directory '%1'"), {plot_dir});
   }
 
   QJsonObject json;

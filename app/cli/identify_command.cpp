@@ -16,27 +16,27 @@ namespace ulel::app {
 int runIdentifyCommand(const QStringList& args) {
   QCommandLineParser p;
   p.setApplicationDescription(
-      "Identify the base parameters chi on the simulated plant (true parameters = CAD perturbed by\n"
-      "--perturbation): online, the estimator of eq. 3.3; ls, friction from constant-velocity sweeps\n"
-      "(eqs. 2.25-2.26) and inertial parameters by bounded least squares around the CAD values.\n"
-      "Prints chi-hat, the relative torque error ||tau - W chi-hat|| / ||tau|| and each parameter's error.");
+      Cli::tr("Identify the base parameters chi on the simulated plant (true parameters = CAD perturbed by\n"
+              "--perturbation): online, the estimator of eq. 3.3; ls, friction from constant-velocity sweeps\n"
+              "(eqs. 2.25-2.26) and inertial parameters by bounded least squares around the CAD values.\n"
+              "Prints chi-hat, the relative torque error ||tau - W chi-hat|| / ||tau|| and each parameter's error."));
   p.addHelpOption();
-  p.addOption({"method", "online or ls.", "METHOD", "online"});
-  p.addOption({"subject", "Simulated arm: none, A, B or H,M.", "S", "none"});
-  p.addOption({"snr-db", "Position noise SNR, dB; 'none' for no noise.", "DB", "40"});
-  p.addOption({"perturbation", "Relative 1-sigma perturbation of the plant's parameters.", "FRACTION", "0.1"});
-  p.addOption({"duration", "Exciting run, s.", "S", "120"});
-  p.addOption({"seed", "Seed.", "N", "1"});
-  p.addOption({"save", "Save the identified device configuration to FILE (refused if not physical).", "FILE"});
-  p.addOption({"json", "Print JSON."});
+  p.addOption({"method", Cli::tr("online or ls."), "METHOD", "online"});
+  p.addOption({"subject", Cli::tr("Simulated arm: none, A, B or H,M."), "S", "none"});
+  p.addOption({"snr-db", Cli::tr("Position noise SNR, dB; 'none' for no noise."), "DB", "40"});
+  p.addOption({"perturbation", Cli::tr("Relative 1-sigma perturbation of the plant's parameters."), "FRACTION", "0.1"});
+  p.addOption({"duration", Cli::tr("Exciting run, s."), "S", "120"});
+  p.addOption({"seed", Cli::tr("Seed."), "N", "1"});
+  p.addOption({"save", Cli::tr("Save the identified device configuration to FILE (refused if not physical)."), "FILE"});
+  p.addOption({"json", Cli::tr("Print JSON.")});
   parseArguments(p, QStringList{"ulel identify"} + args);
 
   experiments::IdentificationOptions o;
   try {
     o.method = experiments::parseIdentificationMethod(p.value("method").toStdString());
     o.subject = sim::parseSubject(p.value("subject").toStdString());
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
+  } catch (const std::invalid_argument& e) {  // the core's English detail
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "%1"), {QString::fromUtf8(e.what())});
   }
   if (p.value("snr-db") == QLatin1String("none"))
     o.position_snr_db.reset();
@@ -45,19 +45,21 @@ int runIdentifyCommand(const QStringList& args) {
   o.parameter_perturbation = parseDouble(p.value("perturbation"), "perturbation");
   o.duration_s = parseDouble(p.value("duration"), "duration");
   const long long seed = parseInteger(p.value("seed"), "seed");
-  if (seed < 0) throw UsageError("--seed must not be negative");
+  if (seed < 0) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--seed must not be negative"));
   o.seed = static_cast<std::uint64_t>(seed);
   experiments::IdentificationResult r;
   try {
     r = experiments::runIdentification(o);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "the identification cannot run: %1"),
+                     {QString::fromUtf8(e.what())});
   }
   const auto& names = model::chiNames();
 
   if (p.isSet("save")) {
     if (!r.identified_device)
-      throw UsageError("the estimate is not a physical device configuration: " + r.device_problem);
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "the estimate is not a physical device configuration: %1"),
+                       {QString::fromStdString(r.device_problem)});
     try {
       hardware::saveDeviceConfig(*r.identified_device, p.value("save").toStdString());
     } catch (const hardware::DeviceConfigError& e) {
@@ -83,14 +85,14 @@ int runIdentifyCommand(const QStringList& args) {
     printOut(QString::fromUtf8(QJsonDocument(out).toJson(QJsonDocument::Indented)));
     return 0;
   }
-  QString t = QStringLiteral("Identification (%1) on the simulated plant, %2 s, SNR %3\n\n%4 %5 %6 %7\n")
+  QString t = Cli::tr("Identification (%1) on the simulated plant, %2 s, SNR %3\n\n%4 %5 %6 %7\n")
                   .arg(p.value("method"))
                   .arg(o.duration_s)
-                  .arg(o.position_snr_db ? QStringLiteral("%1 dB").arg(*o.position_snr_db) : QStringLiteral("none"))
-                  .arg(QStringLiteral("parameter"), -10)
-                  .arg(QStringLiteral("estimated"), 12)
-                  .arg(QStringLiteral("true"), 12)
-                  .arg(QStringLiteral("error %"), 10);
+                  .arg(o.position_snr_db ? Cli::tr("%1 dB").arg(*o.position_snr_db) : Cli::tr("none"))
+                  .arg(Cli::tr("parameter"), -10)
+                  .arg(Cli::tr("estimated"), 12)
+                  .arg(Cli::tr("true"), 12)
+                  .arg(Cli::tr("error %"), 10);
   for (int i = 0; i < kParams; ++i)
     t += QStringLiteral("%1 %2 %3 %4\n")
              .arg(QString::fromLatin1(names[static_cast<size_t>(i)]), -10)
@@ -98,11 +100,11 @@ int runIdentifyCommand(const QStringList& args) {
              .arg(r.chi_true[i], 12, 'f', 5)
              .arg(std::isfinite(r.rel_error[i]) ? QString::number(100.0 * r.rel_error[i], 'f', 2) : QStringLiteral("—"),
                   10);
-  t += QStringLiteral("\nrelative torque error ||tau - W chi-hat|| / ||tau|| = %1 % (with the true chi: %2 %)\n")
+  t += Cli::tr("\nrelative torque error ||tau - W chi-hat|| / ||tau|| = %1 % (with the true chi: %2 %)\n")
            .arg(100.0 * r.relative_torque_error, 0, 'f', 3)
            .arg(100.0 * r.relative_torque_error_true_chi, 0, 'f', 3);
-  t += r.identified_device ? QStringLiteral("the estimate is a valid device configuration (--save FILE writes it)\n")
-                           : QStringLiteral("the estimate is not a valid device configuration: %1\n")
+  t += r.identified_device ? Cli::tr("the estimate is a valid device configuration (--save FILE writes it)\n")
+                           : Cli::tr("the estimate is not a valid device configuration: %1\n")
                                  .arg(QString::fromStdString(r.device_problem));
   printOut(t);
   return 0;

@@ -50,24 +50,26 @@ std::optional<std::string> terminalLine(const QString& prompt) {
 std::string loginPassword(const QCommandLineParser& p, const QString& user) {
   if (p.isSet("password-stdin")) {
     auto line = stdinLine();
-    if (!line) throw AccessError("--password-stdin: no password on standard input");
+    if (!line) throw AccessError(QT_TRANSLATE_NOOP("AccessControl", "--password-stdin: no password on standard input"));
     return *line;
   }
   if (const char* env = std::getenv("ULEL_PASSWORD"); env != nullptr) return env;
-  auto line = terminalLine(QStringLiteral("Password for %1: ").arg(user));
-  if (!line) throw AccessError("no password: run in a terminal, or give --password-stdin or ULEL_PASSWORD");
+  auto line = terminalLine(QCoreApplication::translate("ulel::cli", "Password for %1: ").arg(user));
+  if (!line)
+    throw AccessError(QT_TRANSLATE_NOOP("AccessControl",
+                                        "no password: run in a terminal, or give --password-stdin or ULEL_PASSWORD"));
   return *line;
 }
 
 }  // namespace
 
 void addLoginOptions(QCommandLineParser& parser) {
-  parser.addOption({"user", "Log in as this account (required once the database has accounts).", "NAME"});
-  parser.addOption({"password-stdin", "Read the password from standard input (first line)."});
+  parser.addOption({"user", Cli::tr("Log in as this account (required once the database has accounts)."), "NAME"});
+  parser.addOption({"password-stdin", Cli::tr("Read the password from standard input (first line).")});
 }
 
-void addClinicalCommandOptions(QCommandLineParser& parser, const char* description) {
-  parser.setApplicationDescription(QString::fromUtf8(description));
+void addClinicalCommandOptions(QCommandLineParser& parser, const QString& description) {
+  parser.setApplicationDescription(description);
   parser.addHelpOption();
   addDatabaseOption(parser);
   addLoginOptions(parser);
@@ -80,11 +82,12 @@ Actor authenticate(const QCommandLineParser& p, database::Database& db) {
     AccessControl access(db);
     const bool required = access.loginRequired();
     if (!required && p.isSet("user")) {
-      throw AccessError(
-          "this database has no accounts yet: create the first admin with 'ulel therapist add --username NAME "
-          "--role admin'");
+      throw AccessError(QT_TRANSLATE_NOOP("AccessControl",
+                                          "this database has no accounts yet: create the first admin with 'ulel "
+                                          "therapist add --username NAME --role admin'"));
     }
-    if (required && !p.isSet("user")) throw AccessError("this database has accounts: --user NAME is required");
+    if (required && !p.isSet("user"))
+      throw AccessError(QT_TRANSLATE_NOOP("AccessControl", "this database has accounts: --user NAME is required"));
     processActor() =
         required ? access.login(p.value("user").toStdString(), loginPassword(p, p.value("user"))) : Actor::setupMode();
   }
@@ -100,14 +103,18 @@ Actor authorize(const QCommandLineParser& p, database::Database& db, Permission 
 std::string readNewPassword(const QCommandLineParser& p, const QString& prompt) {
   if (p.isSet("password-stdin")) {
     auto line = stdinLine();
-    if (!line) throw AccessError("--password-stdin: no new password on standard input");
+    if (!line)
+      throw AccessError(QT_TRANSLATE_NOOP("AccessControl", "--password-stdin: no new password on standard input"));
     return *line;
   }
   if (const char* env = std::getenv("ULEL_NEW_PASSWORD"); env != nullptr) return env;
   auto first = terminalLine(prompt);
-  if (!first) throw AccessError("no new password: run in a terminal, or give --password-stdin or ULEL_NEW_PASSWORD");
-  auto again = terminalLine(QStringLiteral("Repeat it: "));
-  if (!again || *again != *first) throw AccessError("the two passwords differ; nothing was changed");
+  if (!first)
+    throw AccessError(QT_TRANSLATE_NOOP(
+        "AccessControl", "no new password: run in a terminal, or give --password-stdin or ULEL_NEW_PASSWORD"));
+  auto again = terminalLine(QCoreApplication::translate("ulel::cli", "Repeat it: "));
+  if (!again || *again != *first)
+    throw AccessError(QT_TRANSLATE_NOOP("AccessControl", "the two passwords differ; nothing was changed"));
   return *first;
 }
 

@@ -24,7 +24,7 @@ void addLoginOptions(QCommandLineParser& parser);
 
 /// The options every command on clinical data shares: its description (UTF-8), --help, --db and
 /// the login options.
-void addClinicalCommandOptions(QCommandLineParser& parser, const char* description);
+void addClinicalCommandOptions(QCommandLineParser& parser, const QString& description);
 
 /// The actor of this command on db (setup mode, or the account logged in with --user), without
 /// a permission check; throws like authorize().

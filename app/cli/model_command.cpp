@@ -13,14 +13,14 @@ namespace ulel::app {
 int runModelCommand(const QStringList& args) {
   QCommandLineParser p;
   p.setApplicationDescription(
-      "Evaluate the ULEL dynamic model tau = M(q) ddq + C(q,dq) dq + G(q) + D(dq) at one state.\n"
-      "Prints JSON with tau, M, C, G (SI units) and the reflected motor inertia Ia, which is\n"
-      "reported separately and not included in M or tau. Angles in rad.");
+      Cli::tr("Evaluate the ULEL dynamic model tau = M(q) ddq + C(q,dq) dq + G(q) + D(dq) at one state.\n"
+              "Prints JSON with tau, M, C, G (SI units) and the reflected motor inertia Ia, which is\n"
+              "reported separately and not included in M or tau. Angles in rad."));
   p.addHelpOption();
-  p.addOption({"q", "Joint positions, rad: shoulder,elbow,wrist.", "a,b,c", "0,0,0"});
-  p.addOption({"dq", "Joint velocities, rad/s.", "a,b,c", "0,0,0"});
-  p.addOption({"ddq", "Joint accelerations, rad/s^2.", "a,b,c", "0,0,0"});
-  p.addOption({"config", "Device configuration file (JSON); default: built-in chi_nom and geometry.", "FILE"});
+  p.addOption({"q", Cli::tr("Joint positions, rad: shoulder,elbow,wrist."), "a,b,c", "0,0,0"});
+  p.addOption({"dq", Cli::tr("Joint velocities, rad/s."), "a,b,c", "0,0,0"});
+  p.addOption({"ddq", Cli::tr("Joint accelerations, rad/s^2."), "a,b,c", "0,0,0"});
+  p.addOption({"config", Cli::tr("Device configuration file (JSON); default: built-in chi_nom and geometry."), "FILE"});
   parseArguments(p, QStringList{"ulel model"} + args);
 
   const Vec3 q = parseVec3(p.value("q"), "q");

@@ -21,7 +21,7 @@ database::Patient namedPatient(const QCommandLineParser& p, const database::Pati
   try {
     return repo.getByIdentifier(normalizePatientIdentifier(p.value("patient")));
   } catch (const database::NotFoundError& e) {
-    throw UsageError(e.what());
+    throw UsageError(e);
   }
 }
 
@@ -35,12 +35,13 @@ QString joined(const std::vector<std::string>& names) {
 int setArchived(const QStringList& args, bool archive) {
   QCommandLineParser p;
   addClinicalCommandOptions(
-      p, archive ? "Archive a patient: hidden from 'ulel patient list' (see --archived), no new session can be\n"
-                   "started, and every recorded session stays in the reports. Nothing is deleted."
-                 : "Restore an archived patient: listed again, and sessions can be run.");
-  p.addOption({"patient", "Patient identifier.", "ID"});
+      p, archive
+             ? Cli::tr("Archive a patient: hidden from 'ulel patient list' (see --archived), no new session can be\n"
+                       "started, and every recorded session stays in the reports. Nothing is deleted.")
+             : Cli::tr("Restore an archived patient: listed again, and sessions can be run."));
+  p.addOption({"patient", Cli::tr("Patient identifier."), "ID"});
   parseArguments(p, QStringList{archive ? "ulel patient archive" : "ulel patient restore"} + args);
-  if (!p.isSet("patient")) throw UsageError("--patient is required");
+  if (!p.isSet("patient")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--patient is required"));
   auto db = openDatabase(p, DatabaseAccess::Write);
   const Actor actor = authorize(p, *db, Permission::ManagePatients);
   database::PatientRepository repo = patientRepository(*db);
@@ -51,11 +52,11 @@ int setArchived(const QStringList& args, bool archive) {
     else
       repo.restore(patient.id, actor.therapistId());
   } catch (const database::ConstraintError& e) {  // already archived / not archived: nothing changed
-    throw UsageError(e.what());
+    throw UsageError(e);
   }
   const QString id = escapeForTerminal(patient.data.identifier);
-  printOut(archive ? QStringLiteral("archived patient %1 (restore with 'ulel patient restore --patient %1')\n").arg(id)
-                   : QStringLiteral("restored patient %1\n").arg(id));
+  printOut(archive ? Cli::tr("archived patient %1 (restore with 'ulel patient restore --patient %1')\n").arg(id)
+                   : Cli::tr("restored patient %1\n").arg(id));
   return 0;
 }
 
@@ -63,16 +64,17 @@ int setArchived(const QStringList& args, bool archive) {
 
 int runPatientEdit(const QStringList& args) {
   QCommandLineParser p;
-  addClinicalCommandOptions(p,
-                            "Edit a patient: the options given replace the stored values, the others stay. The new\n"
-                            "values are checked as 'ulel patient add' checks them; on any error nothing changes.\n"
-                            "Ranges are prescribed per joint in degrees.");
-  p.addOption({"patient", "Identifier of the patient to edit.", "ID"});
+  addClinicalCommandOptions(
+      p, Cli::tr("Edit a patient: the options given replace the stored values, the others stay. The new\n"
+                 "values are checked as 'ulel patient add' checks them; on any error nothing changes.\n"
+                 "Ranges are prescribed per joint in degrees."));
+  p.addOption({"patient", Cli::tr("Identifier of the patient to edit."), "ID"});
   addPatientFieldOptions(p, PatientOptionsFor::Edit);
   parseArguments(p, QStringList{"ulel patient edit"} + args);
-  if (!p.isSet("patient")) throw UsageError("--patient is required");
+  if (!p.isSet("patient")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--patient is required"));
   if (!anyPatientFieldOption(p))
-    throw UsageError("nothing to change: give at least one field option (see 'ulel patient edit --help')");
+    throw UsageError(QT_TRANSLATE_NOOP(
+        "ulel::cli", "nothing to change: give at least one field option (see 'ulel patient edit --help')"));
   database::PatientData scratch;
   applyPatientFieldOptions(p, scratch);  // malformed values are refused before the database is opened
 
@@ -85,16 +87,16 @@ int runPatientEdit(const QStringList& args) {
     changed = repo.modify(
         patient.id, [&](database::PatientData& d) { applyPatientFieldOptions(p, d); }, actor.therapistId());
   } catch (const database::ValidationError& e) {  // the add rules; nothing was written
-    throw UsageError(e.what());
+    throw UsageError(e);
   } catch (const database::ConstraintError& e) {  // identifier taken; nothing was written
-    throw UsageError(e.what());
+    throw UsageError(e);
   } catch (const database::NotFoundError& e) {  // removed by another process meanwhile
-    throw UsageError(e.what());
+    throw UsageError(e);
   }
   const QString id =
       escapeForTerminal(p.isSet("id") ? normalizePatientIdentifier(p.value("id")) : patient.data.identifier);
-  printOut(changed.empty() ? QStringLiteral("patient %1: nothing changed\n").arg(id)
-                           : QStringLiteral("edited patient %1: %2\n").arg(id, joined(changed)));
+  printOut(changed.empty() ? Cli::tr("patient %1: nothing changed\n").arg(id)
+                           : Cli::tr("edited patient %1: %2\n").arg(id, joined(changed)));
   return 0;
 }
 

@@ -3,6 +3,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLocale>
 #include <cmath>
 
 #include "cli/cli_support.hpp"
@@ -14,7 +15,9 @@
 #include "cli/patient_json.hpp"
 #include "cli/patient_options.hpp"
 #include "cli/terminal_text.hpp"
+#include "text/enum_text.hpp"
 #include "text/joint_text.hpp"
+#include "text/local_format.hpp"
 #include "ulel/angles.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/patient_overview.hpp"
@@ -25,43 +28,41 @@ namespace {
 
 QString describe(const database::Patient& p) {
   const auto& d = p.data;
+  const QLocale locale;
   QString t = QStringLiteral("%1  %2\n").arg(escapeForTerminal(d.identifier), escapeForTerminal(d.name));
-  if (d.birth_date) t += QStringLiteral("  born          %1\n").arg(QString::fromStdString(*d.birth_date));
-  t += QStringLiteral("  sex           %1\n").arg(QString::fromLatin1(database::toText(d.sex)));
-  if (d.height_m) t += QStringLiteral("  height        %1 m\n").arg(*d.height_m, 0, 'f', 2);
-  if (d.mass_kg) t += QStringLiteral("  mass          %1 kg\n").arg(*d.mass_kg, 0, 'f', 1);
-  t += QStringLiteral("  affected side %1\n").arg(QString::fromLatin1(database::toText(d.affected_side)));
+  if (d.birth_date) t += Cli::tr("  born          %1\n").arg(localDate(*d.birth_date));
+  t += Cli::tr("  sex           %1\n").arg(sexText(d.sex));
+  if (d.height_m) t += Cli::tr("  height        %1 m\n").arg(locale.toString(*d.height_m, 'f', 2));
+  if (d.mass_kg) t += Cli::tr("  mass          %1 kg\n").arg(locale.toString(*d.mass_kg, 'f', 1));
+  t += Cli::tr("  affected side %1\n").arg(affectedSideText(d.affected_side));
   for (int j = 0; j < kJoints; ++j) {
     const auto& r = d.prescribed_range[static_cast<size_t>(j)];
     if (r)
-      t += QStringLiteral("  %1 range %2° to %3°\n")
-               .arg(jointKey(j), -8)
-               .arg(r->min_rad * kDegPerRad, 0, 'f', 1)
-               .arg(r->max_rad * kDegPerRad, 0, 'f', 1);
+      t += Cli::tr("  %1 range %2° to %3°\n")
+               .arg(jointLabel(j), -8)
+               .arg(locale.toString(r->min_rad * kDegPerRad, 'f', 1), locale.toString(r->max_rad * kDegPerRad, 'f', 1));
   }
   const Vec3 thr = session::spasmThresholds_Nm(d.spasm_sensitivity);
-  t += QStringLiteral("  spasm sensitivity %1 (thresholds shoulder/elbow/wrist %2/%3/%4 N·m)\n")
-           .arg(QString::fromLatin1(session::toString(d.spasm_sensitivity)))
-           .arg(thr[0], 0, 'f', 1)
-           .arg(thr[1], 0, 'f', 1)
-           .arg(thr[2], 0, 'f', 1);
-  if (!d.notes.empty()) t += QStringLiteral("  notes         %1\n").arg(escapeForTerminal(d.notes));
+  t += Cli::tr("  spasm sensitivity %1 (thresholds shoulder/elbow/wrist %2/%3/%4 N·m)\n")
+           .arg(spasmSensitivityText(d.spasm_sensitivity), locale.toString(thr[0], 'f', 1),
+                locale.toString(thr[1], 'f', 1), locale.toString(thr[2], 'f', 1));
+  if (!d.notes.empty()) t += Cli::tr("  notes         %1\n").arg(escapeForTerminal(d.notes));
   if (p.archived())
-    t += QStringLiteral("  archived      since %1 (no new session; its sessions stay in the reports)\n")
-             .arg(QString::fromStdString(*p.archived_at));
+    t += Cli::tr("  archived      since %1 (no new session; its sessions stay in the reports)\n")
+             .arg(localDateTime(*p.archived_at));
   return t;
 }
 
 int add(const QStringList& args) {
   QCommandLineParser p;
-  p.setApplicationDescription("Add a patient. Ranges are prescribed per joint in degrees.");
+  p.setApplicationDescription(Cli::tr("Add a patient. Ranges are prescribed per joint in degrees."));
   p.addHelpOption();
   addDatabaseOption(p);
   addPatientFieldOptions(p, PatientOptionsFor::Add);
   addLoginOptions(p);
   parseArguments(p, QStringList{"ulel patient add"} + args);
-  if (!p.isSet("id")) throw UsageError("--id is required");
-  if (!p.isSet("name")) throw UsageError("--name is required");
+  if (!p.isSet("id")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--id is required"));
+  if (!p.isSet("name")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--name is required"));
 
   database::PatientData d;
   applyPatientFieldOptions(p, d);
@@ -74,7 +75,7 @@ int add(const QStringList& args) {
   } catch (const database::DatabaseError& e) {  // validation, duplicate id: nothing was written
     throw UsageError(e);
   }
-  printOut(QStringLiteral("added patient %1\n").arg(escapeForTerminal(d.identifier)));
+  printOut(Cli::tr("added patient %1\n").arg(escapeForTerminal(d.identifier)));
   return 0;
 }
 
@@ -97,32 +98,33 @@ QString listLine(const database::PatientOverview& o) {
   QString trend;
   for (int j = 0; j < kJoints; ++j)
     trend += QStringLiteral(" %1 %2").arg(jointKey(j), arrow(o.rte[static_cast<size_t>(j)].trend()));
-  return QStringLiteral("%1  %2  last session %3, %4 completed, RTE%5%6\n")
+  return Cli::tr("%1  %2  last session %3, %4 completed, RTE%5%6\n")
       .arg(escapeForTerminal(o.patient.data.identifier), -12)
       .arg(escapeForTerminal(o.patient.data.name))
-      .arg(o.last_session_at ? QString::fromStdString(o.last_session_at->substr(0, 10)) : QStringLiteral("never"))
-      .arg(o.sessions_completed)
-      .arg(trend, o.patient.archived() ? QStringLiteral("  (archived)") : QString());
+      .arg(o.last_session_at ? localDate(o.last_session_at->substr(0, 10)) : Cli::tr("never", "no session yet"))
+      .arg(QLocale().toString(o.sessions_completed))
+      .arg(trend, o.patient.archived() ? Cli::tr("  (archived)") : QString());
 }
 
 int list(const QStringList& args) {
   QCommandLineParser p;
-  p.setApplicationDescription(
+  p.setApplicationDescription(Cli::tr(
       "List the patients (archived ones only with --archived or --all): identifier, name, the date of the last\n"
       "session, the sessions completed, and per joint the trend of the RTE over the last two completed\n"
       "sessions: ↓ lower (the arm followed the prescribed motion more closely), ↑ higher, → within 5 %,\n"
-      "– not known.");
+      "– not known."));
   p.addHelpOption();
   addDatabaseOption(p);
-  p.addOption({"json",
-               "Print JSON: a list of patient records (\"id\", ...) with \"archived\", \"last_session_at\", "
-               "\"sessions_completed\" and \"rte_trend\" (per joint: \"last_percent\", \"previous_percent\", "
-               "\"trend\": down, steady, up or unknown)."});
-  p.addOption({"archived", "List the archived patients only."});
-  p.addOption({"all", "List active and archived patients."});
+  p.addOption(
+      {"json", Cli::tr("Print JSON: a list of patient records (\"id\", ...) with \"archived\", \"last_session_at\", "
+                       "\"sessions_completed\" and \"rte_trend\" (per joint: \"last_percent\", \"previous_percent\", "
+                       "\"trend\": down, steady, up or unknown).")});
+  p.addOption({"archived", Cli::tr("List the archived patients only.")});
+  p.addOption({"all", Cli::tr("List active and archived patients.")});
   addLoginOptions(p);
   parseArguments(p, QStringList{"ulel patient list"} + args);
-  if (p.isSet("archived") && p.isSet("all")) throw UsageError("--archived and --all exclude each other");
+  if (p.isSet("archived") && p.isSet("all"))
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--archived and --all exclude each other"));
   const database::PatientFilter filter = p.isSet("all")        ? database::PatientFilter::All
                                          : p.isSet("archived") ? database::PatientFilter::Archived
                                                                : database::PatientFilter::Active;
@@ -135,8 +137,8 @@ int list(const QStringList& args) {
     printOut(QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Indented)));
   } else {
     if (patients.empty())
-      printOut(filter == database::PatientFilter::Archived ? QStringLiteral("no archived patients\n")
-                                                           : QStringLiteral("no patients\n"));
+      printOut(filter == database::PatientFilter::Archived ? Cli::tr("no archived patients\n")
+                                                           : Cli::tr("no patients\n"));
     for (const auto& o : patients) printOut(listLine(o));
   }
   return 0;
@@ -144,14 +146,14 @@ int list(const QStringList& args) {
 
 int show(const QStringList& args) {
   QCommandLineParser p;
-  p.setApplicationDescription("Show one patient.");
+  p.setApplicationDescription(Cli::tr("Show one patient."));
   p.addHelpOption();
   addDatabaseOption(p);
-  p.addOption({"id", "Patient identifier.", "ID"});
-  p.addOption({"json", "Print JSON."});
+  p.addOption({"id", Cli::tr("Patient identifier."), "ID"});
+  p.addOption({"json", Cli::tr("Print JSON.")});
   addLoginOptions(p);
   parseArguments(p, QStringList{"ulel patient show"} + args);
-  if (!p.isSet("id")) throw UsageError("--id is required");
+  if (!p.isSet("id")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--id is required"));
   auto db = openDatabase(p, DatabaseAccess::Read);
   (void)authorize(p, *db, Permission::ViewPatients);
   database::Patient pt;
@@ -169,7 +171,8 @@ int show(const QStringList& args) {
 int runPatientCommand(const QStringList& args) {
   return dispatchVerb(
       args,
-      QStringLiteral(
+      QT_TRANSLATE_NOOP(
+          "ulel::cli",
           "usage: ulel patient add|edit|archive|restore|list|show [options] (see 'ulel patient add --help')"),
       "patient",
       {{"add", add},

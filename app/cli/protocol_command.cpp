@@ -6,12 +6,15 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLocale>
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
 #include "cli/terminal_text.hpp"
+#include "protocols/protocol_service.hpp"
+#include "text/joint_text.hpp"
 #include "ulel/angles.hpp"
 #include "ulel/database/audit.hpp"
 #include "ulel/database/error.hpp"
@@ -24,12 +27,11 @@
 namespace ulel::app {
 namespace {
 
-/// Validates against the default device and stores; nothing is written on error.
+/// Validates against the default device and stores (the GUI's rule too); nothing is written on error.
 void store(database::Database& db, const protocols::Prescription& pr, const Actor& actor,
            database::ProtocolOrigin origin) {
   try {
-    protocols::validateOrThrow(pr, model::defaultDeviceConfig());
-    database::ProtocolStore(db).add(pr.id, pr.name, protocols::serializeProtocol(pr), actor.therapistId(), origin);
+    storeProtocol(db, pr, actor.therapistId(), origin);
   } catch (const protocols::ProtocolError& e) {
     throw UsageError(e);
   } catch (const database::DatabaseError& e) {
@@ -38,23 +40,22 @@ void store(database::Database& db, const protocols::Prescription& pr, const Acto
 }
 
 QString summary(const protocols::Prescription& pr) {
-  QString t = QStringLiteral("%1  %2\n  %3, %4 repetition(s) x %5 set(s), rest %6 s, controller %7, observer %8\n")
-                  .arg(escapeForTerminal(pr.id), escapeForTerminal(pr.name))
-                  .arg(pr.ordering == protocols::Ordering::Sequential ? QStringLiteral("sequential")
-                                                                      : QStringLiteral("simultaneous"))
-                  .arg(pr.repetitions)
-                  .arg(pr.sets)
-                  .arg(pr.rest_between_sets_s)
-                  .arg(QString::fromStdString(pr.controller), QString::fromStdString(pr.observer));
+  const QLocale locale;
+  QString t =
+      QStringLiteral("%1  %2\n").arg(escapeForTerminal(pr.id), escapeForTerminal(pr.name)) +
+      Cli::tr("  %1, %2 repetition(s) x %3 set(s), rest %4 s, controller %5, observer %6\n")
+          .arg(pr.ordering == protocols::Ordering::Sequential ? Cli::tr("sequential") : Cli::tr("simultaneous"),
+               locale.toString(pr.repetitions), locale.toString(pr.sets), locale.toString(pr.rest_between_sets_s),
+               QString::fromStdString(pr.controller), QString::fromStdString(pr.observer));
   for (int j = 0; j < kJoints; ++j) {
     const auto& m = pr.joints[static_cast<size_t>(j)];
     if (!m) continue;
-    t += QStringLiteral("  %1 %2° to %3°, %4\n")
-             .arg(QString::fromLatin1(protocols::jointName(j)), -9)
-             .arg(m->min_rad * kDegPerRad, 0, 'f', 1)
-             .arg(m->max_rad * kDegPerRad, 0, 'f', 1)
-             .arg(m->period_s ? QStringLiteral("period %1 s").arg(*m->period_s)
-                              : QStringLiteral("peak speed %1°/s").arg(*m->peak_speed_radps * kDegPerRad, 0, 'f', 1));
+    t += Cli::tr("  %1 %2° to %3°, %4\n")
+             .arg(jointLabel(j), -9)
+             .arg(locale.toString(m->min_rad * kDegPerRad, 'f', 1), locale.toString(m->max_rad * kDegPerRad, 'f', 1),
+                  m->period_s
+                      ? Cli::tr("period %1 s").arg(locale.toString(*m->period_s))
+                      : Cli::tr("peak speed %1°/s").arg(locale.toString(*m->peak_speed_radps * kDegPerRad, 'f', 1)));
   }
   if (!pr.notes.empty()) t += QStringLiteral("  %1\n").arg(escapeForTerminal(pr.notes));
   return t;
@@ -70,30 +71,33 @@ protocols::Prescription loadStored(database::Database& db, const QString& id) {
 
 int add(const QStringList& args) {
   QCommandLineParser p;
-  addClinicalCommandOptions(p, "Prescribe a passive flexion/extension protocol. Angles in degrees.");
-  p.addOption({"id", "Protocol identifier (unique).", "ID"});
-  p.addOption({"name", "Title.", "NAME"});
-  p.addOption(
-      {"joint", "A moving joint, repeatable: NAME:MIN_DEG:MAX_DEG:PERIOD_S (NAME shoulder, elbow or wrist).", "SPEC"});
-  p.addOption(
-      {"order", "sequential (one joint at a time, in the --joint order) or simultaneous.", "MODE", "sequential"});
-  p.addOption({"repetitions", "Cycles per joint per set.", "N", "5"});
-  p.addOption({"sets", "Sets.", "N", "1"});
-  p.addOption({"rest", "Rest between sets, s.", "S", "0"});
-  p.addOption({"progressive", "Start at this fraction of the range and widen over 3 cycles.", "FRACTION"});
+  addClinicalCommandOptions(p, Cli::tr("Prescribe a passive flexion/extension protocol. Angles in degrees."));
+  p.addOption({"id", Cli::tr("Protocol identifier (unique)."), "ID"});
+  p.addOption({"name", Cli::tr("Title."), "NAME"});
+  p.addOption({"joint",
+               Cli::tr("A moving joint, repeatable: NAME:MIN_DEG:MAX_DEG:PERIOD_S (NAME shoulder, elbow or wrist)."),
+               "SPEC"});
+  p.addOption({"order", Cli::tr("sequential (one joint at a time, in the --joint order) or simultaneous."), "MODE",
+               "sequential"});
+  p.addOption({"repetitions", Cli::tr("Cycles per joint per set."), "N", "5"});
+  p.addOption({"sets", Cli::tr("Sets."), "N", "1"});
+  p.addOption({"rest", Cli::tr("Rest between sets, s."), "S", "0"});
+  p.addOption({"progressive", Cli::tr("Start at this fraction of the range and widen over 3 cycles."), "FRACTION"});
   const protocols::Prescription defaults;
-  p.addOption({"controller",
-               QStringLiteral("Controller: %1.").arg(QString::fromStdString(control::controllerNameList())), "NAME",
-               QString::fromStdString(defaults.controller)});
-  p.addOption({"observer",
-               QStringLiteral("Observer: %1 (none: the device's default).")
-                   .arg(QString::fromStdString(observe::observerNameList())),
-               "NAME", QString::fromStdString(defaults.observer)});
-  p.addOption({"rest-pose", "Pose to rest in before and after, degrees: shoulder,elbow,wrist.", "A,B,C", "10,30,0"});
-  p.addOption({"notes", "Free text.", "TEXT"});
+  p.addOption({"controller", Cli::tr("Controller: %1.").arg(QString::fromStdString(control::controllerNameList())),
+               "NAME", QString::fromStdString(defaults.controller)});
+  p.addOption(
+      {"observer",
+       Cli::tr("Observer: %1 (none: the device's default).").arg(QString::fromStdString(observe::observerNameList())),
+       "NAME", QString::fromStdString(defaults.observer)});
+  p.addOption(
+      {"rest-pose", Cli::tr("Pose to rest in before and after, degrees: shoulder,elbow,wrist."), "A,B,C", "10,30,0"});
+  p.addOption({"notes", Cli::tr("Free text."), "TEXT"});
   parseArguments(p, QStringList{"ulel protocol add"} + args);
-  if (!p.isSet("id") || !p.isSet("name")) throw UsageError("--id and --name are required");
-  if (!p.isSet("joint")) throw UsageError("at least one --joint NAME:MIN_DEG:MAX_DEG:PERIOD_S is required");
+  if (!p.isSet("id") || !p.isSet("name"))
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--id and --name are required"));
+  if (!p.isSet("joint"))
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "at least one --joint NAME:MIN_DEG:MAX_DEG:PERIOD_S is required"));
 
   protocols::Prescription pr;
   pr.id = p.value("id").toStdString();
@@ -102,18 +106,21 @@ int add(const QStringList& args) {
   if (p.value("order") == QLatin1String("simultaneous"))
     pr.ordering = protocols::Ordering::Simultaneous;
   else if (p.value("order") != QLatin1String("sequential"))
-    throw UsageError("--order expects sequential or simultaneous");
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--order expects sequential or simultaneous"));
   for (const QString& spec : p.values("joint")) {
     const QStringList f = spec.split(QLatin1Char(':'));
     if (f.size() != 4)
-      throw UsageError("--joint expects NAME:MIN_DEG:MAX_DEG:PERIOD_S, got '" + spec.toStdString() + "'");
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--joint expects NAME:MIN_DEG:MAX_DEG:PERIOD_S, got '%1'"),
+                       {spec});
     const auto joint = protocols::jointFromName(f[0].toStdString());
-    if (!joint) throw UsageError("--joint: unknown joint '" + f[0].toStdString() + "' (shoulder, elbow or wrist)");
+    if (!joint)
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--joint: unknown joint '%1' (shoulder, elbow or wrist)"),
+                       {f[0]});
     protocols::JointMotion m;
     m.min_rad = parseDouble(f[1], "joint") * kRadPerDeg;
     m.max_rad = parseDouble(f[2], "joint") * kRadPerDeg;
     m.period_s = parseDouble(f[3], "joint");
-    if (pr.moves(*joint)) throw UsageError("--joint: " + f[0].toStdString() + " given twice");
+    if (pr.moves(*joint)) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--joint: %1 given twice"), {f[0]});
     pr.joints[static_cast<size_t>(*joint)] = m;
     pr.order.push_back(*joint);
   }
@@ -128,17 +135,18 @@ int add(const QStringList& args) {
   auto db = openDatabase(p, DatabaseAccess::Write);
   const Actor actor = authorize(p, *db, Permission::ManageProtocols);
   store(*db, pr, actor, database::ProtocolOrigin::Created);
-  printOut(QStringLiteral("added protocol %1\n").arg(QString::fromStdString(pr.id)));
+  printOut(Cli::tr("added protocol %1\n").arg(escapeForTerminal(pr.id)));
   return 0;
 }
 
 int import(const QStringList& args) {
   QCommandLineParser p;
-  addClinicalCommandOptions(p,
-                            "Import a protocol file (JSON, format ulel-protocol version 1; see protocols/README.md).");
-  p.addPositionalArgument("file", "The protocol file.");
+  addClinicalCommandOptions(
+      p, Cli::tr("Import a protocol file (JSON, format ulel-protocol version 1; see protocols/README.md)."));
+  p.addPositionalArgument("file", Cli::tr("The protocol file."));
   parseArguments(p, QStringList{"ulel protocol import"} + args);
-  if (p.positionalArguments().size() != 1) throw UsageError("expected exactly one protocol file");
+  if (p.positionalArguments().size() != 1)
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "expected exactly one protocol file"));
   protocols::Prescription pr;
   try {
     pr = protocols::loadProtocol(p.positionalArguments().first().toStdString());
@@ -148,14 +156,14 @@ int import(const QStringList& args) {
   auto db = openDatabase(p, DatabaseAccess::Write);
   const Actor actor = authorize(p, *db, Permission::ManageProtocols);
   store(*db, pr, actor, database::ProtocolOrigin::Imported);
-  printOut(QStringLiteral("imported protocol %1\n").arg(QString::fromStdString(pr.id)));
+  printOut(Cli::tr("imported protocol %1\n").arg(escapeForTerminal(pr.id)));
   return 0;
 }
 
 int list(const QStringList& args) {
   QCommandLineParser p;
-  addClinicalCommandOptions(p, "List the stored protocols.");
-  p.addOption({"json", "Print JSON: a list of objects with \"id\", \"name\", \"created_at\"."});
+  addClinicalCommandOptions(p, Cli::tr("List the stored protocols."));
+  p.addOption({"json", Cli::tr("Print JSON: a list of objects with \"id\", \"name\", \"created_at\".")});
   parseArguments(p, QStringList{"ulel protocol list"} + args);
   auto db = openDatabase(p, DatabaseAccess::Read);
   (void)authorize(p, *db, Permission::ViewProtocols);
@@ -168,7 +176,7 @@ int list(const QStringList& args) {
                            {"created_at", QString::fromStdString(s.created_at)}});
     printOut(QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Indented)));
   } else {
-    if (stored.empty()) printOut(QStringLiteral("no protocols\n"));
+    if (stored.empty()) printOut(Cli::tr("no protocols\n"));
     for (const auto& s : stored)
       printOut(QStringLiteral("%1  %2\n").arg(escapeForTerminal(s.id), -32).arg(escapeForTerminal(s.name)));
   }
@@ -177,10 +185,10 @@ int list(const QStringList& args) {
 
 int show(const QStringList& args) {
   QCommandLineParser p;
-  addClinicalCommandOptions(p, "Show one protocol.");
-  p.addOption({"id", "Protocol identifier.", "ID"});
+  addClinicalCommandOptions(p, Cli::tr("Show one protocol."));
+  p.addOption({"id", Cli::tr("Protocol identifier."), "ID"});
   parseArguments(p, QStringList{"ulel protocol show"} + args);
-  if (!p.isSet("id")) throw UsageError("--id is required");
+  if (!p.isSet("id")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--id is required"));
   auto db = openDatabase(p, DatabaseAccess::Read);
   (void)authorize(p, *db, Permission::ViewProtocols);
   printOut(summary(loadStored(*db, p.value("id"))));
@@ -189,11 +197,11 @@ int show(const QStringList& args) {
 
 int exportProtocol(const QStringList& args) {
   QCommandLineParser p;
-  addClinicalCommandOptions(p, "Export a protocol as a JSON file (to --out, or to standard output).");
-  p.addOption({"id", "Protocol identifier.", "ID"});
-  p.addOption({"out", "Write to this file instead of standard output.", "FILE"});
+  addClinicalCommandOptions(p, Cli::tr("Export a protocol as a JSON file (to --out, or to standard output)."));
+  p.addOption({"id", Cli::tr("Protocol identifier."), "ID"});
+  p.addOption({"out", Cli::tr("Write to this file instead of standard output."), "FILE"});
   parseArguments(p, QStringList{"ulel protocol export"} + args);
-  if (!p.isSet("id")) throw UsageError("--id is required");
+  if (!p.isSet("id")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--id is required"));
   auto db = openDatabase(p, DatabaseAccess::Read);
   const Actor actor = authorize(p, *db, Permission::ViewProtocols);
   const protocols::Prescription pr = loadStored(*db, p.value("id"));
@@ -215,8 +223,9 @@ int exportProtocol(const QStringList& args) {
 }  // namespace
 
 int runProtocolCommand(const QStringList& args) {
-  return dispatchVerb(args, QStringLiteral("usage: ulel protocol add|list|show|export|import [options]"), "protocol",
-                      {{"add", add}, {"import", import}, {"list", list}, {"show", show}, {"export", exportProtocol}});
+  return dispatchVerb(
+      args, QT_TRANSLATE_NOOP("ulel::cli", "usage: ulel protocol add|list|show|export|import [options]"), "protocol",
+      {{"add", add}, {"import", import}, {"list", list}, {"show", show}, {"export", exportProtocol}});
 }
 
 }  // namespace ulel::app

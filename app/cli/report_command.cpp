@@ -3,6 +3,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLocale>
 #include <map>
 #include <vector>
 
@@ -12,9 +13,12 @@
 #include "cli/login_option.hpp"
 #include "cli/patient_identifier.hpp"
 #include "cli/patient_json.hpp"
+#include "cli/report_pdf.hpp"
 #include "cli/terminal_text.hpp"
+#include "text/enum_text.hpp"
 #include "text/event_text.hpp"
 #include "text/joint_text.hpp"
+#include "text/local_format.hpp"
 #include "ulel/database/audit.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/progress_report.hpp"
@@ -90,6 +94,12 @@ QJsonObject toJson(const database::ProgressReport& r, const SafetyEvents& events
     o["passive_fit_note"] = notes;
     o["samples"] = static_cast<double>(s.samples);
     o["safety_events"] = toJson(events.at(s.session_id));
+    o["note"] =
+        s.note ? QJsonValue(QJsonObject{
+                     {"text", QString::fromStdString(s.note->text)},
+                     {"written_at", QString::fromStdString(s.note->written_at)},
+                     {"author", s.note->author ? QJsonValue(QString::fromStdString(*s.note->author)) : QJsonValue()}})
+               : QJsonValue();
     sessions.append(o);
   }
   QJsonObject trend;
@@ -103,24 +113,26 @@ QJsonObject toJson(const database::ProgressReport& r, const SafetyEvents& events
 }
 
 QString cell(const std::optional<double>& v, int width, int precision) {
-  return v ? QStringLiteral("%1").arg(*v, width, 'f', precision) : QStringLiteral("%1").arg(QStringLiteral("—"), width);
+  return v ? QStringLiteral("%L1").arg(*v, width, 'f', precision)
+           : QStringLiteral("%1").arg(QStringLiteral("—"), width);
 }
 
 QString toText(const database::ProgressReport& r, const SafetyEvents& events) {
   const auto& p = r.patient.data;
-  QString t = QStringLiteral("Progress report — %1 (%2), %3 session(s)\n")
-                  .arg(escapeForTerminal(p.name), escapeForTerminal(p.identifier))
-                  .arg(r.sessions.size());
+  QString t = Cli::tr("Progress report — %1 (%2), %n session(s)\n", nullptr, static_cast<int>(r.sessions.size()))
+                  .arg(escapeForTerminal(p.name), escapeForTerminal(p.identifier));
   for (const auto& s : r.sessions) {
-    t += QStringLiteral("\nsession %1  %2  %3  %4 s  %5  (%6 samples)  run by %7\n")
+    t += Cli::tr("\nsession %1  %2  %3  %4 s  %5  (%6 samples)  run by %7\n")
              .arg(s.session_id)
-             .arg(QString::fromStdString(s.date.substr(0, 16)), escapeForTerminal(s.protocol_name))
-             .arg(s.duration_s ? QString::number(*s.duration_s, 'f', 1) : QStringLiteral("—"))
-             .arg(QString::fromLatin1(session::toString(s.status)))
+             .arg(QLocale().language() == QLocale::C ? QString::fromStdString(s.date.substr(0, 16))
+                                                     : localDateTime(s.date),
+                  escapeForTerminal(s.protocol_name))
+             .arg(s.duration_s ? QLocale().toString(*s.duration_s, 'f', 1) : QStringLiteral("—"))
+             .arg(sessionStatusText(s.status))
              .arg(s.samples)
              .arg(s.therapist ? QString::fromStdString(*s.therapist) : QStringLiteral("—"));
     t += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7\n")
-             .arg(QStringLiteral("joint"), -9)
+             .arg(Cli::tr("joint"), -9)
              .arg(QStringLiteral("RTE %"), 8)
              .arg(QStringLiteral("MCV N·m"), 9)
              .arg(QStringLiteral("τh peak N·m"), 12)
@@ -137,22 +149,30 @@ QString toText(const database::ProgressReport& r, const SafetyEvents& events) {
     }
     for (int j = 0; j < kJoints; ++j) {
       const auto& note = s.joints[static_cast<size_t>(j)].passive_fit_note;
-      if (note) t += QStringLiteral("  %1 k, b withheld: %2\n").arg(jointKey(j), QString::fromStdString(*note));
+      if (note) t += Cli::tr("  %1 k, b withheld: %2\n").arg(jointKey(j), QString::fromStdString(*note));
     }
     // Stored safety events, in the reader's language (their codes and parameters; angles in degrees).
     for (const auto& e : events.at(s.session_id))
       t += QStringLiteral("  t = %1 s: %2\n").arg(e.t_s, 0, 'f', 3).arg(escapeForTerminal(eventText(e)));
+    if (s.note) {  // the therapist's note, each of its lines escaped, the later ones indented
+      QStringList lines;
+      for (const QString& line : QString::fromStdString(s.note->text).split(QLatin1Char('\n')))
+        lines << escapeForTerminal(line);
+      t += Cli::tr("  note by %1: %2\n")
+               .arg(s.note->author ? QString::fromStdString(*s.note->author) : QStringLiteral("—"),
+                    lines.join(QStringLiteral("\n    ")));
+    }
   }
-  t += QStringLiteral("\nTrend across sessions (least-squares slope per session; first → last):\n");
+  t += Cli::tr("\nTrend across sessions (least-squares slope per session; first → last):\n");
   for (int j = 0; j < kJoints; ++j) {
     const auto& tr = r.trend[static_cast<size_t>(j)];
     auto line = [](const char* what, const database::MetricTrend& m, int precision) {
       if (m.count == 0) return QStringLiteral("%1 —").arg(QString::fromUtf8(what));
-      return QStringLiteral("%1 %2 → %3 (slope %4)")
+      return Cli::tr("%1 %2 → %3 (slope %4)")
           .arg(QString::fromUtf8(what))
-          .arg(*m.first, 0, 'f', precision)
-          .arg(*m.last, 0, 'f', precision)
-          .arg(m.slope_per_session ? QString::number(*m.slope_per_session, 'f', precision + 1) : QStringLiteral("—"));
+          .arg(
+              QLocale().toString(*m.first, 'f', precision), QLocale().toString(*m.last, 'f', precision),
+              m.slope_per_session ? QLocale().toString(*m.slope_per_session, 'f', precision + 1) : QStringLiteral("—"));
     };
     t += QStringLiteral("  %1 %2; %3; %4\n")
              .arg(jointKey(j), -9)
@@ -165,17 +185,20 @@ QString toText(const database::ProgressReport& r, const SafetyEvents& events) {
 
 int runReportCommand(const QStringList& args) {
   QCommandLineParser p;
-  p.setApplicationDescription(
+  p.setApplicationDescription(Cli::tr(
       "A patient's progress: per session the date, protocol, duration, status, RTE and MCV, interaction-torque\n"
       "peak and RMS, passive stiffness and viscosity per joint, its safety events (trips, spasms, alarms) in the\n"
-      "reader's language; and the trend across sessions.");
+      "reader's language; and the trend across sessions."));
   p.addHelpOption();
   addDatabaseOption(p);
-  p.addOption({"patient", "Patient identifier.", "ID"});
-  p.addOption({"json", "Print JSON: {\"patient\": {...}, \"sessions\": [...], \"trend\": {...}}."});
+  p.addOption({"patient", Cli::tr("Patient identifier."), "ID"});
+  p.addOption({"json", Cli::tr("Print JSON: {\"patient\": {...}, \"sessions\": [...], \"trend\": {...}}.")});
+  p.addOption({"pdf", Cli::tr("Write the PDF report (the GUI's export) to FILE instead of printing."), "FILE"});
   addLoginOptions(p);
   parseArguments(p, QStringList{"ulel report"} + args);
-  if (!p.isSet("patient")) throw UsageError("--patient is required");
+  if (!p.isSet("patient"))
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--%1 is required"), {QStringLiteral("patient")});
+  if (p.isSet("pdf")) checkReportPdfTarget(p.value("pdf"));
   auto db = openDatabase(p, DatabaseAccess::Read);
   const Actor actor = authorize(p, *db, Permission::ViewReports);
   database::ProgressReport report;
@@ -185,11 +208,16 @@ int runReportCommand(const QStringList& args) {
   } catch (const database::NotFoundError& e) {
     throw UsageError(e);
   }
+  if (p.isSet("pdf")) writeReportPdfFor(*db, report.patient.id, actor, p.value("pdf"));
   // A read-only file is opened only while it has no accounts (setup mode: nobody to attribute it to).
   if (!db->readOnly())
-    database::AuditLog(*db).record(
-        actor.therapistId(), database::audit_action::kReportExport, "patient:" + report.patient.data.identifier,
-        std::string(p.isSet("json") ? "JSON" : "text") + ", " + std::to_string(report.sessions.size()) + " session(s)");
+    database::AuditLog(*db).record(actor.therapistId(), database::audit_action::kReportExport,
+                                   "patient:" + report.patient.data.identifier,
+                                   std::string(p.isSet("pdf")    ? "PDF"
+                                               : p.isSet("json") ? "JSON"
+                                                                 : "text") +
+                                       ", " + std::to_string(report.sessions.size()) + " session(s)");
+  if (p.isSet("pdf")) return reportPdfWritten(report, p.value("pdf"));
   const SafetyEvents events = safetyEvents(*db, report);
   printOut(p.isSet("json") ? QString::fromUtf8(QJsonDocument(toJson(report, events)).toJson(QJsonDocument::Indented))
                            : toText(report, events));

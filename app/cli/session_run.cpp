@@ -11,6 +11,7 @@
 
 #include "cli/cli_support.hpp"
 #include "session/session_service.hpp"
+#include "text/enum_text.hpp"
 #include "text/event_text.hpp"
 #include "text/joint_text.hpp"
 
@@ -37,14 +38,14 @@ class StopSignals {
 };
 
 QString report(std::int64_t id, const session::SessionSummary& s, const database::SessionRecord& rec) {
-  QString t = QStringLiteral("session %1: %2 after %3 s (%4 samples produced, %5 stored)\n")
+  QString t = Cli::tr("session %1: %2 after %3 s (%4 samples produced, %5 stored)\n")
                   .arg(id)
-                  .arg(QString::fromLatin1(session::toString(s.status)))
+                  .arg(sessionStatusText(s.status))
                   .arg(s.duration_s, 0, 'f', 1)
                   .arg(s.samples)
                   .arg(rec.samples_stored);
   t += QStringLiteral("%1 %2 %3 %4 %5 %6 %7\n")
-           .arg(QStringLiteral("joint"), -9)
+           .arg(Cli::tr("joint"), -9)
            .arg(QStringLiteral("RTE %"), 8)
            .arg(QStringLiteral("MCV N·m"), 9)
            .arg(QStringLiteral("τh RMS N·m"), 11)
@@ -63,11 +64,10 @@ QString report(std::int64_t id, const session::SessionSummary& s, const database
   }
   for (int j = 0; j < kJoints; ++j) {
     const auto& note = rec.joints[static_cast<size_t>(j)].passive_fit_note;
-    if (note)
-      t += QStringLiteral("%1 passive resistance withheld: %2\n").arg(jointKey(j), QString::fromStdString(*note));
+    if (note) t += Cli::tr("%1 passive resistance withheld: %2\n").arg(jointKey(j), QString::fromStdString(*note));
   }
   const auto& tm = s.timing;
-  t += QStringLiteral(
+  t += Cli::tr(
            "timing: %1 cycles, %2 overruns, wake-up latency p50/p99/p99.9/max %3/%4/%5/%6 µs, compute p50/max %7/%8 "
            "µs%9\n")
            .arg(tm.cycles)
@@ -78,10 +78,8 @@ QString report(std::int64_t id, const session::SessionSummary& s, const database
            .arg(tm.latency_max_us, 0, 'f', 0)
            .arg(tm.compute_p50_us, 0, 'f', 1)
            .arg(tm.compute_max_us, 0, 'f', 1)
-           .arg(tm.dropped_samples ? QStringLiteral(", %1 telemetry samples dropped").arg(tm.dropped_samples)
-                                   : QString());
-  if (tm.dropped_events != 0)
-    t += QStringLiteral("events: %1 dropped (the event ring was full)\n").arg(tm.dropped_events);
+           .arg(tm.dropped_samples ? Cli::tr(", %1 telemetry samples dropped").arg(tm.dropped_samples) : QString());
+  if (tm.dropped_events != 0) t += Cli::tr("events: %1 dropped (the event ring was full)\n").arg(tm.dropped_events);
   return t;
 }
 
@@ -102,7 +100,7 @@ int runSessionAndReport(database::Database& db, const Actor& actor, const Sessio
   const session::SessionSummary& summary = outcome.summary;
   const database::SessionRecord& rec = outcome.record;
   if (service.observerDefaulted())
-    printErr(QStringLiteral("note: the protocol names no observer; the device default '%1' estimates τh\n")
+    printErr(Cli::tr("note: the protocol names no observer; the device default '%1' estimates τh\n")
                  .arg(QString::fromStdString(service.observerName())));
   QJsonArray spasm_events;
   for (const auto& e : outcome.events) {

@@ -4,19 +4,23 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLocale>
 
 #include "access/access_control.hpp"
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
+#include "text/enum_text.hpp"
+#include "text/local_format.hpp"
 #include "ulel/database/error.hpp"
 
 namespace ulel::app {
 namespace {
 
 QString requiredValue(const QCommandLineParser& p, const char* option) {
-  if (!p.isSet(QString::fromLatin1(option))) throw UsageError(std::string("--") + option + " is required");
+  if (!p.isSet(QString::fromLatin1(option)))
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--%1 is required"), {QString::fromLatin1(option)});
   return p.value(QString::fromLatin1(option));
 }
 
@@ -41,36 +45,45 @@ QString status(const database::Therapist& t) {
   return QStringLiteral("active");
 }
 
+/// The status in the user's language, for the table (JSON keeps status()'s stable words).
+QString statusText(const database::Therapist& t) {
+  if (!t.can_login) return Cli::tr("system (no login)");
+  if (!t.active) return Cli::tr("disabled", "account status");
+  if (t.locked_until) return Cli::tr("locked until %1").arg(localDateTime(*t.locked_until));
+  return Cli::tr("active", "account status");
+}
+
 int add(const QStringList& args) {
   QCommandLineParser p;
   addClinicalCommandOptions(
-      p,
-      "Create an account. The first account of a database must be an admin and needs no login;\n"
-      "afterwards only an admin (--user) creates accounts. The new password (at least 10 characters,\n"
-      "not the username) is asked twice on the terminal, or read from the next line of standard input\n"
-      "with --password-stdin (after the admin's own password), or from ULEL_NEW_PASSWORD.");
-  p.addOption({"username", "Login name: 1..64 of a-z 0-9 . _ -", "NAME"});
-  p.addOption({"name", "Display name (default: the username).", "TEXT"});
-  p.addOption({"role", "therapist or admin.", "ROLE", "therapist"});
+      p, Cli::tr("Create an account. The first account of a database must be an admin and needs no login;\n"
+                 "afterwards only an admin (--user) creates accounts. The new password (at least 10 characters,\n"
+                 "not the username) is asked twice on the terminal, or read from the next line of standard input\n"
+                 "with --password-stdin (after the admin's own password), or from ULEL_NEW_PASSWORD."));
+  p.addOption({"username", Cli::tr("Login name: 1..64 of a-z 0-9 . _ -"), "NAME"});
+  p.addOption({"name", Cli::tr("Display name (default: the username)."), "TEXT"});
+  p.addOption({"role", Cli::tr("therapist or admin."), "ROLE", "therapist"});
   parseArguments(p, QStringList{"ulel therapist add"} + args);
   const QString username = requiredValue(p, "username");
   const auto role = database::roleFromText(p.value("role").toStdString());
-  if (!role) throw UsageError("--role expects therapist or admin, got '" + p.value("role").toStdString() + "'");
+  if (!role)
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--role expects therapist or admin, got '%1'"), {p.value("role")});
   auto db = openDatabase(p, DatabaseAccess::Write);
   AccessControl access(*db);
   const Actor by = authenticate(p, *db);
   access.requireMayAddAccount(by, username.toStdString(), *role);  // before asking for a password
   NewAccount a{username.toStdString(), (p.isSet("name") ? p.value("name") : username).toStdString(),
-               readNewPassword(p, QStringLiteral("New password for %1: ").arg(username)), *role};
+               readNewPassword(p, Cli::tr("New password for %1: ").arg(username)), *role};
   asUsage([&] { access.addAccount(by, a); });
-  printOut(QStringLiteral("added %1 %2\n").arg(QString::fromLatin1(database::toText(*role)), username));
+  printOut(
+      (*role == database::Role::Admin ? Cli::tr("added admin %1\n") : Cli::tr("added therapist %1\n")).arg(username));
   return 0;
 }
 
 int list(const QStringList& args) {
   QCommandLineParser p;
-  addClinicalCommandOptions(p, "List the accounts (admins only).");
-  p.addOption({"json", "Print JSON: a list of objects with \"username\", \"role\", \"status\", ..."});
+  addClinicalCommandOptions(p, Cli::tr("List the accounts (admins only)."));
+  p.addOption({"json", Cli::tr("Print JSON: a list of objects with \"username\", \"role\", \"status\", ...")});
   parseArguments(p, QStringList{"ulel therapist list"} + args);
   auto db = openDatabase(p, DatabaseAccess::Read);
   const Actor by = authenticate(p, *db);
@@ -90,56 +103,55 @@ int list(const QStringList& args) {
     printOut(QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Indented)));
     return 0;
   }
-  if (accounts.empty()) printOut(QStringLiteral("no accounts\n"));
+  if (accounts.empty()) printOut(Cli::tr("no accounts\n"));
   for (const auto& t : accounts)
     printOut(QStringLiteral("%1  %2  %3  %4\n")
                  .arg(QString::fromStdString(t.username), -16)
-                 .arg(QString::fromLatin1(database::toText(t.role)), -9)
-                 .arg(status(t), -20)
+                 .arg(roleText(t.role), -9)
+                 .arg(statusText(t), -20)
                  .arg(QString::fromStdString(t.display_name)));
   return 0;
 }
 
 int setActive(const QStringList& args, bool active) {
   QCommandLineParser p;
-  addClinicalCommandOptions(
-      p, active ? "Re-enable an account and clear its lock (admins only)." : "Disable an account (admins only).");
-  p.addOption({"username", "The account.", "NAME"});
+  addClinicalCommandOptions(p, active ? Cli::tr("Re-enable an account and clear its lock (admins only).")
+                                      : Cli::tr("Disable an account (admins only)."));
+  p.addOption({"username", Cli::tr("The account."), "NAME"});
   parseArguments(p, QStringList{active ? "ulel therapist enable" : "ulel therapist disable"} + args);
   const QString username = requiredValue(p, "username");
   auto db = openDatabase(p, DatabaseAccess::Write);
   const Actor by = authenticate(p, *db);
   asUsage([&] { AccessControl(*db).setAccountActive(by, username.toStdString(), active); });
-  printOut(QStringLiteral("%1 %2\n").arg(active ? QStringLiteral("enabled") : QStringLiteral("disabled"), username));
+  printOut((active ? Cli::tr("enabled %1\n") : Cli::tr("disabled %1\n")).arg(username));
   return 0;
 }
 
 int passwd(const QStringList& args) {
   QCommandLineParser p;
   addClinicalCommandOptions(
-      p,
-      "Change your own password, or (admins) set another account's with --username. The new password\n"
-      "is read like for 'therapist add'.");
-  p.addOption({"username", "The account (default: --user).", "NAME"});
+      p, Cli::tr("Change your own password, or (admins) set another account's with --username. The new password\n"
+                 "is read like for 'therapist add'."));
+  p.addOption({"username", Cli::tr("The account (default: --user)."), "NAME"});
   parseArguments(p, QStringList{"ulel therapist passwd"} + args);
   auto db = openDatabase(p, DatabaseAccess::Write);
   AccessControl access(*db);
-  if (!access.loginRequired()) throw UsageError("this database has no accounts yet");
+  if (!access.loginRequired()) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "this database has no accounts yet"));
   const Actor by = authenticate(p, *db);
   const QString username = p.isSet("username") ? p.value("username") : p.value("user");
   if (username.toStdString() != by.name()) access.require(by, Permission::ManageAccounts);
-  const std::string password = readNewPassword(p, QStringLiteral("New password for %1: ").arg(username));
+  const std::string password = readNewPassword(p, Cli::tr("New password for %1: ").arg(username));
   asUsage([&] { access.setPassword(by, username.toStdString(), password); });
-  printOut(QStringLiteral("password of %1 changed\n").arg(username));
+  printOut(Cli::tr("password of %1 changed\n").arg(username));
   return 0;
 }
 
 int policy(const QStringList& args) {
   QCommandLineParser p;
   addClinicalCommandOptions(
-      p, "Show or (admins) set the lockout rule: lock an account after N wrong passwords for M minutes.");
-  p.addOption({"max-failures", "Wrong passwords in a row that lock the account (1..100).", "N"});
-  p.addOption({"lockout-minutes", "How long the lock lasts (1..1440).", "M"});
+      p, Cli::tr("Show or (admins) set the lockout rule: lock an account after N wrong passwords for M minutes."));
+  p.addOption({"max-failures", Cli::tr("Wrong passwords in a row that lock the account (1..100)."), "N"});
+  p.addOption({"lockout-minutes", Cli::tr("How long the lock lasts (1..1440)."), "M"});
   parseArguments(p, QStringList{"ulel therapist policy"} + args);
   auto db = openDatabase(p, DatabaseAccess::Write);
   const Actor by = authenticate(p, *db);
@@ -153,23 +165,23 @@ int policy(const QStringList& args) {
       pol.lockout = std::chrono::minutes(parseInteger(p.value("lockout-minutes"), "lockout-minutes"));
     asUsage([&] { access.setPolicy(by, pol); });
   }
-  printOut(QStringLiteral("lock after %1 wrong passwords for %2 min\n")
-               .arg(pol.max_failed_logins)
-               .arg(static_cast<double>(pol.lockout.count()) / 60.0));
+  printOut(Cli::tr("lock after %n wrong passwords for %1 min\n", nullptr, pol.max_failed_logins)
+               .arg(QLocale().toString(static_cast<double>(pol.lockout.count()) / 60.0)));
   return 0;
 }
 
 }  // namespace
 
 int runTherapistCommand(const QStringList& args) {
-  return dispatchVerb(args, QStringLiteral("usage: ulel therapist add|list|disable|enable|passwd|policy [options]"),
-                      "therapist",
-                      {{"add", add},
-                       {"list", list},
-                       {"disable", [](const QStringList& rest) { return setActive(rest, false); }},
-                       {"enable", [](const QStringList& rest) { return setActive(rest, true); }},
-                       {"passwd", passwd},
-                       {"policy", policy}});
+  return dispatchVerb(
+      args, QT_TRANSLATE_NOOP("ulel::cli", "usage: ulel therapist add|list|disable|enable|passwd|policy [options]"),
+      "therapist",
+      {{"add", add},
+       {"list", list},
+       {"disable", [](const QStringList& rest) { return setActive(rest, false); }},
+       {"enable", [](const QStringList& rest) { return setActive(rest, true); }},
+       {"passwd", passwd},
+       {"policy", policy}});
 }
 
 }  // namespace ulel::app

@@ -34,8 +34,9 @@ class SessionRecording {
 
   /// db: the command's connection (creates the row). device_lock: lockDevice()'s, for
   /// session.backend. Throws DatabaseError as SessionRepository::create; the lock is released then.
+  /// end_clock: the clock of the session's ended_at (record_clock.hpp; the one of session.started_at).
   SessionRecording(database::Database& db, database::DeviceLock device_lock, const database::NewSession& session,
-                   const std::string& holder_description);
+                   const std::string& holder_description, database::RecordClock end_clock = {});
 
   [[nodiscard]] std::int64_t id() const noexcept { return lease_.sessionId(); }
   [[nodiscard]] database::SqliteSessionSink& sink() noexcept { return *sink_; }

@@ -4,10 +4,14 @@
 // by the CLI from its options or by the GUI from its dialogs; the service
 // validates all of it (session_service.hpp).
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <variant>
 
+#include "ulel/database/record_clock.hpp"
+#include "ulel/hardware/can/socketcan_transport.hpp"
+#include "ulel/hardware/can_device_config_file.hpp"
 #include "ulel/model/device_config.hpp"
 #include "ulel/session/session_engine.hpp"
 #include "ulel/sim/spasm_injection.hpp"
@@ -28,8 +32,26 @@ struct SimulatedArmBackend {
   bool fail_activation = false;
 };
 
-/// The robot a session drives. One alternative today; a CANopen robot is the next one.
-using BackendChoice = std::variant<SimulatedArmBackend>;
+/// The real robot: three CiA 402 drives over SocketCAN (hardware::CanopenRobot, canopen_robot_factory.hpp).
+/// The session's device configuration (SessionRequest::device, or the default) replaces can.robot.device:
+/// one device description drives the model, the safety limits and the drives' scaling.
+struct CanRobotBackend {
+  hardware::CanDeviceConfig can;  ///< interface, period, nodes, profiles, timeouts (the file's "can" object)
+  /// The drives on the bus step their plant per SYNC (`ulel drives simulate --sync-clock`, or
+  /// SimulatedDrivesConfig::sync_clock): only then may the session run in ClockMode::Lockstep. Real
+  /// drives run on their own clock and need ClockMode::WallClock (the service refuses Lockstep).
+  bool drives_on_sync_clock = false;
+  /// The therapist has placed the exoskeleton at the device's reference pose (can.robot.reference_pose_rad)
+  /// and confirms it: the service references the drives (homing on the current position) before the session.
+  /// false: the drives must be referenced already (robot_referencing.hpp), or the session is refused.
+  bool confirm_reference_pose = false;
+  /// Opens the bus the master uses. Empty: SocketCAN on can.interface with the master's COB-ID filter
+  /// (openCanopenRobot). Tests hand over one end of a socketpair here.
+  std::function<hardware::can::SocketCanTransport()> open_bus;
+};
+
+/// The robot a session drives.
+using BackendChoice = std::variant<SimulatedArmBackend, CanRobotBackend>;
 
 /// How the session's time series is stored.
 struct RecordingOptions {
@@ -46,6 +68,10 @@ struct SessionRequest {
   RecordingOptions recording;
   /// A device configuration other than the built-in default (needs ManageDeviceConfig).
   std::optional<model::DeviceConfig> device;
+  /// The wall clock of the stored started_at and ended_at (database/record_clock.hpp); empty: the
+  /// system clock. The session itself runs now, in full, whatever this says: the demo clinic's
+  /// history uses a clock that runs weeks behind. Never ahead of the system clock (refused).
+  database::RecordClock record_clock;
 };
 
 }  // namespace ulel::app

@@ -8,8 +8,10 @@
 
 #include "cli/cli_support.hpp"
 #include "cli/patient_identifier.hpp"
+#include "session/backend_keep_alive.hpp"
 #include "session/display_tap.hpp"
 #include "session/passive_resistance_tap.hpp"
+#include "session/robot_referencing.hpp"
 #include "session/session_recording.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/protocols_store.hpp"
@@ -22,21 +24,11 @@
 namespace ulel::app {
 namespace {
 
-// What the session row and the station's device lock call the simulated robot (the one table).
+// What the session row and the station's device lock call the robots (the one table). The real robot's
+// device is its CAN interface: two sessions on one bus are refused, two benches on two buses are not.
 const std::string kSimulatedBackend(session::toString(session::BackendKind::Sim));
 const std::string kSimulatedDevice = kSimulatedBackend;
-
-SessionOptions simulatedOptions(const SimulatedArmBackend& b, const model::DeviceConfig& device) {
-  SessionOptions o;
-  o.device = device;
-  o.subject = b.subject;
-  o.spasticity_gain_Nmsprad = b.spasticity_gain_Nmsprad;
-  o.start_pose_rad = b.start_pose_rad;
-  o.seed = b.seed;
-  o.spasms = b.spasms;
-  o.fail_activation = b.fail_activation;
-  return o;
-}
+const std::string kCanopenBackend(session::toString(session::BackendKind::Canopen));
 
 }  // namespace
 
@@ -60,6 +52,8 @@ SessionService::SessionService(database::Database& db, const Actor& actor, const
   AccessControl access(db);
   access.require(actor, Permission::RunSessions);
   if (request.device) access.require(actor, Permission::ManageDeviceConfig);
+  if (request.record_clock && request.record_clock() > std::chrono::system_clock::now() + std::chrono::seconds(1))
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "a session cannot be recorded as starting in the future"));
 
   // 2. What: the patient, the protocol, and everything built from them (validated there).
   protocols::Prescription prescription;
@@ -68,31 +62,29 @@ SessionService::SessionService(database::Database& db, const Actor& actor, const
         normalizePatientIdentifier(QString::fromStdString(request.patient_identifier)));
     prescription = protocols::parseProtocol(database::ProtocolStore(db).get(request.protocol_id).document_json);
   } catch (const database::NotFoundError& e) {
-    throw UsageError(e.what());
+    throw UsageError(e);
   }
   const model::DeviceConfig device = request.device.value_or(model::defaultDeviceConfig());
-  const SessionOptions options = simulatedOptions(std::get<SimulatedArmBackend>(request.backend), device);
-  setup_ = buildSimulatedSession(patient_, prescription, options);
-
+  const std::string holder = "patient " + patient_.data.identifier + ", protocol " + prescription.id;
   session::EngineConfig ec;
   ec.clock = request.clock;
   ec.max_session_s = device.max_session_s;
-  try {
-    engine_ = std::make_unique<session::SessionEngine>(*setup_.robot, *setup_.controller, setup_.observer.get(),
-                                                       setup_.plan, setup_.safety, ec);
-  } catch (const std::invalid_argument& e) {  // a plan the supervisor would not follow
-    throw UsageError(std::string("the session cannot be planned: ") + e.what());
-  }
-
-  // 3. The robot is this station's: lock it before touching it.
-  const std::string holder = "patient " + patient_.data.identifier + ", protocol " + prescription.id;
-  database::DeviceLock lock = SessionRecording::lockDevice(db, kSimulatedBackend, kSimulatedDevice, holder);
-
-  // 4. Configure and activate the backend (brakes on, zero torque).
-  try {
-    engine_->prepare();
-  } catch (const std::exception& e) {
-    throw SessionBackendError(e.what());
+  std::string backend_name = kSimulatedBackend;
+  std::optional<database::DeviceLock> lock;
+  if (const auto* arm = std::get_if<SimulatedArmBackend>(&request.backend)) {
+    setup_ = buildSimulatedSession(patient_, prescription, simulatedOptions(*arm, device));
+    makeEngine(ec);
+    // 3. The robot is this station's: lock it before touching it.
+    lock.emplace(SessionRecording::lockDevice(db, kSimulatedBackend, kSimulatedDevice, holder));
+    // 4. Configure and activate the backend (brakes on, zero torque).
+    try {
+      engine_->prepare();
+    } catch (const std::exception& e) {
+      throw SessionBackendError(e.what());
+    }
+  } else {
+    backend_name = kCanopenBackend;
+    lock.emplace(prepareCanRobot(db, std::get<CanRobotBackend>(request.backend), device, prescription, holder, ec));
   }
 
   // 5. Only now, with the backend active, is the session stored and its recording wired:
@@ -102,13 +94,14 @@ SessionService::SessionService(database::Database& db, const Actor& actor, const
     ns.patient_id = patient_.id;
     ns.therapist_id = actor.therapistId();
     ns.protocol_id = prescription.id;
-    ns.backend = kSimulatedBackend;
+    ns.backend = backend_name;
     ns.device_config_json = hardware::serializeDeviceConfig(device);
     ns.controller = prescription.controller;
     ns.observer = setup_.observer_name;
     if (request.recording.lossless) ns.stored_rate_hz = 1000.0;
     if (request.recording.float64) ns.encoding = database::SampleEncoding::Float64;
-    recording_ = std::make_unique<SessionRecording>(db, std::move(lock), ns, holder);
+    if (request.record_clock) ns.started_at = database::utcTimeText(request.record_clock());
+    recording_ = std::make_unique<SessionRecording>(db, std::move(*lock), ns, holder, request.record_clock);
     session_id_ = recording_->id();
     passive_tap_ = std::make_unique<PassiveResistanceTap>(
         recording_->sink(), device.geometry, setup_.expected_arm_chi, setup_.fit_reference_rad,
@@ -117,9 +110,85 @@ SessionService::SessionService(database::Database& db, const Actor& actor, const
     display_ = std::make_unique<DisplayTap>(*passive_tap_, stride);
     recorder_ = std::make_unique<session::Recorder>(*engine_, *display_);
   } catch (...) {
+    keep_alive_.reset();      // the bus is this thread's again
     (void)engine_->finish();  // the backend goes back to inactive, brakes on
     throw;
   }
+}
+
+void SessionService::makeEngine(const session::EngineConfig& ec) {
+  try {
+    engine_ = std::make_unique<session::SessionEngine>(*setup_.robot, *setup_.controller, setup_.observer.get(),
+                                                       setup_.plan, setup_.safety, ec);
+  } catch (const std::invalid_argument& e) {  // a plan the supervisor would not follow
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "the session cannot be planned: %1"),
+                     {QString::fromUtf8(e.what())});
+  }
+}
+
+database::DeviceLock SessionService::prepareCanRobot(database::Database& db, const CanRobotBackend& can,
+                                                     const model::DeviceConfig& device,
+                                                     const protocols::Prescription& prescription,
+                                                     const std::string& holder, session::EngineConfig& ec) {
+  if (clock_ == session::ClockMode::Lockstep && !can.drives_on_sync_clock)
+    throw UsageError(
+        QT_TRANSLATE_NOOP("ulel::cli",
+                          "the real robot runs at the wall clock: a lockstep session over CAN needs drives that step "
+                          "per SYNC (`ulel drives simulate --sync-clock`)"));
+  hardware::CanopenRobotConfig rc = can.can.robot;
+  rc.device = device;  // one device description for the model, the safety limits and the drives' scaling
+  const auto period_ns = static_cast<std::int64_t>(std::llround(rc.period_s * 1e9));
+  // read() waits for a TPDO that is not there yet (bounded): in lockstep until the drives have answered the
+  // last SYNC, as long as a lifecycle transition may take (drives on the SYNC clock are never late, only slow:
+  // a loaded machine, the VM); at the wall clock at most half a period (the samples of the SYNC one period ago
+  // are normally in).
+  rc.tpdo_wait_ns =
+      std::max(rc.tpdo_wait_ns, clock_ == session::ClockMode::Lockstep ? rc.lifecycle_timeout_ns : period_ns / 2);
+  ec.period_s = rc.period_s;
+  setup_ = buildRobotSession(patient_, prescription, device, rc.counts_per_rev);
+
+  // 3. The bus is this station's: lock it before touching the drives.
+  database::DeviceLock lock = SessionRecording::lockDevice(db, kCanopenBackend, can.can.interface, holder);
+  // 4. Open the bus, start the drives up (NMT, SDO configuration, CiA 402 to Switched on: brakes on).
+  std::unique_ptr<hardware::CanopenRobot> opened = openConfiguredCanRobot(can, rc);
+  hardware::CanopenRobot* robot = opened.get();
+  setup_.robot = std::move(opened);
+  // No session starts unreferenced (incremental encoders): reference now if the therapist confirmed the
+  // pose, else refuse before anything is stored (the engine's pre-checks would refuse it too, after the fact).
+  if (can.confirm_reference_pose) referenceConfirmedPose(*robot);
+  requireReferenced(*robot);
+  if (robot->activate() != session::BackendStatus::Ok)
+    throw SessionBackendError(QT_TRANSLATE_NOOP("ulel::cli", "the drives did not switch on: %1"),
+                              {QString::fromUtf8(robot->lastError())});
+  can_robot_ = robot;
+  // The trajectory starts where the arm is: the pose the encoders measure now (incremental encoders:
+  // referenced at start-up against the device configuration's offsets).
+  try {
+    session::JointState measured;
+    if (robot->read(measured) != session::BackendStatus::Ok || !measured.healthy())
+      throw SessionBackendError(
+          QT_TRANSLATE_NOOP("ulel::cli", "the robot gave no healthy sample after switching on: %1"),
+          {QString::fromUtf8(robot->lastError())});
+    planFromPose(setup_, patient_, device, measured.q_rad);
+    makeEngine(ec);
+    // One more cycle with the brakes on and zero torque, so that prepare() reads a sample of its own.
+    if (robot->write(session::JointCommand{}) != session::BackendStatus::Ok)
+      throw SessionBackendError(QT_TRANSLATE_NOOP("ulel::cli", "the CAN transport failed: %1"),
+                                {QString::fromUtf8(robot->lastError())});
+    engine_->prepare();
+  } catch (const UsageError&) {
+    (void)robot->deactivate();
+    throw;
+  } catch (const SessionBackendError&) {
+    (void)robot->deactivate();
+    throw;
+  } catch (const std::exception& e) {
+    (void)robot->deactivate();
+    throw SessionBackendError(e.what());
+  }
+  // Switched on, the drives time the master from now on: keep the bus alive until start() (header).
+  keep_alive_ = std::make_unique<BackendKeepAlive>(*robot);
+  return lock;
 }
 
 SessionService::~SessionService() {
@@ -140,6 +209,7 @@ SessionService::~SessionService() {
 }
 
 void SessionService::launch(bool auto_start) {
+  if (keep_alive_) keep_alive_->stop();  // joined: the engine's worker takes the bus over from here
   recorder_->start();
   try {
     engine_->start(auto_start);

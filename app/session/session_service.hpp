@@ -12,10 +12,24 @@
 //      configuration, simulated robot, trajectory, plan);
 //   3. the station's device lock on the robot (another session on it is refused);
 //   4. the backend is configured and activated (SessionEngine::prepare());
+//      the real robot (CanRobotBackend): its bus opened and the drives started up
+//      (configure, activate: Switched on, brakes on), then one sample read and
+//      the trajectory planned from that MEASURED pose (planFromPose: outside the
+//      range the session may use is a UsageError, and the drives are switched
+//      off again); the lock names the CAN interface. Lockstep over CAN only with
+//      drives on the SYNC clock (CanRobotBackend::drives_on_sync_clock). Between
+//      configure and activate the referencing: with confirm_reference_pose the
+//      drives are referenced at the device's reference pose
+//      (robot_referencing.hpp), and a drive still unreferenced refuses the
+//      session (UsageError naming the joint and what to do);
 //   5. only then the session row (status 'running', audit 'session.start' by the
 //      actor), the recorder's own connection, the storage sink, the
 //      passive-resistance tap and the display tap (display_tap.hpp).
-// The session then waits, brakes on, in phase Idle (state Ready) until start().
+// The session then waits, brakes on, in phase Idle (state Ready) until start(). The real robot's
+// drives are kept in touch meanwhile (SYNC, RPDOs with zero torque and brakes on, the master's
+// heartbeat at the control period: BackendKeepAlive, on a thread of its own), so that a wait of any
+// length before Start leaves their heartbeat consumers (0x1016) and 0x6007 untouched; start() hands
+// the bus over to the engine's RT thread.
 //
 // Errors (front ends show what()):
 //   AccessError / AccessDenied   the actor may not do this;
@@ -54,10 +68,13 @@
 #include <vector>
 
 #include "access/access_control.hpp"
+#include "cli/cli_support.hpp"
 #include "session/session_request.hpp"
 #include "session/session_setup.hpp"
+#include "ulel/database/device_lock.hpp"
 #include "ulel/database/patients.hpp"
 #include "ulel/database/sessions.hpp"
+#include "ulel/hardware/canopen_robot.hpp"
 #include "ulel/session/command_rules.hpp"
 #include "ulel/session/session_engine.hpp"
 
@@ -73,14 +90,26 @@ class Recorder;
 
 namespace ulel::app {
 
+class BackendKeepAlive;
 class DisplayTap;
 class PassiveResistanceTap;
 class SessionRecording;
 
-/// The backend did not configure or activate; nothing was stored.
+/// The backend did not configure or activate; nothing was stored. what(): English; text(): the user's language.
 class SessionBackendError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// The backend's own (English) text.
+  explicit SessionBackendError(const std::string& english)
+      : std::runtime_error(english), message_(QString::fromStdString(english)) {}
+  /// A message of the service: `source` marked QT_TRANSLATE_NOOP("ulel::cli", …); `args` fill %1, %2, ….
+  explicit SessionBackendError(const char* source, std::initializer_list<UiText> args)
+      : SessionBackendError(UiText(kCliContext, source, args)) {}
+  [[nodiscard]] QString text() const { return message_.translated(); }
+
+ private:
+  explicit SessionBackendError(const UiText& message)
+      : std::runtime_error(message.english().toStdString()), message_(message) {}
+  UiText message_;
 };
 
 enum class ServiceState : std::uint8_t {
@@ -148,6 +177,9 @@ class SessionService {
   [[nodiscard]] const std::string& observerName() const noexcept { return setup_.observer_name; }
   [[nodiscard]] bool observerDefaulted() const noexcept { return setup_.observer_defaulted; }
   [[nodiscard]] session::ClockMode clockMode() const noexcept { return clock_; }
+  /// What the session was built from (reference trajectory, safety configuration with the spasm
+  /// thresholds): the GUI's progress and spasm band read it. Fixed at construction.
+  [[nodiscard]] const SessionSetup& setup() const noexcept { return setup_; }
 
   // ---- The end (the thread that owns db) ----
   /// Waits for the session to end (Ready: stops it first), stores its end (summary, passive
@@ -157,6 +189,10 @@ class SessionService {
   SessionOutcome finish();
 
  private:
+  void makeEngine(const session::EngineConfig& ec);
+  database::DeviceLock prepareCanRobot(database::Database& db, const CanRobotBackend& can,
+                                       const model::DeviceConfig& device, const protocols::Prescription& prescription,
+                                       const std::string& holder, session::EngineConfig& ec);
   void launch(bool auto_start);
   [[nodiscard]] session::CommandRefusal command(session::SessionCommand c);
   [[nodiscard]] bool ended() const noexcept;
@@ -168,6 +204,9 @@ class SessionService {
   SessionSetup setup_;
   session::ClockMode clock_ = session::ClockMode::Lockstep;
   std::unique_ptr<session::SessionEngine> engine_;
+  hardware::CanopenRobot* can_robot_ = nullptr;  ///< the real robot (owned by setup_), for its safe stop
+  /// The real robot while Ready: the bus kept alive until the engine's first cycle (backend_keep_alive.hpp).
+  std::unique_ptr<BackendKeepAlive> keep_alive_;
   std::unique_ptr<SessionRecording> recording_;
   std::unique_ptr<PassiveResistanceTap> passive_tap_;
   std::unique_ptr<DisplayTap> display_;

@@ -1,11 +1,14 @@
 #include "session/session_setup.hpp"
 
+#include <QLocale>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "cli/cli_support.hpp"
 #include "cli/controller_factory.hpp"
+#include "text/error_text.hpp"
+#include "text/joint_text.hpp"
+#include "text/local_format.hpp"
 #include "ulel/angles.hpp"
 #include "ulel/joints.hpp"
 #include "ulel/model/dynamics.hpp"
@@ -74,66 +77,145 @@ void checkStartPose(const Vec3& q0_rad, const model::DeviceConfig& device, const
     }
     const double q = q0_rad[static_cast<int>(j)];
     if (!(q >= lo && q <= hi)) {
-      char buf[256];
-      std::snprintf(buf, sizeof buf,
-                    "the arm's start pose: %s %.1f° is outside %.1f° to %.1f°, the range the session may use (the "
-                    "limit switches %.1f° to %.1f° less the safety margin%s)",
-                    kJointNames[j].data(), radToDeg(q), radToDeg(lo), radToDeg(hi),
-                    radToDeg(device.joints[j].q_min_rad), radToDeg(device.joints[j].q_max_rad),
-                    pr ? ", and the patient's prescribed range" : "");
-      throw UsageError(buf);
+      const QLocale locale;
+      const auto deg = [&](double rad) { return locale.toString(radToDeg(rad), 'f', 1); };
+      throw UsageError(
+          pr ? QT_TRANSLATE_NOOP("ulel::cli",
+                                 "the arm's start pose: %1 %2° is outside %3° to %4°, the range the session may use "
+                                 "(the limit switches %5° to %6° less the safety margin, and the "
+                                 "patient's prescribed range)")
+             : QT_TRANSLATE_NOOP("ulel::cli",
+                                 "the arm's start pose: %1 %2° is outside %3° to %4°, the range the session may use "
+                                 "(the limit switches %5° to %6° less the safety margin)"),
+          {jointLabel(static_cast<int>(j)), deg(q), deg(lo), deg(hi), deg(device.joints[j].q_min_rad),
+           deg(device.joints[j].q_max_rad)});
     }
   }
 }
 }  // namespace
 
+namespace {
+
+void refuseArchived(const database::Patient& patient) {
+  if (patient.archived()) {  // the schema refuses the session row too; this says why, before anything is built
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli",
+                                       "patient %1 is archived (since %2): no session can be started; "
+                                       "'ulel patient restore --patient %1' makes the patient active again"),
+                     {QString::fromStdString(patient.data.identifier), localDateTime(*patient.archived_at)});
+  }
+}
+
+void validateProtocol(const protocols::Prescription& prescription, const model::DeviceConfig& device,
+                      const database::Patient& patient) {
+  const auto issues = protocols::validate(prescription, device, patientRange(patient));
+  if (!issues.empty()) {
+    QString details;  // each issue in the user's language (its code), as text/error_text.hpp shows it
+    for (const auto& i : issues) details += QStringLiteral("\n  ") + errorText(i.code, i.params, i.message);
+    throw UsageError(
+        QT_TRANSLATE_NOOP("ulel::cli", "protocol \"%1\" is not acceptable for patient %2:%3"),
+        {QString::fromStdString(prescription.id), QString::fromStdString(patient.data.identifier), details});
+  }
+}
+
+/// The arm the clinic expects, from the patient's height and mass (nullopt when either is unknown).
+std::optional<sim::HumanArmConfig> expectedArm(const database::PatientData& d) {
+  if (!(d.height_m && d.mass_kg)) return std::nullopt;
+  try {
+    return sim::HumanArmConfig::fromAnthropometry(*d.height_m, *d.mass_kg);
+  } catch (const std::invalid_argument&) {
+    const QLocale locale;
+    throw UsageError(
+        QT_TRANSLATE_NOOP("ulel::cli",
+                          "patient %1 (%2 m, %3 kg) is outside what the simulated arm models (height 1.0 to "
+                          "2.5 m, mass 20 to 250 kg); give --subject to simulate another arm"),
+        {QString::fromStdString(d.identifier), locale.toString(*d.height_m, 'f', 2),
+         locale.toString(*d.mass_kg, 'f', 1)});
+  }
+}
+
+/// Controller, observer and safety configuration: what does not depend on the robot or the start pose.
+void buildControl(SessionSetup& s, const database::Patient& patient, const model::DeviceConfig& device,
+                  double encoder_counts_per_rev) {
+  const auto& d = patient.data;
+  s.controller = makeController(s.prescription.controller, model::NominalModel::fromDevice(device));
+  s.observer_defaulted = s.prescription.observer == "none";
+  s.observer_name = s.observer_defaulted ? device.default_observer : s.prescription.observer;
+  s.observer = makeObserver(s.observer_name, device, encoder_counts_per_rev);
+  if (!s.observer)
+    throw UsageError(
+        QT_TRANSLATE_NOOP("ulel::cli", "the device's default_observer must name an observer, not \"none\""));
+
+  // Safety: device ROM, the patient's own range, and an interaction limit above the
+  // expected weight of the patient's arm (the observer sees that weight too).
+  s.safety = session::SafetyConfig::fromDevice(device);
+  const Vec3 arm_load = s.expected_arm_chi ? peakArmGravity(device, *s.expected_arm_chi) : Vec3::Zero();
+  for (size_t j = 0; j < kJoints; ++j) {
+    auto& lim = s.safety.joints[j];
+    if (const auto& pr = d.prescribed_range[j]) {
+      lim.patient_min_rad = std::max(lim.device_min_rad, pr->min_rad);
+      lim.patient_max_rad = std::min(lim.device_max_rad, pr->max_rad);
+    }
+    lim.max_interaction_Nm += arm_load[static_cast<int>(j)];
+  }
+  s.safety.spasm = spasmDetection(device, d.spasm_sensitivity, s.expected_arm_chi);
+}
+
+}  // namespace
+
+void planFromPose(SessionSetup& s, const database::Patient& patient, const model::DeviceConfig& device,
+                  const Vec3& q0_rad) {
+  checkStartPose(q0_rad, device, patient.data);
+  try {
+    s.trajectory =
+        std::make_unique<protocols::ProtocolTrajectory>(s.prescription, q0_rad, device, patientRange(patient));
+  } catch (const protocols::ProtocolError& e) {
+    throw UsageError(e);
+  } catch (const std::invalid_argument& e) {  // the core's English detail
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "the session cannot be built: %1"), {QString::fromUtf8(e.what())});
+  }
+  // The device's longest session, ramps and pre-checks included (the engine enforces it again).
+  if (const double total_s = s.trajectory->duration(); !(total_s <= device.max_session_s)) {
+    const QLocale locale;
+    throw UsageError(
+        QT_TRANSLATE_NOOP("ulel::cli",
+                          "protocol \"%1\" would last %2 s (%3 min) from this start pose, longer than the device's "
+                          "maximum session length of %4 s (%5 min)"),
+        {QString::fromStdString(s.prescription.id), locale.toString(total_s, 'f', 0),
+         locale.toString(total_s / 60.0, 'f', 1), locale.toString(device.max_session_s, 'f', 0),
+         locale.toString(device.max_session_s / 60.0, 'f', 1)});
+  }
+  s.plan = session::SessionPlan::fromProtocol(*s.trajectory);
+  for (size_t j = 0; j < kJoints; ++j) {
+    const auto& m = s.prescription.joints[j];
+    s.fit_reference_rad[static_cast<int>(j)] =
+        m ? 0.5 * (m->min_rad + m->max_rad) : s.prescription.rest_pose_rad[static_cast<int>(j)];
+  }
+}
+
 SessionSetup buildSimulatedSession(const database::Patient& patient, const protocols::Prescription& prescription,
                                    const SessionOptions& options) {
-  if (patient.archived()) {  // the schema refuses the session row too; this says why, before anything is built
-    throw UsageError("patient " + patient.data.identifier + " is archived (since " + *patient.archived_at +
-                     "): no session can be started; 'ulel patient restore --patient " + patient.data.identifier +
-                     "' makes the patient active again");
-  }
+  refuseArchived(patient);
   SessionSetup s;
   s.prescription = prescription;
-  const protocols::PatientRange range = patientRange(patient);
-  const auto issues = protocols::validate(prescription, options.device, range);
-  if (!issues.empty()) {
-    std::string msg =
-        "protocol \"" + prescription.id + "\" is not acceptable for patient " + patient.data.identifier + ":";
-    for (const auto& i : issues) msg += "\n  " + i.message;
-    throw UsageError(msg);
-  }
+  validateProtocol(prescription, options.device, patient);
 
   // The arm the clinic expects (patient data) and the arm the plant simulates.
-  const auto& d = patient.data;
-  std::optional<sim::HumanArmConfig> expected;
-  if (d.height_m && d.mass_kg) {
-    try {
-      expected = sim::HumanArmConfig::fromAnthropometry(*d.height_m, *d.mass_kg);
-    } catch (const std::invalid_argument&) {
-      char buf[256];
-      std::snprintf(buf, sizeof buf,
-                    "patient %s (%.2f m, %.1f kg) is outside what the simulated arm models (height 1.0 to 2.5 m, "
-                    "mass 20 to 250 kg); give --subject to simulate another arm",
-                    d.identifier.c_str(), *d.height_m, *d.mass_kg);
-      throw UsageError(buf);
-    }
-  }
+  const std::optional<sim::HumanArmConfig> expected = expectedArm(patient.data);
   if (options.subject) {
     try {
       s.simulated_arm = sim::parseSubject(*options.subject);
     } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--subject: ") + e.what());
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--subject: %1"), {QString::fromUtf8(e.what())});
     }
   } else {
     s.simulated_arm = expected;
   }
   if (options.spasticity_gain_Nmsprad != 0.0) {
     if (!(options.spasticity_gain_Nmsprad > 0.0) || !std::isfinite(options.spasticity_gain_Nmsprad))
-      throw UsageError("--spasticity must be a positive gain in N·m·s/rad");
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--spasticity must be a positive gain in N·m·s/rad"));
     if (!s.simulated_arm)
-      throw UsageError("--spasticity needs a simulated arm (--subject, or the patient's height and mass)");
+      throw UsageError(QT_TRANSLATE_NOOP(
+          "ulel::cli", "--spasticity needs a simulated arm (--subject, or the patient's height and mass)"));
     s.simulated_arm->reflex_gain_Nmsprad = Vec3::Constant(options.spasticity_gain_Nmsprad);
   }
   if (expected) s.expected_arm_chi = sim::armBaseParameters(options.device.geometry, *expected);
@@ -146,62 +228,52 @@ SessionSetup buildSimulatedSession(const database::Patient& patient, const proto
   rc.plant.spasms = options.spasms;
   rc.fail_activation = options.fail_activation;
   if (options.spasms.count > 0 && !s.simulated_arm)
-    throw UsageError("--spasm needs a simulated arm (--subject, or the patient's height and mass)");
+    throw UsageError(
+        QT_TRANSLATE_NOOP("ulel::cli", "--spasm needs a simulated arm (--subject, or the patient's height and mass)"));
   rc.q0_rad = options.start_pose_rad.value_or(prescription.rest_pose_rad);
-  checkStartPose(rc.q0_rad, options.device, d);
+  planFromPose(s, patient, options.device, rc.q0_rad);
   try {
     s.robot = std::make_unique<hardware::SimulatedRobot>(rc);
-    s.trajectory = std::make_unique<protocols::ProtocolTrajectory>(prescription, rc.q0_rad, options.device, range);
-  } catch (const protocols::ProtocolError& e) {
-    throw UsageError(e);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
+  } catch (const std::invalid_argument& e) {  // the core's English detail
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "the session cannot be built: %1"), {QString::fromUtf8(e.what())});
   }
-
-  s.controller = makeController(prescription.controller, model::NominalModel::fromDevice(options.device));
-  s.observer_defaulted = prescription.observer == "none";
-  s.observer_name = s.observer_defaulted ? options.device.default_observer : prescription.observer;
-  s.observer = makeObserver(s.observer_name, options.device, rc.plant.encoder_counts_per_rev);
-  if (!s.observer) throw UsageError("the device's default_observer must name an observer, not \"none\"");
-
-  // Safety: device ROM, the patient's own range, and an interaction limit above the
-  // expected weight of the patient's arm (the observer sees that weight too).
-  s.safety = session::SafetyConfig::fromDevice(options.device);
-  const Vec3 arm_load = s.expected_arm_chi ? peakArmGravity(options.device, *s.expected_arm_chi) : Vec3::Zero();
-  for (size_t j = 0; j < kJoints; ++j) {
-    auto& lim = s.safety.joints[j];
-    if (const auto& pr = d.prescribed_range[j]) {
-      lim.patient_min_rad = std::max(lim.device_min_rad, pr->min_rad);
-      lim.patient_max_rad = std::min(lim.device_max_rad, pr->max_rad);
-    }
-    lim.max_interaction_Nm += arm_load[static_cast<int>(j)];
-  }
+  buildControl(s, patient, options.device, rc.plant.encoder_counts_per_rev);
   // The simulated robot advances one period per write, in step with the engine, so a late
   // wake-up only delays the simulation: its deadline watchdog allows 50 ms (or 100 overruns
   // in a row) instead of the 5 ms a real drive needs. Machines like CI's virtual ones see
   // wake-ups several milliseconds late.
-  s.safety.spasm = spasmDetection(options.device, d.spasm_sensitivity, s.expected_arm_chi);
   s.safety.max_lateness_s = 0.05;
   s.safety.max_consecutive_overruns = 100;
-  if (auto problem = session::validate(s.safety)) throw UsageError("safety configuration: " + *problem);
-
-  // The device's longest session, ramps and pre-checks included (the engine enforces it again).
-  if (const double total_s = s.trajectory->duration(); !(total_s <= options.device.max_session_s)) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf,
-                  "protocol \"%s\" would last %.0f s (%.1f min) from this start pose, longer than the device's "
-                  "maximum session length of %.0f s (%.1f min)",
-                  prescription.id.c_str(), total_s, total_s / 60.0, options.device.max_session_s,
-                  options.device.max_session_s / 60.0);
-    throw UsageError(buf);
-  }
-  s.plan = session::SessionPlan::fromProtocol(*s.trajectory);
-  for (size_t j = 0; j < kJoints; ++j) {
-    const auto& m = prescription.joints[j];
-    s.fit_reference_rad[static_cast<int>(j)] =
-        m ? 0.5 * (m->min_rad + m->max_rad) : prescription.rest_pose_rad[static_cast<int>(j)];
-  }
+  if (auto problem = session::validate(s.safety))
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "safety configuration: %1"), {QString::fromStdString(*problem)});
   return s;
+}
+
+SessionSetup buildRobotSession(const database::Patient& patient, const protocols::Prescription& prescription,
+                               const model::DeviceConfig& device, double encoder_counts_per_rev) {
+  refuseArchived(patient);
+  SessionSetup s;
+  s.prescription = prescription;
+  validateProtocol(prescription, device, patient);
+  if (const auto expected = expectedArm(patient.data))
+    s.expected_arm_chi = sim::armBaseParameters(device.geometry, *expected);
+  buildControl(s, patient, device, encoder_counts_per_rev);
+  // A real drive holds the last command over a late cycle: the default watchdog (5 ms, 10 overruns).
+  if (auto problem = session::validate(s.safety))
+    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "safety configuration: %1"), {QString::fromStdString(*problem)});
+  return s;
+}
+
+SessionOptions simulatedOptions(const SimulatedArmBackend& arm, const model::DeviceConfig& device) {
+  SessionOptions o;
+  o.device = device;
+  o.subject = arm.subject;
+  o.spasticity_gain_Nmsprad = arm.spasticity_gain_Nmsprad;
+  o.start_pose_rad = arm.start_pose_rad;
+  o.seed = arm.seed;
+  o.spasms = arm.spasms;
+  o.fail_activation = arm.fail_activation;
+  return o;
 }
 
 }  // namespace ulel::app

@@ -1,6 +1,7 @@
 #pragma once
 // Everything one therapy session needs, wired together from a patient, a stored
-// protocol and the run options: the simulated robot, the controller and
+// protocol and the run options: the simulated robot (the real one is the
+// service's: session_service.hpp), the controller and
 // observer the protocol names, the protocol trajectory from where the arm is,
 // the safety configuration (device and patient ranges), and the plan. Building
 // it validates everything; nothing is stored until it succeeds.
@@ -14,6 +15,7 @@
 #include <optional>
 #include <string>
 
+#include "session/session_request.hpp"
 #include "ulel/control/controller.hpp"
 #include "ulel/database/patients.hpp"
 #include "ulel/hardware/simulated_robot.hpp"
@@ -38,11 +40,15 @@ struct SessionOptions {
   bool fail_activation = false;  ///< fault injection: the simulated drives refuse to activate
 };
 
+/// The options of a request's simulated arm on `device` (the service and the GUI's pre-check build
+/// the same session from them).
+[[nodiscard]] SessionOptions simulatedOptions(const SimulatedArmBackend& arm, const model::DeviceConfig& device);
+
 struct SessionSetup {
   protocols::Prescription prescription;
   std::optional<sim::HumanArmConfig> simulated_arm;  ///< what the plant carries
   std::optional<Chi> expected_arm_chi;               ///< what the clinic knows (patient anthropometry)
-  std::unique_ptr<hardware::SimulatedRobot> robot;
+  std::unique_ptr<session::RobotBackend> robot;  ///< the simulated robot (buildSimulatedSession); the real one: nullptr
   std::unique_ptr<control::Controller> controller;
   std::unique_ptr<observe::InteractionObserver> observer;
   std::string observer_name;        ///< the observer that runs (the protocol's, or the device default)
@@ -58,5 +64,20 @@ struct SessionSetup {
 [[nodiscard]] SessionSetup buildSimulatedSession(const database::Patient& patient,
                                                  const protocols::Prescription& prescription,
                                                  const SessionOptions& options);
+
+/// The real robot's session, without the robot and the trajectory: the protocol checked against the
+/// device and the patient, controller, observer (at the drives' encoder resolution), safety with the
+/// real drive's deadline watchdog. The trajectory starts where the robot is: planFromPose() with the
+/// pose it measures once active. Throws UsageError. Nothing is written anywhere.
+[[nodiscard]] SessionSetup buildRobotSession(const database::Patient& patient,
+                                             const protocols::Prescription& prescription,
+                                             const model::DeviceConfig& device, double encoder_counts_per_rev);
+
+/// The protocol trajectory from q0_rad (the simulated arm's start pose, or the pose the real robot
+/// measured), its plan and the passive-resistance fit reference. Throws UsageError when the pose is
+/// outside what the session may use (device range less the safety margin, the patient's range) or the
+/// session would exceed the device's maximum length.
+void planFromPose(SessionSetup& setup, const database::Patient& patient, const model::DeviceConfig& device,
+                  const Vec3& q0_rad);
 
 }  // namespace ulel::app

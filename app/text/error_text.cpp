@@ -213,6 +213,16 @@ constexpr std::array kTemplates{
                   QT_TRANSLATE_NOOP("error", "schema migration {version} ({description}) failed: {message}")},
     ErrorTemplate{"database.failure", QT_TRANSLATE_NOOP("error", "database error: {message}")},
     ErrorTemplate{"database.sqlite", QT_TRANSLATE_NOOP("error", "database error: {message}")},
+    // The clinic's identity (the reports' header) and the therapists' session notes.
+    ErrorTemplate{"clinic.name.invalid",
+                  QT_TRANSLATE_NOOP("error", "the clinic's name {problem} (one line of 1 to 120 characters)")},
+    ErrorTemplate{
+        "clinic.contact.invalid",
+        QT_TRANSLATE_NOOP("error", "the clinic's address and phone line {problem} (one line of up to 200 characters)")},
+    ErrorTemplate{"session.note.invalid",
+                  QT_TRANSLATE_NOOP("error", "the session note {problem} (1 to 4000 characters of text)")},
+    ErrorTemplate{"session.note.running",
+                  QT_TRANSLATE_NOOP("error", "session {id} has not ended: write its note once it has")},
     // Patients.
     ErrorTemplate{"patient.identifier.invalid",
                   QT_TRANSLATE_NOOP("error",
@@ -267,6 +277,13 @@ constexpr std::array kWords{
     Word{"expected", "three_objects",
          QT_TRANSLATE_NOOP("error-word", "an array of exactly 3 objects (shoulder, elbow, wrist)")},
     Word{"expected", "observer", QT_TRANSLATE_NOOP("error-word", "a string naming an observer")},
+    // What is wrong with a line of text (clinic.*.invalid, session.note.invalid).
+    Word{"problem", "empty", QT_TRANSLATE_NOOP("error-word", "is empty")},
+    Word{"problem", "not_utf8", QT_TRANSLATE_NOOP("error-word", "is not valid UTF-8 text")},
+    Word{"problem", "too_long", QT_TRANSLATE_NOOP("error-word", "is too long")},
+    Word{"problem", "control_character",
+         QT_TRANSLATE_NOOP("error-word", "contains a control character (a line break, a tab, ...)")},
+    Word{"problem", "edge_space", QT_TRANSLATE_NOOP("error-word", "begins or ends with white space")},
 };
 
 const char* templateOf(const std::string& code) {

@@ -107,10 +107,29 @@ QString eventText(const database::StoredEvent& e) {
   if (c == "spasm.not_subsiding")
     return QCoreApplication::translate("ulel::event", "Spasm on the %1 did not subside: session stopped")
         .arg(joint(e.joint));
+  if (c == "prechecks.not_referenced")
+    return QCoreApplication::translate("ulel::event",
+                                       "Pre-checks failed: the %1's position is not referenced (confirm the "
+                                       "reference pose first)")
+        .arg(joint(e.joint));
   if (c == "prechecks.not_at_start")
     return QCoreApplication::translate("ulel::event",
                                        "Pre-checks failed: the %1 is %2° from the start position (tolerance %3°)")
         .arg(joint(e.joint), deg(std::fabs(e.value)), deg(e.limit));
+  if (c == "safety.backend_health" && e.joint >= 0 && e.joint < kJoints) {  // a drive fault: value = error code
+    const QString code =
+        QString::number(static_cast<unsigned>(std::lround(e.value)) & 0xFFFFu, 16).rightJustified(4, u'0').toUpper();
+    return QCoreApplication::translate("ulel::event", "Drive fault on the %1 (error code 0x%2): safe stop")
+        .arg(joint(e.joint), code);
+  }
+  if (c == "safety.brake_not_released")
+    return QCoreApplication::translate("ulel::event",
+                                       "Brake of the %1 not released after %2 s: no torque applied, session stopped")
+        .arg(joint(e.joint), fixed(e.value, 2));
+  if (c == "safety.brake_not_engaged")
+    return QCoreApplication::translate("ulel::event",
+                                       "Brake of the %1 not engaged %2 s after the end: drives disabled anyway")
+        .arg(joint(e.joint), fixed(e.value, 2));
   if (c == "session.max_length")
     return QCoreApplication::translate("ulel::event", "Maximum session length reached (%1 s): controlled stop")
         .arg(fixed(e.limit, 0));

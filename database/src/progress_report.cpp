@@ -37,8 +37,8 @@ ProgressReport buildProgressReport(Database& db, std::int64_t patient_id) {
   for (const SessionRecord& s : SessionRepository(db).listByPatient(patient_id)) {
     std::optional<std::string> who;
     if (s.therapist_id) who = therapists.get(*s.therapist_id).username;
-    report.sessions.push_back(
-        {s.id, s.started_at, s.protocol_id, s.protocol_name, s.duration_s, s.status, s.joints, s.samples_stored, who});
+    report.sessions.push_back({s.id, s.started_at, s.protocol_id, s.protocol_name, s.duration_s, s.status, s.joints,
+                               s.samples_stored, who, s.note});
   }
   for (std::size_t j = 0; j < kJoints; ++j) {
     std::vector<std::pair<double, double>> rte, k, b;

@@ -246,6 +246,49 @@ constexpr const char* kV8BackendNames = R"sql(
 UPDATE sessions SET backend = 'sim' WHERE backend IN ('simulation', 'simulated');
 )sql";
 
+// Version 9 (issue 9, the protocols screen): which stored protocols are assigned to which patient.
+// protocol_name holds the protocol's identifier (protocols.id). One row per pair; an
+// assignment is removed by deleting its row (the audit trail keeps who assigned and unassigned).
+// IF NOT EXISTS: the tests that take today's schema back to an older version by hand keep the table.
+constexpr const char* kV9PatientProtocols = R"sql(
+CREATE TABLE IF NOT EXISTS patient_protocols (
+  patient_id    INTEGER NOT NULL REFERENCES patients(id),
+  protocol_name TEXT NOT NULL REFERENCES protocols(id),
+  assigned_at   TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  assigned_by   INTEGER REFERENCES therapists(id),
+  PRIMARY KEY (patient_id, protocol_name)
+) STRICT;
+CREATE INDEX IF NOT EXISTS patient_protocols_by_protocol ON patient_protocols (protocol_name);
+)sql";
+
+// Version 10 (issue 9, the report): the clinic's identity that every report's header shows (one
+// row, set by an admin; no row: not set), and the therapists' notes on sessions. A note is never
+// changed or deleted: writing a session's note again appends a row, and the newest row of a
+// session is its note (the older ones stay, with who wrote them and when).
+// IF NOT EXISTS: the tests that take today's schema back to an older version by hand keep the tables.
+constexpr const char* kV10ClinicAndNotes = R"sql(
+CREATE TABLE IF NOT EXISTS clinic (
+  id          INTEGER PRIMARY KEY CHECK (id = 1),
+  name        TEXT NOT NULL,
+  contact     TEXT NOT NULL DEFAULT '',      -- one line: address, phone
+  updated_at  TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  updated_by  INTEGER REFERENCES therapists(id)
+) STRICT;
+
+CREATE TABLE IF NOT EXISTS session_notes (
+  id          INTEGER PRIMARY KEY,
+  session_id  INTEGER NOT NULL REFERENCES sessions(id),
+  text        TEXT NOT NULL CHECK (length(text) > 0),
+  written_at  TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  written_by  INTEGER REFERENCES therapists(id)
+) STRICT;
+CREATE INDEX IF NOT EXISTS session_notes_session ON session_notes (session_id, id);
+CREATE TRIGGER IF NOT EXISTS session_notes_no_update BEFORE UPDATE ON session_notes
+BEGIN SELECT RAISE(ABORT, 'session_notes are kept: UPDATE refused (write a new note)'); END;
+CREATE TRIGGER IF NOT EXISTS session_notes_no_delete BEFORE DELETE ON session_notes
+BEGIN SELECT RAISE(ABORT, 'session_notes are kept: DELETE refused'); END;
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "therapists, patients, protocols, audit log", kV1People},
     {2, "sessions, per-joint results, timing, events, chunked time series", kV2Sessions},
@@ -255,6 +298,9 @@ constexpr Migration kMigrations[] = {
     {6, "patients archived instead of deleted; no session for an archived patient", kV6PatientArchive},
     {7, "event codes and parameters, dropped-event count", kV7EventCodes},
     {8, "one name per robot backend: 'simulation' becomes 'sim'", kV8BackendNames},
+    {9, "protocols assigned to patients", kV9PatientProtocols},
+    {10, "the clinic's identity for report headers; therapists' session notes (kept, never changed)",
+     kV10ClinicAndNotes},
 };
 /// Versions 1, 2, ..., kSchemaVersion, each once, in order.
 constexpr bool contiguous() {

@@ -7,6 +7,7 @@
 #include "ulel/database/audit.hpp"
 #include "ulel/database/database.hpp"
 #include "ulel/database/error.hpp"
+#include "ulel/database/patient_identifier.hpp"
 #include "ulel/database/statement.hpp"
 #include "ulel/database/transaction.hpp"
 
@@ -74,6 +75,36 @@ void loadJointResults(Database& db, SessionRecord& r) {
   }
 }
 
+constexpr const char* kNoteSelect =
+    "SELECT n.id, n.text, n.written_at, n.written_by, t.username FROM session_notes n "
+    "LEFT JOIN therapists t ON t.id = n.written_by ";
+
+SessionNote readNote(const Statement& q) {
+  return {q.columnInt64(0), q.columnText(1), q.columnText(2), q.columnOptionalInt64(3), q.columnOptionalText(4)};
+}
+
+void loadNote(Database& db, SessionRecord& r) {
+  Statement q(db, std::string(kNoteSelect) + "WHERE n.session_id = ?1 ORDER BY n.id DESC LIMIT 1");
+  if (q.bindInt64(1, r.id).step()) r.note = readNote(q);
+}
+
+/// Why a note is refused: {problem}'s stable key and the English words (nullopt: it is fine).
+std::optional<std::pair<const char*, std::string>> noteProblem(const std::string& text) {
+  const auto length = utf8Length(text);
+  if (!length) return std::pair{"not_utf8", std::string("is not valid UTF-8 text")};
+  if (*length > kMaxSessionNoteCharacters)
+    return std::pair{"too_long", "is longer than " + std::to_string(kMaxSessionNoteCharacters) + " characters"};
+  bool blank = true;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && c != '\n' && c != '\t' && c != '\r') || u == 0x7f)
+      return std::pair{"control_character", std::string("contains a control character")};
+    if (c != ' ' && c != '\n' && c != '\t' && c != '\r') blank = false;
+  }
+  if (blank) return std::pair{"empty", std::string("is empty")};
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::int64_t SessionRepository::create(const NewSession& s) { return insert(s, nullptr); }
@@ -130,8 +161,11 @@ std::int64_t SessionRepository::insert(const NewSession& s, SessionLease* lease)
   ins.bindText(7, s.controller).bindText(8, s.observer).bindDouble(9, s.sample_rate_hz);
   ins.bindDouble(10, s.stored_rate_hz).bindInt64(11, static_cast<std::int64_t>(s.encoding)).run();
   const std::int64_t id = db_.lastInsertRowId();
+  // A start time given by the caller (a history dated in the past) is said in the audit row, which
+  // itself is dated when it is written.
   AuditLog(db_).record(s.therapist_id, audit_action::kSessionStart, "session:" + std::to_string(id),
-                       "patient " + std::to_string(s.patient_id) + ", protocol " + s.protocol_id);
+                       "patient " + std::to_string(s.patient_id) + ", protocol " + s.protocol_id +
+                           (s.started_at ? ", recorded as started at " + *s.started_at : std::string()));
   // Under the write lock: no other connection can see the row before its lease is held.
   if (lease != nullptr) *lease = SessionLease::acquire(db_.path(), id);
   tx.commit();
@@ -144,6 +178,7 @@ SessionRecord SessionRepository::get(std::int64_t id) const {
     throw NotFoundError("database.not_found.session", {{"id", id}}, "no session with id " + std::to_string(id));
   SessionRecord r = readSession(q);
   loadJointResults(db_, r);
+  loadNote(db_, r);
   return r;
 }
 
@@ -156,7 +191,40 @@ std::vector<SessionRecord> SessionRepository::listByPatient(std::int64_t patient
   q.bindInt64(1, patient_id);
   std::vector<SessionRecord> out;
   while (q.step()) out.push_back(readSession(q));
-  for (auto& r : out) loadJointResults(db_, r);
+  for (auto& r : out) {
+    loadJointResults(db_, r);
+    loadNote(db_, r);
+  }
+  return out;
+}
+
+std::int64_t SessionRepository::addNote(std::int64_t session_id, const std::string& text,
+                                        std::optional<std::int64_t> actor) {
+  if (const auto problem = noteProblem(text))
+    throw ValidationError("session.note.invalid", {{"problem", std::string(problem->first)}},
+                          "the session note " + problem->second);
+  Transaction tx(db_);
+  Statement status(db_, "SELECT status FROM sessions WHERE id = ?1");
+  if (!status.bindInt64(1, session_id).step())
+    throw NotFoundError("database.not_found.session", {{"id", session_id}},
+                        "no session with id " + std::to_string(session_id));
+  if (status.columnText(0) == "running")
+    throw ValidationError("session.note.running", {{"id", session_id}},
+                          "session " + std::to_string(session_id) + " has not ended: write its note once it has");
+  Statement ins(db_, "INSERT INTO session_notes (session_id, text, written_by) VALUES (?1, ?2, ?3)");
+  ins.bindInt64(1, session_id).bindText(2, text).bindOptionalInt64(3, actor).run();
+  const std::int64_t id = db_.lastInsertRowId();
+  AuditLog(db_).record(actor, audit_action::kSessionNote, "session:" + std::to_string(session_id),
+                       "note " + std::to_string(id) + ", " + std::to_string(*utf8Length(text)) + " characters");
+  tx.commit();
+  return id;
+}
+
+std::vector<SessionNote> SessionRepository::noteHistory(std::int64_t session_id) const {
+  Statement q(db_, std::string(kNoteSelect) + "WHERE n.session_id = ?1 ORDER BY n.id");
+  q.bindInt64(1, session_id);
+  std::vector<SessionNote> out;
+  while (q.step()) out.push_back(readNote(q));
   return out;
 }
 

@@ -44,8 +44,9 @@ void bindEventParameters(Statement& q, const SessionEvent& e) {
 
 }  // namespace
 
-SqliteSessionSink::SqliteSessionSink(Database& db, std::int64_t session_id, std::size_t max_chunk_samples)
-    : db_(db), session_id_(session_id), max_chunk_(max_chunk_samples) {
+SqliteSessionSink::SqliteSessionSink(Database& db, std::int64_t session_id, std::size_t max_chunk_samples,
+                                     RecordClock end_clock)
+    : db_(db), session_id_(session_id), max_chunk_(max_chunk_samples), end_clock_(std::move(end_clock)) {
   if (max_chunk_ == 0 || max_chunk_ > 100000) throw ValidationError("max_chunk_samples must be in 1..100000");
   Statement q(db_,
               "SELECT status, sample_rate_hz, stored_rate_hz, sample_encoding, samples_stored, therapist_id "
@@ -195,12 +196,24 @@ void SqliteSessionSink::auditEvent(const SessionEvent& e, std::string_view messa
   const char* action = nullptr;
   if (e.kind == session::EventKind::SafetyTrip) {
     action = audit_action::kSafetyTrip;
-  } else if (e.kind == session::EventKind::Command) {
-    auto is = [&](session::SessionCommand c) { return message == std::string("command: ") + session::toString(c); };
-    if (is(session::SessionCommand::Pause)) action = audit_action::kSessionPause;
-    if (is(session::SessionCommand::Resume)) action = audit_action::kSessionResume;
-    if (is(session::SessionCommand::Stop)) action = audit_action::kSessionStop;
-    if (is(session::SessionCommand::EmergencyStop)) action = audit_action::kSessionEmergencyStop;
+  } else if (e.kind == session::EventKind::Command && e.code == session::EventCode::CommandAccepted) {
+    // By the event's code and command, never by its text (which is free to change).
+    switch (e.command) {
+      case session::SessionCommand::Pause:
+        action = audit_action::kSessionPause;
+        break;
+      case session::SessionCommand::Resume:
+        action = audit_action::kSessionResume;
+        break;
+      case session::SessionCommand::Stop:
+        action = audit_action::kSessionStop;
+        break;
+      case session::SessionCommand::EmergencyStop:
+        action = audit_action::kSessionEmergencyStop;
+        break;
+      case session::SessionCommand::Start:  // the session row's own 'session.start' covers it
+        break;
+    }
   }
   if (action == nullptr) return;
   char t[32];
@@ -254,8 +267,9 @@ void SqliteSessionSink::finish(const session::SessionSummary& summary) {
   tim.bindInt64(13, t.memory_locked ? 1 : 0).bindInt64(14, static_cast<std::int64_t>(t.dropped_events)).run();
   Statement end(db_,
                 "UPDATE sessions SET status = ?2, duration_s = ?3, samples_produced = ?4, "
-                "ended_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?1 AND status = 'running'");
+                "ended_at = COALESCE(?5, strftime('%Y-%m-%dT%H:%M:%fZ', 'now')) WHERE id = ?1 AND status = 'running'");
   end.bindInt64(1, session_id_).bindText(2, detail::statusText(summary.status)).bindDouble(3, summary.duration_s);
+  end.bindOptionalText(5, end_clock_ ? std::optional<std::string>(utcTimeText(end_clock_())) : std::nullopt);
   end.bindInt64(4, static_cast<std::int64_t>(summary.samples)).run();
   if (db_.changes() != 1) {
     throw ValidationError("session " + std::to_string(session_id_) + " is no longer 'running'; summary not stored");

@@ -96,7 +96,7 @@ CanDeviceConfig parseCanDeviceConfig(const std::string& json_text) {
       const std::string wj = w + "joints[" + std::to_string(j) + "].";
       const json& o = joints.at(static_cast<std::size_t>(j));
       if (!o.is_object()) throw canInvalid("field '" + wj.substr(0, wj.size() - 1) + "' must be an object");
-      rejectUnknown(o, {"node", "profile", "direction", "offset_rad", "counts_per_rev"}, wj);
+      rejectUnknown(o, {"node", "profile", "direction", "offset_rad", "counts_per_rev", "reference_rad"}, wj);
       readInt(o, "node", wj, 1, 127, c.robot.nodes[static_cast<std::size_t>(j)]);
       if (o.contains("profile")) {
         const json& p = o.at("profile");
@@ -115,6 +115,14 @@ CanDeviceConfig parseCanDeviceConfig(const std::string& json_text) {
         if (!v.is_number() || !std::isfinite(v.get<double>()) || std::abs(v.get<double>()) > 10.0)
           throw canInvalid("field '" + wj + "offset_rad' must be a number within -10..10 rad");
         c.robot.offsets_rad[j] = v.get<double>();
+      }
+      if (o.contains("reference_rad")) {  // the reference pose's angle: within the joint's range
+        const json& v = o.at("reference_rad");
+        const auto& spec = c.robot.device.joints[static_cast<std::size_t>(j)];
+        if (!v.is_number() || !(v.get<double>() >= spec.q_min_rad && v.get<double>() <= spec.q_max_rad))
+          throw canInvalid("field '" + wj + "reference_rad' must be a number within the joint's range " +
+                           std::to_string(spec.q_min_rad) + ".." + std::to_string(spec.q_max_rad) + " rad");
+        c.robot.reference_pose_rad[j] = v.get<double>();
       }
       if (o.contains("counts_per_rev")) {  // one value for the three encoders (CanopenRobotConfig)
         long long counts = 0;

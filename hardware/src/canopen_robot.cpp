@@ -9,6 +9,7 @@
 #include "ulel/hardware/canopen/bus_load.hpp"
 #include "ulel/hardware/canopen/cob_id.hpp"
 #include "ulel/hardware/canopen/emcy.hpp"
+#include "ulel/hardware/canopen/homing.hpp"
 #include "ulel/hardware/canopen/pdo_mapping.hpp"
 #include "ulel/hardware/canopen/sdo_client.hpp"
 #include "ulel/hardware/canopen/sdo_transfer.hpp"
@@ -24,6 +25,45 @@ std::string hex(std::uint32_t v) {
   char b[16];
   std::snprintf(b, sizeof b, "0x%04X", v);
   return b;
+}
+session::DriveState driveState(Cia402State s) noexcept {
+  switch (s) {
+    case Cia402State::Unknown:
+      return session::DriveState::Unknown;
+    case Cia402State::NotReadyToSwitchOn:
+      return session::DriveState::NotReadyToSwitchOn;
+    case Cia402State::SwitchOnDisabled:
+      return session::DriveState::SwitchOnDisabled;
+    case Cia402State::ReadyToSwitchOn:
+      return session::DriveState::ReadyToSwitchOn;
+    case Cia402State::SwitchedOn:
+      return session::DriveState::SwitchedOn;
+    case Cia402State::OperationEnabled:
+      return session::DriveState::OperationEnabled;
+    case Cia402State::QuickStopActive:
+      return session::DriveState::QuickStopActive;
+    case Cia402State::FaultReactionActive:
+      return session::DriveState::FaultReactionActive;
+    case Cia402State::Fault:
+      return session::DriveState::Fault;
+  }
+  return session::DriveState::Unknown;
+}
+std::uint16_t driveWarnings(const Cia402Tracker& t) noexcept {
+  std::uint16_t w = 0;
+  if (t.statuswordsSeen() == 0) return w;
+  if (t.warning()) w |= session::drive_warning::kWarning;
+  if (t.internalLimitActive()) w |= session::drive_warning::kInternalLimit;
+  if (!t.remote()) w |= session::drive_warning::kNotRemote;
+  return w;
+}
+// The master's heartbeat when it is due, between the SDO transfers of a lifecycle step (referencing): the drives'
+// consumers (0x1016) are armed once configure() has run, and an SDO phase may outlast their timeout (a slow bus).
+void keepAlive(can::SocketCanTransport& bus, const CanopenRobotConfig& config, std::int64_t& last_ns) noexcept {
+  const std::int64_t now = can::monotonicNowNs();
+  if (now - last_ns < config.master_heartbeat_ms * 1'000'000LL) return;
+  (void)bus.send(heartbeatFrame(config.master_node, NmtState::Operational));
+  last_ns = now;
 }
 constexpr std::uint16_t kNegativeLimitSwitch = 0x8A84;
 constexpr std::uint16_t kPositiveLimitSwitch = 0x8A85;
@@ -52,14 +92,15 @@ void CanopenRobot::latchSafeStop(SafeStopCause cause, int joint) noexcept {
   safe_stop_.cause = cause;
   safe_stop_.joint = joint;
   safe_stop_.emcy_code = joint >= 0 ? emcy_code_[joint] : 0;
+  char text[160];
   if (joint >= 0) {
-    std::snprintf(safe_stop_text_, sizeof safe_stop_text_,
+    std::snprintf(text, sizeof text,
                   "safe stop: %s on drive node %d (EMCY 0x%04X); drives quick-stopped with zero torque",
                   toString(cause), config_.nodes[joint], safe_stop_.emcy_code);
   } else {
-    std::snprintf(safe_stop_text_, sizeof safe_stop_text_, "safe stop: %s; drives quick-stopped with zero torque",
-                  toString(cause));
+    std::snprintf(text, sizeof text, "safe stop: %s; drives quick-stopped with zero torque", toString(cause));
   }
+  safe_stop_text_ = static_cast<const char*>(text);
 }
 
 CanopenRobot::CanopenRobot(can::SocketCanTransport bus, const CanopenRobotConfig& config)
@@ -92,6 +133,11 @@ CanopenRobot::CanopenRobot(can::SocketCanTransport bus, const CanopenRobotConfig
                                   "].torque_constant_NmpA must be positive for the epos2 profile (current = torque / "
                                   "(N K_c))");
     }
+    const auto& spec = config_.device.joints[static_cast<std::size_t>(j)];
+    if (!(config_.reference_pose_rad[j] >= spec.q_min_rad && config_.reference_pose_rad[j] <= spec.q_max_rad)) {
+      throw std::invalid_argument("reference_pose_rad[" + std::to_string(j) + "] must lie within the joint's range " +
+                                  std::to_string(spec.q_min_rad) + ".." + std::to_string(spec.q_max_rad) + " rad");
+    }
     scaling_[j] = JointScaling::fromJoint(config_.device.joints[static_cast<std::size_t>(j)], config_.counts_per_rev,
                                           config_.directions[j], config_.offsets_rad[j]);
   }
@@ -109,10 +155,16 @@ CanopenRobot::CanopenRobot(can::SocketCanTransport bus, const CanopenRobotConfig
   resetMonitors();
 }
 
-void CanopenRobot::resetMonitors() noexcept {
+void CanopenRobot::resetMonitors(bool keep_armed) noexcept {
   for (int j = 0; j < kJoints; ++j) {
+    const bool seen = monitors_[j].seen();
+    const NmtState last = monitors_[j].state();
     monitors_[j] =
         HeartbeatMonitor(config_.nodes[j], static_cast<std::int64_t>(config_.master_consumer_ms) * 1'000'000);
+    // activate() restarts the monitors on the cyclic clock (0 from here). A drive whose heartbeat start-up
+    // saw stays armed, as if that heartbeat came at 0: one that falls silent right after activate() (before
+    // its next heartbeat) still expires within the consumer time, instead of never arming.
+    if (keep_armed && seen) (void)monitors_[j].onFrame(heartbeatFrame(config_.nodes[j], last), 0);
   }
 }
 
@@ -125,6 +177,11 @@ BackendStatus CanopenRobot::fail(const std::string& message, bool to_error) {
 void CanopenRobot::dispatch(const can::RxFrame& rx, std::int64_t now_ns) noexcept {
   const can_frame& f = rx.frame;
   if (exchange_.onFrame(f, rx.rx_time_mono_ns)) return;
+  if (const auto hb = decodeHeartbeat(f); hb && hb->bootUp()) {
+    for (int j = 0; j < kJoints; ++j) {
+      if (hb->node == config_.nodes[j]) referenced_[j] = false;  // the drive restarted: its count is new
+    }
+  }
   for (int j = 0; j < kJoints; ++j) {
     if (monitors_[j].onFrame(f, now_ns)) return;
   }
@@ -203,7 +260,163 @@ bool CanopenRobot::configureDrive(int i) {
         " (joints[" + std::to_string(i) + "] profile " + toString(profile) + ")";
     return false;
   }
+  // Still referenced since the last homing? (canopen/homing.hpp: no such object -> not referenced)
+  const auto ref = sdoUpload(bus_, node, homing::kReferencedObject, 0, to, other);
+  if (!ref.ok() && ref.abort_code == 0) {  // no answer at all: the transfer failed
+    last_error_ = ref.error;
+    return false;
+  }
+  referenced_[i] = ref.ok() && (fromLeBytes(ref.data) & 0xFF) == 1;
   return true;
+}
+
+bool CanopenRobot::sdoWrite(int i, std::uint16_t index, std::uint32_t value, int size) {
+  const auto other = [this](const can::RxFrame& rx) {
+    dispatch(rx, can::monotonicNowNs());
+    keepAlive(bus_, config_, last_master_heartbeat_ns_);
+  };
+  keepAlive(bus_, config_, last_master_heartbeat_ns_);
+  const auto r = sdoDownload(bus_, config_.nodes[i], index, 0, leBytes(value, size), config_.sdo_timeout_ns, other);
+  if (!r.ok()) last_error_ = r.error + " (joints[" + std::to_string(i) + "])";
+  return r.ok();
+}
+
+bool CanopenRobot::selectMode(int i, std::int8_t mode) {
+  if (!sdoWrite(i, 0x6060, static_cast<std::uint8_t>(mode), 1)) return false;
+  const auto other = [this](const can::RxFrame& rx) {
+    dispatch(rx, can::monotonicNowNs());
+    keepAlive(bus_, config_, last_master_heartbeat_ns_);
+  };
+  keepAlive(bus_, config_, last_master_heartbeat_ns_);
+  const auto r = sdoUpload(bus_, config_.nodes[i], 0x6061, 0, config_.sdo_timeout_ns, other);
+  if (!r.ok()) {
+    last_error_ = r.error;
+    return false;
+  }
+  const auto shown = static_cast<std::int8_t>(fromLeBytes(r.data) & 0xFF);
+  if (shown != mode) {
+    last_error_ = "drive node " + std::to_string(config_.nodes[i]) +
+                  ": mode display 0x6061 = " + std::to_string(shown) + " after selecting mode " + std::to_string(mode);
+    return false;
+  }
+  return true;
+}
+
+// Cycles with controlword bit 4 until every drive reports homing attained (bit 12) or one a homing error (bit 13).
+bool CanopenRobot::runHoming(std::string& why) {
+  const std::int64_t deadline = can::monotonicNowNs() + config_.lifecycle_timeout_ns;
+  const std::array<Cia402Goal, kJoints> enabled{Cia402Goal::OperationEnabled, Cia402Goal::OperationEnabled,
+                                                Cia402Goal::OperationEnabled};
+  exchange_.setModeBits(homing::kControlwordStart);
+  std::array<int, kJoints> started{};  // cycles since bit 4 went out to the drive in Operation enabled
+  can::RxFrame rx;
+  bool ok = false;
+  for (;;) {
+    bool done = true;
+    for (int j = 0; j < kJoints; ++j) {
+      const Cia402Tracker& t = exchange_.tracker(j);
+      if (t.state() == Cia402State::Fault || t.state() == Cia402State::FaultReactionActive) {
+        why = "drive node " + std::to_string(config_.nodes[j]) + " faulted during the homing (EMCY " +
+              hex(emcy_code_[j]) + ": " + describeEmcyErrorCode(emcy_code_[j]) + ")";
+        exchange_.setModeBits(0);
+        return false;
+      }
+      // The statusword of a SYNC at least one cycle after the start (never the state before it).
+      const bool seen = started[j] >= 2 && exchange_.sample(j).fresh;
+      if (seen && (t.statusword() & homing::kStatuswordError) != 0) {
+        why = "drive node " + std::to_string(config_.nodes[j]) + ": homing error (statusword bit 13, method " +
+              std::to_string(homing::kMethodCurrentPosition) + ", joints[" + std::to_string(j) + "])";
+        exchange_.setModeBits(0);
+        return false;
+      }
+      done = done && seen && (t.statusword() & homing::kStatuswordAttained) != 0;
+    }
+    if (done) {
+      ok = true;
+      break;
+    }
+    std::int64_t now = can::monotonicNowNs();
+    if (now >= deadline) {
+      why = "homing timed out: ";
+      for (int j = 0; j < kJoints; ++j) {
+        why += std::string(j ? ", " : "") + "node " + std::to_string(config_.nodes[j]) + " " +
+               toString(exchange_.tracker(j).state()) + " (statusword " + hex(exchange_.tracker(j).statusword()) + ")";
+      }
+      break;
+    }
+    const bool hb = now - last_master_heartbeat_ns_ >= config_.master_heartbeat_ms * 1'000'000LL;
+    if (hb) last_master_heartbeat_ns_ = now;
+    for (int j = 0; j < kJoints; ++j) {
+      if (started[j] > 0 || exchange_.tracker(j).state() == Cia402State::OperationEnabled) ++started[j];
+    }
+    if (!sendCycle({0, 0, 0}, enabled, false, hb)) {
+      why = "the CAN transport failed";
+      break;
+    }
+    const std::int64_t end = now + period_ns_;
+    while ((now = can::monotonicNowNs()) < end) {
+      if (bus_.receive(rx, end - now) == can::RxStatus::Frame) dispatch(rx, now);
+    }
+  }
+  exchange_.setModeBits(0);
+  return ok;
+}
+
+BackendStatus CanopenRobot::referenceAtConfirmedPose() {
+  if (state_ != BackendState::Inactive) {
+    last_error_ =
+        std::string("referencing in state ") + toString(state_) + " (it needs the drives configured, inactive)";
+    return BackendStatus::NotActive;
+  }
+  if (safe_stop_.active()) {
+    last_error_ = safe_stop_text_.str() + "; acknowledge it (recover) before referencing";
+    return BackendStatus::Error;
+  }
+  referenced_ = {};
+  std::string why;
+  bool homed = true;
+  for (int i = 0; i < kJoints && homed; ++i) {
+    const auto home = static_cast<std::uint32_t>(scaling_[i].positionToIncrements(config_.reference_pose_rad[i]));
+    homed = sdoWrite(i, homing::kHomeOffsetObject, home, 4) &&
+            sdoWrite(i, homing::kMethodObject, static_cast<std::uint8_t>(homing::kMethodCurrentPosition), 1) &&
+            selectMode(i, homing::kMode);
+    if (!homed) why = last_error_.str();
+  }
+  if (homed) {
+    const std::array<Cia402Goal, kJoints> enabled{Cia402Goal::OperationEnabled, Cia402Goal::OperationEnabled,
+                                                  Cia402Goal::OperationEnabled};
+    homed = runUntil(enabled, false, why) && runHoming(why);
+  }
+  std::array<bool, kJoints> referenced{};
+  for (int j = 0; j < kJoints && homed; ++j) {
+    const double q = scaling_[j].incrementsToPosition(exchange_.sample(j).position_inc);
+    if (std::fabs(q - config_.reference_pose_rad[j]) > kReferenceCheckToleranceRad) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "drive node %d: after the homing the position reads %.4f rad, not the reference %.4f rad "
+                    "(home offset 0x607C not applied?)",
+                    config_.nodes[j], q, config_.reference_pose_rad[j]);
+      why = text;
+      homed = false;
+    }
+    referenced[j] = true;
+  }
+  // Always back: brakes (Switched on), power stage off, the cyclic mode of the profile.
+  std::string back;
+  const std::array<Cia402Goal, kJoints> on{Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn};
+  const std::array<Cia402Goal, kJoints> off{Cia402Goal::Disabled, Cia402Goal::Disabled, Cia402Goal::Disabled};
+  bool restored = runUntil(on, false, back) && runUntil(off, false, back);
+  for (int i = 0; i < kJoints && restored; ++i) {
+    restored = selectMode(i, profileObjects(config_.profiles[i]).mode);
+    if (!restored) back = last_error_.str();
+  }
+  if (!homed || !restored) {
+    last_error_ = "referencing failed: " + (homed ? back : why) + (homed || restored ? "" : "; then: " + back);
+    return BackendStatus::Error;
+  }
+  referenced_ = referenced;
+  last_error_.clear();
+  return BackendStatus::Ok;
 }
 
 BackendStatus CanopenRobot::configure() {
@@ -234,7 +447,7 @@ BackendStatus CanopenRobot::configure() {
     }
   }
   for (int i = 0; i < kJoints; ++i) {
-    if (!configureDrive(i)) return fail(last_error_, false);
+    if (!configureDrive(i)) return fail(last_error_.str(), false);
   }
   if (bus_.send(nmtFrame(NmtCommand::Start, 0)) != can::SendStatus::Ok) {
     return fail("NMT start could not be sent", false);
@@ -316,7 +529,7 @@ BackendStatus CanopenRobot::activate() {
     return BackendStatus::NotActive;
   }
   if (safe_stop_.active()) {
-    last_error_ = std::string(safe_stop_text_) + "; acknowledge it (recover) before enabling the drives";
+    last_error_ = safe_stop_text_.str() + "; acknowledge it (recover) before enabling the drives";
     return BackendStatus::Error;
   }
   std::string why;
@@ -324,11 +537,13 @@ BackendStatus CanopenRobot::activate() {
   if (!runUntil(on, false, why)) return fail(why, false);
   // One more SYNC, so that the first read() has this period's samples.
   (void)sendCycle({0, 0, 0}, on, false, false);
-  resetMonitors();  // cyclic time from here on: cycles x period
+  resetMonitors(true);  // cyclic time from here on: cycles x period
   cycles_ = 0;
   missed_ = 0;
   have_prev_ = false;
   last_ = session::JointState{};
+  quick_stop_ = false;
+  quick_stop_active_since_.fill(0);
   last_error_.clear();
   state_ = BackendState::Active;
   return BackendStatus::Ok;
@@ -345,7 +560,10 @@ BackendStatus CanopenRobot::deactivate() {
   state_ = BackendState::Inactive;
   // Brakes first (Switched on engages them), then the power stage off. After a safe stop the drives are
   // quick-stopped or disabled already: never power them up again on the way out.
-  if ((!safe_stop_.active() && !runUntil(on, false, why)) || !runUntil(off, false, why)) return fail(why, true);
+  const bool stopped = safe_stop_.active() || quick_stop_;
+  if ((!stopped && !runUntil(on, false, why)) || !runUntil(off, false, why)) return fail(why, true);
+  quick_stop_ = false;
+  quick_stop_active_since_.fill(0);
   last_error_.clear();
   return BackendStatus::Ok;
 }
@@ -368,6 +586,7 @@ BackendStatus CanopenRobot::recover() {
   emcy_code_ = {};
   emcy_error_ = {};
   safe_stop_ = SafeStop{};
+  safe_stop_text_.clear();
   tx_stalled_cycles_ = 0;
   last_error_.clear();
   state_ = BackendState::Inactive;
@@ -403,8 +622,13 @@ BackendStatus CanopenRobot::read(session::JointState& out) noexcept {
     h.brake_engaged = st != Cia402State::OperationEnabled && st != Cia402State::QuickStopActive;
     h.limit_switch_low = h.drive_fault && emcy_code_[j] == kNegativeLimitSwitch;
     h.limit_switch_high = h.drive_fault && emcy_code_[j] == kPositiveLimitSwitch;
+    h.drive_state = driveState(st);
+    h.fault_code = emcy_code_[j];
+    h.warnings = driveWarnings(exchange_.tracker(j));
+    h.position_referenced = referenced_[j];
     lost = lost || monitors_[j].expired(now);
     if (!d.fresh) continue;
+    s.sample_time_ns[static_cast<std::size_t>(j)] = d.rx_time_ns;
     const double q = scaling_[j].incrementsToPosition(d.position_inc);
     const double raw = have_prev_ ? (q - q_prev_[j]) / config_.period_s : 0.0;
     s.dq_radps[j] = s.dq_radps[j] + velocity_alpha_ * (raw - s.dq_radps[j]);
@@ -435,19 +659,35 @@ BackendStatus CanopenRobot::read(session::JointState& out) noexcept {
   return fresh && !s.comm_timeout ? BackendStatus::Ok : BackendStatus::Timeout;
 }
 
+BackendStatus CanopenRobot::quickStop() noexcept {
+  if (state_ != BackendState::Active) return BackendStatus::NotActive;
+  quick_stop_ = true;  // the RPDOs of the next write() carry it, applied at its SYNC
+  return BackendStatus::Ok;
+}
+
 BackendStatus CanopenRobot::write(const session::JointCommand& command) noexcept {
   if (state_ != BackendState::Active) return BackendStatus::NotActive;
   std::array<std::int16_t, kJoints> torque{};
   std::array<Cia402Goal, kJoints> goals{};
   for (int j = 0; j < kJoints; ++j) {
     const bool brake = command.brake_engaged[static_cast<std::size_t>(j)];
-    goals[j] = safe_stop_.active() ? Cia402Goal::QuickStop
-               : brake             ? Cia402Goal::SwitchedOn
-                                   : Cia402Goal::OperationEnabled;
+    const bool stop = safe_stop_.active() || quick_stop_;
+    std::uint64_t& since = quick_stop_active_since_[static_cast<std::size_t>(j)];
+    if (exchange_.tracker(j).state() != Cia402State::QuickStopActive) {
+      since = 0;
+    } else if (since == 0) {
+      since = cycles_ + 1;  // this write()'s cycle (never 0)
+    }
+    // A drive held in Quick stop active (0x605A = 5..8) is disabled for its brake (header comment).
+    const bool held =
+        since != 0 && static_cast<std::int64_t>(cycles_ + 1 - since) * period_ns_ >= config_.quick_stop_hold_ns;
+    goals[j] = stop    ? (brake && held ? Cia402Goal::Disabled : Cia402Goal::QuickStop)
+               : brake ? Cia402Goal::SwitchedOn
+                       : Cia402Goal::OperationEnabled;
     const bool epos2 = config_.profiles[j] == DriveProfile::Epos2Current;
-    torque[j] = brake || safe_stop_.active() ? std::int16_t{0}
-                : epos2                      ? scaling_[j].torqueToMilliamps(command.torque_Nm[j])
-                                             : scaling_[j].torqueToPermille(command.torque_Nm[j]);
+    torque[j] = brake || stop ? std::int16_t{0}
+                : epos2       ? scaling_[j].torqueToMilliamps(command.torque_Nm[j])
+                              : scaling_[j].torqueToPermille(command.torque_Nm[j]);
   }
   ++cycles_;
   const bool hb = cycles_ % static_cast<std::uint64_t>(heartbeat_every_) == 0;

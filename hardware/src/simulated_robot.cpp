@@ -64,6 +64,7 @@ BackendStatus SimulatedRobot::configure() {
     return BackendStatus::Error;
   }
   braked_ = {true, true, true};
+  referenced_ = config_.referenced;
   brake_q_rad_ = config_.q0_rad;
   last_command_ = session::JointCommand{};
   writes_ = 0;
@@ -83,6 +84,8 @@ BackendStatus SimulatedRobot::activate() {
     return BackendStatus::Error;
   }
   last_command_ = session::JointCommand{};  // zero torque, brakes engaged
+  quick_stop_ = false;
+  fault_code_ = {};
   state_ = BackendState::Active;
   return BackendStatus::Ok;
 }
@@ -93,7 +96,24 @@ BackendStatus SimulatedRobot::deactivate() {
     return BackendStatus::NotActive;
   }
   last_command_ = session::JointCommand{};
+  quick_stop_ = false;
   state_ = BackendState::Inactive;
+  return BackendStatus::Ok;
+}
+
+BackendStatus SimulatedRobot::referenceAtCurrentPose() {
+  if (state_ != BackendState::Inactive) {
+    last_error_ = std::string("referencing needs the inactive state, not ") + session::toString(state_);
+    return BackendStatus::NotActive;
+  }
+  referenced_ = {true, true, true};
+  last_error_.clear();
+  return BackendStatus::Ok;
+}
+
+BackendStatus SimulatedRobot::quickStop() noexcept {
+  if (state_ != BackendState::Active) return BackendStatus::NotActive;
+  quick_stop_ = true;
   return BackendStatus::Ok;
 }
 
@@ -187,6 +207,21 @@ BackendStatus SimulatedRobot::read(session::JointState& out) noexcept {
     }
     h.drive_fault = anyActive(FaultKind::DriveFault, j);
     h.brake_engaged = braked_[static_cast<std::size_t>(j)];
+    if (h.drive_fault) {
+      for (int i = 0; i < fault_count_; ++i) {
+        const FaultInjection& f = faults_[static_cast<std::size_t>(i)].fault;
+        if (f.kind != FaultKind::DriveFault || f.joint != j || !active(f)) continue;
+        fault_code_[static_cast<std::size_t>(j)] =
+            f.value >= 1.0 && f.value <= 65535.0 ? static_cast<std::uint16_t>(f.value) : std::uint16_t{0x1000};
+      }
+    }
+    h.fault_code = fault_code_[static_cast<std::size_t>(j)];
+    h.position_referenced = referenced_[static_cast<std::size_t>(j)];
+    h.drive_state = h.drive_fault     ? session::DriveState::Fault
+                    : quick_stop_     ? session::DriveState::QuickStopActive
+                    : h.brake_engaged ? session::DriveState::SwitchedOn
+                                      : session::DriveState::OperationEnabled;
+    s.sample_time_ns[static_cast<std::size_t>(j)] = std::llround(truth.t_s * 1e9);
   }
   last_state_ = s;
   out = s;
@@ -196,7 +231,8 @@ BackendStatus SimulatedRobot::read(session::JointState& out) noexcept {
 BackendStatus SimulatedRobot::write(const session::JointCommand& command) noexcept {
   if (state_ != BackendState::Active || !plant_) return BackendStatus::NotActive;
   const bool timeout = anyActive(FaultKind::CommTimeout, -1);
-  if (!timeout) last_command_ = command;  // a lost frame does not reach the drives
+  if (!timeout && !quick_stop_) last_command_ = command;     // a lost frame does not reach the drives
+  if (quick_stop_) last_command_ = session::JointCommand{};  // quick stop: zero torque, brakes
   const sim::PlantState& truth = plant_->state();
   std::array<bool, kJoints> brake{};
   for (int j = 0; j < kJoints; ++j) {

@@ -29,7 +29,7 @@ constexpr Rule kRules[] = {
     {Permission::ViewProtocols, true, true},   {Permission::ManageProtocols, true, true},
     {Permission::RunSessions, true, true},     {Permission::ViewReports, true, true},
     {Permission::ManageAccounts, false, true}, {Permission::ManageDeviceConfig, false, true},
-    {Permission::ViewAudit, false, true},
+    {Permission::ViewAudit, false, true},      {Permission::ManageClinic, false, true},
 };
 constexpr const char* kAdminPassword = "admin-password-1";
 constexpr const char* kTherapistPassword = "therapist-password-1";
@@ -115,8 +115,11 @@ TEST_F(AccessControlTest, EachRoleIsAllowedAndRefusedEveryPermissionAsDocumented
       }
     }
   }
-  // The table's refusals are the therapist's three, and the admin has none.
-  EXPECT_EQ(denials(db_).size(), 3U);
+  // The table's refusals are the therapist's (one per admin-only permission), and the admin has none.
+  std::size_t therapist_refusals = 0;
+  for (const Rule& r : kRules) therapist_refusals += r.therapist ? 0U : 1U;
+  EXPECT_EQ(therapist_refusals, 4U);  // accounts, audit, device configurations, the clinic
+  EXPECT_EQ(denials(db_).size(), therapist_refusals);
 }
 
 TEST_F(AccessControlTest, SetupModeIsOpenUntilALoginAccountExistsAndThenRefusedEverything) {

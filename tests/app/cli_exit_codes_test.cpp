@@ -52,7 +52,8 @@ TEST_F(CliExitCodes, EachSubcommandRefusesAMissingOrUnknownVerbAndPrintsItsUsage
       {"therapist", "usage: ulel therapist add|list|disable|enable|passwd|policy [options]"},
       {"patient", "usage: ulel patient add|edit|archive|restore|list|show [options] (see 'ulel patient add --help')"},
       {"protocol", "usage: ulel protocol add|list|show|export|import [options]"},
-      {"session", "usage: ulel session run [options] (see 'ulel session run --help')"}};
+      {"session", "usage: ulel session run|note [options] (see 'ulel session run --help')"},
+      {"clinic", "usage: ulel clinic show|set [options]"}};
   for (const auto& [command, usage] : commands) {
     const auto none = runUlel({command});
     EXPECT_EQ(none.exit_code, 2) << command << ": " << none.err;
@@ -139,8 +140,12 @@ TEST_F(CliExitCodes, TheDeviceConfigsMaximumSessionLengthIsCheckedWhenTheSession
 }
 
 /// Runs ulel with its address space capped: the old unbounded read of /dev/zero ends in a
-/// failed allocation instead of taking the machine's memory.
+/// failed allocation instead of taking the machine's memory. Not under AddressSanitizer, whose
+/// shadow memory alone reserves terabytes of address space (the capped process could not start).
 ProcessResult runCapped(const CliFixture& f, std::vector<std::string> args) {
+#if defined(__SANITIZE_ADDRESS__)
+  return f.ulelPublic(std::move(args));
+#else
   rlimit old{};
   getrlimit(RLIMIT_AS, &old);
   rlimit capped = old;
@@ -149,6 +154,7 @@ ProcessResult runCapped(const CliFixture& f, std::vector<std::string> args) {
   const ProcessResult r = f.ulelPublic(std::move(args));
   setrlimit(RLIMIT_AS, &old);
   return r;
+#endif
 }
 
 TEST_F(CliExitCodes, ImportRefusesDevZeroAndOversizedFilesBeforeReadingThem) {

@@ -39,7 +39,7 @@ QSet<QString> finishedSources(const QString& path, const QString& context) {
     if (xml.isStartElement() && xml.name() == QLatin1String("source")) source = xml.readElementText();
     if (xml.isStartElement() && xml.name() == QLatin1String("translation")) {
       unfinished = !xml.attributes().value(QLatin1String("type")).isEmpty();
-      translation = xml.readElementText();
+      translation = xml.readElementText(QXmlStreamReader::IncludeChildElements);  // numerus forms too
       if (current_context == context && !unfinished && !translation.trimmed().isEmpty() && translation != source)
         found.insert(source);
     }

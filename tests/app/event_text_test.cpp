@@ -40,6 +40,35 @@ TEST(EventText, EnglishSentenceWithTheAngleInDegrees) {
   EXPECT_EQ(eventText(refused).toStdString(), "Command refused: resume (the session is not paused)");
 }
 
+database::StoredEvent driveFaultTrip() {
+  database::StoredEvent e;
+  e.kind = session::EventKind::SafetyTrip;
+  e.code = "safety.backend_health";
+  e.joint = 2;
+  e.value = static_cast<double>(0x2310);  // the drive's error code
+  e.message = "backend-health: safe-stop (drive fault 0x2310, fault)";
+  return e;
+}
+
+TEST(EventText, ADriveFaultNamesTheJointAndTheErrorCodeInHex) {
+  EXPECT_EQ(eventText(driveFaultTrip()).toStdString(), "Drive fault on the wrist (error code 0x2310): safe stop");
+  database::StoredEvent small = driveFaultTrip();
+  small.value = static_cast<double>(0x00AB);
+  EXPECT_EQ(eventText(small).toStdString(), "Drive fault on the wrist (error code 0x00AB): safe stop");
+  database::StoredEvent brake;
+  brake.code = "safety.brake_not_released";
+  brake.joint = 0;
+  brake.value = 0.25;
+  EXPECT_EQ(eventText(brake).toStdString(),
+            "Brake of the shoulder not released after 0.25 s: no torque applied, session stopped");
+  brake.code = "safety.brake_not_engaged";
+  EXPECT_EQ(eventText(brake).toStdString(),
+            "Brake of the shoulder not engaged 0.25 s after the end: drives disabled anyway");
+  database::StoredEvent bus = driveFaultTrip();  // not one joint's drive: the stored message
+  bus.joint = -1;
+  EXPECT_EQ(eventText(bus).toStdString(), bus.message);
+}
+
 TEST(EventText, RowsWithoutACodeShowTheirStoredMessage) {
   database::StoredEvent old = jointLimitTrip();
   old.code.clear();
@@ -62,6 +91,14 @@ TEST(EventText, FrenchUnderAFrenchLocale) {
   tr.from_phase = "exercise";
   tr.to_phase = "paused";
   EXPECT_EQ(eventText(tr).toStdString(), "exercice → en pause");
+  EXPECT_EQ(eventText(driveFaultTrip()).toStdString(),
+            "Défaut du variateur (poignet, code d'erreur 0x2310) : arrêt de sécurité");
+  database::StoredEvent brake;
+  brake.code = "safety.brake_not_released";
+  brake.joint = 1;
+  brake.value = 0.25;
+  EXPECT_EQ(eventText(brake).toStdString(),
+            "Frein non desserré (coude) après 0.25 s : aucun couple appliqué, séance arrêtée");
   QCoreApplication::removeTranslator(&translator);
 }
 

@@ -1,6 +1,8 @@
-// The shipped translations: every Qt Linguist .ts file is well formed and finished, every compiled .qm
-// loads under a real English and a real French locale and gives back each message's translation, and
-// `ulel --help` under LANG=en_US.UTF-8 / fr_FR.UTF-8 prints the translated text, never raw XML.
+// The shipped translations: every Qt Linguist .ts file is well formed and finished (no message
+// unfinished, empty or missing a plural form; the same %1/%n placeholders and line breaks as its source),
+// every compiled .qm loads under a real English and a real French locale and gives back each message's
+// translation (its plural forms too), and `ulel --help` under LANG=en_US.UTF-8 / fr_FR.UTF-8 prints the
+// translated text, never raw XML.
 #include <gtest/gtest.h>
 
 #include <QDir>
@@ -30,6 +32,9 @@ using ulel::test::runUlel;
 struct TsMessage {
   QString context;
   QString source;
+  QString comment;       // the disambiguation, part of the message's key
+  bool numerus = false;  // <message numerus="yes">: one translation per plural form
+  QStringList forms;     // the <numerusform>s of a numerus message
   QString translation;
   QString translation_type;  // "unfinished", "obsolete", "vanished" or empty (finished)
   qint64 line = 0;           // in the .ts file
@@ -64,12 +69,27 @@ TsFile parseTs(const QString& path) {
       } else if (name == QLatin1String("name") && !message) {
         context = xml.readElementText();
       } else if (name == QLatin1String("message")) {
-        message = TsMessage{context, {}, {}, {}, xml.lineNumber()};
+        message = TsMessage{};
+        message->context = context;
+        message->line = xml.lineNumber();
+        message->numerus = xml.attributes().value(QLatin1String("numerus")) == QLatin1String("yes");
       } else if (name == QLatin1String("source") && message) {
         message->source = xml.readElementText();
+      } else if (name == QLatin1String("comment") && message) {
+        message->comment = xml.readElementText();
       } else if (name == QLatin1String("translation") && message) {
         message->translation_type = xml.attributes().value(QLatin1String("type")).toString();
-        message->translation = xml.readElementText(QXmlStreamReader::IncludeChildElements);
+        if (message->numerus) {
+          while (xml.readNextStartElement()) {
+            if (xml.name() == QLatin1String("numerusform"))
+              message->forms << xml.readElementText();
+            else
+              xml.skipCurrentElement();
+          }
+          message->translation = message->forms.join(QString());
+        } else {
+          message->translation = xml.readElementText(QXmlStreamReader::IncludeChildElements);
+        }
       }
     } else if (xml.isEndElement() && xml.name() == QLatin1String("message") && message) {
       ts.messages.push_back(*message);
@@ -105,12 +125,30 @@ bool looksLikeTsMarkup(const QString& text) {
   return markup.match(text).hasMatch();
 }
 
+/// The %1, %L2, %n of a text, sorted (a placeholder used twice is listed twice).
 QStringList placeholders(const QString& text) {
-  static const QRegularExpression arg(QStringLiteral("%L?[0-9]+"));
+  static const QRegularExpression arg(QStringLiteral("%L?[0-9]+|%L?n"));
   QStringList found;
   for (auto it = arg.globalMatch(text); it.hasNext();) found << it.next().captured();
   found.sort();
   return found;
+}
+
+/// The line breaks a text starts and ends with: a translation keeps the layout of its source
+/// (a message printed on a line of its own ends with "\n").
+std::pair<qsizetype, qsizetype> outerLineBreaks(const QString& text) {
+  qsizetype lead = 0, trail = 0;
+  while (lead < text.size() && text[lead] == QLatin1Char('\n')) ++lead;
+  while (trail < text.size() - lead && text[text.size() - 1 - trail] == QLatin1Char('\n')) ++trail;
+  return {lead, trail};
+}
+
+/// How many plural forms Qt expects of a language (the <numerusform>s of a numerus message).
+int pluralForms(const QString& language) {
+  const QString lang = language.section(QLatin1Char('_'), 0, 0);
+  if (lang == QLatin1String("en") || lang == QLatin1String("fr")) return 2;  // singular, plural
+  ADD_FAILURE() << "plural forms of " << language.toStdString() << " not known to this test";
+  return 0;
 }
 
 /// The .ts file whose language is `language` (e.g. "fr_FR"); fails the test if there is none.
@@ -176,8 +214,19 @@ TEST(Translations, EveryTsFileIsWellFormedFinishedAndCoversTheSameMessages) {
       EXPECT_FALSE(looksLikeTsMarkup(m.source)) << where(ts, m) << ": source holds .ts markup";
       EXPECT_FALSE(looksLikeTsMarkup(m.translation))
           << where(ts, m) << ": translation holds .ts markup: " << str(m.translation);
-      EXPECT_EQ(placeholders(m.source), placeholders(m.translation)) << where(ts, m);
-      const QString key = m.context + kKeySeparator + m.source;
+      // A plural message: every form of the language, each one complete; otherwise the one translation.
+      const QStringList texts = m.numerus ? m.forms : QStringList{m.translation};
+      if (m.numerus) {
+        EXPECT_TRUE(m.source.contains(QLatin1String("%n"))) << where(ts, m) << ": numerus without %n";
+        EXPECT_EQ(m.forms.size(), pluralForms(ts.language)) << where(ts, m) << ": plural forms";
+      }
+      for (const QString& text : texts) {
+        EXPECT_FALSE(text.trimmed().isEmpty()) << where(ts, m) << ": empty plural form";
+        EXPECT_EQ(placeholders(m.source), placeholders(text)) << where(ts, m) << " -> " << str(text);
+        EXPECT_EQ(outerLineBreaks(m.source), outerLineBreaks(text))
+            << where(ts, m) << ": line breaks differ from the source's: " << str(text);
+      }
+      const QString key = m.context + kKeySeparator + m.source + kKeySeparator + m.comment;
       EXPECT_FALSE(keys.contains(key)) << where(ts, m) << ": message twice";
       keys.insert(key);
     }
@@ -217,13 +266,28 @@ TEST(Translations, EveryShippedQmLoadsUnderItsLocaleAndGivesEachTranslation) {
     EXPECT_EQ(QFileInfo(translator.filePath()).fileName(), QFileInfo(ts->path).completeBaseName() + ".qm");
     EXPECT_EQ(translator.language(), locale.name());
     for (const auto& m : ts->messages) {
-      const QString got = translator.translate(m.context.toUtf8().constData(), m.source.toUtf8().constData());
+      const QByteArray context = m.context.toUtf8(), source = m.source.toUtf8(), comment = m.comment.toUtf8();
+      const char* disambiguation = m.comment.isEmpty() ? nullptr : comment.constData();
+      if (m.numerus) {  // one and two are a singular and a plural in English and French
+        ASSERT_EQ(m.forms.size(), 2) << where(*ts, m);
+        EXPECT_EQ(str(translator.translate(context.constData(), source.constData(), disambiguation, 1)),
+                  str(m.forms[0]))
+            << where(*ts, m);
+        EXPECT_EQ(str(translator.translate(context.constData(), source.constData(), disambiguation, 2)),
+                  str(m.forms[1]))
+            << where(*ts, m);
+        continue;
+      }
+      const QString got = translator.translate(context.constData(), source.constData(), disambiguation);
       EXPECT_EQ(str(got), str(m.translation)) << where(*ts, m);
     }
     // Every message that any language translates is translated in this one too, and not into markup.
     for (const auto& other : files) {
       for (const auto& m : other.messages) {
-        const QString got = translator.translate(m.context.toUtf8().constData(), m.source.toUtf8().constData());
+        const QByteArray comment = m.comment.toUtf8();
+        const QString got =
+            translator.translate(m.context.toUtf8().constData(), m.source.toUtf8().constData(),
+                                 m.comment.isEmpty() ? nullptr : comment.constData(), m.numerus ? 2 : -1);
         EXPECT_FALSE(got.isEmpty()) << "no translation for " << where(other, m);
         EXPECT_FALSE(looksLikeTsMarkup(got)) << "translation of " << where(other, m) << " is markup: " << str(got);
       }

@@ -12,7 +12,7 @@ namespace {
 
 TEST(SessionEventCodes, EveryCodeHasADistinctDottedKey) {
   std::set<std::string> keys;
-  const auto last = static_cast<std::uint16_t>(EventCode::DeactivateFailed);
+  const auto last = static_cast<std::uint16_t>(EventCode::BrakeNotEngaged);
   for (std::uint16_t i = 1; i <= last; ++i) {
     const std::string key = toString(static_cast<EventCode>(i));
     EXPECT_FALSE(key.empty()) << i;

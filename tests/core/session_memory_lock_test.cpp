@@ -16,6 +16,14 @@
 namespace ulel::session::testing {
 namespace {
 
+// Under AddressSanitizer mlock() is intercepted and returns 0 without locking anything (compiler-rt's
+// MlockIsUnsupported), so VmLck cannot show the RT thread's locks in the dev preset's build.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kMlockLocks = false;
+#else
+constexpr bool kMlockLocks = true;
+#endif
+
 /// VmLck of this process in KiB (-1 if unreadable).
 long lockedKiB() {
   std::ifstream status("/proc/self/status");
@@ -79,7 +87,9 @@ TEST(SessionMemoryLock, LocksOnlyTheRtThreadsRegionsAndReleasesThemAtTheEnd) {
     const double expected = static_cast<double>(SessionEngine::kRtStackLockBytes + sizeof(SessionEngine) +
                                                 sizeof(TelemetryRing) + sizeof(EventRing));
     EXPECT_DOUBLE_EQ(lock_event->value, expected);
-    EXPECT_GE(during_kib - before_kib, static_cast<long>(sizeof(TelemetryRing) / 1024));  // really locked
+    if (kMlockLocks) {
+      EXPECT_GE(during_kib - before_kib, static_cast<long>(sizeof(TelemetryRing) / 1024));  // really locked
+    }
   }
   EXPECT_LE(after_kib, before_kib);  // released at the end
   big.reset();

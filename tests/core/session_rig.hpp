@@ -26,8 +26,11 @@ inline SessionPlan cosinePlan(const trajectory::ReferenceTrajectory& traj) {
 struct SessionRig {
   explicit SessionRig(bool with_observer = false,
                       SafetyConfig safety = SafetyConfig::fromDevice(model::defaultDeviceConfig()),
-                      EngineConfig engine_config = {}, const Vec3& q0 = kStartPose)
-      : backend(q0), observer(with_observer ? std::make_unique<TestMomentumObserver>() : nullptr) {
+                      EngineConfig engine_config = {}, const Vec3& q0 = kStartPose,
+                      const CosineExercise& exercise = CosineExercise{kStartPose, Vec3(0.2, 0.3, 0.2), 4.0, 2})
+      : backend(q0),
+        trajectory(exercise),
+        observer(with_observer ? std::make_unique<TestMomentumObserver>() : nullptr) {
     engine = std::make_unique<SessionEngine>(backend, controller, observer.get(), cosinePlan(trajectory), safety,
                                              engine_config);
     recorder = std::make_unique<Recorder>(*engine, sink);
@@ -64,9 +67,9 @@ struct SessionRig {
   }
 
   FakeBackend backend;
+  CosineExercise trajectory;  ///< 2 periods of 4 s by default
   TestPdController controller;
   std::unique_ptr<TestMomentumObserver> observer;
-  CosineExercise trajectory{kStartPose, Vec3(0.2, 0.3, 0.2), 4.0, 2};
   std::unique_ptr<SessionEngine> engine;
   RecordingSink sink;
   std::unique_ptr<Recorder> recorder;

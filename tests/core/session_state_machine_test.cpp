@@ -2,6 +2,7 @@
 // pause/resume, stop, emergency stop, pre-check failure, plan validation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -158,6 +159,24 @@ TEST(SessionStateMachine, PreChecksRejectAnArmAwayFromTheTrajectoryStart) {
   EXPECT_NEAR(e->value, -0.1, 1e-12);
   EXPECT_TRUE(brakesEngaged(rig.backend.lastCommand()));
   EXPECT_LT((rig.backend.trueQ() - (kStartPose + Vec3(0.0, 0.1, 0.0))).norm(), 1e-12);  // never moved
+}
+
+// Incremental encoders: a joint whose position is not referenced fails the pre-checks with its own code,
+// before any other check (its position means nothing), and nothing moves.
+TEST(SessionStateMachine, PreChecksRejectAnUnreferencedJointAndNothingMoves) {
+  SessionRig rig;
+  rig.backend.unreferenced_joint = 2;
+  const SessionSummary summary = rig.runToEnd();
+  EXPECT_EQ(summary.status, SessionStatus::Faulted);
+  const auto it = std::find_if(rig.sink.events.begin(), rig.sink.events.end(),
+                               [](const SessionEvent& e) { return e.code == EventCode::PreChecksNotReferenced; });
+  ASSERT_NE(it, rig.sink.events.end());
+  EXPECT_EQ(it->kind, EventKind::SafetyTrip);
+  EXPECT_EQ(it->joint, 2);
+  EXPECT_STREQ(toString(it->code), "prechecks.not_referenced");
+  EXPECT_TRUE(brakesEngaged(rig.backend.lastCommand()));
+  EXPECT_LT((rig.backend.trueQ() - kStartPose).norm(), 1e-12);  // never moved
+  for (const auto& e : rig.sink.events) EXPECT_NE(e.to, Phase::RampIn) << e.message.data();
 }
 
 TEST(SessionStateMachine, PlanOutsideTheRangeOfMotionIsRejectedWithItsJoint) {

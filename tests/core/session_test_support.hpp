@@ -3,11 +3,13 @@
 // ulel::hardware): a tiny fake robot (nominal forward dynamics, ideal brakes,
 // settable faults), a PD + gravity controller, a momentum observer, a cosine
 // exercise trajectory and a recording sink.
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -30,7 +32,9 @@ class FakeBackend final : public RobotBackend {
   // Faults (set by the test between cycles).
   bool comm_timeout = false;
   int drive_fault_joint = -1;
+  std::uint16_t drive_fault_code = 0;  ///< the faulted drive's error code (JointHealth::fault_code)
   int limit_switch_joint = -1;
+  int unreferenced_joint = -1;  ///< this joint reports position_referenced false (incremental encoder not homed)
   int nan_joint = -1;
   int jump_joint = -1;
   double jump_rad = 0.0;
@@ -42,13 +46,33 @@ class FakeBackend final : public RobotBackend {
   /// A fault the backend latched (e.g. a drive fault before this session): state Error until recover().
   void latchFault() { state_ = BackendState::Error; }
   int recovers = 0;  ///< recover() calls
+  /// Brake feedback: each joint's brake_engaged follows its command this many writes late (0: at once).
+  int brake_delay_writes = 0;
+  int brake_never_releases_joint = -1;  ///< this joint's brake always reports engaged
+  int brake_never_engages_joint = -1;   ///< this joint's brake always reports released
+  /// The brake feedback when deactivate() came (all engaged = true; unset = no deactivate()).
+  std::optional<bool> feedback_engaged_at_deactivate;
+  int quick_stops = 0;      ///< quickStop() calls
+  long quick_stop_at = -1;  ///< writes() when the first quickStop() came (-1: none)
 
   BackendStatus configure() override { return to(BackendState::Unconfigured, BackendState::Inactive); }
   BackendStatus activate() override { return to(BackendState::Inactive, BackendState::Active); }
-  BackendStatus deactivate() override { return to(BackendState::Active, BackendState::Inactive); }
+  BackendStatus deactivate() override {
+    if (state_ == BackendState::Active) {
+      bool all = true;
+      for (int j = 0; j < kJoints; ++j) all = all && feedbackEngaged(j);
+      feedback_engaged_at_deactivate = all;
+    }
+    return to(BackendState::Active, BackendState::Inactive);
+  }
   BackendStatus recover() override {
     ++recovers;
     return to(BackendState::Error, BackendState::Inactive);
+  }
+  BackendStatus quickStop() noexcept override {
+    if (state_ != BackendState::Active) return BackendStatus::NotActive;
+    if (quick_stops++ == 0) quick_stop_at = writes_;
+    return BackendStatus::Ok;
   }
   BackendState state() const noexcept override { return state_; }
   const char* lastError() const noexcept override { return ""; }
@@ -72,9 +96,20 @@ class FakeBackend final : public RobotBackend {
     out.dq_radps = dq_;
     if (nan_joint >= 0) out.q_rad[nan_joint] = std::numeric_limits<double>::quiet_NaN();
     if (jump_joint >= 0) out.q_rad[jump_joint] += jump_rad;
-    if (drive_fault_joint >= 0) out.joints[static_cast<std::size_t>(drive_fault_joint)].drive_fault = true;
+    for (int j = 0; j < kJoints; ++j) {
+      out.joints[static_cast<std::size_t>(j)].position_referenced = j != unreferenced_joint;
+      out.joints[static_cast<std::size_t>(j)].drive_state =
+          quick_stops > 0 ? DriveState::QuickStopActive
+                          : (last_.brake_engaged[j] ? DriveState::SwitchedOn : DriveState::OperationEnabled);
+    }
+    if (drive_fault_joint >= 0) {
+      JointHealth& h = out.joints[static_cast<std::size_t>(drive_fault_joint)];
+      h.drive_fault = true;
+      h.drive_state = DriveState::Fault;
+      h.fault_code = drive_fault_code;
+    }
     if (limit_switch_joint >= 0) out.joints[static_cast<std::size_t>(limit_switch_joint)].limit_switch_high = true;
-    for (int j = 0; j < kJoints; ++j) out.joints[static_cast<std::size_t>(j)].brake_engaged = last_.brake_engaged[j];
+    for (int j = 0; j < kJoints; ++j) out.joints[static_cast<std::size_t>(j)].brake_engaged = feedbackEngaged(j);
     out.comm_timeout = comm_timeout;
     return comm_timeout ? BackendStatus::Timeout : BackendStatus::Ok;
   }
@@ -82,11 +117,12 @@ class FakeBackend final : public RobotBackend {
   BackendStatus write(const JointCommand& command) noexcept override {
     if (state_ != BackendState::Active) return BackendStatus::NotActive;
     last_ = command;
+    brake_history_[static_cast<std::size_t>(writes_ % kHistory)] = command.brake_engaged;
     ++writes_;
     const double h = 0.25e-3;
     for (int k = 0; k < 4; ++k) {
       const Vec3 ddq = model::forwardDynamics(device_.geometry, device_.chi, device_.reflectedInertia(), q_, dq_,
-                                              command.torque_Nm + external_Nm);
+                                              (quick_stops > 0 ? Vec3::Zero() : command.torque_Nm) + external_Nm);
       dq_ += h * ddq;
       for (int j = 0; j < kJoints; ++j) {
         if (command.brake_engaged[static_cast<std::size_t>(j)]) dq_[j] = 0.0;  // ideal brake
@@ -106,6 +142,16 @@ class FakeBackend final : public RobotBackend {
     state_ = next;
     return BackendStatus::Ok;
   }
+  /// The brake as it reports itself: the command brake_delay_writes writes ago (engaged before any).
+  bool feedbackEngaged(int j) const noexcept {
+    if (j == brake_never_releases_joint) return true;
+    if (j == brake_never_engages_joint) return false;
+    const long n = writes_ - brake_delay_writes;
+    if (n <= 0) return true;
+    return brake_history_[static_cast<std::size_t>((n - 1) % kHistory)][static_cast<std::size_t>(j)];
+  }
+  static constexpr long kHistory = 64;
+  std::array<std::array<bool, kJoints>, kHistory> brake_history_{};
   model::DeviceConfig device_ = model::defaultDeviceConfig();
   BackendState state_ = BackendState::Unconfigured;
   Vec3 q_, dq_ = Vec3::Zero();

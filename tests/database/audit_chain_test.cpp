@@ -331,12 +331,22 @@ TEST(AuditChain, ARecordedSessionLeavesItsCommandsTripsAndOutcome) {
       std::snprintf(e.message.data(), e.message.size(), "%s", text);
       return e;
     };
-    sink.writeEvent(event(0.0, session::EventKind::Command, "command: start"));
-    sink.writeEvent(event(1.0, session::EventKind::Command, "command: pause"));
+    // Commands as the engine emits them: the audit action follows the code and the command, not the text.
+    auto command = [&](double t_s, session::SessionCommand c, const char* text) {
+      session::SessionEvent e = event(t_s, session::EventKind::Command, text);
+      e.code = session::EventCode::CommandAccepted;
+      e.command = c;
+      return e;
+    };
+    sink.writeEvent(command(0.0, session::SessionCommand::Start, "command: start"));
+    sink.writeEvent(command(1.0, session::SessionCommand::Pause, "Pause pressed"));
     sink.writeEvent(event(1.5, session::EventKind::Transition, "exercise -> paused: pause"));
-    sink.writeEvent(event(2.0, session::EventKind::Command, "command: resume"));
+    sink.writeEvent(command(2.0, session::SessionCommand::Resume, "command: resume"));
+    session::SessionEvent refused = command(2.5, session::SessionCommand::Pause, "command: pause");
+    refused.code = session::EventCode::CommandRefused;  // a refused command changed nothing: no audit row
+    sink.writeEvent(refused);
     sink.writeEvent(event(3.0, session::EventKind::SafetyTrip, "torque limit: brake"));
-    sink.writeEvent(event(3.1, session::EventKind::Command, "command: emergency-stop"));
+    sink.writeEvent(command(3.1, session::SessionCommand::EmergencyStop, "command: emergency-stop"));
     sink.commit();
     session::SessionSummary summary;
     summary.status = session::SessionStatus::Faulted;

@@ -85,6 +85,49 @@ TEST(PatientOverview, FiguresMatchTheSessionsWorkedByHand) {
   EXPECT_EQ(patientOverview(db, PatientFilter::All).size(), 3U);
 }
 
+TEST(PatientOverview, TheMcvTrendUsesTheLastTwoCompletedSessionsWithAnMcv) {
+  Database db(":memory:");
+  const std::int64_t ana = testing::populate(db);
+  SessionRepository sessions(db);
+  // (started_at, status, shoulder MCV, elbow MCV), recorded out of date order.
+  struct Row {
+    const char* at;
+    const char* status;
+    std::optional<double> shoulder, elbow;
+  };
+  for (const Row& v :
+       {Row{"2026-03-10T09:00:00.000Z", "completed", 4.0, 2.0}, Row{"2026-03-03T09:00:00.000Z", "completed", 5.0, 2.2},
+        Row{"2026-03-12T09:00:00.000Z", "stopped", 0.1, 0.1},  // not completed: ignored
+        Row{"2026-03-17T09:00:00.000Z", "completed", 4.1, std::nullopt}}) {
+    NewSession s = testing::exampleSession(ana);
+    s.started_at = v.at;
+    const std::int64_t id = sessions.create(s);
+    JointResult r;
+    r.rte_percent = 10.0;  // the same RTE every time: steady, whatever the MCV does
+    r.mcv_Nm = v.shoulder;
+    sessions.saveJointResult(id, 0, r);
+    r.mcv_Nm = v.elbow;
+    sessions.saveJointResult(id, 1, r);
+    db.execute("UPDATE sessions SET status = '" + std::string(v.status) + "' WHERE id = " + std::to_string(id));
+  }
+  const auto rows = patientOverview(db);
+  ASSERT_EQ(rows.size(), 1U);
+  const PatientOverview& a = rows[0];
+  // Shoulder: Mar 17 (4.1) after Mar 10 (4.0): +2.5 %, within 5 % -> steady.
+  EXPECT_EQ(a.mcv[0].last_Nm, 4.1);
+  EXPECT_EQ(a.mcv[0].previous_Nm, 4.0);
+  EXPECT_EQ(a.mcv[0].trend(), RteTrend::Steady);
+  // Elbow: none on Mar 17, so Mar 10 (2.0) after Mar 3 (2.2): -9 % -> down.
+  EXPECT_EQ(a.mcv[1].last_Nm, 2.0);
+  EXPECT_EQ(a.mcv[1].previous_Nm, 2.2);
+  EXPECT_EQ(a.mcv[1].trend(), RteTrend::Down);
+  EXPECT_FALSE(a.mcv[2].last_Nm);
+  EXPECT_EQ(a.mcv[2].trend(), RteTrend::Unknown);
+  for (const auto& r : a.rte) EXPECT_NE(r.trend(), RteTrend::Down);  // the RTE columns are the RTE's
+  EXPECT_EQ((RecentMcv{1.95, 2.0}).trend(), RteTrend::Steady);       // -0.05 within 0.1
+  EXPECT_EQ((RecentMcv{2.2, 2.0}).trend(), RteTrend::Up);
+}
+
 TEST(PatientOverview, TheTrendBandIsFivePercentOfThePreviousValue) {
   EXPECT_EQ((RecentRte{10.0, 10.5}).trend(), RteTrend::Steady);  // -0.5 within 0.525
   EXPECT_EQ((RecentRte{9.9, 10.5}).trend(), RteTrend::Down);     // -0.6

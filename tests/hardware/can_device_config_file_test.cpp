@@ -50,6 +50,18 @@ TEST(CanDeviceConfigFile, AFileWithoutCanGivesTheMastersDefaults) {
   EXPECT_EQ(c.robot.master_consumer_ms, d.master_consumer_ms);
 }
 
+TEST(CanDeviceConfigFile, TheReferencePoseIsReadPerJointWithinTheJointRange) {
+  const CanDeviceConfig c = parseCanDeviceConfig(withCan(R"({"joints": [{"reference_rad": 0.1},
+      {"reference_rad": 1.5}, {"reference_rad": -0.2}]})"));
+  EXPECT_DOUBLE_EQ(c.robot.reference_pose_rad[0], 0.1);
+  EXPECT_DOUBLE_EQ(c.robot.reference_pose_rad[1], 1.5);
+  EXPECT_DOUBLE_EQ(c.robot.reference_pose_rad[2], -0.2);
+  EXPECT_NE(refusal(R"({"joints": [{}, {"reference_rad": 3.0}, {}]})").find("'can.joints[1].reference_rad'"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"({"joints": [{"reference_rad": "up"}, {}, {}]})").find("'can.joints[0].reference_rad'"),
+            std::string::npos);
+}
+
 TEST(CanDeviceConfigFile, BadValuesAreRefusedNamingTheField) {
   EXPECT_NE(refusal(R"({"bogus": 1})").find("unknown field 'can.bogus'"), std::string::npos);
   EXPECT_NE(refusal(R"({"period_ms": 3})").find("'can.period_ms' must be 1, 2, 5 or 10"), std::string::npos);

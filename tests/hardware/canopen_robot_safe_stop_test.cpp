@@ -112,6 +112,28 @@ INSTANTIATE_TEST_SUITE_P(Failures, SafeStopOnInjectedFailure,
                            return n;
                          });
 
+// A drive that falls silent before its first heartbeat of the session (here: between configure() and
+// activate()) is still caught: the consumer stays armed from start-up, so it expires within its time.
+TEST(SafeStop, ADriveSilentFromActivationOnExpiresWithinTheConsumerTime) {
+  CanopenRobotConfig m;
+  Rig rig(m);
+  rig.drives->start();
+  ASSERT_EQ(rig.robot->configure(), BackendStatus::Ok) << rig.robot->lastError();
+  rig.drives->setHeartbeatSilenced(1, true);
+  ASSERT_EQ(rig.robot->activate(), BackendStatus::Ok) << rig.robot->lastError();
+  rig.drives->stop();
+  rig.t_ns = rig.drives->now();
+  (void)rig.drives->poll(rig.t_ns);
+  session::JointState js;
+  int k = 0;
+  for (; k < 400 && !rig.robot->safeStop().active(); ++k) (void)rig.cycle(holdPose, js);
+  ASSERT_TRUE(rig.robot->safeStop().active()) << "no safe stop after " << k << " cycles";
+  EXPECT_EQ(rig.robot->safeStop().cause, SafeStopCause::CommTimeout);
+  // 0x1016 of the master: 100 ms = 100 cycles after activation (cyclic time 0), never before.
+  EXPECT_GE(k, m.master_consumer_ms);
+  EXPECT_LE(k, m.master_consumer_ms + 3);
+}
+
 // A TPDO stream that is late by one SYNC looks on the wire like an on-time one with one more period of
 // latency: the master sees one missed cycle (Timeout, within max_missed_cycles) and goes on.
 TEST(SafeStop, ATpdoStreamLateByOneSyncCostsOneMissedCycleAndIsTolerated) {

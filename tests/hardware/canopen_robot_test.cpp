@@ -234,6 +234,33 @@ TEST(CanopenRobot, DriveHeartbeatLossSetsCommTimeout) {
   EXPECT_LE(cycles, 125);  // ... plus one
 }
 
+TEST(CanopenRobot, DrivesOnTheSyncClockAdvanceOnePeriodPerSyncEvenWhenSyncsQueueUp) {
+  // A loaded host: the drives' thread runs late and finds several SYNCs waiting. On the SYNC clock each is one
+  // period of the drives' time, so they keep producing a heartbeat per 20 SYNCs (0x1017 = 20 ms) and the master's
+  // heartbeat consumer, which counts cycles, does not expire however the SYNCs bunch up.
+  SimulatedDrivesConfig dc;
+  dc.sync_clock = true;
+  Rig rig({}, dc);
+  rig.startUp();
+  const std::int64_t t0_ns = rig.drives->now();
+  const canopen_sim::DriveCounters before = rig.drives->counters();
+  constexpr int kRounds = 40, kQueued = 5, kSyncs = kRounds * kQueued;
+  for (int r = 0; r < kRounds; ++r) {
+    for (int i = 0; i < kQueued; ++i) ASSERT_EQ(rig.robot->write(session::JointCommand{}), BackendStatus::Ok);
+    (void)rig.drives->pollBlocking(0);
+  }
+  const canopen_sim::DriveCounters after = rig.drives->counters();
+  EXPECT_EQ(after.syncs - before.syncs, static_cast<std::uint64_t>(kSyncs));
+  const std::int64_t advanced_ns = rig.drives->now() - t0_ns;
+  EXPECT_GE(advanced_ns, (kSyncs - 1) * 1'000'000LL);
+  EXPECT_LE(advanced_ns, (kSyncs + 1) * 1'000'000LL);
+  const std::uint64_t heartbeats = after.heartbeats_sent - before.heartbeats_sent;
+  const std::uint64_t per_drive = heartbeats / static_cast<std::uint64_t>(kJoints);
+  EXPECT_GE(per_drive, static_cast<std::uint64_t>(kSyncs / 20 - 1)) << heartbeats << " heartbeats";
+  EXPECT_LE(per_drive, static_cast<std::uint64_t>(kSyncs / 20 + 1)) << heartbeats << " heartbeats";
+  EXPECT_EQ(after.master_heartbeat_timeouts, before.master_heartbeat_timeouts);
+}
+
 TEST(CanopenRobot, DeactivateEngagesBrakesThenDisables) {
   Rig rig;
   rig.startUp();

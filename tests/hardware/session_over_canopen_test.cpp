@@ -54,6 +54,7 @@ SessionRun canSession() {
   canopen_sim::SimulatedDrives drives(can::SocketCanTransport::adopt(fds[1]), dc, can::monotonicNowNs());
   CanopenRobotConfig mc;
   mc.tpdo_wait_ns = 50'000'000;  // prepare()'s read, while the drives answer from their thread
+  mc.reference_pose_rad = kStartPose;
   CanopenRobot robot(can::SocketCanTransport::adopt(fds[0]), mc);
   control::PdGravityController controller(model::NominalModel::fromDevice(model::defaultDeviceConfig()));
   CosineExercise traj(kStartPose, Vec3(0.2, 0.3, 0.2), 4.0, 2);
@@ -62,6 +63,9 @@ SessionRun canSession() {
   RecordingSink sink;
   Recorder recorder(engine, sink);
   drives.start();
+  // The drives power up unreferenced (incremental encoders): the arm is at the reference pose, confirmed.
+  EXPECT_EQ(robot.configure(), BackendStatus::Ok) << robot.lastError();
+  EXPECT_EQ(robot.referenceAtConfirmedPose(), BackendStatus::Ok) << robot.lastError();
   engine.prepare();
   drives.stop();
   engine.post(SessionCommand::Start);

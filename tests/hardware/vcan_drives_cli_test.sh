@@ -1,6 +1,7 @@
 #!/bin/sh
 # vcan: `ulel drives simulate` as a separate process on vcan0, then `ulel hardware check` against it:
-# three drives with their identity, CiA 402 state and limit switches; a second check with a node that is
+# three drives with their identity, CiA 402 state, limit switches and "not referenced"; `ulel hardware
+# reference --confirm-pose` references them and a check then reads "referenced"; a check with a node that is
 # absent reports it and exits 1. Skips (77) where the kernel has no AF_CAN. Usage: $0 path/to/ulel
 set -u
 ulel="$1"
@@ -33,9 +34,25 @@ expect "serial 0x00005103"
 expect "CiA 402 state: switch on disabled (statusword 0x0250)"
 expect "limit switches: negative released, positive released"
 expect "NMT state: pre-operational"
+expect "position: not referenced"
 # 745 worst-case bits per 10 ms cycle (SYNC + 3 x 8-byte TPDO + 3 x 4-byte RPDO) = 7.45 %, plus four
 # heartbeats (65 bits) every 20 ms = 1.3 %.
 expect "bus load at 10 ms, 1000000 bit/s: 8.8 % worst case (745 bits per cycle)"
+# The referencing step: refused without the operator's confirmation; with it, every drive is referenced and a
+# second check reads it back from the drives (they stay referenced while powered).
+cat >"$out/device.json" <<'JSON'
+{"format": "ulel-device-config", "version": 1,
+ "can": {"interface": "vcan0", "period_ms": 10, "timeouts_ms": {"sdo": 2000, "lifecycle": 20000}}}
+JSON
+"$ulel" hardware reference --db "$out/ulel.db" --device-config "$out/device.json" >"$out/ref" 2>&1
+rc=$?
+[ $rc -eq 2 ] || { echo "FAIL: reference without --confirm-pose should exit 2, got $rc"; cat "$out/ref"; fail=1; }
+"$ulel" hardware reference --db "$out/ulel.db" --device-config "$out/device.json" --confirm-pose >"$out/ref" 2>&1 ||
+  { echo "FAIL: hardware reference --confirm-pose"; cat "$out/ref" "$out/sim"; fail=1; }
+cat "$out/ref"
+grep -q "node 2 (elbow): referenced at 57.3°" "$out/ref" || { echo "FAIL: elbow not referenced"; fail=1; }
+"$ulel" hardware check --interface vcan0 --period-ms 10 --timeout-ms 2000 >"$out/check" 2>&1
+expect "position: referenced"
 "$ulel" hardware check --interface vcan0 --nodes 1,2,9 --period-ms 10 --timeout-ms 500 >"$out/missing" 2>&1
 rc=$?
 [ $rc -eq 1 ] || { echo "FAIL: a missing node should exit 1, got $rc"; fail=1; }

@@ -238,9 +238,23 @@ TEST_P(VcanDrivesProcess, InjectedFailureEndsInTheSafeStop) {
 
   const std::size_t mark = drives.output().size();
   drives.command(c.command);
-  ASSERT_TRUE(drives.waitFor("injected", mark, 20.0)) << drives.output();
-  const int k = runCycles(*robot, 3000, js, q0, [&] { return robot->safeStop().active(); });
-  ASSERT_TRUE(robot->safeStop().active()) << "no safe stop after " << k << " cycles\n" << drives.output();
+  // The master keeps cycling (and sending its heartbeat) while the drives' process takes the command: a
+  // master that paused here would have the drives' own heartbeat consumer (0x1016) expire in the VM.
+  const auto injected_by = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  int polls = 0;
+  runCycles(*robot, 1'000'000, js, q0, [&] {
+    if (++polls % 5 != 0) return std::chrono::steady_clock::now() > injected_by;
+    const std::string o = drives.output();
+    return (o.size() > mark && o.find("injected", mark) != std::string::npos) ||
+           std::chrono::steady_clock::now() > injected_by;
+  });
+  ASSERT_NE(drives.output().find("injected", mark), std::string::npos) << drives.output();
+  // Bounded by wall time, not by a cycle count: the VM runs the drives' process at its own pace (heartbeats
+  // every kHeartbeatMs of its clock), and the master's consumer needs kDriveConsumerMs of cycles after the last.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const int k = runCycles(*robot, 1'000'000, js, q0,
+                          [&] { return robot->safeStop().active() || std::chrono::steady_clock::now() > deadline; });
+  ASSERT_TRUE(robot->safeStop().active()) << "no safe stop after " << k << " cycles (60 s)\n" << drives.output();
   EXPECT_NE(std::find(c.causes.begin(), c.causes.end(), robot->safeStop().cause), c.causes.end())
       << toString(robot->safeStop().cause);
   std::cout << "[          ] " << c.command << ": " << robot->lastError() << " after " << k << " cycles\n";

@@ -22,6 +22,8 @@ const char* toString(EventCode c) noexcept {
       return "prechecks.outside_range";
     case EventCode::PreChecksNotAtStart:
       return "prechecks.not_at_start";
+    case EventCode::PreChecksNotReferenced:
+      return "prechecks.not_referenced";
     case EventCode::TorqueSaturated:
       return "safety.torque_saturated";
     case EventCode::JointLimit:
@@ -78,6 +80,10 @@ const char* toString(EventCode c) noexcept {
       return "realtime.memlock_denied";
     case EventCode::RealtimeNotRequested:
       return "realtime.not_requested";
+    case EventCode::BrakeNotEngaged:
+      return "safety.brake_not_engaged";
+    case EventCode::BrakeNotReleased:
+      return "safety.brake_not_released";
     case EventCode::DeactivateFailed:
       return "backend.deactivate_failed";
   }

@@ -111,14 +111,19 @@ SafetyVerdict SafetySupervisor::check(const SafetyInput& in) const noexcept {
     trip(v, SafetyRule::NonFinite, SafetyAction::SafeStop, joint, 0.0, 0.0);
   }
 
-  // Backend health.
+  // Backend health. A drive fault first, so that the trip names the joint and the drive's error code
+  // (value; the first trip of an action is the one kept).
+  for (int j = 0; j < kJoints; ++j) {
+    const JointHealth& h = m.joints[static_cast<std::size_t>(j)];
+    if (h.drive_fault)
+      trip(v, SafetyRule::BackendHealth, SafetyAction::SafeStop, j, static_cast<double>(h.fault_code), 0.0);
+  }
   if (!in.backend_ok || m.comm_timeout) trip(v, SafetyRule::BackendHealth, SafetyAction::SafeStop, -1, 0.0, 0.0);
   if (in.consecutive_late_samples > config_.max_consecutive_late_samples)
     trip(v, SafetyRule::BackendHealth, SafetyAction::SafeStop, -1, static_cast<double>(in.consecutive_late_samples),
          static_cast<double>(config_.max_consecutive_late_samples));
   for (int j = 0; j < kJoints; ++j) {
     const JointHealth& h = m.joints[static_cast<std::size_t>(j)];
-    if (h.drive_fault) trip(v, SafetyRule::BackendHealth, SafetyAction::SafeStop, j, 0.0, 0.0);
     if (h.limit_switch_low || h.limit_switch_high)
       trip(v, SafetyRule::LimitSwitch, SafetyAction::SafeStop, j, m.q_rad[j], 0.0);
   }

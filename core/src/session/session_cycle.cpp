@@ -14,6 +14,9 @@ trajectory::ReferenceSample atRest(const Vec3& q) noexcept {
   return s;
 }
 
+/// Faster than this (any joint) counts as moving: a move to rest decelerates first.
+constexpr double kMovingThreshold_radps = 1e-3;
+
 bool following(Phase p) noexcept { return p == Phase::RampIn || p == Phase::Exercise || p == Phase::RampOut; }
 
 /// The event code of a supervisor trip.
@@ -68,6 +71,12 @@ void SessionEngine::transition(Phase to, double t_s, const char* reason) noexcep
   emit(e);
 }
 
+void SessionEngine::quickStopDrives() noexcept {
+  // The drives' own stop first (CiA 402 quick stop: their ramp, no torque), then the brakes; the backend
+  // keeps it latched until deactivate(). A backend that is not active any more has nothing to stop.
+  if (!quick_stopped_) quick_stopped_ = backend_.quickStop() == BackendStatus::Ok;
+}
+
 void SessionEngine::engageBrakes() noexcept {
   motion_ = Motion::Brakes;
   command_.torque_Nm.setZero();
@@ -82,25 +91,57 @@ void SessionEngine::startMove(const trajectory::ReferenceSample& from, const tra
   after_move_ = after;
 }
 
-void SessionEngine::holdFrom(const trajectory::ReferenceSample& from, double decel_s, double t_s) noexcept {
-  // A quintic from (q, v, a) to rest at q + v T / 2 decelerates without overshoot
-  // for moderate a; the hold pose is kept inside the range of motion.
-  Vec3 target = from.q_rad + from.dq_radps * (0.5 * decel_s);
+void SessionEngine::planDeceleration(const trajectory::ReferenceSample& from, double preferred_s,
+                                     trajectory::ReferenceSample& target, double& duration_s) const noexcept {
+  // A quintic from (q, v, a) to rest at q + v T / 2 decelerates without overshoot (for a = 0 its
+  // speed is v (1 - s)^2 (1 + 2 s), s = t / T): the stop lies exactly v T / 2 ahead. Where that
+  // would pass the edge of the range of motion, T is shortened so the stop lands on the edge
+  // (a harder deceleration, never a range trip).
+  double T = preferred_s;
   for (int j = 0; j < kJoints; ++j) {
     const auto& l = supervisor_.config().joints[static_cast<std::size_t>(j)];
     const double lo = std::fmax(l.device_min_rad, l.patient_min_rad);
-    const double hi = std::fmin(l.device_max_rad, l.patient_max_rad);
-    target[j] = std::fmin(std::fmax(target[j], lo), hi);
+    const double hi = std::fmax(lo, std::fmin(l.device_max_rad, l.patient_max_rad));
+    const double v = from.dq_radps[j];
+    const double room = v > 0.0 ? hi - from.q_rad[j] : from.q_rad[j] - lo;  // distance to the edge ahead
+    if (std::fabs(v) > 1e-9 && 0.5 * std::fabs(v) * T > room) T = 2.0 * std::fmax(room, 0.0) / std::fabs(v);
   }
-  startMove(from, atRest(target), decel_s, t_s, AfterMove::Hold);
+  T = std::fmax(T, 2.0 * config_.period_s);
+  target = atRest(from.q_rad + from.dq_radps * (0.5 * T));
+  for (int j = 0; j < kJoints; ++j) {  // already outside (or a stop in 2 cycles cannot stay inside): hold at the edge
+    const auto& l = supervisor_.config().joints[static_cast<std::size_t>(j)];
+    const double lo = std::fmax(l.device_min_rad, l.patient_min_rad);
+    const double hi = std::fmax(lo, std::fmin(l.device_max_rad, l.patient_max_rad));
+    target.q_rad[j] = std::fmin(std::fmax(target.q_rad[j], std::fmin(lo, from.q_rad[j])), std::fmax(hi, from.q_rad[j]));
+  }
+  duration_s = T;
+}
+
+void SessionEngine::holdFrom(const trajectory::ReferenceSample& from, double decel_s, double t_s) noexcept {
+  trajectory::ReferenceSample target;
+  double duration = decel_s;
+  planDeceleration(from, decel_s, target, duration);
+  startMove(from, target, duration, t_s, AfterMove::Hold);
 }
 
 void SessionEngine::moveToRest(const trajectory::ReferenceSample& from, double t_s, AfterMove after) noexcept {
+  // Moving: take the speed out first (inside the range of motion), then go to the rest pose. A quintic
+  // straight from a moving state to a rest pose behind it would carry on past where it is, perhaps past
+  // the range's edge, before it turns.
+  if (from.dq_radps.cwiseAbs().maxCoeff() > kMovingThreshold_radps) {
+    double comfortable_s = config_.pause_decel_s;  // at most the ramp acceleration: |a| <= 1.5 v / T
+    for (int j = 0; j < kJoints; ++j)
+      comfortable_s = std::fmax(comfortable_s, 1.5 * std::fabs(from.dq_radps[j]) / config_.ramp_accel_radps2[j]);
+    trajectory::ReferenceSample target;
+    double duration = comfortable_s;
+    planDeceleration(from, comfortable_s, target, duration);
+    rest_after_ = after;
+    startMove(from, target, duration, t_s, AfterMove::ThenRest);
+    return;
+  }
   const Vec3 displacement = plan_.rest_pose_rad - from.q_rad;
   double duration = 1.5 * trajectory::QuinticMove::minimumRestToRestDuration(displacement, config_.ramp_speed_radps,
                                                                              config_.ramp_accel_radps2);
-  // Extra time to take out the initial speed at the acceleration bound.
-  for (int j = 0; j < kJoints; ++j) duration += std::fabs(from.dq_radps[j]) / config_.ramp_accel_radps2[j];
   if (!(duration >= config_.stop_min_s)) duration = config_.stop_min_s;
   startMove(from, atRest(plan_.rest_pose_rad), duration, t_s, after);
 }
@@ -108,6 +149,7 @@ void SessionEngine::moveToRest(const trajectory::ReferenceSample& from, double t
 SupervisionScope SessionEngine::scope() const noexcept {
   switch (motion_) {
     case Motion::Brakes:
+    case Motion::Release:
       return SupervisionScope::Passive;
     case Motion::Follow:
       return SupervisionScope::Tracking;
@@ -177,6 +219,7 @@ void SessionEngine::handleCommand(SessionCommand c, double t_s) noexcept {
       return;
     case SessionCommand::EmergencyStop:
       sticky_flags_ |= bit(SafetyRule::EmergencyStop);
+      quickStopDrives();
       engageBrakes();
       if (phase_ == Phase::Faulted) {
         emit(makeEvent(t_s, EventKind::Alarm, EventCode::EmergencyStopInFault,
@@ -215,7 +258,15 @@ void SessionEngine::runPreChecks(double t_s) noexcept {
   EventCode code = EventCode::None;
   int joint = -1;
   double value = 0.0, limit = 0.0;
-  if (!m.healthy()) {
+  // First: an unreferenced joint's position means nothing, so no other check on it does either.
+  int unreferenced = -1;
+  for (int j = kJoints - 1; j >= 0; --j)
+    if (!m.joints[static_cast<std::size_t>(j)].position_referenced) unreferenced = j;
+  if (unreferenced >= 0) {
+    failure = "pre-checks failed: joint position not referenced (homing or pose confirmation needed)";
+    code = EventCode::PreChecksNotReferenced;
+    joint = unreferenced;
+  } else if (!m.healthy()) {
     failure = "pre-checks failed: backend reports a fault, timeout or pressed limit switch";
     code = EventCode::PreChecksBackendFault;
   } else if (!std::isfinite(m.q_rad.sum()) || !std::isfinite(m.dq_radps.sum())) {
@@ -246,20 +297,44 @@ void SessionEngine::runPreChecks(double t_s) noexcept {
     transition(Phase::Faulted, t_s, failure);
     return;
   }
-  t_ref_s_ = 0.0;
-  motion_ = Motion::Follow;
+  // Release the brakes with zero torque; the exercise starts on their feedback (awaitBrakeRelease).
+  motion_ = Motion::Release;
+  release_start_s_ = t_s;
+  command_.torque_Nm.setZero();
   command_.brake_engaged = {false, false, false};
-  if (plan_.ramp_in_end_s > 0.0) {
-    transition(Phase::RampIn, t_s, "pre-checks passed");
-  } else {
-    transition(Phase::Exercise, t_s, "pre-checks passed (no ramp-in)");
+}
+
+void SessionEngine::awaitBrakeRelease(double t_s) noexcept {
+  int still_engaged = -1;
+  for (int j = kJoints - 1; j >= 0; --j)
+    if (measured_.joints[static_cast<std::size_t>(j)].brake_engaged) still_engaged = j;
+  if (still_engaged < 0) {
+    t_ref_s_ = 0.0;
+    motion_ = Motion::Follow;
+    if (plan_.ramp_in_end_s > 0.0) {
+      transition(Phase::RampIn, t_s, "pre-checks passed, brakes released");
+    } else {
+      transition(Phase::Exercise, t_s, "pre-checks passed, brakes released (no ramp-in)");
+    }
+    return;
   }
+  const double waited = t_s - release_start_s_;
+  if (waited + 0.5 * config_.period_s < config_.brake_release_timeout_s) return;
+  const char* failure = "brake not released: no torque applied, brakes engaged";
+  SessionEvent e = makeEvent(t_s, EventKind::SafetyTrip, EventCode::BrakeNotReleased, failure);
+  e.joint = static_cast<std::int8_t>(still_engaged);
+  e.value = waited;
+  e.limit = config_.brake_release_timeout_s;
+  emit(e);
+  engageBrakes();
+  transition(Phase::Faulted, t_s, failure);
 }
 
 trajectory::ReferenceSample SessionEngine::reference(double t_s) noexcept {
   const double dt = config_.period_s;
   switch (motion_) {
     case Motion::Brakes:
+    case Motion::Release:
       return atRest(measured_.q_rad);
     case Motion::Follow: {
       const trajectory::ReferenceTrajectory& traj = *plan_.reference;
@@ -309,6 +384,9 @@ trajectory::ReferenceSample SessionEngine::reference(double t_s) noexcept {
             engageBrakes();
             transition(Phase::Stopped, t_s, "stopped at the rest pose");
             break;
+          case AfterMove::ThenRest:  // a stop while moving: at rest now, on to the rest pose
+            moveToRest(atRest(ref.q_rad), t_s, rest_after_);
+            break;
           case AfterMove::ThenReverse:  // spasm: held, now back to the movement start
             startMove(ref, reverse_target_, reverse_duration_s_, t_s, AfterMove::Hold);
             break;
@@ -351,6 +429,16 @@ void SessionEngine::applyVerdict(const SafetyVerdict& v, double t_s) noexcept {
   trip.joint = v.joint;
   trip.value = v.value;
   trip.limit = v.limit;
+  if (v.rule == SafetyRule::BackendHealth && v.joint >= 0 && v.joint < kJoints) {
+    // A drive fault: the drive's error code (value) and CiA 402 state go into the log.
+    const JointHealth& h = measured_.joints[static_cast<std::size_t>(v.joint)];
+    char code[] = " (drive fault 0x0000, ";
+    constexpr char kHex[] = "0123456789ABCDEF";
+    for (int i = 0; i < 4; ++i) code[16 + i] = kHex[(h.fault_code >> (12 - 4 * i)) & 0xF];
+    appendMessage(trip, code);
+    appendMessage(trip, toString(h.drive_state));
+    appendMessage(trip, ")");
+  }
   emit(trip);
 
   switch (action) {
@@ -381,6 +469,7 @@ void SessionEngine::applyVerdict(const SafetyVerdict& v, double t_s) noexcept {
       return;
     }
     case SafetyAction::SafeStop:
+      quickStopDrives();
       engageBrakes();
       if (phase_ != Phase::Faulted) transition(Phase::Faulted, t_s, toString(v.rule));
       return;
@@ -398,6 +487,11 @@ void SessionEngine::cycle(double lateness_s) noexcept {
   checkRecording(t_s);
   enforceSessionLength(t_s);
 
+  // Timing: the sample describes the plant at the previous write()'s instant (CAN: the SYNC that
+  // write() sent; JointState::sample_time_ns is each joint's reception time), and this cycle's
+  // command acts from the next one on: one period of command latency, the same on both backends.
+  // The observer and the controller therefore step with dt = period and u_prev_ (the command that
+  // acted over the sampled period), not with the reception times, whose spread is the bus's jitter.
   // A late sample (Timeout, the link not declared lost) keeps the last good one: what the backend
   // left in the buffer is not trusted. The supervisor counts the run (max_consecutive_late_samples).
   const BackendStatus read_status = backend_.read(sample_);
@@ -409,12 +503,18 @@ void SessionEngine::cycle(double lateness_s) noexcept {
     measured_ = sample_;
   }
   const bool backend_ok = (read_status == BackendStatus::Ok || late) && last_write_ok_;
-  if (phase_ == Phase::PreChecks) runPreChecks(t_s);
+  if (phase_ == Phase::PreChecks) {
+    if (motion_ == Motion::Release) {
+      awaitBrakeRelease(t_s);
+    } else {
+      runPreChecks(t_s);
+    }
+  }
 
   const trajectory::ReferenceSample ref = reference(t_s);
   last_ref_ = ref;
   const bool in_exercise = phase_ == Phase::Exercise && motion_ == Motion::Follow;
-  const bool braked = motion_ == Motion::Brakes;
+  const bool braked = motion_ == Motion::Brakes || motion_ == Motion::Release;  // no torque
 
   const Vec3* tau_h = nullptr;
   Vec3 dq_ctrl = measured_.dq_radps;
@@ -461,6 +561,9 @@ void SessionEngine::cycle(double lateness_s) noexcept {
   if (motion_ == Motion::Brakes) {
     command_.torque_Nm.setZero();
     command_.brake_engaged = {true, true, true};
+  } else if (motion_ == Motion::Release) {
+    command_.torque_Nm.setZero();
+    command_.brake_engaged = {false, false, false};
   } else {
     command_.torque_Nm = verdict.u_Nm;
     command_.brake_engaged = {false, false, false};

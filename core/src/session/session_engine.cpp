@@ -9,9 +9,11 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "ulel/session/recorder.hpp"
 
@@ -64,6 +66,10 @@ SessionEngine::SessionEngine(RobotBackend& backend, control::Controller& control
     throw std::invalid_argument("EngineConfig.pre_checks_s must be finite and >= 0");
   if (!positive(config.start_tolerance_rad))
     throw std::invalid_argument("EngineConfig.start_tolerance_rad must be positive");
+  if (!positive(config.brake_release_timeout_s))
+    throw std::invalid_argument("EngineConfig.brake_release_timeout_s must be positive");
+  if (!positive(config.brake_engage_timeout_s))
+    throw std::invalid_argument("EngineConfig.brake_engage_timeout_s must be positive");
   if (!positive(config.pause_decel_s)) throw std::invalid_argument("EngineConfig.pause_decel_s must be positive");
   if (!positive(config.resume_s)) throw std::invalid_argument("EngineConfig.resume_s must be positive");
   if (!positive(config.stop_min_s)) throw std::invalid_argument("EngineConfig.stop_min_s must be positive");
@@ -330,9 +336,44 @@ void SessionEngine::fillTiming(TimingStatistics& t) const noexcept {
   t.memory_locked = memory_locked_;
 }
 
+void SessionEngine::engageBrakesBeforeDisable() {
+  // The last cycle's sample answers the command before it: read first, then hold until the feedback.
+  const JointCommand hold{};  // zero torque, brakes engaged
+  const auto max_cycles = static_cast<long>(std::ceil(config_.brake_engage_timeout_s / config_.period_s - 1e-9));
+  // A lost link (comm timeout, or samples missing several cycles in a row) cannot bring the feedback: the
+  // wait ends at once with the alarm (the drives' own abort-connection option stops them on the bus loss).
+  constexpr int kMaxMissingSamples = 3;
+  int missing = 0;
+  JointState s;
+  for (long k = 0;; ++k) {
+    const BackendStatus r = backend_.read(s);
+    if (r == BackendStatus::NotActive || r == BackendStatus::Error) return;
+    missing = r == BackendStatus::Timeout ? missing + 1 : 0;
+    const bool link_lost = s.comm_timeout || missing > kMaxMissingSamples;
+    int released = -1;
+    for (int j = kJoints - 1; j >= 0; --j)
+      if (!s.joints[static_cast<std::size_t>(j)].brake_engaged) released = j;
+    if (r == BackendStatus::Ok && released < 0) return;
+    if (k >= max_cycles || link_lost) {
+      SessionEvent e =
+          makeEvent(static_cast<double>(cycle_ + static_cast<std::uint64_t>(k)) * config_.period_s, EventKind::Alarm,
+                    EventCode::BrakeNotEngaged, "brake not engaged before the drives were disabled");
+      e.joint = static_cast<std::int8_t>(released);
+      e.value = static_cast<double>(k) * config_.period_s;
+      e.limit = config_.brake_engage_timeout_s;
+      emit(e);
+      return;
+    }
+    if (backend_.write(hold) != BackendStatus::Ok) return;
+    if (config_.clock == ClockMode::WallClock)
+      std::this_thread::sleep_for(std::chrono::duration<double>(config_.period_s));  // not RT: paced by sleeping
+  }
+}
+
 SessionSummary SessionEngine::finish() {
   if (finished_) return summary_;
   finished_ = true;
+  if (prepared_ && backend_.state() == BackendState::Active) engageBrakesBeforeDisable();
   if (prepared_ && backend_.state() == BackendState::Active && backend_.deactivate() != BackendStatus::Ok) {
     emit(makeEvent(static_cast<double>(cycle_) * config_.period_s, EventKind::Alarm, EventCode::DeactivateFailed,
                    "backend deactivate failed: ", backend_.lastError()));

@@ -94,6 +94,30 @@ const char* toString(BackendState s) noexcept {
   return "unknown";
 }
 
+const char* toString(DriveState s) noexcept {
+  switch (s) {
+    case DriveState::Unknown:
+      return "unknown";
+    case DriveState::NotReadyToSwitchOn:
+      return "not ready to switch on";
+    case DriveState::SwitchOnDisabled:
+      return "switch on disabled";
+    case DriveState::ReadyToSwitchOn:
+      return "ready to switch on";
+    case DriveState::SwitchedOn:
+      return "switched on";
+    case DriveState::OperationEnabled:
+      return "operation enabled";
+    case DriveState::QuickStopActive:
+      return "quick stop active";
+    case DriveState::FaultReactionActive:
+      return "fault reaction active";
+    case DriveState::Fault:
+      return "fault";
+  }
+  return "unknown";
+}
+
 const char* toString(BackendStatus s) noexcept {
   switch (s) {
     case BackendStatus::Ok:

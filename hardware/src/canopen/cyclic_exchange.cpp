@@ -68,9 +68,10 @@ void CyclicExchange::buildRpdos(const std::array<std::int16_t, kMaxDrives>& torq
   for (int i = 0; i < count_; ++i) {
     const Cia402Goal goal = goals[static_cast<std::size_t>(i)];
     const Cia402State state = trackers_[i].state();
-    const std::uint16_t cw = nextControlword(state, goal, controlwords_[i], fault_reset_acknowledged);
-    controlwords_[i] = cw;
     const bool torque_on = state == Cia402State::OperationEnabled && goal == Cia402Goal::OperationEnabled;
+    std::uint16_t cw = nextControlword(state, goal, controlwords_[i], fault_reset_acknowledged);
+    if (torque_on) cw |= mode_bits_;
+    controlwords_[i] = cw;
     const std::int16_t torque = torque_on ? torque_permille[i] : std::int16_t{0};
     out[i] = packPdo(rpdo_, rpdoCobId(1, nodes_[i]), {cw, static_cast<std::uint16_t>(torque), 0, 0, 0, 0, 0, 0});
   }

@@ -21,6 +21,7 @@ constexpr KindName kKinds[] = {
     {FailureKind::TpdoLate, "tpdo-late"},
     {FailureKind::TxStall, "tx-stall"},
     {FailureKind::SdoAbort, "sdo-abort"},
+    {FailureKind::HomingError, "homing-error"},
     {FailureKind::Clear, "clear"},
 };
 constexpr int kForever = 1 << 30;
@@ -113,6 +114,9 @@ void inject(SimulatedDrives& drives, const Failure& f, std::int64_t now_ns) {
       break;
     case FailureKind::SdoAbort:
       drives.abortEverySdo(f.drive, kInjectedSdoAbortCode);
+      break;
+    case FailureKind::HomingError:
+      drives.setHomingError(f.drive, true);
       break;
     case FailureKind::Clear:
       drives.clearInjections();

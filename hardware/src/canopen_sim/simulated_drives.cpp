@@ -9,6 +9,7 @@
 
 #include "ulel/hardware/canopen/cob_id.hpp"
 #include "ulel/hardware/canopen/emcy.hpp"
+#include "ulel/hardware/canopen/homing.hpp"
 #include "ulel/hardware/canopen/sdo_abort.hpp"
 #include "ulel/hardware/canopen/sdo_client.hpp"
 #include "ulel/model/dynamics.hpp"
@@ -20,6 +21,12 @@ using namespace canopen;
 namespace {
 
 constexpr std::uint16_t kPdoLengthError = 0x8210;  // CiA 301: PDO not processed due to length error
+constexpr auto kHomingMode = static_cast<std::uint8_t>(homing::kMode);
+constexpr std::int8_t kHomingOnCurrentPosition = homing::kMethodCurrentPosition;
+constexpr std::int8_t kHomingOnCurrentPositionOld = homing::kMethodCurrentPositionOld;
+constexpr std::uint16_t kHomingAttained = homing::kStatuswordAttained;
+constexpr std::uint16_t kHomingError = homing::kStatuswordError;
+constexpr std::uint16_t kHomingStart = homing::kControlwordStart;
 
 struct Mappable {
   std::uint16_t index;
@@ -98,6 +105,14 @@ struct SimulatedDrives::Drive {
   double applied_torque_Nm = 0.0;
   bool motor_active = false;
   std::uint8_t error_register = 0;
+  // homing (see the header): the count shift, the flag, and the homing state of mode 6
+  std::int32_t count_shift_inc = 0;
+  bool referenced = false;
+  bool homing_requested = false;  // bit 4 rose in mode 6, Operation enabled: run at the next SYNC
+  bool homing_attained = false;
+  bool homing_failed = false;
+  bool inject_homing_error = false;
+  std::uint16_t last_cw_homing = 0;  // the last controlword, for the edge of bit 4
 };
 
 int SimulatedDrives::checked(int drive) const {
@@ -168,6 +183,9 @@ void SimulatedDrives::emcy(Drive& d, std::uint16_t code, std::uint8_t reg) {
 
 void SimulatedDrives::resetApplication(Drive& d) {
   d.device = Cia402Device(config_.cia402);
+  d.count_shift_inc = config_.power_on_count_inc[static_cast<std::size_t>(d.index)];
+  d.referenced = false;
+  d.homing_requested = d.homing_attained = d.homing_failed = false;
   d.rpdo_pending = false;
   d.braked = true;
   d.brake_q_rad = plant_->state().q_rad[d.index];
@@ -234,7 +252,7 @@ void SimulatedDrives::resetCommunication(Drive& d, std::int64_t now_ns) {
   const auto keep = [&](std::uint16_t index, std::uint64_t def) { return d.od.number(index, 0).value_or(def); };
   od.addNumber(0x603F, 0, d.device.errorCode(), 2, OdAccess::ReadOnly);
   od.addNumber(0x6040, 0, keep(0x6040, 0), 2, OdAccess::ReadWrite, [this, dp](const std::vector<std::uint8_t>& v) {
-    dp->device.onControlword(static_cast<std::uint16_t>(fromLeBytes(v)), now_ns_);
+    onControlword(*dp, static_cast<std::uint16_t>(fromLeBytes(v)), now_ns_);
     return 0U;
   });
   od.addNumber(0x6041, 0, d.device.statusword(), 2, OdAccess::ReadOnly);
@@ -258,9 +276,18 @@ void SimulatedDrives::resetCommunication(Drive& d, std::int64_t now_ns) {
                });
   // The one torque mode of the profile (and 0, no mode): CST 10 on an EPOS4, current mode -3 on an EPOS2.
   const std::uint8_t torque_mode = static_cast<std::uint8_t>(profileObjects(profile(d)).mode);
+  // And homing mode 6 (see the header comment).
   od.addNumber(0x6060, 0, keep(0x6060, 0), 1, OdAccess::ReadWrite, [torque_mode](const std::vector<std::uint8_t>& v) {
-    return v[0] == 0 || v[0] == torque_mode ? 0U : sdo_abort::kInvalidValue;
+    return v[0] == 0 || v[0] == torque_mode || v[0] == kHomingMode ? 0U : sdo_abort::kInvalidValue;
   });
+  od.addNumber(0x6098, 0, keep(0x6098, static_cast<std::uint8_t>(kHomingOnCurrentPosition)), 1, OdAccess::ReadWrite,
+               [](const std::vector<std::uint8_t>& v) {
+                 const auto m = static_cast<std::int8_t>(v[0]);
+                 return m == kHomingOnCurrentPosition || m == kHomingOnCurrentPositionOld ? 0U
+                                                                                          : sdo_abort::kInvalidValue;
+               });
+  od.addNumber(0x607C, 0, keep(0x607C, 0), 4, OdAccess::ReadWrite);
+  od.addNumber(kReferencedObject, 0, d.referenced ? 1U : 0U, 1, OdAccess::ReadOnly);
   od.addNumber(0x6061, 0, keep(0x6060, 0), 1, OdAccess::ReadOnly);
   od.addNumber(0x6064, 0, 0, 4, OdAccess::ReadOnly);
   od.addNumber(0x606C, 0, 0, 4, OdAccess::ReadOnly);
@@ -296,12 +323,17 @@ void SimulatedDrives::refresh(Drive& d) {
   const auto& truth = plant_->state();
   const auto& spec = config_.plant.device.joints[static_cast<std::size_t>(d.index)];
   const JointScaling& s = scaling_[d.index];
-  d.od.setNumber(0x6041, 0, d.device.statusword());
+  const bool homing_mode = d.od.number(0x6061, 0).value_or(0) == kHomingMode;
+  std::uint16_t sw = d.device.statusword();
+  if (homing_mode && d.homing_attained) sw |= kHomingAttained | statusword::kTargetReached;
+  if (homing_mode && d.homing_failed) sw |= kHomingError;
+  d.od.setNumber(0x6041, 0, sw);
+  d.od.setNumber(kReferencedObject, 0, d.referenced ? 1U : 0U);
   d.od.setNumber(0x603F, 0, d.device.errorCode());
   d.od.setNumber(0x1001, 0,
                  d.device.state() == Cia402State::Fault ? (d.error_register | kErrGeneric) : d.error_register);
   d.od.setNumber(0x6061, 0, d.od.number(0x6060, 0).value_or(0));
-  d.od.setNumber(0x6064, 0, static_cast<std::uint32_t>(s.positionToIncrements(m.q_rad[d.index])));
+  d.od.setNumber(0x6064, 0, static_cast<std::uint32_t>(s.positionToIncrements(m.q_rad[d.index]) + d.count_shift_inc));
   const double rpm = s.direction * m.dq_radps[d.index] * s.transmission_ratio * 60.0 / (2.0 * std::numbers::pi);
   d.od.setNumber(0x606C, 0, static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(rpm))));
   const double tau_actual = d.motor_active ? truth.tau_motor_Nm[d.index] : 0.0;
@@ -318,25 +350,69 @@ void SimulatedDrives::refresh(Drive& d) {
 int SimulatedDrives::poll(std::int64_t now_ns) {
   std::lock_guard<std::mutex> lock(mutex_);
   now_ns_ = now_ns;
+  const auto period_ns = static_cast<std::int64_t>(std::llround(config_.plant.control_period_s * 1e9));
   int handled = 0;
+  bool synced = false;
   can::RxFrame rx;
   for (int guard = 0; !stalled_ && guard < 10'000; ++guard) {
     const can::RxStatus st = bus_.receive(rx, 0);
     if (st == can::RxStatus::Frame) {
-      if (!bus_off_) handle(rx.frame, now_ns);
+      const bool is_sync =
+          (rx.frame.can_id & (CAN_EFF_FLAG | CAN_RTR_FLAG | CAN_ERR_FLAG | CAN_SFF_MASK)) == kSyncCobId;
+      if (config_.sync_clock && is_sync && synced) {
+        // SYNCs that queued up while this thread was not running (a loaded host): on the SYNC clock each one is a
+        // period of the drives' time, with the heartbeats and timed transitions that fall between them.
+        timers(now_ns_);
+        now_ns_ += period_ns;
+      }
+      synced = synced || is_sync;
+      if (!bus_off_) {
+        handle(rx.frame, now_ns_);
+      } else if (is_sync) {
+        off_bus_sync_ns_ = now_ns_;  // not taken, but the SYNC clock goes on (see sync_clock)
+      }
       ++handled;
     } else if (st != can::RxStatus::ErrorFrame && st != can::RxStatus::Malformed) {
       break;
     }
   }
-  timers(now_ns);
+  timers(now_ns_);
   return handled;
+}
+
+// Under the lock: the drives' time for frames handled at CLOCK_MONOTONIC wall_ns (see sync_clock).
+std::int64_t SimulatedDrives::clockAt(std::int64_t wall_ns) {
+  const auto period_ns = static_cast<std::int64_t>(std::llround(config_.plant.control_period_s * 1e9));
+  // Off the bus the drives take no SYNC, but their time goes on with the master's SYNCs (their heartbeat
+  // consumer runs out after as many cycles as a real drive's in as much time).
+  const std::int64_t last_sync = std::max(last_sync_ns_, off_bus_sync_ns_);
+  if (config_.sync_clock && last_sync != 0 && wall_ns - last_sync_wall_ns_ <= config_.sync_clock_gap_ns)
+    return std::max(now_ns_, last_sync + period_ns);
+  std::int64_t t = wall_ns + clock_offset_ns_;
+  if (t < now_ns_) {  // the SYNC clock ran ahead of the wall clock: go on from where it is
+    clock_offset_ns_ += now_ns_ - t;
+    t = now_ns_;
+  }
+  return t;
 }
 
 int SimulatedDrives::pollBlocking(std::int64_t timeout_ns) {
   pollfd p{bus_.fd(), stalled_ ? short{0} : short{POLLIN}, 0};
   (void)::poll(&p, 1, static_cast<int>((timeout_ns + 999'999) / 1'000'000));
-  return poll(can::monotonicNowNs() + clock_offset_ns_);
+  const std::int64_t wall = can::monotonicNowNs();
+  std::int64_t t = 0;
+  std::uint64_t syncs = 0;
+  std::int64_t off_bus_sync = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    t = clockAt(wall);
+    syncs = counters_.syncs;
+    off_bus_sync = off_bus_sync_ns_;
+  }
+  const int handled = poll(t);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (counters_.syncs != syncs || off_bus_sync_ns_ != off_bus_sync) last_sync_wall_ns_ = wall;
+  return handled;
 }
 
 std::int64_t SimulatedDrives::now() const {
@@ -457,8 +533,36 @@ void SimulatedDrives::applyRpdo(Drive& d, std::int64_t now_ns) {
     const PdoEntry& e = d.rpdo_mapping.entries[static_cast<std::size_t>(k)];
     const std::uint64_t v = d.rpdo_raw[static_cast<std::size_t>(k)];
     d.od.setNumber(e.index, e.sub, v);
-    if (e.index == 0x6040) d.device.onControlword(static_cast<std::uint16_t>(v), now_ns);
+    if (e.index == 0x6040) onControlword(d, static_cast<std::uint16_t>(v), now_ns);
   }
+}
+
+void SimulatedDrives::onControlword(Drive& d, std::uint16_t cw, std::int64_t now_ns) {
+  const bool was_start = (d.last_cw_homing & kHomingStart) != 0;
+  d.last_cw_homing = cw;
+  d.device.onControlword(cw, now_ns);
+  const bool homing_mode = d.od.number(0x6061, 0).value_or(0) == kHomingMode;
+  if (!homing_mode) return;
+  if ((cw & kHomingStart) != 0 && !was_start && d.device.state() == Cia402State::OperationEnabled) {
+    d.homing_requested = true;  // CiA 402: a rising edge of bit 4 starts the homing
+    d.homing_attained = d.homing_failed = false;
+  } else if ((cw & kHomingStart) == 0) {
+    d.homing_requested = false;  // bit 4 back to 0 interrupts a homing that has not run
+  }
+}
+
+// Method 37 (35): the current position becomes the home position, 0x6064 reads 0x607C there.
+void SimulatedDrives::runHoming(Drive& d) {
+  d.homing_requested = false;
+  if (d.inject_homing_error || d.device.state() != Cia402State::OperationEnabled) {
+    d.homing_failed = true;
+    return;
+  }
+  const std::int32_t home = static_cast<std::int32_t>(d.od.number(0x607C, 0).value_or(0));
+  const std::int32_t raw = scaling_[d.index].positionToIncrements(plant_->measurement().q_rad[d.index]);
+  d.count_shift_inc = home - raw;
+  d.referenced = true;
+  d.homing_attained = true;
 }
 
 void SimulatedDrives::onSync(std::int64_t now_ns) {
@@ -470,6 +574,7 @@ void SimulatedDrives::onSync(std::int64_t now_ns) {
     any_operational = true;
     applyRpdo(d, now_ns);
     d.device.step(now_ns);
+    if (d.homing_requested) runHoming(d);
     refresh(d);
     // limit switches: a pressed switch while enabled faults the drive
     const auto inputs = d.od.number(0x60FD, 0).value_or(0);
@@ -662,8 +767,19 @@ void SimulatedDrives::clearInjections() {
     d.delay_tpdos = 0;
     d.aborts.clear();
     d.force_low = d.force_high = false;
+    d.inject_homing_error = false;
     refresh(d);
   }
+}
+
+void SimulatedDrives::setHomingError(int drive, bool error) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  drives_[checked(drive)]->inject_homing_error = error;
+}
+
+bool SimulatedDrives::referenced(int drive) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return drives_[checked(drive)]->referenced;
 }
 
 NmtState SimulatedDrives::nmtState(int drive) const {

@@ -16,12 +16,14 @@ enum class EventCode : std::uint16_t {
                     ///< command, refusal
   EmergencyStopInFault,  ///< "safety.emergency_stop": emergency stop during a controlled stop (Faulted): brakes engaged
                          ///< at once
-  PreChecksBackendFault,  ///< "prechecks.backend_fault": pre-checks failed: backend fault, timeout or pressed limit
-                          ///< switch
-  PreChecksNonFinite,     ///< "prechecks.non_finite": pre-checks failed: non-finite measurement
-  PreChecksOutsideRange,  ///< "prechecks.outside_range": pre-checks failed: arm outside the range of motion
-  PreChecksNotAtStart,    ///< "prechecks.not_at_start": pre-checks failed: joint, value = offset from the start (rad),
-                          ///< limit = tolerance (rad)
+  PreChecksBackendFault,   ///< "prechecks.backend_fault": pre-checks failed: backend fault, timeout or pressed limit
+                           ///< switch
+  PreChecksNonFinite,      ///< "prechecks.non_finite": pre-checks failed: non-finite measurement
+  PreChecksOutsideRange,   ///< "prechecks.outside_range": pre-checks failed: arm outside the range of motion
+  PreChecksNotAtStart,     ///< "prechecks.not_at_start": pre-checks failed: joint, value = offset from the start (rad),
+                           ///< limit = tolerance (rad)
+  PreChecksNotReferenced,  ///< "prechecks.not_referenced": pre-checks failed: the joint's position is not referenced
+                           ///< (JointHealth::position_referenced false: incremental encoder not homed): joint
   TorqueSaturated,   ///< "safety.torque_saturated": the torque command was saturated: joint, value = requested (N·m),
                      ///< limit = bound (N·m)
   JointLimit,        ///< "safety.joint_limit": safety trip, range of motion: joint, value = position (rad), limit (rad)
@@ -32,7 +34,8 @@ enum class EventCode : std::uint16_t {
   NonFinite,         ///< "safety.non_finite": safety trip, non-finite measurement or command
   Watchdog,          ///< "safety.watchdog": safety trip, deadline watchdog: value = lateness (s), limit (s)
   BackendHealth,     ///< "safety.backend_health": safety trip, backend fault or timeout; for a run of late samples
-                     ///< value = the run, limit = the tolerated run
+                     ///< value = the run, limit = the tolerated run; for a drive fault joint, value = the drive's
+                     ///< error code (0x603F / EMCY, 0: none given) and the message names it and the CiA 402 state
   LimitSwitch,       ///< "safety.limit_switch": safety trip, limit switch: joint
   ControlledStopBraked,   ///< "safety.controlled_stop_braked": controlled stop: held, brakes engaged
   SessionMaxLength,       ///< "session.max_length": maximum session length reached: value = session time (s), limit (s)
@@ -55,6 +58,10 @@ enum class EventCode : std::uint16_t {
   MemlockDenied,         ///< "realtime.memlock_denied": mlock not permitted: value = error number
   RealtimeNotRequested,  ///< "realtime.not_requested": real-time scheduling not requested
   DeactivateFailed,      ///< "backend.deactivate_failed": the backend did not deactivate at the end (message: why)
+  BrakeNotReleased,      ///< "safety.brake_not_released": after the pre-checks a brake never reported released: joint,
+                         ///< value = the wait (s), limit = EngineConfig::brake_release_timeout_s; no torque was applied
+  BrakeNotEngaged,  ///< "safety.brake_not_engaged": at the end a brake never reported engaged before the drives were
+                    ///< disabled: joint, value = the wait (s), limit = EngineConfig::brake_engage_timeout_s
 };
 /// Stable key, e.g. "spasm.trip" ("" for None). RT-safe.
 [[nodiscard]] const char* toString(EventCode c) noexcept;

@@ -16,6 +16,11 @@
 //                 SYNC / send the RPDOs). RT-safe in every implementation: no
 //                 allocation, lock, exception or blocking I/O; they never throw and
 //                 report problems through the returned status and the health flags.
+//   quickStop():  the emergency stop of the drives, distinct from deactivate():
+//                 CiA 402 quick stop (controlword 0x0002), each drive brakes the
+//                 motor on its quick-stop ramp (0x605A) with no torque command,
+//                 and the holding brakes engage. Latched: later write()s keep
+//                 zero torque until deactivate(). RT-safe.
 //   deactivate(): zero torque, engage brakes, disable drives. Not RT.
 //   recover():    clear a latched fault (CiA 402 fault reset) and return to
 //                 Inactive; the brakes stay engaged. Not RT.
@@ -23,6 +28,7 @@
 // The engine calls read() then write() once per cycle, in that order, from one thread.
 #include <array>
 #include <cstdint>
+#include <type_traits>
 
 #include "ulel/types.hpp"
 
@@ -41,19 +47,60 @@ enum class BackendStatus : std::uint8_t {
 };
 [[nodiscard]] const char* toString(BackendStatus s) noexcept;
 
-/// Health of one joint as its drive reports it.
-struct JointHealth {
-  bool limit_switch_low = false;   ///< the lower end-of-travel switch is pressed
-  bool limit_switch_high = false;  ///< the upper end-of-travel switch is pressed
-  bool drive_fault = false;        ///< the drive reports a fault (over-current, over-temperature, ...)
-  bool brake_engaged = false;      ///< the holding brake is engaged
+/// A drive's CiA 402 (IEC 61800-7-201) state. The CAN robot decodes it from the drive's
+/// statusword (0x6041); the simulated robot reports the state its simulated drive is in.
+enum class DriveState : std::uint8_t {
+  Unknown,  ///< not reported yet, or a statusword that is none of the eight states
+  NotReadyToSwitchOn,
+  SwitchOnDisabled,
+  ReadyToSwitchOn,
+  SwitchedOn,
+  OperationEnabled,
+  QuickStopActive,
+  FaultReactionActive,
+  Fault,
 };
+/// Stable name, e.g. "operation enabled". RT-safe.
+[[nodiscard]] const char* toString(DriveState s) noexcept;
+
+/// Drive warnings, bits of JointHealth::warnings: the drive keeps running.
+namespace drive_warning {
+inline constexpr std::uint16_t kWarning = 1U << 0;        ///< statusword bit 7: a drive-specific warning
+inline constexpr std::uint16_t kInternalLimit = 1U << 1;  ///< statusword bit 11: an internal (current) limit is active
+inline constexpr std::uint16_t kNotRemote = 1U << 2;      ///< statusword bit 9 clear: the drive ignores the bus
+}  // namespace drive_warning
+
+/// Health of one joint as its drive reports it. Trivially copyable (read() fills it on the RT path).
+struct JointHealth {
+  bool limit_switch_low = false;                 ///< the lower end-of-travel switch is pressed
+  bool limit_switch_high = false;                ///< the upper end-of-travel switch is pressed
+  bool drive_fault = false;                      ///< the drive reports a fault (over-current, over-temperature, ...)
+  bool brake_engaged = false;                    ///< the holding brake is engaged
+  DriveState drive_state = DriveState::Unknown;  ///< the drive's CiA 402 state
+  /// The drive's error code (CiA 301/402 error code, as in 0x603F and the EMCY message), 0 for none.
+  /// Kept after the fault until recover() clears it, so that the trip and the log can name it.
+  std::uint16_t fault_code = 0;
+  std::uint16_t warnings = 0;  ///< drive_warning bits
+  /// The joint's position is referenced: its incremental encoder has been homed (CiA 402 homing, or the
+  /// therapist's confirmation of the device's reference pose, homing method 37) since the drive's last
+  /// power-up or reset. Until then q_rad is relative to an arbitrary power-on count and means nothing:
+  /// the engine's pre-checks refuse a session with an unreferenced joint (prechecks.not_referenced).
+  /// False by default: a backend has to say it is referenced.
+  bool position_referenced = false;
+};
+static_assert(std::is_trivially_copyable_v<JointHealth>);
 
 /// What read() returns: measured state plus health.
 struct JointState {
   Vec3 q_rad = Vec3::Zero();     ///< joint position (encoder)
   Vec3 dq_radps = Vec3::Zero();  ///< joint velocity (drive-side estimate)
   std::array<JointHealth, kJoints> joints{};
+  /// Per joint: when its sample was taken, CLOCK_MONOTONIC ns at reception (CAN: the kernel's
+  /// SO_TIMESTAMP(ING) time of the TPDO; the simulated robot: its simulated time). 0: no sample yet.
+  /// A stale joint (a missing TPDO) keeps the time of its last sample. The sample describes the
+  /// plant at the SYNC before the reception, and the command computed from it acts from the next
+  /// SYNC on: one period of command latency (canopen/cyclic_exchange.hpp).
+  std::array<std::int64_t, kJoints> sample_time_ns{};
   bool comm_timeout = false;  ///< the bus lost the device (CAN: heartbeat / SYNC window missed)
 
   /// True when no drive fault, no pressed limit switch and no comm timeout is reported.
@@ -84,13 +131,20 @@ class RobotBackend {
   [[nodiscard]] virtual BackendStatus deactivate() = 0;
   [[nodiscard]] virtual BackendStatus recover() = 0;
   [[nodiscard]] virtual BackendState state() const noexcept = 0;
-  /// Human-readable cause of the last failure ("" if none). Valid until the next call.
+  /// Human-readable cause of the last failure ("" if none). Safe to call from any thread while the
+  /// backend runs (e.g. a GUI thread during the session): the backends keep the text in an ErrorText
+  /// (error_text.hpp, a seqlock'd fixed buffer the RT side writes without waiting) and return a
+  /// consistent copy in a buffer of the calling thread, valid until that thread's next call.
   [[nodiscard]] virtual const char* lastError() const noexcept = 0;
 
   /// Reads the latest measurement. RT-safe, never throws.
   [[nodiscard]] virtual BackendStatus read(JointState& out) noexcept = 0;
   /// Sends the command for the coming period. RT-safe, never throws.
   [[nodiscard]] virtual BackendStatus write(const JointCommand& command) noexcept = 0;
+  /// Quick stop (see the lifecycle above): from now on the drives get zero torque and the CiA 402
+  /// quick stop, and the brakes engage; write() still runs the cycle but its command is ignored until
+  /// deactivate(). Ok when the stop was sent, NotActive outside Active. RT-safe, never throws.
+  [[nodiscard]] virtual BackendStatus quickStop() noexcept = 0;
 
   /// The cycle period the backend is configured for, s.
   [[nodiscard]] virtual double period_s() const noexcept = 0;

@@ -34,9 +34,9 @@
 //   RampIn/Exercise/RampOut --Pause--> Paused (decelerate along a quintic, hold)
 //   Paused --Resume--> the phase it left (quintic back onto the reference, then follow)
 //   any active phase --Stop--> Stopping (quintic to the rest pose) --> Stopped (brakes)
-//   any phase --EmergencyStop--> Stopped (zero torque + brakes at once)
+//   any phase --EmergencyStop--> Stopped (the backend's quickStop(), zero torque + brakes at once)
 //   t >= max_session_s --> as Stop (Alarm event "maximum session length reached")
-//   supervisor SafeStop --> Faulted (zero torque + brakes at once)
+//   supervisor SafeStop --> Faulted (the backend's quickStop(), zero torque + brakes at once)
 //   supervisor ControlledStop --> Faulted (decelerate, hold controlled_stop_hold_s, brakes)
 //   supervisor Hold (interaction torque) --> Paused (hold, or move back along the path)
 //   recording fault (reportRecordingFault(), or in wall-clock mode a telemetry ring the
@@ -91,7 +91,15 @@ struct EngineConfig {
   ClockMode clock = ClockMode::Lockstep;
   bool request_realtime = true;  ///< WallClock: try SCHED_FIFO at rt_priority and lock the RT thread's memory
   int rt_priority = 80;
-  double pre_checks_s = 0.02;                    ///< duration of the pre-check phase (brakes on)
+  double pre_checks_s = 0.02;  ///< duration of the pre-check phase (brakes on)
+  /// After the pre-checks the brakes are released with zero torque, and the controller's torque
+  /// starts only once every joint reports its brake released (JointHealth::brake_engaged false).
+  /// Longest wait for that feedback; beyond it a safe stop (EventCode::BrakeNotReleased).
+  double brake_release_timeout_s = 0.25;
+  /// At the end, before deactivate() disables the drives: zero torque and the brakes commanded, and
+  /// cycles (read, write) until every joint reports its brake engaged, at most this long; beyond it
+  /// an Alarm (EventCode::BrakeNotEngaged) and the drives are disabled anyway.
+  double brake_engage_timeout_s = 0.25;
   double start_tolerance_rad = 0.05;             ///< |q - q_ref(0)| allowed at the start, per joint
   double pause_decel_s = 0.5;                    ///< pause: quintic deceleration to a hold
   double resume_s = 1.0;                         ///< resume: quintic back onto the reference
@@ -201,8 +209,19 @@ class SessionEngine {
   [[nodiscard]] const SpasmDetector* spasmDetector() const noexcept { return spasm_ ? &*spasm_ : nullptr; }
 
  private:
-  enum class Motion : std::uint8_t { Brakes, Follow, Move };
-  enum class AfterMove : std::uint8_t { Hold, Follow, Complete, Stopped, BrakeAfterHold, Faulted, ThenReverse };
+  /// Release: the brakes commanded released with zero torque, waiting for their feedback (pre-checks passed).
+  enum class Motion : std::uint8_t { Brakes, Release, Follow, Move };
+  /// ThenRest: a deceleration that ends at rest, then moveToRest(rest_after_) (a stop while moving).
+  enum class AfterMove : std::uint8_t {
+    Hold,
+    Follow,
+    Complete,
+    Stopped,
+    BrakeAfterHold,
+    Faulted,
+    ThenReverse,
+    ThenRest
+  };
   enum class SpasmStage : std::uint8_t { None, Reacting, Stopping };
 
   void cycle(double lateness_s) noexcept;
@@ -214,7 +233,17 @@ class SessionEngine {
                  double t_s, AfterMove after) noexcept;
   void moveToRest(const trajectory::ReferenceSample& from, double t_s, AfterMove after) noexcept;
   void holdFrom(const trajectory::ReferenceSample& from, double decel_s, double t_s) noexcept;
+  /// A quintic from `from` to rest that never leaves the range of motion (RT-safe): preferred_s
+  /// long, shortened when a joint would otherwise pass its range's edge. Sets target and duration.
+  void planDeceleration(const trajectory::ReferenceSample& from, double preferred_s,
+                        trajectory::ReferenceSample& target, double& duration_s) const noexcept;
   void engageBrakes() noexcept;
+  /// The backend's quick stop (once per session), before the brakes on an emergency stop or a safe stop. RT-safe.
+  void quickStopDrives() noexcept;
+  /// Motion::Release: starts the exercise once every brake reports released, or trips after the timeout. RT-safe.
+  void awaitBrakeRelease(double t_s) noexcept;
+  /// finish(): the brakes engaged, with their feedback, before the drives are disabled. Not RT.
+  void engageBrakesBeforeDisable();
   void runPreChecks(double t_s) noexcept;
   void enforceSessionLength(double t_s) noexcept;
   void emit(const SessionEvent& e) noexcept;
@@ -261,6 +290,7 @@ class SessionEngine {
   Phase paused_from_ = Phase::Exercise;
   Motion motion_ = Motion::Brakes;
   AfterMove after_move_ = AfterMove::Hold;
+  AfterMove rest_after_ = AfterMove::Stopped;  ///< ThenRest: what the move to the rest pose ends in
   trajectory::QuinticMove move_;
   double move_start_s_ = 0.0;
   double t_ref_s_ = 0.0;             ///< time along the plan's reference
@@ -275,6 +305,8 @@ class SessionEngine {
   Vec3 u_prev_ = Vec3::Zero();
   bool last_write_ok_ = true;
   bool saturating_ = false;
+  double release_start_s_ = 0.0;    ///< when the brakes were commanded released (Motion::Release)
+  bool quick_stopped_ = false;      ///< backend_.quickStop() accepted in this session
   std::uint32_t sticky_flags_ = 0;  ///< e.g. EmergencyStop, kept in telemetry once set
   std::uint64_t cycle_ = 0;
   std::uint64_t overruns_ = 0;

@@ -47,6 +47,8 @@ inline constexpr const char* kPatientRestore = "patient.restore";  ///< an archi
 inline constexpr const char* kProtocolCreate = "protocol.add";
 inline constexpr const char* kProtocolImport = "protocol.import";
 inline constexpr const char* kProtocolExport = "protocol.export";
+inline constexpr const char* kProtocolAssign = "protocol.assign";      ///< a protocol assigned to a patient
+inline constexpr const char* kProtocolUnassign = "protocol.unassign";  ///< an assignment removed
 inline constexpr const char* kSessionStart = "session.start";
 inline constexpr const char* kSessionPause = "session.pause";
 inline constexpr const char* kSessionResume = "session.resume";
@@ -55,9 +57,11 @@ inline constexpr const char* kSessionEmergencyStop = "session.estop";
 inline constexpr const char* kSessionCompleted = "session.completed";
 inline constexpr const char* kSessionStopped = "session.stopped";
 inline constexpr const char* kSessionFaulted = "session.faulted";
+inline constexpr const char* kSessionNote = "session.note";  ///< a therapist's note on a session (a new version)
 inline constexpr const char* kSafetyTrip = "safety.trip";
 inline constexpr const char* kReportExport = "report.export";
 inline constexpr const char* kAuditExport = "audit.export";
+inline constexpr const char* kClinicSet = "clinic.set";  ///< the clinic's identity (report header) set
 }  // namespace audit_action
 
 struct AuditEntry {

@@ -1,7 +1,7 @@
 #pragma once
 // What a patient list shows, for every patient in one query: the record, when the patient was
-// last seen, how many sessions were completed, and per joint the RTE of the last two completed
-// sessions, from which the list draws a trend arrow.
+// last seen, how many sessions were completed, and per joint the RTE and the MCV of the last two
+// completed sessions, from which the list draws trend arrows.
 //
 //   last_session_at     started_at of the patient's newest session, whatever its status
 //                       (completed, stopped, faulted, interrupted or running); nullopt: none.
@@ -14,6 +14,9 @@
 //                       motion more closely), Up when higher by more than that, Steady within it,
 //                       Unknown with fewer than two values. RTE = ||e|| / ||q|| in percent
 //                       (ulel/metrics/tracking_metrics.hpp).
+//   mcv[j]              the same for mcv_Nm, the maximal control value max|u| of joint j (N·m):
+//                       Down when the last is lower by more than kMcvSteadyFraction (the drive
+//                       needed less torque to move the limb along the exercise), Up, Steady, Unknown.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -28,7 +31,10 @@ class Database;
 
 /// A change of the RTE within this fraction of the previous value is Steady.
 inline constexpr double kRteSteadyFraction = 0.05;
+/// A change of the MCV within this fraction of the previous value is Steady.
+inline constexpr double kMcvSteadyFraction = 0.05;
 
+/// The way a value went between the last two completed sessions (RTE, MCV).
 enum class RteTrend { Unknown, Down, Steady, Up };
 [[nodiscard]] const char* toText(RteTrend trend) noexcept;  ///< "unknown", "down", "steady", "up"
 
@@ -38,11 +44,23 @@ struct RecentRte {
   [[nodiscard]] RteTrend trend() const noexcept;
 };
 
+struct RecentMcv {
+  std::optional<double> last_Nm;
+  std::optional<double> previous_Nm;
+  [[nodiscard]] RteTrend trend() const noexcept;
+};
+
+/// The trend rule above for any value: Unknown without both, else Down / Up beyond
+/// steady_fraction of |previous|, Steady within it.
+[[nodiscard]] RteTrend recentTrend(const std::optional<double>& last, const std::optional<double>& previous,
+                                   double steady_fraction) noexcept;
+
 struct PatientOverview {
   Patient patient;
   std::optional<std::string> last_session_at;  ///< ISO-8601 UTC
   int sessions_completed = 0;
   std::array<RecentRte, kJoints> rte{};  ///< shoulder, elbow, wrist
+  std::array<RecentMcv, kJoints> mcv{};  ///< shoulder, elbow, wrist
 };
 
 /// The patients of `filter`, ordered by identifier; one SQL statement whatever their number.

@@ -28,6 +28,7 @@ struct ProgressSessionRow {
   std::array<JointResult, kJoints> joints{};  ///< RTE, MCV, tau_h peak/RMS, stiffness, viscosity
   std::int64_t samples = 0;                   ///< stored time-series samples
   std::optional<std::string> therapist;       ///< username of the therapist who ran it (nullopt: none recorded)
+  std::optional<SessionNote> note;            ///< the therapist's note on the session (newest version)
 };
 
 struct MetricTrend {

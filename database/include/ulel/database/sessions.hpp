@@ -44,6 +44,18 @@ struct JointResult {
   std::optional<std::string> passive_fit_note;
 };
 
+/// A therapist's note on a session (the newest version; older ones are kept, noteHistory()).
+struct SessionNote {
+  std::int64_t id = 0;
+  std::string text;                        ///< as written (line breaks kept)
+  std::string written_at;                  ///< ISO-8601 UTC
+  std::optional<std::int64_t> written_by;  ///< therapist id (nullopt: setup mode)
+  std::optional<std::string> author;       ///< that therapist's username
+};
+/// A note is 1..kMaxSessionNoteCharacters characters (Unicode code points) of valid UTF-8, not
+/// only white space, without control characters other than line breaks and tabs.
+inline constexpr std::size_t kMaxSessionNoteCharacters = 4000;
+
 struct SessionRecord {
   std::int64_t id = 0;
   std::int64_t patient_id = 0;
@@ -65,6 +77,7 @@ struct SessionRecord {
   std::optional<std::int64_t> samples_produced;  ///< engine's count (from the summary)
   std::optional<double> last_sample_t_s;
   std::array<JointResult, kJoints> joints{};
+  std::optional<SessionNote> note;  ///< the therapist's note (newest version), if any
 };
 
 struct StoredEvent {
@@ -107,6 +120,15 @@ class SessionRepository {
   /// Records that the joint's passive fit was not physically meaningful: stiffness and
   /// viscosity stay NULL and `reason` is kept (shown by the report). Not empty.
   void setPassiveFitWithheld(std::int64_t session_id, int joint, const std::string& reason);
+
+  /// Writes the therapist's note on an ended session (a new version: the older ones are kept) and
+  /// audits 'session.note' by `actor`, in one transaction. Returns the note's id. Throws
+  /// NotFoundError (no such session), ValidationError "session.note.invalid" {problem: "empty",
+  /// "not_utf8", "too_long", "control_character"} (see
+  /// kMaxSessionNoteCharacters) or "session.note.running" {id} (the session has not ended).
+  std::int64_t addNote(std::int64_t session_id, const std::string& text, std::optional<std::int64_t> actor);
+  /// Every version of the session's note, oldest first.
+  [[nodiscard]] std::vector<SessionNote> noteHistory(std::int64_t session_id) const;
 
   [[nodiscard]] std::vector<StoredEvent> events(std::int64_t session_id) const;
   [[nodiscard]] std::optional<session::TimingStatistics> timing(std::int64_t session_id) const;

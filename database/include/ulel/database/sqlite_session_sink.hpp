@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ulel/database/record_clock.hpp"
 #include "ulel/database/sample_encoding.hpp"
 #include "ulel/session/telemetry.hpp"
 
@@ -32,7 +33,10 @@ class SqliteSessionSink final : public session::SessionSink {
  public:
   /// Attaches to an existing session in status 'running' (SessionRepository::create); throws
   /// NotFoundError / ValidationError otherwise. max_chunk_samples: samples per chunk row at most.
-  SqliteSessionSink(Database& db, std::int64_t session_id, std::size_t max_chunk_samples = 1000);
+  /// end_clock: where finish() reads the session's ended_at (empty: the system clock; see
+  /// record_clock.hpp), the same clock that gave its started_at.
+  SqliteSessionSink(Database& db, std::int64_t session_id, std::size_t max_chunk_samples = 1000,
+                    RecordClock end_clock = {});
   /// Commits what is still buffered (errors swallowed) but does not finish: an unfinished session
   /// stays 'running' and is marked 'interrupted' on the next open.
   ~SqliteSessionSink() override;
@@ -63,6 +67,7 @@ class SqliteSessionSink final : public session::SessionSink {
   std::int64_t session_id_;
   std::optional<std::int64_t> therapist_id_;  ///< who runs the session (actor of its audit rows)
   std::size_t max_chunk_;
+  RecordClock end_clock_;
   std::uint64_t stride_ = 1;
   double dt_s_ = 0.001;  ///< time between stored samples
   SampleEncoding encoding_ = SampleEncoding::Float32;

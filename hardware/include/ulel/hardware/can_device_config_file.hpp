@@ -13,7 +13,9 @@
 //                     "sdo": 200, "lifecycle": 2000},
 //     "max_missed_cycles": 3,
 //     "joints": [ {"node": 1, "profile": "epos4", "direction": 1, "offset_rad": 0.0,
-//                  "counts_per_rev": 16384}, {...}, {...} ]         // shoulder, elbow, wrist
+//                  "counts_per_rev": 16384,
+//                  "reference_rad": 0.3},   // the reference pose's angle (referencing), in q_min..q_max
+//                 {...}, {...} ]                                     // shoulder, elbow, wrist
 //   }
 //
 // Every field is optional and defaults to CanopenRobotConfig's; unknown fields, wrong types and

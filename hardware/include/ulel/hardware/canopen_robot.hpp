@@ -45,10 +45,41 @@
 //   set (bus-off, TX stall) or the joint's drive_fault (fault, EMCY) so the engine sees an unhealthy sample. safeStop()
 //   names the cause. The latch survives deactivate(); activate() refuses while it is set; only recover() (the
 //   operator's acknowledgement) clears it.
+// Drive state per joint (JointHealth): drive_state decoded from the statusword,
+//   fault_code the drive's last EMCY error code (EPOS: the same as 0x603F; 0 after an
+//   error reset or recover()), warnings from statusword bits 7, 11 and 9; and
+//   sample_time_ns the TPDO's reception time from the transport (SO_TIMESTAMPING /
+//   SO_TIMESTAMP, CLOCK_MONOTONIC), kept from the last TPDO for a stale joint.
+// quickStop() (RT-safe): from the next write() on every drive gets zero torque and
+//   the CiA 402 quick stop (controlword 0x0002), as in the safe stop, until
+//   deactivate(), which then goes straight to Switch on disabled. A drive that
+//   stays in Quick stop active (0x605A = 5..8) and whose brake the engine commands
+//   engaged is disabled after quick_stop_hold_ns, so that its brake engages.
 // deactivate() (not RT): zero torque and Switched on (brakes engage), then
-//   Switch on disabled (after a safe stop: straight to Switch on disabled).
+//   Switch on disabled (after a safe stop or a quick stop: straight to Switch on disabled).
 //   recover(): fault reset (edge) to Switch on disabled, and the safe stop latch
 //   cleared.
+// Referencing (incremental encoders, canopen/homing.hpp). configure() reads each
+//   drive's "position referenced" object 0x2FF0 (a drive without it: unreferenced);
+//   JointHealth::position_referenced reports it, and the engine's pre-checks refuse a
+//   session while a joint is unreferenced. A boot-up from a drive seen after
+//   configure() (the drive reset or power-cycled) clears its flag. A drive keeps
+//   its reference while powered (NMT reset communication does not clear it), so the
+//   next session's configure() finds it referenced again.
+//   referenceAtConfirmedPose() (not RT, in Inactive, before activate()) is the
+//   "confirm the known pose" step: the therapist has placed the exoskeleton at the
+//   device's reference pose (CanopenRobotConfig::reference_pose_rad) and confirms.
+//   Per drive over SDO: home offset 0x607C = the reference angle in increments
+//   (JointScaling), homing method 0x6098 = 37 (on the current position: nothing
+//   moves), mode 0x6060 = 6 (checked in 0x6061). Then SYNC cycles: the drives to
+//   Operation enabled (in homing mode the drive holds the joint itself), controlword
+//   bit 4 (homing operation start) until every statusword shows bit 12 (homing
+//   attained) or one shows bit 13 (homing error), at most lifecycle_timeout_ns;
+//   each homed drive's position must then read the reference angle (within
+//   kReferenceCheckToleranceRad). Always afterwards: Switched on (brakes), Switch on
+//   disabled, and the profile's cyclic mode back (0x6060 = 10 / -3, checked in
+//   0x6061). A homing error, a timeout or a wrong position names the drive and
+//   leaves it unreferenced (Error returned, state stays Inactive).
 #include <array>
 #include <cstdint>
 #include <string>
@@ -60,6 +91,7 @@
 #include "ulel/hardware/canopen/nmt.hpp"
 #include "ulel/model/device_config.hpp"
 #include "ulel/session/backend_kind.hpp"
+#include "ulel/session/error_text.hpp"
 #include "ulel/session/robot_backend.hpp"
 
 namespace ulel::hardware {
@@ -75,12 +107,17 @@ struct CanopenRobotConfig {
   double period_s = 1e-3;
   double bitrate_bps =
       1'000'000.0;  ///< for the bus budget: a configuration whose worst-case load exceeds 80 % is refused
-  std::uint8_t master_node = 0x7F;           ///< node id the master's heartbeat uses
-  std::uint16_t master_heartbeat_ms = 20;    ///< master producer period
-  std::uint16_t drive_heartbeat_ms = 20;     ///< 0x1017 on each drive
-  std::uint16_t drive_consumer_ms = 100;     ///< 0x1016 sub 1 on each drive: master timeout
-  std::uint16_t master_consumer_ms = 100;    ///< the master's timeout for a drive's heartbeat
-  std::int16_t quick_stop_option = 2;        ///< 0x605A
+  std::uint8_t master_node = 0x7F;         ///< node id the master's heartbeat uses
+  std::uint16_t master_heartbeat_ms = 20;  ///< master producer period
+  std::uint16_t drive_heartbeat_ms = 20;   ///< 0x1017 on each drive
+  std::uint16_t drive_consumer_ms = 100;   ///< 0x1016 sub 1 on each drive: master timeout
+  std::uint16_t master_consumer_ms = 100;  ///< the master's timeout for a drive's heartbeat
+  std::int16_t quick_stop_option = 2;      ///< 0x605A
+  /// 0x605A = 5..8 leave a drive in Quick stop active after its ramp (powered, brake released). A quick-stopped
+  /// drive whose brake the engine then commands engaged is sent Disable voltage (transition 12, the brake function
+  /// engages in Switch on disabled) once it has been in Quick stop active this long: at least the drive's ramp,
+  /// well inside the engine's brake_engage_timeout_s. (With 1..4 the drive goes there itself after its ramp.)
+  std::int64_t quick_stop_hold_ns = 100'000'000;
   std::int16_t abort_connection_option = 3;  ///< 0x6007: quick stop when the master is lost
   std::int64_t sdo_timeout_ns = 200'000'000;
   std::int64_t lifecycle_timeout_ns = 2'000'000'000;  ///< boot-up, NMT start, CiA 402 transitions
@@ -88,7 +125,13 @@ struct CanopenRobotConfig {
   int max_missed_cycles = 3;
   int max_tx_dropped_cycles = 3;  ///< consecutive write()s with dropped frames before the safe stop (TX stall)
   double velocity_filter_cutoff_hz = 50.0;
+  /// The device's reference pose, rad: where the therapist places the exoskeleton to confirm the
+  /// reference (referenceAtConfirmedPose()). Each angle must lie within the joint's q_min..q_max.
+  Vec3 reference_pose_rad = Vec3(0.3, 1.0, 0.0);
 };
+
+/// After a homing, the position a drive reports must be the reference angle within this, rad.
+inline constexpr double kReferenceCheckToleranceRad = 1e-3;
 
 /// Why the master stopped the drives on its own (see the header comment).
 enum class SafeStopCause : std::uint8_t { None, DriveFault, Emcy, CommTimeout, BusOff, TxStall };
@@ -119,17 +162,31 @@ class CanopenRobot final : public session::RobotBackend {
   [[nodiscard]] session::BackendStatus deactivate() override;
   [[nodiscard]] session::BackendStatus recover() override;
   [[nodiscard]] session::BackendState state() const noexcept override { return state_; }
+  /// Any thread (error_text.hpp): the last failure, or else the latched safe stop's cause.
   [[nodiscard]] const char* lastError() const noexcept override {
-    return last_error_.empty() && safe_stop_.active() ? safe_stop_text_ : last_error_.c_str();
+    const char* e = last_error_.c_str();
+    return e[0] != '\0' ? e : safe_stop_text_.c_str();
   }
   /// RT-safe.
   [[nodiscard]] session::BackendStatus read(session::JointState& out) noexcept override;
   /// RT-safe.
   [[nodiscard]] session::BackendStatus write(const session::JointCommand& command) noexcept override;
+  /// RT-safe (see the header comment).
+  [[nodiscard]] session::BackendStatus quickStop() noexcept override;
+  [[nodiscard]] bool quickStopRequested() const noexcept { return quick_stop_; }
   [[nodiscard]] double period_s() const noexcept override { return config_.period_s; }
   [[nodiscard]] const char* name() const noexcept override {
     return session::toString(session::BackendKind::Canopen).data();
   }
+
+  /// Referencing by the confirmation of the known pose (see the header comment). Not RT. Ok: every joint is
+  /// referenced; NotActive outside Inactive; Error with lastError() naming the drive and the cause.
+  [[nodiscard]] session::BackendStatus referenceAtConfirmedPose();
+  /// The joint's drive is referenced (see the header comment). RT-safe.
+  [[nodiscard]] bool positionReferenced(int joint) const noexcept {
+    return joint >= 0 && joint < kJoints && referenced_[static_cast<std::size_t>(joint)];
+  }
+  [[nodiscard]] const CanopenRobotConfig& config() const noexcept { return config_; }
 
   [[nodiscard]] const std::array<DriveInfo, kJoints>& drives() const noexcept { return info_; }
   [[nodiscard]] const canopen::CyclicExchange& exchange() const noexcept { return exchange_; }
@@ -143,12 +200,15 @@ class CanopenRobot final : public session::RobotBackend {
   session::BackendStatus fail(const std::string& message, bool to_error);
   void dispatch(const can::RxFrame& rx, std::int64_t now_ns) noexcept;
   bool configureDrive(int i);
+  bool sdoWrite(int i, std::uint16_t index, std::uint32_t value, int size);
+  bool selectMode(int i, std::int8_t mode);
+  bool runHoming(std::string& why);
   // Lifecycle cycles on the wall clock until every drive has reached its goal; false on timeout.
   bool runUntil(const std::array<canopen::Cia402Goal, kJoints>& goals, bool fault_reset, std::string& why);
   [[nodiscard]] bool sendCycle(const std::array<std::int16_t, kJoints>& torque,
                                const std::array<canopen::Cia402Goal, kJoints>& goals, bool fault_reset,
                                bool heartbeat) noexcept;
-  void resetMonitors() noexcept;
+  void resetMonitors(bool keep_armed = false) noexcept;
   void latchSafeStop(SafeStopCause cause, int joint) noexcept;
 
   can::SocketCanTransport bus_;
@@ -159,7 +219,7 @@ class CanopenRobot final : public session::RobotBackend {
   std::array<DriveInfo, kJoints> info_{};
   std::array<std::uint16_t, kJoints> emcy_code_{};
   session::BackendState state_ = session::BackendState::Unconfigured;
-  std::string last_error_;
+  session::ErrorText last_error_;
   session::JointState last_{};
   Vec3 q_prev_ = Vec3::Zero();
   bool have_prev_ = false;
@@ -172,8 +232,12 @@ class CanopenRobot final : public session::RobotBackend {
   std::int64_t last_master_heartbeat_ns_ = 0;
   SafeStop safe_stop_{};
   std::array<bool, kJoints> emcy_error_{};  ///< an EMCY other than error reset since the last recover()
+  bool quick_stop_ = false;                 ///< quickStop() since activate()
+  std::array<std::uint64_t, kJoints>
+      quick_stop_active_since_{};           ///< cycles_ at entry to Quick stop active; 0: not in it
   int tx_stalled_cycles_ = 0;               ///< consecutive write()s with frames dropped
-  char safe_stop_text_[160] = {};           ///< lastError() while a safe stop is latched (written RT-safe)
+  session::ErrorText safe_stop_text_;       ///< lastError() while a safe stop is latched (written RT-safe), "" without
+  std::array<bool, kJoints> referenced_{};  ///< per drive: position referenced (see the header comment)
 };
 
 }  // namespace ulel::hardware

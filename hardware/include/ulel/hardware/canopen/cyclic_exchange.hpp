@@ -59,6 +59,10 @@ class CyclicExchange {
                   const std::array<Cia402Goal, kMaxDrives>& goals, bool fault_reset_acknowledged,
                   std::array<can_frame, kMaxDrives>& out) noexcept;
 
+  /// Operation-mode-specific controlword bits (4..6, e.g. homing::kControlwordStart) that buildRpdos() adds to
+  /// the controlword of a drive in Operation enabled whose goal is Operation enabled; 0 (the default) for none.
+  void setModeBits(std::uint16_t bits) noexcept { mode_bits_ = static_cast<std::uint16_t>(bits & 0x0070); }
+
   [[nodiscard]] const DriveSample& sample(int drive) const noexcept { return samples_[drive]; }
   [[nodiscard]] const Cia402Tracker& tracker(int drive) const noexcept { return trackers_[drive]; }
   [[nodiscard]] std::uint16_t lastControlword(int drive) const noexcept { return controlwords_[drive]; }
@@ -73,6 +77,7 @@ class CyclicExchange {
   std::array<DriveSample, kMaxDrives> samples_{};
   std::array<Cia402Tracker, kMaxDrives> trackers_{};
   std::array<std::uint16_t, kMaxDrives> controlwords_{};
+  std::uint16_t mode_bits_ = 0;
   std::uint64_t malformed_ = 0;
 };
 

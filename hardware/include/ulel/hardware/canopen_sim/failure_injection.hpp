@@ -13,6 +13,7 @@
 //                   cycle, then data one period older: tolerated, see canopen_robot.hpp)
 //   tx-stall        the drives stop reading the bus (the master's TX queue fills) and send nothing
 //   sdo-abort       every SDO request to the drive is aborted with 0x08000022 (present device state)
+//   homing-error    the drive's next homing ends in statusword bit 13 (homing error), unreferenced
 //   clear           heals every injection (a drive fault stays latched until a fault reset)
 //
 // Not RT (the drives' side of the bus).
@@ -33,6 +34,7 @@ enum class FailureKind : std::uint8_t {
   TpdoLate,
   TxStall,
   SdoAbort,
+  HomingError,
   Clear,
 };
 [[nodiscard]] const char* toString(FailureKind k) noexcept;

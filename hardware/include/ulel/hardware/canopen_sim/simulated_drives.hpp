@@ -40,6 +40,22 @@
 //   position passes the device's q_min / q_max (or forced by injection); a
 //   pressed switch in Operation enabled faults the drive (EPOS4 EMCY 0x8A85
 //   positive / 0x8A84 negative limit switch error).
+// Homing (CiA 402 homing mode, 0x6060 = 6) and the "position referenced" flag.
+//   The encoders are incremental: after power-on and after reset node the drive is not
+//   referenced and 0x6064 counts from an arbitrary power-on count (the plant's absolute count
+//   plus SimulatedDrivesConfig::power_on_count_inc; nothing may rely on it). Objects: 0x6098
+//   homing method (37, or 35 as older documents number it: "homing on the current position";
+//   anything else is refused with 0x06090030), 0x607C home offset (increments). In mode 6 and
+//   Operation enabled a rising edge of controlword bit 4 (homing operation start) runs the
+//   method at the next SYNC: the drive shifts its count so that 0x6064 reads the home offset at
+//   the current position (nothing moves: in mode 6 the drive holds the joint as the brake
+//   emulation does), then statusword bit 12 (homing attained) and bit 10 (target reached) are
+//   set in mode 6; an injected homing error sets bit 13 (homing error) instead, and the drive
+//   stays unreferenced. Bits 12/13 are mode-specific: only in mode 6. The drive keeps its shift
+//   and its flag over a communication reset and a mode change (as an EPOS until power-off);
+//   reset node and power-on clear both. 0x2FF0 (manufacturer area, read-only UNSIGNED8,
+//   kReferencedObject): 1 once referenced; what the master reads back to know that a powered
+//   drive is still referenced (a real drive without the object is treated as unreferenced).
 //
 // Failure injection (on command, between polls; failure_injection.hpp parses
 // them from text): heartbeat loss, EMCY, a drive fault, missing or late TPDOs,
@@ -66,6 +82,7 @@
 #include "ulel/hardware/canopen/cia402_device.hpp"
 #include "ulel/hardware/canopen/cst_scaling.hpp"
 #include "ulel/hardware/canopen/drive_profile.hpp"
+#include "ulel/hardware/canopen/homing.hpp"
 #include "ulel/hardware/canopen/nmt.hpp"
 #include "ulel/hardware/canopen/pdo_mapping.hpp"
 #include "ulel/hardware/canopen/sdo_server.hpp"
@@ -77,6 +94,9 @@ inline constexpr int kDrives = kJoints;
 /// Periods without SYNC after which the drives step the plant on their own clock (the arm does not stop
 /// because the master did: the brakes, quick stops and 0x6007 reactions then act on a moving arm).
 inline constexpr int kFreeRunAfterPeriods = 5;
+/// SimulatedDrivesConfig::sync_clock_gap_ns by default: wall time without SYNC after which the drives' clock follows
+/// CLOCK_MONOTONIC. Long: a lockstep master pauses for its recorder, and in the VM everything is ~100x slower.
+inline constexpr std::int64_t kSyncClockGapNs = 30'000'000'000;
 
 /// EPOS4-style identity (0x1018). maxon's CiA vendor id is 0x000000FB.
 struct DriveIdentity {
@@ -92,6 +112,8 @@ inline constexpr std::uint16_t kPositiveLimitSwitchError = 0x8A85;  ///< EPOS4 "
 inline constexpr std::uint16_t kNegativeLimitSwitchError = 0x8A84;  ///< EPOS4 "negative limit switch error"
 
 inline constexpr std::uint32_t kEpos2ProductCode = 0x63500000;  ///< simulated EPOS2 (0x1018 sub 2)
+/// The simulated drives' "position referenced" object (see the header comment and canopen/homing.hpp).
+inline constexpr std::uint16_t kReferencedObject = canopen::homing::kReferencedObject;
 
 struct SimulatedDrivesConfig {
   std::array<std::uint8_t, kDrives> nodes{1, 2, 3};
@@ -106,8 +128,21 @@ struct SimulatedDrivesConfig {
   DriveIdentity identity{};
   double brake_bandwidth_radps = 40.0;
   bool limit_switch_faults = true;
-  std::uint16_t default_heartbeat_ms = 0;  ///< 0x1017 after a communication reset (0: off, as the master sets it)  ///<
-                                           ///< a pressed switch in Operation enabled faults the drive
+  std::uint16_t default_heartbeat_ms = 0;  ///< 0x1017 after a communication reset (0: off, as the master sets it)
+  /// The background thread's clock (start()). false: CLOCK_MONOTONIC, as a real drive. true: the SYNC
+  /// clock: while SYNCs arrive (no gap longer than sync_clock_gap_ns of wall time), the drives' time is the last SYNC's
+  /// plus one period, so it advances exactly one period per SYNC however fast the master sends them; before the first
+  /// SYNC and after such a gap it follows CLOCK_MONOTONIC (never going back), so a master that died is still detected.
+  /// Off the bus (setBusOff) the drives take no SYNC, but their clock still advances one period per SYNC on the wire.
+  /// With it a master in lockstep (SessionEngine ClockMode::Lockstep) sees heartbeats, timed CiA 402 transitions and
+  /// scheduled failures at the same cycles every run. Simulation only: `ulel drives simulate --sync-clock`.
+  bool sync_clock = false;
+  /// sync_clock: wall time without SYNC, ns, after which the drives' clock follows CLOCK_MONOTONIC (a real drive's
+  /// clock: its heartbeat consumer then times the silent master). Tests of a master's silence shorten it.
+  std::int64_t sync_clock_gap_ns = kSyncClockGapNs;
+  /// Per drive: added to the plant's absolute count while the drive is not referenced (after power-on and reset
+  /// node): the arbitrary start of an incremental count. Homing removes it (see the header comment).
+  std::array<std::int32_t, kDrives> power_on_count_inc{};
 };
 
 /// Frames the simulated drives sent and what they did, for tests and the CLI log.
@@ -163,6 +198,9 @@ class SimulatedDrives {
   void setBusOff(bool off);
   /// A stalled bus (true): the drives stop reading frames (the peer's TX queue fills) and send nothing.
   void setRxTxStalled(bool stalled);
+  /// The drive's next homing ends with statusword bit 13 (homing error) instead of referencing (true), or
+  /// normally again (false).
+  void setHomingError(int drive, bool error);
   /// Heals every injected failure (heartbeat, TPDO drops/delays, SDO aborts, bus-off, stall, forced
   /// switches). A drive fault stays latched in the drive until a fault reset, as on an EPOS.
   void clearInjections();
@@ -174,6 +212,8 @@ class SimulatedDrives {
   [[nodiscard]] const sim::Plant& plant() const noexcept { return *plant_; }
   [[nodiscard]] DriveCounters counters() const;
   [[nodiscard]] bool brakeEngaged(int drive) const;
+  /// The drive has been homed since its last power-on / reset node.
+  [[nodiscard]] bool referenced(int drive) const;
   [[nodiscard]] double appliedTorqueNm(int drive) const;
   /// The drive's set-point: 0x6071 (per mille of 0x6076) on an EPOS4, 0x2030 (mA) on an EPOS2; read under
   /// the lock (safe while started).
@@ -191,7 +231,10 @@ class SimulatedDrives {
   void timers(std::int64_t now_ns);
   void onSync(std::int64_t now_ns);
   void stepPlant();
+  [[nodiscard]] std::int64_t clockAt(std::int64_t wall_ns);
   void applyRpdo(Drive& d, std::int64_t now_ns);
+  void onControlword(Drive& d, std::uint16_t cw, std::int64_t now_ns);
+  void runHoming(Drive& d);
   void refresh(Drive& d);
   void resetCommunication(Drive& d, std::int64_t now_ns);
   void resetApplication(Drive& d);
@@ -213,7 +256,9 @@ class SimulatedDrives {
   mutable std::mutex mutex_;
   std::thread thread_;
   std::atomic<bool> running_{false};
-  std::int64_t last_sync_ns_ = 0;  ///< the last SYNC (or free-running step) that advanced the plant
+  std::int64_t last_sync_ns_ = 0;       ///< the last SYNC (or free-running step) that advanced the plant
+  std::int64_t last_sync_wall_ns_ = 0;  ///< CLOCK_MONOTONIC when the background thread last saw a SYNC
+  std::int64_t off_bus_sync_ns_ = 0;    ///< the drives' time of the last SYNC seen while off the bus (bus-off)
   std::atomic<bool> bus_off_{false};
   std::atomic<bool> stalled_{false};
 };

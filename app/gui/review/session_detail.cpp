@@ -1,0 +1,23 @@
+#include "gui/review/session_detail.hpp"
+
+#include "ulel/database/database.hpp"
+#include "ulel/database/sample_reader.hpp"
+
+namespace ulel::app {
+
+SessionDetail loadSessionDetail(const QString& database_path, std::int64_t session_id) {
+  database::DatabaseOptions options;
+  options.create_if_missing = false;
+  options.read_only = true;
+  options.mark_running_sessions_interrupted = false;
+  database::Database db(database_path.toStdString(), options);
+  const database::SessionRepository sessions(db);
+  SessionDetail d;
+  d.record = sessions.get(session_id);
+  d.samples = database::readSessionSamples(db, session_id);
+  d.events = sessions.events(session_id);
+  d.timing = sessions.timing(session_id);
+  return d;
+}
+
+}  // namespace ulel::app

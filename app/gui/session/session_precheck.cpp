@@ -1,0 +1,167 @@
+#include "gui/session/session_precheck.hpp"
+
+#include <QCoreApplication>
+#include <QLocale>
+#include <cmath>
+
+#include "cli/cli_support.hpp"
+#include "cli/patient_identifier.hpp"
+#include "session/session_recording.hpp"
+#include "session/session_setup.hpp"
+#include "text/error_text.hpp"
+#include "ulel/database/database.hpp"
+#include "ulel/database/error.hpp"
+#include "ulel/database/protocols_store.hpp"
+#include "ulel/protocols/protocol_error.hpp"
+#include "ulel/protocols/protocol_file.hpp"
+#include "ulel/protocols/validation.hpp"
+#include "ulel/session/backend_kind.hpp"
+
+namespace ulel::app {
+
+namespace {
+
+PreCheckItem passed(QString text) { return {PreCheckItem::Status::Passed, std::move(text)}; }
+PreCheckItem failed(QString text) { return {PreCheckItem::Status::Failed, std::move(text)}; }
+
+QString minutesSeconds(double s) {
+  const int total = static_cast<int>(std::lround(s));
+  return QStringLiteral("%1:%2").arg(total / 60).arg(total % 60, 2, 10, QLatin1Char('0'));
+}
+
+}  // namespace
+
+PreCheck checkSessionRequest(database::Database& db, const std::optional<Actor>& actor, const SessionRequest& request) {
+  PreCheck c;
+  const QString not_checked = QCoreApplication::translate("ulel::app::SessionPreCheck", "Not checked: see above");
+  // 1. Who may.
+  if (!actor) {
+    c.access = failed(QCoreApplication::translate("ulel::app::SessionPreCheck", "Nobody is logged in"));
+  } else {
+    try {
+      AccessControl(db).require(*actor, Permission::RunSessions);
+      // A device configuration other than the default (the station robot's device file): as the service.
+      if (request.device) AccessControl(db).require(*actor, Permission::ManageDeviceConfig);
+      c.access = passed(QCoreApplication::translate("ulel::app::SessionPreCheck", "%1 may run sessions")
+                            .arg(QString::fromStdString(actor->name())));
+    } catch (const AccessError& e) {
+      c.access = failed(QString::fromStdString(e.what()));
+    }
+  }
+  // 2. What: the same build the service does, nothing stored.
+  std::optional<SessionSetup> setup;
+  database::Patient patient;
+  try {
+    if (request.patient_identifier.empty())
+      throw UsageError(UiText(QCoreApplication::translate("ulel::app::SessionPreCheck", "Choose a patient")));
+    if (request.protocol_id.empty())
+      throw UsageError(UiText(QCoreApplication::translate("ulel::app::SessionPreCheck", "Choose a protocol")));
+    patient = patientRepository(db).getByIdentifier(
+        normalizePatientIdentifier(QString::fromStdString(request.patient_identifier)));
+    const auto prescription =
+        protocols::parseProtocol(database::ProtocolStore(db).get(request.protocol_id).document_json);
+    const model::DeviceConfig device = request.device.value_or(model::defaultDeviceConfig());
+    // The range issues in the user's language (the shared error codes), then the rest of the build.
+    protocols::PatientRange range;
+    for (std::size_t j = 0; j < range.joints.size(); ++j) {
+      const auto& r = patient.data.prescribed_range[j];
+      if (r) range.joints[j] = protocols::JointRange{r->min_rad, r->max_rad};
+    }
+    const auto issues = protocols::validate(prescription, device, range);
+    if (!issues.empty()) {
+      QStringList lines;
+      for (const auto& i : issues) lines << errorText(i.code, i.params, i.message);
+      c.range = failed(lines.join(QLatin1Char('\n')));
+    } else {
+      if (const auto* arm = std::get_if<SimulatedArmBackend>(&request.backend)) {
+        setup = buildSimulatedSession(patient, prescription, simulatedOptions(*arm, device));
+      } else {
+        // The real robot's session is planned from the pose the encoders measure once the drives are
+        // on (the service's planFromPose); the estimate plans it from the protocol's rest pose.
+        const auto& can = std::get<CanRobotBackend>(request.backend);
+        setup = buildRobotSession(patient, prescription, device, can.can.robot.counts_per_rev);
+        planFromPose(*setup, patient, device, prescription.rest_pose_rad);
+      }
+      c.range = passed(QCoreApplication::translate("ulel::app::SessionPreCheck",
+                                                   "Within the device's range and the range prescribed for %1")
+                           .arg(QString::fromStdString(patient.data.identifier)));
+    }
+  } catch (const UsageError& e) {
+    c.range = failed(e.cause() ? errorText(*e.cause()) : QString::fromStdString(e.what()));
+  } catch (const CodedError& e) {
+    c.range = failed(errorText(e));
+  } catch (const std::exception& e) {  // an unknown patient or protocol, a document that does not parse
+    c.range = failed(QString::fromStdString(e.what()));
+  }
+  if (!setup) {
+    c.duration = failed(not_checked);
+    c.backend = failed(not_checked);
+    return c;
+  }
+  c.duration_s = setup->trajectory->duration();
+  c.duration =
+      passed(QCoreApplication::translate("ulel::app::SessionPreCheck",
+                                         "About %1 (min:s): ramp-in %2 s, exercise %3 s, ramp-out %4 s")
+                 .arg(minutesSeconds(*c.duration_s))
+                 .arg(QLocale().toString(setup->trajectory->rampInEnd_s(), 'f', 0))
+                 .arg(QLocale().toString(setup->trajectory->exerciseEnd_s() - setup->trajectory->rampInEnd_s(), 'f', 0))
+                 .arg(QLocale().toString(*c.duration_s - setup->trajectory->exerciseEnd_s(), 'f', 0)));
+  // 3. The robot: built (above) and free (this station's lock, taken and released at once).
+  if (const auto* can = std::get_if<CanRobotBackend>(&request.backend)) {
+    try {
+      if (request.clock == session::ClockMode::Lockstep && !can->drives_on_sync_clock)
+        throw UsageError(QT_TRANSLATE_NOOP(
+            "ulel::cli",
+            "the real robot runs at the wall clock: a lockstep session over CAN needs drives that step "
+            "per SYNC (`ulel drives simulate --sync-clock`)"));
+      (void)SessionRecording::lockDevice(db, std::string(session::toString(session::BackendKind::Canopen)),
+                                         can->can.interface, "pre-check");
+      // Free: the robot check's answer (the page's worker thread) decides this row.
+      c.backend = {PreCheckItem::Status::Pending,
+                   QCoreApplication::translate("ulel::app::SessionPreCheck", "Checking the robot on %1…")
+                       .arg(QString::fromStdString(can->can.interface))};
+    } catch (const UsageError& e) {
+      c.backend = failed(e.text());
+    } catch (const std::exception& e) {
+      c.backend = failed(QString::fromStdString(e.what()));
+    }
+    return c;
+  }
+  try {
+    const std::string sim(session::toString(session::BackendKind::Sim));
+    (void)SessionRecording::lockDevice(db, sim, sim, "pre-check");
+    const auto& arm = setup->simulated_arm;
+    c.backend =
+        passed(arm ? QCoreApplication::translate("ulel::app::SessionPreCheck", "Simulated arm ready (%1 m, %2 kg)")
+                         .arg(QLocale().toString(arm->height_m, 'f', 2))
+                         .arg(QLocale().toString(arm->body_mass_kg, 'f', 0))
+                   : QCoreApplication::translate("ulel::app::SessionPreCheck", "Simulated robot ready (no arm)"));
+  } catch (const std::exception& e) {
+    c.backend = failed(QString::fromStdString(e.what()));
+  }
+  return c;
+}
+
+std::optional<std::string> databaseProblem(const std::string& db_path) {
+  try {
+    database::DatabaseOptions o;
+    o.create_if_missing = false;
+    o.read_only = true;
+    database::Database db(db_path, o);
+    if (auto problem = db.quickCheck()) return "quick_check: " + *problem;
+    database::Database writer(
+        db_path, database::DatabaseOptions{.create_if_missing = false, .mark_running_sessions_interrupted = false});
+    if (writer.readOnly()) return "the database file is read-only";
+    return std::nullopt;
+  } catch (const std::exception& e) {
+    return std::string(e.what());
+  }
+}
+
+PreCheckItem databaseItem(const std::optional<std::string>& problem) {
+  if (!problem) return passed(QCoreApplication::translate("ulel::app::SessionPreCheck", "Database sound and writable"));
+  return failed(QCoreApplication::translate("ulel::app::SessionPreCheck", "Database not usable: %1")
+                    .arg(QString::fromStdString(*problem)));
+}
+
+}  // namespace ulel::app

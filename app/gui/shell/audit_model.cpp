@@ -1,0 +1,63 @@
+#include "gui/shell/audit_model.hpp"
+
+namespace ulel::app {
+
+void AuditModel::setEntries(std::vector<database::AuditEntry> entries) {
+  beginResetModel();
+  entries_ = std::move(entries);
+  endResetModel();
+}
+
+int AuditModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(entries_.size());
+}
+
+int AuditModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : kColumns; }
+
+QVariant AuditModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= rowCount()) return {};
+  const auto& e = entries_[static_cast<std::size_t>(index.row())];
+  if (role == Qt::TextAlignmentRole && index.column() == Id)
+    return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
+  if (role != Qt::DisplayRole && role != Qt::ToolTipRole) return {};
+  switch (index.column()) {
+    case Id:
+      return QVariant::fromValue(static_cast<qlonglong>(e.id));
+    case At:
+      return QString::fromStdString(e.at);
+    case Actor:
+      return e.actor ? QString::fromStdString(*e.actor) : QStringLiteral("-");  // as `ulel audit list`
+    case Action:
+      return QString::fromStdString(e.action);
+    case Subject:
+      return QString::fromStdString(e.subject);
+    case Details:
+      return QString::fromStdString(e.details);
+    default:
+      return {};
+  }
+}
+
+QVariant AuditModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
+  switch (section) {
+    case Id:
+      return tr("No.");
+    case At:
+      return tr("Time (UTC)");
+    case Actor:
+      return tr("Account");
+    case Action:
+      return tr("Action");
+    case Subject:
+      return tr("Subject");
+    case Details:
+      return tr("Details");
+    default:
+      return {};
+  }
+}
+
+void AuditModel::retranslate() { Q_EMIT headerDataChanged(Qt::Horizontal, 0, kColumns - 1); }
+
+}  // namespace ulel::app

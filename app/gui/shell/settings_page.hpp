@@ -1,0 +1,86 @@
+#pragma once
+// Settings: the language (English or French, switched live: Station::setSettings installs the
+// translator and every window retranslates), the inactivity before the automatic log-off, the
+// rate of the stored time series, and the units (degrees in the UI, always: shown, not a choice).
+// Each change applies at once and is kept per user (QSettings).
+// The clinic's identity (name and contact line, the header of every progress report) is the
+// station's, kept in the database (report/clinic_identity.hpp): everyone sees it, only an admin
+// edits and saves it (a refusal or a bad line is said inline, in the CLI's words).
+// The station's robot (StationRobot: the simulated arm only, or CANopen drives on a CAN interface
+// with a device configuration file and a control period) is an admin's too: checked as a session
+// would use it (applyCanBackendChoice: the device file loads, the period fits) before it is kept;
+// everyone else sees it read-only. The Run-session screen offers it and checks the drives.
+#include "gui/station_page.hpp"
+
+class QComboBox;
+class QFormLayout;
+class QGroupBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QSpinBox;
+
+namespace ulel::app {
+
+class SettingsPage : public StationPage {
+  Q_OBJECT
+ public:
+  explicit SettingsPage(Station& station, QWidget* parent = nullptr);
+  [[nodiscard]] QString title() const override;
+  void retranslate() override;
+  void activated() override {
+    load();
+    loadClinic();
+    loadRobot();
+  }
+  /// The page, then its robot box as an admin fills it in for CANopen drives (not saved).
+  void tour(TourCamera& camera) override;
+
+ private:
+  /// The controls from the station's settings (signals blocked).
+  void load();
+  void apply();
+  /// The clinic's fields from the database; editable for an admin only.
+  void loadClinic();
+  void saveClinic();
+  [[nodiscard]] bool mayEditClinic() const;
+  /// The station's robot from the settings; editable for an admin only, never during a session.
+  void loadRobot();
+  void saveRobot();
+  void showRobotFields();
+  [[nodiscard]] bool mayEditRobot() const;
+
+  QLabel* heading_ = nullptr;
+  QLabel* language_label_ = nullptr;
+  QLabel* logoff_label_ = nullptr;
+  QLabel* rate_label_ = nullptr;
+  QLabel* units_label_ = nullptr;
+  QComboBox* language_ = nullptr;
+  QSpinBox* logoff_ = nullptr;
+  QComboBox* rate_ = nullptr;
+  QLabel* units_ = nullptr;
+  QLabel* note_ = nullptr;
+  QGroupBox* clinic_box_ = nullptr;
+  QLabel* clinic_name_label_ = nullptr;
+  QLabel* clinic_contact_label_ = nullptr;
+  QLineEdit* clinic_name_ = nullptr;
+  QLineEdit* clinic_contact_ = nullptr;
+  QPushButton* clinic_save_ = nullptr;
+  QLabel* clinic_status_ = nullptr;
+  bool clinic_status_error_ = false;
+  QGroupBox* robot_box_ = nullptr;
+  QLabel* robot_kind_label_ = nullptr;
+  QLabel* robot_interface_label_ = nullptr;
+  QLabel* robot_device_label_ = nullptr;
+  QLabel* robot_period_label_ = nullptr;
+  QComboBox* robot_kind_ = nullptr;
+  QLineEdit* robot_interface_ = nullptr;
+  QLineEdit* robot_device_ = nullptr;
+  QComboBox* robot_period_ = nullptr;
+  QPushButton* robot_save_ = nullptr;
+  QLabel* robot_status_ = nullptr;
+  QFormLayout* robot_form_ = nullptr;
+  bool robot_status_error_ = false;
+};
+
+}  // namespace ulel::app

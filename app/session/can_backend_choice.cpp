@@ -1,0 +1,36 @@
+#include "session/can_backend_choice.hpp"
+
+#include "cli/cli_support.hpp"
+#include "ulel/hardware/can_device_config_file.hpp"
+
+namespace ulel::app {
+
+bool isCanPeriodMs(long long ms) noexcept { return ms == 1 || ms == 2 || ms == 5 || ms == 10; }
+
+void applyCanBackendChoice(const CanBackendChoice& choice, SessionRequest& request) {
+  CanRobotBackend can;
+  std::optional<model::DeviceConfig> device;
+  if (choice.device_config_path) {
+    try {
+      can.can = hardware::loadCanDeviceConfig(*choice.device_config_path);
+    } catch (const hardware::DeviceConfigError& e) {
+      throw UsageError(e);
+    }
+    device = can.can.robot.device;
+  }
+  if (choice.interface) {
+    if (choice.interface->empty())
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--interface must name a CAN interface"));
+    can.can.interface = *choice.interface;
+  }
+  if (choice.period_ms) {
+    if (!isCanPeriodMs(*choice.period_ms))
+      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--period-ms must be 1, 2, 5 or 10"));
+    can.can.robot.period_s = static_cast<double>(*choice.period_ms) * 1e-3;
+  }
+  can.drives_on_sync_clock = choice.drives_on_sync_clock;
+  if (device) request.device = std::move(device);
+  request.backend = std::move(can);
+}
+
+}  // namespace ulel::app
