@@ -366,6 +366,7 @@ int SimulatedDrives::poll(std::int64_t now_ns) {
         now_ns_ += period_ns;
       }
       synced = synced || is_sync;
+      synced_since_reset_ = synced_since_reset_ || is_sync;
       if (!bus_off_) {
         handle(rx.frame, now_ns_);
       } else if (is_sync) {
@@ -386,7 +387,8 @@ std::int64_t SimulatedDrives::clockAt(std::int64_t wall_ns) {
   // Off the bus the drives take no SYNC, but their time goes on with the master's SYNCs (their heartbeat
   // consumer runs out after as many cycles as a real drive's in as much time).
   const std::int64_t last_sync = std::max(last_sync_ns_, off_bus_sync_ns_);
-  if (config_.sync_clock && last_sync != 0 && wall_ns - last_sync_wall_ns_ <= config_.sync_clock_gap_ns)
+  if (config_.sync_clock && synced_since_reset_ && last_sync != 0 &&
+      wall_ns - last_sync_wall_ns_ <= config_.sync_clock_gap_ns)
     return std::max(now_ns_, last_sync + period_ns);
   std::int64_t t = wall_ns + clock_offset_ns_;
   if (t < now_ns_) {  // the SYNC clock ran ahead of the wall clock: go on from where it is
@@ -457,9 +459,11 @@ void SimulatedDrives::handle(const can_frame& f, std::int64_t now_ns) {
         case NmtCommand::ResetNode:
           resetApplication(d);
           resetCommunication(d, now_ns);
+          synced_since_reset_ = false;
           break;
         case NmtCommand::ResetCommunication:
           resetCommunication(d, now_ns);
+          synced_since_reset_ = false;
           break;
       }
     }

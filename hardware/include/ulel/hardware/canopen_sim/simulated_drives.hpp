@@ -132,7 +132,8 @@ struct SimulatedDrivesConfig {
   /// The background thread's clock (start()). false: CLOCK_MONOTONIC, as a real drive. true: the SYNC
   /// clock: while SYNCs arrive (no gap longer than sync_clock_gap_ns of wall time), the drives' time is the last SYNC's
   /// plus one period, so it advances exactly one period per SYNC however fast the master sends them; before the first
-  /// SYNC and after such a gap it follows CLOCK_MONOTONIC (never going back), so a master that died is still detected.
+  /// SYNC, after such a gap and after an NMT reset (a new master's start-up, until its first SYNC) it follows
+  /// CLOCK_MONOTONIC (never going back), so a master that died is still detected and the next one starts.
   /// Off the bus (setBusOff) the drives take no SYNC, but their clock still advances one period per SYNC on the wire.
   /// With it a master in lockstep (SessionEngine ClockMode::Lockstep) sees heartbeats, timed CiA 402 transitions and
   /// scheduled failures at the same cycles every run. Simulation only: `ulel drives simulate --sync-clock`.
@@ -259,6 +260,10 @@ class SimulatedDrives {
   std::int64_t last_sync_ns_ = 0;       ///< the last SYNC (or free-running step) that advanced the plant
   std::int64_t last_sync_wall_ns_ = 0;  ///< CLOCK_MONOTONIC when the background thread last saw a SYNC
   std::int64_t off_bus_sync_ns_ = 0;    ///< the drives' time of the last SYNC seen while off the bus (bus-off)
+  /// sync_clock: a SYNC came since the last NMT reset (node or communication). A master's start-up begins with the
+  /// reset, so between two sessions the drives' clock follows CLOCK_MONOTONIC again and does not stand still at the
+  /// last session's last SYNC while the next master waits for boot-ups, heartbeats and timed transitions.
+  bool synced_since_reset_ = false;
   std::atomic<bool> bus_off_{false};
   std::atomic<bool> stalled_{false};
 };
