@@ -4,47 +4,52 @@
 <context>
     <name>AccessControl</name>
     <message>
-        <location filename="../app/access/access_control.cpp" line="72"/>
+        <location filename="../app/access/access_control.cpp" line="73"/>
         <source>permission denied: %1</source>
         <translation>permission denied: %1</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="79"/>
+        <location filename="../app/access/access_control.cpp" line="80"/>
         <source>this database has accounts: log in to %1</source>
         <translation>this database has accounts: log in to %1</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="85"/>
+        <location filename="../app/access/access_control.cpp" line="86"/>
         <source>the account is disabled</source>
         <translation>the account is disabled</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="88"/>
+        <location filename="../app/access/access_control.cpp" line="89"/>
         <source>the role %1 may not %2</source>
         <translation>the role %1 may not %2</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="98"/>
+        <location filename="../app/access/access_control.cpp" line="105"/>
+        <source>this device file is not approved for sessions (new, or changed since an administrator approved it): an administrator saves the station&apos;s robot in the Settings again</source>
+        <translation>this device file is not approved for sessions (new, or changed since an administrator approved it): an administrator saves the station&apos;s robot in the Settings again</translation>
+    </message>
+    <message>
+        <location filename="../app/access/access_control.cpp" line="121"/>
         <source>the first account must be an admin (ulel therapist add --username NAME --role admin)</source>
         <translation>the first account must be an admin (ulel therapist add --username NAME --role admin)</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="107"/>
+        <location filename="../app/access/access_control.cpp" line="130"/>
         <source>accounts exist: only an admin may create accounts</source>
         <translation>accounts exist: only an admin may create accounts</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="126"/>
+        <location filename="../app/access/access_control.cpp" line="149"/>
         <source>an admin cannot disable their own account</source>
         <translation>an admin cannot disable their own account</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="152"/>
+        <location filename="../app/access/access_control.cpp" line="175"/>
         <source>accounts exist: log in to act as &apos;%1&apos;</source>
         <translation>accounts exist: log in to act as &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="158"/>
+        <location filename="../app/access/access_control.cpp" line="181"/>
         <source>&apos;%1&apos; is a login account</source>
         <translation>&apos;%1&apos; is a login account</translation>
     </message>
@@ -958,61 +963,66 @@
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="223"/>
+        <source>the device configuration to approve {problem} (up to 1 MiB of JSON)</source>
+        <translation>the device configuration to approve {problem} (up to 1 MiB of JSON)</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="225"/>
         <source>the session note {problem} (1 to 4000 characters of text)</source>
         <translation>the session note {problem} (1 to 4000 characters of text)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="225"/>
+        <location filename="../app/text/error_text.cpp" line="227"/>
         <source>session {id} has not ended: write its note once it has</source>
         <translation>session {id} has not ended: write its note once it has</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="228"/>
+        <location filename="../app/text/error_text.cpp" line="230"/>
         <source>patient identifier {problem} (an identifier is 1 to {max_characters} characters, without control or invisible characters or white space at either end)</source>
         <translation>patient identifier {problem} (an identifier is 1 to {max_characters} characters, without control or invisible characters or white space at either end)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="232"/>
+        <location filename="../app/text/error_text.cpp" line="234"/>
         <source>a patient with identifier &apos;{existing}&apos; already exists</source>
         <translation>a patient with identifier &apos;{existing}&apos; already exists</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="233"/>
+        <location filename="../app/text/error_text.cpp" line="235"/>
         <source>patient name must not be empty</source>
         <translation>patient name must not be empty</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="234"/>
+        <location filename="../app/text/error_text.cpp" line="236"/>
         <source>patient name is not valid UTF-8 text</source>
         <translation>patient name is not valid UTF-8 text</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="237"/>
+        <location filename="../app/text/error_text.cpp" line="239"/>
         <source>patient birth date must be a date YYYY-MM-DD from 1900-01-01 on, got &apos;{value}&apos;</source>
         <translation>patient birth date must be a date YYYY-MM-DD from 1900-01-01 on, got &apos;{value}&apos;</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="239"/>
+        <location filename="../app/text/error_text.cpp" line="241"/>
         <source>patient birth date {value} is in the future (today is {today})</source>
         <translation>patient birth date {value} is in the future (today is {today})</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="241"/>
+        <location filename="../app/text/error_text.cpp" line="243"/>
         <source>patient height must be a finite value in (0, {max_m}] m, got {value_m}</source>
         <translation>patient height must be a finite value in (0, {max_m}] m, got {value_m}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="244"/>
+        <location filename="../app/text/error_text.cpp" line="246"/>
         <source>patient mass must be a finite value in (0, {max_kg}] kg, got {value_kg}</source>
         <translation>patient mass must be a finite value in (0, {max_kg}] kg, got {value_kg}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="246"/>
+        <location filename="../app/text/error_text.cpp" line="248"/>
         <source>patient {joint} prescribed range must be finite and within ±{bound_deg}°, got [{min_deg}°, {max_deg}°]</source>
         <translation>patient {joint} prescribed range must be finite and within ±{bound_deg}°, got [{min_deg}°, {max_deg}°]</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="251"/>
+        <location filename="../app/text/error_text.cpp" line="253"/>
         <source>patient {joint} prescribed range: minimum {min_deg}° must be below maximum {max_deg}°</source>
         <translation>patient {joint} prescribed range: minimum {min_deg}° must be below maximum {max_deg}°</translation>
     </message>
@@ -1020,112 +1030,112 @@
 <context>
     <name>error-word</name>
     <message>
-        <location filename="../app/text/error_text.cpp" line="262"/>
+        <location filename="../app/text/error_text.cpp" line="264"/>
         <source>minimum</source>
         <translation>minimum</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="263"/>
+        <location filename="../app/text/error_text.cpp" line="265"/>
         <source>maximum</source>
         <translation>maximum</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="264"/>
+        <location filename="../app/text/error_text.cpp" line="266"/>
         <source>rest pose</source>
         <translation>rest pose</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="265"/>
+        <location filename="../app/text/error_text.cpp" line="267"/>
         <source>peak speed</source>
         <translation>peak speed</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="266"/>
+        <location filename="../app/text/error_text.cpp" line="268"/>
         <source>ramp-in speed limit</source>
         <translation>ramp-in speed limit</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="267"/>
+        <location filename="../app/text/error_text.cpp" line="269"/>
         <source>ramp-out speed limit</source>
         <translation>ramp-out speed limit</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="268"/>
+        <location filename="../app/text/error_text.cpp" line="270"/>
         <source>ramp-in</source>
         <translation>ramp-in</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="269"/>
+        <location filename="../app/text/error_text.cpp" line="271"/>
         <source>ramp-out</source>
         <translation>ramp-out</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="270"/>
+        <location filename="../app/text/error_text.cpp" line="272"/>
         <source>a number</source>
         <translation>a number</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="271"/>
+        <location filename="../app/text/error_text.cpp" line="273"/>
         <source>numbers</source>
         <translation>numbers</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="272"/>
+        <location filename="../app/text/error_text.cpp" line="274"/>
         <source>an integer</source>
         <translation>an integer</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="273"/>
+        <location filename="../app/text/error_text.cpp" line="275"/>
         <source>a string</source>
         <translation>a string</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="274"/>
+        <location filename="../app/text/error_text.cpp" line="276"/>
         <source>an object</source>
         <translation>an object</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="275"/>
+        <location filename="../app/text/error_text.cpp" line="277"/>
         <source>an array</source>
         <translation>an array</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="276"/>
+        <location filename="../app/text/error_text.cpp" line="278"/>
         <source>true or false</source>
         <translation>true or false</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="278"/>
+        <location filename="../app/text/error_text.cpp" line="280"/>
         <source>an array of exactly 3 objects (shoulder, elbow, wrist)</source>
         <translation>an array of exactly 3 objects (shoulder, elbow, wrist)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="279"/>
+        <location filename="../app/text/error_text.cpp" line="281"/>
         <source>a string naming an observer</source>
         <translation>a string naming an observer</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="281"/>
+        <location filename="../app/text/error_text.cpp" line="283"/>
         <source>is empty</source>
         <translation>is empty</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="282"/>
+        <location filename="../app/text/error_text.cpp" line="284"/>
         <source>is not valid UTF-8 text</source>
         <translation>is not valid UTF-8 text</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="283"/>
+        <location filename="../app/text/error_text.cpp" line="285"/>
         <source>is too long</source>
         <translation>is too long</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="285"/>
+        <location filename="../app/text/error_text.cpp" line="287"/>
         <source>contains a control character (a line break, a tab, ...)</source>
         <translation>contains a control character (a line break, a tab, ...)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="286"/>
+        <location filename="../app/text/error_text.cpp" line="288"/>
         <source>begins or ends with white space</source>
         <translation>begins or ends with white space</translation>
     </message>
@@ -3336,325 +3346,330 @@ done</translation>
 <context>
     <name>ulel::app::SessionPage</name>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="379"/>
+        <location filename="../app/gui/session/session_page.cpp" line="381"/>
         <source>Session</source>
         <translation>Session</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="380"/>
+        <location filename="../app/gui/session/session_page.cpp" line="382"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="381"/>
+        <location filename="../app/gui/session/session_page.cpp" line="383"/>
         <source>Protocol</source>
         <translation>Protocol</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="382"/>
-        <location filename="../app/gui/session/session_page.cpp" line="648"/>
+        <location filename="../app/gui/session/session_page.cpp" line="384"/>
+        <location filename="../app/gui/session/session_page.cpp" line="650"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="383"/>
+        <location filename="../app/gui/session/session_page.cpp" line="385"/>
         <source>Simulated arm (training, demonstration)</source>
         <translation>Simulated arm (training, demonstration)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="385"/>
-        <location filename="../app/gui/session/session_page.cpp" line="465"/>
+        <location filename="../app/gui/session/session_page.cpp" line="387"/>
+        <location filename="../app/gui/session/session_page.cpp" line="467"/>
         <source>The station&apos;s robot (CANopen drives)</source>
         <translation>The station&apos;s robot (CANopen drives)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="386"/>
+        <location filename="../app/gui/session/session_page.cpp" line="388"/>
         <source>An administrator sets the station&apos;s real robot in the settings.</source>
         <translation>An administrator sets the station&apos;s real robot in the settings.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="387"/>
+        <location filename="../app/gui/session/session_page.cpp" line="389"/>
         <source>Real robot</source>
         <translation>Real robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="389"/>
+        <location filename="../app/gui/session/session_page.cpp" line="391"/>
         <source>Set by an administrator in the settings.</source>
         <translation>Set by an administrator in the settings.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="390"/>
+        <location filename="../app/gui/session/session_page.cpp" line="392"/>
         <source>Check the robot</source>
         <translation>Check the robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="392"/>
+        <location filename="../app/gui/session/session_page.cpp" line="394"/>
         <source>Reads every drive (identity, NMT and CiA 402 state, limit switches, faults) without moving anything</source>
         <translation>Reads every drive (identity, NMT and CiA 402 state, limit switches, faults) without moving anything</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="393"/>
+        <location filename="../app/gui/session/session_page.cpp" line="395"/>
         <source>Checking the robot</source>
         <translation>Checking the robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="394"/>
+        <location filename="../app/gui/session/session_page.cpp" line="396"/>
         <source>At the reference pose</source>
         <translation>At the reference pose</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="396"/>
+        <location filename="../app/gui/session/session_page.cpp" line="398"/>
         <source>Tick when the exoskeleton stands at its reference pose: drives not yet referenced since their power-on are referenced there at Start (this session only)</source>
         <translation>Tick when the exoskeleton stands at its reference pose: drives not yet referenced since their power-on are referenced there at Start (this session only)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="398"/>
+        <location filename="../app/gui/session/session_page.cpp" line="400"/>
         <source>Simulated arm</source>
         <translation>Simulated arm</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="399"/>
+        <location filename="../app/gui/session/session_page.cpp" line="401"/>
         <source>The patient&apos;s height and mass</source>
         <translation>The patient&apos;s height and mass</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="400"/>
+        <location filename="../app/gui/session/session_page.cpp" line="402"/>
         <source>A</source>
         <translation>A</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="401"/>
+        <location filename="../app/gui/session/session_page.cpp" line="403"/>
         <source>B</source>
         <translation>B</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="402"/>
+        <location filename="../app/gui/session/session_page.cpp" line="404"/>
         <source>No arm</source>
         <translation>No arm</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="404"/>
+        <location filename="../app/gui/session/session_page.cpp" line="406"/>
         <source>A or B (the thesis&apos;s subjects), the patient&apos;s height and mass, no arm, or height,mass such as 1.75,70</source>
         <translation>A or B (the thesis&apos;s subjects), the patient&apos;s height and mass, no arm, or height,mass such as 1.75,70</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="406"/>
+        <location filename="../app/gui/session/session_page.cpp" line="408"/>
         <source>Spasticity (N·m·s/rad)</source>
         <translation>Spasticity (N·m·s/rad)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="407"/>
+        <location filename="../app/gui/session/session_page.cpp" line="409"/>
         <source>Stretch-reflex gain of the simulated arm above 0.3 rad/s; 0: none</source>
         <translation>Stretch-reflex gain of the simulated arm above 0.3 rad/s; 0: none</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="408"/>
+        <location filename="../app/gui/session/session_page.cpp" line="410"/>
         <source>Simulated spasms</source>
         <translation>Simulated spasms</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="409"/>
+        <location filename="../app/gui/session/session_page.cpp" line="411"/>
         <source>e.g. 12:elbow:4 (s:joint:N·m[:s])</source>
         <translation>e.g. 12:elbow:4 (s:joint:N·m[:s])</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="411"/>
+        <location filename="../app/gui/session/session_page.cpp" line="413"/>
         <source>Spasms the simulated arm makes, separated by spaces: time s, joint, torque N·m, optionally duration s</source>
         <translation>Spasms the simulated arm makes, separated by spaces: time s, joint, torque N·m, optionally duration s</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="413"/>
+        <location filename="../app/gui/session/session_page.cpp" line="415"/>
         <source>Pre-check</source>
         <translation>Pre-check</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="414"/>
+        <location filename="../app/gui/session/session_page.cpp" line="416"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="415"/>
+        <location filename="../app/gui/session/session_page.cpp" line="417"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="416"/>
+        <location filename="../app/gui/session/session_page.cpp" line="418"/>
         <source>Resume</source>
         <translation>Resume</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="417"/>
+        <location filename="../app/gui/session/session_page.cpp" line="419"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="418"/>
+        <location filename="../app/gui/session/session_page.cpp" line="420"/>
         <source>Controlled stop: the arm returns to the rest pose, then the brakes engage</source>
         <translation>Controlled stop: the arm returns to the rest pose, then the brakes engage</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="419"/>
+        <location filename="../app/gui/session/session_page.cpp" line="421"/>
         <source>EMERGENCY STOP (F12)</source>
         <translation>EMERGENCY STOP (F12)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="420"/>
+        <location filename="../app/gui/session/session_page.cpp" line="422"/>
         <source>Zero torque and brakes at once, then the session stops. Shortcut: F12.</source>
         <translation>Zero torque and brakes at once, then the session stops. Shortcut: F12.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="421"/>
+        <location filename="../app/gui/session/session_page.cpp" line="423"/>
         <source>Emergency stop</source>
         <translation>Emergency stop</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="422"/>
+        <location filename="../app/gui/session/session_page.cpp" line="424"/>
         <source>Alarms</source>
         <translation>Alarms</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="423"/>
+        <location filename="../app/gui/session/session_page.cpp" line="425"/>
         <source>Acknowledge</source>
         <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="424"/>
+        <location filename="../app/gui/session/session_page.cpp" line="426"/>
         <source>Acknowledge all</source>
         <translation>Acknowledge all</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="425"/>
+        <location filename="../app/gui/session/session_page.cpp" line="427"/>
         <source>Timing</source>
         <translation>Timing</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="426"/>
+        <location filename="../app/gui/session/session_page.cpp" line="428"/>
         <source>Outcome</source>
         <translation>Outcome</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="427"/>
+        <location filename="../app/gui/session/session_page.cpp" line="429"/>
         <source>Therapist&apos;s &amp;note on this session (in the progress report):</source>
         <translation>Therapist&apos;s &amp;note on this session (in the progress report):</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="428"/>
+        <location filename="../app/gui/session/session_page.cpp" line="430"/>
         <source>How the patient tolerated the exercise, pain, fatigue, what to change next time…</source>
         <translation>How the patient tolerated the exercise, pain, fatigue, what to change next time…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="429"/>
+        <location filename="../app/gui/session/session_page.cpp" line="431"/>
         <source>Save note</source>
         <translation>Save note</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="430"/>
+        <location filename="../app/gui/session/session_page.cpp" line="432"/>
         <source>RTE (%)</source>
         <translation>RTE (%)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="430"/>
+        <location filename="../app/gui/session/session_page.cpp" line="432"/>
         <source>MCV (N·m)</source>
         <translation>MCV (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="430"/>
+        <location filename="../app/gui/session/session_page.cpp" line="432"/>
         <source>τh RMS (N·m)</source>
         <translation>τh RMS (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="430"/>
+        <location filename="../app/gui/session/session_page.cpp" line="432"/>
         <source>τh peak (N·m)</source>
         <translation>τh peak (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="535"/>
+        <location filename="../app/gui/session/session_page.cpp" line="537"/>
         <source>The patients and protocols could not be read: %1</source>
         <translation>The patients and protocols could not be read: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="588"/>
+        <location filename="../app/gui/session/session_page.cpp" line="590"/>
         <source>The station&apos;s robot settings: %1</source>
         <translation>The station&apos;s robot settings: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="594"/>
+        <location filename="../app/gui/session/session_page.cpp" line="596"/>
         <source>Referencing</source>
         <translation>Referencing</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="607"/>
+        <location filename="../app/gui/session/session_page.cpp" line="609"/>
         <source>Simulated spasms: %1</source>
         <translation>Simulated spasms: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="612"/>
-        <location filename="../app/gui/session/session_page.cpp" line="625"/>
+        <location filename="../app/gui/session/session_page.cpp" line="614"/>
+        <location filename="../app/gui/session/session_page.cpp" line="627"/>
         <source>Checking the database…</source>
         <translation>Checking the database…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="645"/>
+        <location filename="../app/gui/session/session_page.cpp" line="647"/>
         <source>Access</source>
         <translation>Access</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="646"/>
+        <location filename="../app/gui/session/session_page.cpp" line="648"/>
         <source>Range</source>
         <translation>Range</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="647"/>
+        <location filename="../app/gui/session/session_page.cpp" line="649"/>
         <source>Duration</source>
         <translation>Duration</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="652"/>
+        <location filename="../app/gui/session/session_page.cpp" line="654"/>
         <source>Database</source>
         <translation>Database</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="654"/>
+        <location filename="../app/gui/session/session_page.cpp" line="656"/>
         <source>OK</source>
         <translation>OK</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="655"/>
+        <location filename="../app/gui/session/session_page.cpp" line="657"/>
         <source>NOT READY</source>
         <translation>NOT READY</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="656"/>
+        <location filename="../app/gui/session/session_page.cpp" line="658"/>
         <source>checking</source>
         <translation>checking</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="658"/>
+        <location filename="../app/gui/session/session_page.cpp" line="660"/>
         <source>%1 — %2: %3</source>
         <translation>%1 — %2: %3</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="658"/>
+        <location filename="../app/gui/session/session_page.cpp" line="660"/>
         <source>…</source>
         <translation>…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="677"/>
+        <location filename="../app/gui/session/session_page.cpp" line="679"/>
         <source>The pre-check has not passed: the session cannot start.</source>
         <translation>The pre-check has not passed: the session cannot start.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="696"/>
+        <location filename="../app/gui/session/session_page.cpp" line="693"/>
+        <source>Starting the robot: the drives are switched on with their brakes on; nothing moves yet.</source>
+        <translation>Starting the robot: the drives are switched on with their brakes on; nothing moves yet.</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/session/session_page.cpp" line="754"/>
         <source>The robot is not ready: %1</source>
         <translation>The robot is not ready: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="698"/>
+        <location filename="../app/gui/session/session_page.cpp" line="756"/>
         <source>The session could not be prepared: %1</source>
         <translation>The session could not be prepared: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/session/session_page.cpp" line="786"/>
+        <location filename="../app/gui/session/session_page.cpp" line="849"/>
         <source>The display missed %n telemetry samples</source>
         <translation>
             <numerusform>The display missed %n telemetry samples</numerusform>
@@ -3662,92 +3677,92 @@ done</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="802"/>
+        <location filename="../app/gui/session/session_page.cpp" line="865"/>
         <source>The end of the session could not be stored: %1. The next start of the station marks it interrupted.</source>
         <translation>The end of the session could not be stored: %1. The next start of the station marks it interrupted.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="823"/>
+        <location filename="../app/gui/session/session_page.cpp" line="887"/>
         <source>Completed</source>
         <translation>Completed</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="826"/>
+        <location filename="../app/gui/session/session_page.cpp" line="890"/>
         <source>Stopped</source>
         <translation>Stopped</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="829"/>
+        <location filename="../app/gui/session/session_page.cpp" line="893"/>
         <source>Faulted</source>
         <translation>Faulted</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="847"/>
+        <location filename="../app/gui/session/session_page.cpp" line="911"/>
         <source>Session %1: %2 after %3 s.</source>
         <translation>Session %1: %2 after %3 s.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="848"/>
+        <location filename="../app/gui/session/session_page.cpp" line="912"/>
         <source>Reason: %1</source>
         <translation>Reason: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="876"/>
+        <location filename="../app/gui/session/session_page.cpp" line="940"/>
         <source>Saved at %1.</source>
         <translation>Saved at %1.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="888"/>
+        <location filename="../app/gui/session/session_page.cpp" line="953"/>
         <source>The pre-check has not passed</source>
         <translation>The pre-check has not passed</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="907"/>
+        <location filename="../app/gui/session/session_page.cpp" line="972"/>
         <source>Phase: %1</source>
         <translation>Phase: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="911"/>
+        <location filename="../app/gui/session/session_page.cpp" line="976"/>
         <source>Set %1 of %2, repetition %3 of %4 (%5)</source>
         <translation>Set %1 of %2, repetition %3 of %4 (%5)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="917"/>
+        <location filename="../app/gui/session/session_page.cpp" line="982"/>
         <source>Set %1 of %2, repetition %3 of %4</source>
         <translation>Set %1 of %2, repetition %3 of %4</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="919"/>
+        <location filename="../app/gui/session/session_page.cpp" line="984"/>
         <source>Set %1 of %2: rest</source>
         <translation>Set %1 of %2: rest</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="921"/>
+        <location filename="../app/gui/session/session_page.cpp" line="986"/>
         <source>Sets: %1, repetitions: %2</source>
         <translation>Sets: %1, repetitions: %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="923"/>
+        <location filename="../app/gui/session/session_page.cpp" line="988"/>
         <source>Time left: about %1 (min:s)</source>
         <translation>Time left: about %1 (min:s)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="925"/>
+        <location filename="../app/gui/session/session_page.cpp" line="990"/>
         <source>Phase: session over</source>
         <translation>Phase: session over</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="925"/>
+        <location filename="../app/gui/session/session_page.cpp" line="990"/>
         <source>Phase: no session</source>
         <translation>Phase: no session</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="927"/>
+        <location filename="../app/gui/session/session_page.cpp" line="992"/>
         <source>Planned: %1 (min:s)</source>
         <translation>Planned: %1 (min:s)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/session/session_page.cpp" line="932"/>
+        <location filename="../app/gui/session/session_page.cpp" line="997"/>
         <source>%n alarm(s) waiting for acknowledgement</source>
         <translation>
             <numerusform>%n alarm waiting for acknowledgement</numerusform>
@@ -3755,42 +3770,42 @@ done</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="933"/>
+        <location filename="../app/gui/session/session_page.cpp" line="998"/>
         <source>No alarm waiting</source>
         <translation>No alarm waiting</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="939"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1004"/>
         <source>Display: %1 samples shown, %2 missed; events dropped: %3. Clock: %4.</source>
         <translation>Display: %1 samples shown, %2 missed; events dropped: %3. Clock: %4.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="943"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1008"/>
         <source>real time (1 kHz)</source>
         <translation>real time (1 kHz)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="944"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1009"/>
         <source>lockstep (test)</source>
         <translation>lockstep (test)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="947"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1012"/>
         <source>%1 cycles, %2 overruns; wake-up latency p99 %3 µs, max %4 µs; compute p50 %5 µs, max %6 µs; telemetry samples dropped: %7, events dropped: %8; display samples shown: %9.</source>
         <translation>%1 cycles, %2 overruns; wake-up latency p99 %3 µs, max %4 µs; compute p50 %5 µs, max %6 µs; telemetry samples dropped: %7, events dropped: %8; display samples shown: %9.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="957"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1022"/>
         <source>No session yet.</source>
         <translation>No session yet.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1012"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1082"/>
         <source>Tolerated the exercise well; no pain reported. Slight fatigue in the last set.</source>
         <translation>Tolerated the exercise well; no pain reported. Slight fatigue in the last set.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.hpp" line="66"/>
+        <location filename="../app/gui/session/session_page.hpp" line="67"/>
         <source>Run session</source>
         <translation>Run session</translation>
     </message>
@@ -3798,62 +3813,62 @@ done</translation>
 <context>
     <name>ulel::app::SessionPreCheck</name>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="36"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="37"/>
         <source>Not checked: see above</source>
         <translation>Not checked: see above</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="39"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="40"/>
         <source>Nobody is logged in</source>
         <translation>Nobody is logged in</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="45"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="47"/>
         <source>%1 may run sessions</source>
         <translation>%1 may run sessions</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="56"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="58"/>
         <source>Choose a patient</source>
         <translation>Choose a patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="58"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="60"/>
         <source>Choose a protocol</source>
         <translation>Choose a protocol</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="85"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="87"/>
         <source>Within the device&apos;s range and the range prescribed for %1</source>
         <translation>Within the device&apos;s range and the range prescribed for %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="103"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="105"/>
         <source>About %1 (min:s): ramp-in %2 s, exercise %3 s, ramp-out %4 s</source>
         <translation>About %1 (min:s): ramp-in %2 s, exercise %3 s, ramp-out %4 s</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="121"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="123"/>
         <source>Checking the robot on %1…</source>
         <translation>Checking the robot on %1…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="135"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="137"/>
         <source>Simulated arm ready (%1 m, %2 kg)</source>
         <translation>Simulated arm ready (%1 m, %2 kg)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="138"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="140"/>
         <source>Simulated robot ready (no arm)</source>
         <translation>Simulated robot ready (no arm)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="162"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="164"/>
         <source>Database sound and writable</source>
         <translation>Database sound and writable</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="163"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="165"/>
         <source>Database not usable: %1</source>
         <translation>Database not usable: %1</translation>
     </message>
@@ -3906,188 +3921,194 @@ done</translation>
 <context>
     <name>ulel::app::SettingsPage</name>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="154"/>
-        <location filename="../app/gui/shell/settings_page.cpp" line="157"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="155"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="158"/>
         <source>Settings</source>
         <translation>Settings</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="158"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="159"/>
         <source>Language</source>
         <translation>Language</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="159"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="160"/>
         <source>Automatic log-off after inactivity</source>
         <translation>Automatic log-off after inactivity</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="160"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="161"/>
         <source> min</source>
         <translation> min</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="161"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="162"/>
         <source>Recording rate of the stored series</source>
         <translation>Recording rate of the stored series</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="162"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="163"/>
         <source>100 Hz (every 10th control cycle)</source>
         <translation>100 Hz (every 10th control cycle)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="163"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="164"/>
         <source>1000 Hz (every control cycle, lossless)</source>
         <translation>1000 Hz (every control cycle, lossless)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="164"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="165"/>
         <source>Units</source>
         <translation>Units</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="166"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="167"/>
         <source>Angles in degrees (°), speeds in degrees per second (°/s), torques in N·m. Fixed: the station computes in SI units and always shows degrees.</source>
         <translation>Angles in degrees (°), speeds in degrees per second (°/s), torques in N·m. Fixed: the station computes in SI units and always shows degrees.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="169"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="170"/>
         <source>Changes apply at once and are kept for your user account on this computer. The log-off never happens while a session runs.</source>
         <translation>Changes apply at once and are kept for your user account on this computer. The log-off never happens while a session runs.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="171"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="172"/>
         <source>Clinic (the header of every progress report)</source>
         <translation>Clinic (the header of every progress report)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="172"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="173"/>
         <source>Clinic name</source>
         <translation>Clinic name</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="173"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="174"/>
         <source>Address and phone</source>
         <translation>Address and phone</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="174"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="175"/>
         <source>e.g. Rehabilitation Centre Saint-Jacques</source>
         <translation>e.g. Rehabilitation Centre Saint-Jacques</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="175"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="176"/>
         <source>one line, e.g. 12 rue des Lilas, Lyon · 04 72 00 00 00</source>
         <translation>one line, e.g. 12 rue des Lilas, Lyon · 04 72 00 00 00</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="176"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="177"/>
         <source>Save clinic</source>
         <translation>Save clinic</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="178"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="179"/>
         <source>Kept in the station&apos;s database: the PDF reports of every user, and of &apos;ulel report --pdf&apos;, show it.</source>
         <translation>Kept in the station&apos;s database: the PDF reports of every user, and of &apos;ulel report --pdf&apos;, show it.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="180"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="181"/>
         <source>Only an administrator can change the clinic.</source>
         <translation>Only an administrator can change the clinic.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="181"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="182"/>
         <source>Robot of this station</source>
         <translation>Robot of this station</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="182"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="183"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="183"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="184"/>
         <source>Simulated arm only (no real robot)</source>
         <translation>Simulated arm only (no real robot)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="184"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="185"/>
         <source>CANopen drives on a CAN interface</source>
         <translation>CANopen drives on a CAN interface</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="185"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="186"/>
         <source>CAN interface</source>
         <translation>CAN interface</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="186"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="187"/>
         <source>e.g. can0 (empty: the device file&apos;s, else can0)</source>
         <translation>e.g. can0 (empty: the device file&apos;s, else can0)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="187"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="188"/>
         <source>Device configuration file</source>
         <translation>Device configuration file</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="188"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="189"/>
         <source>e.g. /etc/ulel/device-config.json (empty: the built-in default)</source>
         <translation>e.g. /etc/ulel/device-config.json (empty: the built-in default)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="189"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="190"/>
         <source>Control period</source>
         <translation>Control period</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="190"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="191"/>
         <source>The device file&apos;s (else 1 ms)</source>
         <translation>The device file&apos;s (else 1 ms)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="192"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="193"/>
         <source>%1 ms</source>
         <translation>%1 ms</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="193"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="194"/>
         <source>Save robot</source>
         <translation>Save robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="195"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="196"/>
         <source>Not while a session runs.</source>
         <translation>Not while a session runs.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="197"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="198"/>
         <source>Checked as a session uses it, then kept on this computer. The Run-session screen offers it and checks the drives before every session.</source>
         <translation>Checked as a session uses it, then kept on this computer. The Run-session screen offers it and checks the drives before every session.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="199"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="200"/>
         <source>Only an administrator can change the station&apos;s robot.</source>
         <translation>Only an administrator can change the station&apos;s robot.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="257"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="262"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="266"/>
         <source>Not saved: %1</source>
         <translation>Not saved: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="266"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="276"/>
+        <source>Saved: %1. The device file is approved: therapists may run sessions on it. After any change to the file, save it here again.</source>
+        <translation>Saved: %1. The device file is approved: therapists may run sessions on it. After any change to the file, save it here again.</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/shell/settings_page.cpp" line="280"/>
         <source>Saved: %1.</source>
         <translation>Saved: %1.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="267"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="281"/>
         <source>Saved: sessions on this station run on the simulated arm only.</source>
         <translation>Saved: sessions on this station run on the simulated arm only.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="296"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="311"/>
         <source>Saved: the reports are headed “%1”.</source>
         <translation>Saved: the reports are headed “%1”.</translation>
     </message>
@@ -6117,51 +6138,48 @@ is read like for &apos;therapist add&apos;.</translation>
         <translation>the session cannot be planned: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="113"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="115"/>
         <location filename="../app/session/session_service.cpp" line="136"/>
         <source>the real robot runs at the wall clock: a lockstep session over CAN needs drives that step per SYNC (`ulel drives simulate --sync-clock`)</source>
         <translation>the real robot runs at the wall clock: a lockstep session over CAN needs drives that step per SYNC (`ulel drives simulate --sync-clock`)</translation>
     </message>
     <message>
-        <location filename="../app/session/robot_referencing.cpp" line="18"/>
+        <location filename="../app/session/robot_referencing.cpp" line="36"/>
         <source>the drives could not be referenced: %1</source>
         <translation>the drives could not be referenced: %1</translation>
     </message>
     <message>
-        <location filename="../app/session/robot_referencing.cpp" line="26"/>
+        <location filename="../app/session/robot_referencing.cpp" line="44"/>
         <source>the %1 drive (node %2) is not referenced (incremental encoder): place the exoskeleton at the device&apos;s reference pose and confirm it (`ulel hardware reference --confirm-pose`, or `session run --confirm-reference-pose`)</source>
         <translation>the %1 drive (node %2) is not referenced (incremental encoder): place the exoskeleton at the device&apos;s reference pose and confirm it (`ulel hardware reference --confirm-pose`, or `session run --confirm-reference-pose`)</translation>
     </message>
     <message>
-        <location filename="../app/session/robot_referencing.cpp" line="46"/>
-        <location filename="../app/session/session_service.cpp" line="162"/>
+        <location filename="../app/session/robot_referencing.cpp" line="23"/>
         <source>the CAN configuration: %1</source>
         <translation>the CAN configuration: %1</translation>
     </message>
     <message>
-        <location filename="../app/session/robot_referencing.cpp" line="48"/>
-        <location filename="../app/session/session_service.cpp" line="164"/>
+        <location filename="../app/session/robot_referencing.cpp" line="25"/>
         <source>the CAN bus %1: %2</source>
         <translation>the CAN bus %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/session/robot_referencing.cpp" line="52"/>
-        <location filename="../app/session/session_service.cpp" line="168"/>
+        <location filename="../app/session/robot_referencing.cpp" line="29"/>
         <source>the drives did not start up: %1</source>
         <translation>the drives did not start up: %1</translation>
     </message>
     <message>
-        <location filename="../app/session/session_service.cpp" line="175"/>
+        <location filename="../app/session/session_service.cpp" line="162"/>
         <source>the drives did not switch on: %1</source>
         <translation>the drives did not switch on: %1</translation>
     </message>
     <message>
-        <location filename="../app/session/session_service.cpp" line="184"/>
+        <location filename="../app/session/session_service.cpp" line="171"/>
         <source>the robot gave no healthy sample after switching on: %1</source>
         <translation>the robot gave no healthy sample after switching on: %1</translation>
     </message>
     <message>
-        <location filename="../app/session/session_service.cpp" line="190"/>
+        <location filename="../app/session/session_service.cpp" line="177"/>
         <source>the CAN transport failed: %1</source>
         <translation>the CAN transport failed: %1</translation>
     </message>

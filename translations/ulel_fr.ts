@@ -4,47 +4,52 @@
 <context>
     <name>AccessControl</name>
     <message>
-        <location filename="../app/access/access_control.cpp" line="72"/>
+        <location filename="../app/access/access_control.cpp" line="73"/>
         <source>permission denied: %1</source>
         <translation>permission refusée : %1</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="79"/>
+        <location filename="../app/access/access_control.cpp" line="80"/>
         <source>this database has accounts: log in to %1</source>
         <translation>cette base de données a des comptes : connectez-vous pour %1</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="85"/>
+        <location filename="../app/access/access_control.cpp" line="86"/>
         <source>the account is disabled</source>
         <translation>le compte est désactivé</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="88"/>
+        <location filename="../app/access/access_control.cpp" line="89"/>
         <source>the role %1 may not %2</source>
         <translation>le rôle %1 ne permet pas %2</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="98"/>
+        <location filename="../app/access/access_control.cpp" line="105"/>
+        <source>this device file is not approved for sessions (new, or changed since an administrator approved it): an administrator saves the station&apos;s robot in the Settings again</source>
+        <translation>ce fichier d’appareil n’est pas approuvé pour les séances (nouveau, ou modifié depuis qu’un administrateur l’a approuvé) : un administrateur enregistre à nouveau le robot du poste dans les Paramètres</translation>
+    </message>
+    <message>
+        <location filename="../app/access/access_control.cpp" line="121"/>
         <source>the first account must be an admin (ulel therapist add --username NAME --role admin)</source>
         <translation>le premier compte doit être un administrateur (ulel therapist add --username NOM --role admin)</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="107"/>
+        <location filename="../app/access/access_control.cpp" line="130"/>
         <source>accounts exist: only an admin may create accounts</source>
         <translation>des comptes existent : seul un administrateur peut créer des comptes</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="126"/>
+        <location filename="../app/access/access_control.cpp" line="149"/>
         <source>an admin cannot disable their own account</source>
         <translation>un administrateur ne peut pas désactiver son propre compte</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="152"/>
+        <location filename="../app/access/access_control.cpp" line="175"/>
         <source>accounts exist: log in to act as &apos;%1&apos;</source>
         <translation>des comptes existent : connectez-vous pour agir en tant que « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/access/access_control.cpp" line="158"/>
+        <location filename="../app/access/access_control.cpp" line="181"/>
         <source>&apos;%1&apos; is a login account</source>
         <translation>« %1 » est un compte de connexion</translation>
     </message>
@@ -958,61 +963,66 @@
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="223"/>
+        <source>the device configuration to approve {problem} (up to 1 MiB of JSON)</source>
+        <translation>la configuration de l’appareil à approuver {problem} (au plus 1 Mio de JSON)</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="225"/>
         <source>the session note {problem} (1 to 4000 characters of text)</source>
         <translation>la note de séance {problem} (1 à 4000 caractères de texte)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="225"/>
+        <location filename="../app/text/error_text.cpp" line="227"/>
         <source>session {id} has not ended: write its note once it has</source>
         <translation>la séance {id} n’est pas terminée : rédigez sa note une fois qu’elle l’est</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="228"/>
+        <location filename="../app/text/error_text.cpp" line="230"/>
         <source>patient identifier {problem} (an identifier is 1 to {max_characters} characters, without control or invisible characters or white space at either end)</source>
         <translation>identifiant de patient : {problem} (un identifiant compte de 1 à {max_characters} caractères, sans caractère de contrôle ou invisible ni espace au début ou à la fin)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="232"/>
+        <location filename="../app/text/error_text.cpp" line="234"/>
         <source>a patient with identifier &apos;{existing}&apos; already exists</source>
         <translation>un patient d&apos;identifiant « {existing} » existe déjà</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="233"/>
+        <location filename="../app/text/error_text.cpp" line="235"/>
         <source>patient name must not be empty</source>
         <translation>le nom du patient ne doit pas être vide</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="234"/>
+        <location filename="../app/text/error_text.cpp" line="236"/>
         <source>patient name is not valid UTF-8 text</source>
         <translation>le nom du patient n&apos;est pas un texte UTF-8 valide</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="237"/>
+        <location filename="../app/text/error_text.cpp" line="239"/>
         <source>patient birth date must be a date YYYY-MM-DD from 1900-01-01 on, got &apos;{value}&apos;</source>
         <translation>la date de naissance du patient doit être une date AAAA-MM-JJ à partir du 1900-01-01, reçu « {value} »</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="239"/>
+        <location filename="../app/text/error_text.cpp" line="241"/>
         <source>patient birth date {value} is in the future (today is {today})</source>
         <translation>la date de naissance du patient {value} est dans le futur (nous sommes le {today})</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="241"/>
+        <location filename="../app/text/error_text.cpp" line="243"/>
         <source>patient height must be a finite value in (0, {max_m}] m, got {value_m}</source>
         <translation>la taille du patient doit être une valeur finie dans ]0, {max_m}] m, reçu {value_m}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="244"/>
+        <location filename="../app/text/error_text.cpp" line="246"/>
         <source>patient mass must be a finite value in (0, {max_kg}] kg, got {value_kg}</source>
         <translation>la masse du patient doit être une valeur finie dans ]0, {max_kg}] kg, reçu {value_kg}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="246"/>
+        <location filename="../app/text/error_text.cpp" line="248"/>
         <source>patient {joint} prescribed range must be finite and within ±{bound_deg}°, got [{min_deg}°, {max_deg}°]</source>
         <translation>l&apos;amplitude prescrite du patient pour {joint} doit être finie et dans ±{bound_deg}°, reçu [{min_deg}°, {max_deg}°]</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="251"/>
+        <location filename="../app/text/error_text.cpp" line="253"/>
         <source>patient {joint} prescribed range: minimum {min_deg}° must be below maximum {max_deg}°</source>
         <translation>amplitude prescrite du patient pour {joint} : le minimum {min_deg}° doit être sous le maximum {max_deg}°</translation>
     </message>
@@ -1020,112 +1030,112 @@
 <context>
     <name>error-word</name>
     <message>
-        <location filename="../app/text/error_text.cpp" line="262"/>
+        <location filename="../app/text/error_text.cpp" line="264"/>
         <source>minimum</source>
         <translation>le minimum</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="263"/>
+        <location filename="../app/text/error_text.cpp" line="265"/>
         <source>maximum</source>
         <translation>le maximum</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="264"/>
+        <location filename="../app/text/error_text.cpp" line="266"/>
         <source>rest pose</source>
         <translation>la position de repos</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="265"/>
+        <location filename="../app/text/error_text.cpp" line="267"/>
         <source>peak speed</source>
         <translation>la vitesse de pointe</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="266"/>
+        <location filename="../app/text/error_text.cpp" line="268"/>
         <source>ramp-in speed limit</source>
         <translation>la vitesse limite de la rampe d&apos;entrée</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="267"/>
+        <location filename="../app/text/error_text.cpp" line="269"/>
         <source>ramp-out speed limit</source>
         <translation>la vitesse limite de la rampe de sortie</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="268"/>
+        <location filename="../app/text/error_text.cpp" line="270"/>
         <source>ramp-in</source>
         <translation>rampe d&apos;entrée</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="269"/>
+        <location filename="../app/text/error_text.cpp" line="271"/>
         <source>ramp-out</source>
         <translation>rampe de sortie</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="270"/>
+        <location filename="../app/text/error_text.cpp" line="272"/>
         <source>a number</source>
         <translation>un nombre</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="271"/>
+        <location filename="../app/text/error_text.cpp" line="273"/>
         <source>numbers</source>
         <translation>des nombres</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="272"/>
+        <location filename="../app/text/error_text.cpp" line="274"/>
         <source>an integer</source>
         <translation>un entier</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="273"/>
+        <location filename="../app/text/error_text.cpp" line="275"/>
         <source>a string</source>
         <translation>une chaîne de caractères</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="274"/>
+        <location filename="../app/text/error_text.cpp" line="276"/>
         <source>an object</source>
         <translation>un objet</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="275"/>
+        <location filename="../app/text/error_text.cpp" line="277"/>
         <source>an array</source>
         <translation>un tableau</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="276"/>
+        <location filename="../app/text/error_text.cpp" line="278"/>
         <source>true or false</source>
         <translation>true ou false</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="278"/>
+        <location filename="../app/text/error_text.cpp" line="280"/>
         <source>an array of exactly 3 objects (shoulder, elbow, wrist)</source>
         <translation>un tableau d&apos;exactement 3 objets (épaule, coude, poignet)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="279"/>
+        <location filename="../app/text/error_text.cpp" line="281"/>
         <source>a string naming an observer</source>
         <translation>une chaîne nommant un observateur</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="281"/>
+        <location filename="../app/text/error_text.cpp" line="283"/>
         <source>is empty</source>
         <translation>est vide</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="282"/>
+        <location filename="../app/text/error_text.cpp" line="284"/>
         <source>is not valid UTF-8 text</source>
         <translation>n’est pas un texte UTF-8 valide</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="283"/>
+        <location filename="../app/text/error_text.cpp" line="285"/>
         <source>is too long</source>
         <translation>est trop long</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="285"/>
+        <location filename="../app/text/error_text.cpp" line="287"/>
         <source>contains a control character (a line break, a tab, ...)</source>
         <translation>contient un caractère de contrôle (saut de ligne, tabulation, ...)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="286"/>
+        <location filename="../app/text/error_text.cpp" line="288"/>
         <source>begins or ends with white space</source>
         <translation>commence ou finit par une espace</translation>
     </message>
@@ -3336,325 +3346,330 @@ terminées</translation>
 <context>
     <name>ulel::app::SessionPage</name>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="379"/>
+        <location filename="../app/gui/session/session_page.cpp" line="381"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="380"/>
+        <location filename="../app/gui/session/session_page.cpp" line="382"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="381"/>
+        <location filename="../app/gui/session/session_page.cpp" line="383"/>
         <source>Protocol</source>
         <translation>Protocole</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="382"/>
-        <location filename="../app/gui/session/session_page.cpp" line="648"/>
+        <location filename="../app/gui/session/session_page.cpp" line="384"/>
+        <location filename="../app/gui/session/session_page.cpp" line="650"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="383"/>
+        <location filename="../app/gui/session/session_page.cpp" line="385"/>
         <source>Simulated arm (training, demonstration)</source>
         <translation>Bras simulé (formation, démonstration)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="385"/>
-        <location filename="../app/gui/session/session_page.cpp" line="465"/>
+        <location filename="../app/gui/session/session_page.cpp" line="387"/>
+        <location filename="../app/gui/session/session_page.cpp" line="467"/>
         <source>The station&apos;s robot (CANopen drives)</source>
         <translation>Le robot du poste (variateurs CANopen)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="386"/>
+        <location filename="../app/gui/session/session_page.cpp" line="388"/>
         <source>An administrator sets the station&apos;s real robot in the settings.</source>
         <translation>Un administrateur définit le robot réel du poste dans les paramètres.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="387"/>
+        <location filename="../app/gui/session/session_page.cpp" line="389"/>
         <source>Real robot</source>
         <translation>Robot réel</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="389"/>
+        <location filename="../app/gui/session/session_page.cpp" line="391"/>
         <source>Set by an administrator in the settings.</source>
         <translation>Défini par un administrateur dans les paramètres.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="390"/>
+        <location filename="../app/gui/session/session_page.cpp" line="392"/>
         <source>Check the robot</source>
         <translation>Vérifier le robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="392"/>
+        <location filename="../app/gui/session/session_page.cpp" line="394"/>
         <source>Reads every drive (identity, NMT and CiA 402 state, limit switches, faults) without moving anything</source>
         <translation>Lit chaque variateur (identité, état NMT et CiA 402, fins de course, défauts) sans rien déplacer</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="393"/>
+        <location filename="../app/gui/session/session_page.cpp" line="395"/>
         <source>Checking the robot</source>
         <translation>Vérification du robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="394"/>
+        <location filename="../app/gui/session/session_page.cpp" line="396"/>
         <source>At the reference pose</source>
         <translation>Dans la pose de référence</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="396"/>
+        <location filename="../app/gui/session/session_page.cpp" line="398"/>
         <source>Tick when the exoskeleton stands at its reference pose: drives not yet referenced since their power-on are referenced there at Start (this session only)</source>
         <translation>Cochez quand l’exosquelette est dans sa pose de référence : les variateurs non référencés depuis leur mise sous tension y sont référencés au démarrage (pour cette séance seulement)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="398"/>
+        <location filename="../app/gui/session/session_page.cpp" line="400"/>
         <source>Simulated arm</source>
         <translation>Bras simulé</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="399"/>
+        <location filename="../app/gui/session/session_page.cpp" line="401"/>
         <source>The patient&apos;s height and mass</source>
         <translation>Taille et masse du patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="400"/>
+        <location filename="../app/gui/session/session_page.cpp" line="402"/>
         <source>A</source>
         <translation>A</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="401"/>
+        <location filename="../app/gui/session/session_page.cpp" line="403"/>
         <source>B</source>
         <translation>B</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="402"/>
+        <location filename="../app/gui/session/session_page.cpp" line="404"/>
         <source>No arm</source>
         <translation>Sans bras</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="404"/>
+        <location filename="../app/gui/session/session_page.cpp" line="406"/>
         <source>A or B (the thesis&apos;s subjects), the patient&apos;s height and mass, no arm, or height,mass such as 1.75,70</source>
         <translation>A ou B (les sujets de la thèse), la taille et la masse du patient, sans bras, ou taille,masse comme 1.75,70</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="406"/>
+        <location filename="../app/gui/session/session_page.cpp" line="408"/>
         <source>Spasticity (N·m·s/rad)</source>
         <translation>Spasticité (N·m·s/rad)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="407"/>
+        <location filename="../app/gui/session/session_page.cpp" line="409"/>
         <source>Stretch-reflex gain of the simulated arm above 0.3 rad/s; 0: none</source>
         <translation>Gain du réflexe d’étirement du bras simulé au-delà de 0,3 rad/s ; 0 : aucun</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="408"/>
+        <location filename="../app/gui/session/session_page.cpp" line="410"/>
         <source>Simulated spasms</source>
         <translation>Spasmes simulés</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="409"/>
+        <location filename="../app/gui/session/session_page.cpp" line="411"/>
         <source>e.g. 12:elbow:4 (s:joint:N·m[:s])</source>
         <translation>p. ex. 12:elbow:4 (s:articulation:N·m[:s])</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="411"/>
+        <location filename="../app/gui/session/session_page.cpp" line="413"/>
         <source>Spasms the simulated arm makes, separated by spaces: time s, joint, torque N·m, optionally duration s</source>
         <translation>Spasmes du bras simulé, séparés par des espaces : instant s, articulation, couple N·m, durée s facultative</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="413"/>
+        <location filename="../app/gui/session/session_page.cpp" line="415"/>
         <source>Pre-check</source>
         <translation>Vérifications préalables</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="414"/>
+        <location filename="../app/gui/session/session_page.cpp" line="416"/>
         <source>Start</source>
         <translation>Démarrer</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="415"/>
+        <location filename="../app/gui/session/session_page.cpp" line="417"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="416"/>
+        <location filename="../app/gui/session/session_page.cpp" line="418"/>
         <source>Resume</source>
         <translation>Reprendre</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="417"/>
+        <location filename="../app/gui/session/session_page.cpp" line="419"/>
         <source>Stop</source>
         <translation>Arrêter</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="418"/>
+        <location filename="../app/gui/session/session_page.cpp" line="420"/>
         <source>Controlled stop: the arm returns to the rest pose, then the brakes engage</source>
         <translation>Arrêt contrôlé : le bras revient en position de repos, puis les freins s’engagent</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="419"/>
+        <location filename="../app/gui/session/session_page.cpp" line="421"/>
         <source>EMERGENCY STOP (F12)</source>
         <translation>ARRÊT D’URGENCE (F12)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="420"/>
+        <location filename="../app/gui/session/session_page.cpp" line="422"/>
         <source>Zero torque and brakes at once, then the session stops. Shortcut: F12.</source>
         <translation>Couple nul et freins immédiatement, puis la séance s’arrête. Raccourci : F12.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="421"/>
+        <location filename="../app/gui/session/session_page.cpp" line="423"/>
         <source>Emergency stop</source>
         <translation>Arrêt d’urgence</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="422"/>
+        <location filename="../app/gui/session/session_page.cpp" line="424"/>
         <source>Alarms</source>
         <translation>Alarmes</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="423"/>
+        <location filename="../app/gui/session/session_page.cpp" line="425"/>
         <source>Acknowledge</source>
         <translation>Acquitter</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="424"/>
+        <location filename="../app/gui/session/session_page.cpp" line="426"/>
         <source>Acknowledge all</source>
         <translation>Tout acquitter</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="425"/>
+        <location filename="../app/gui/session/session_page.cpp" line="427"/>
         <source>Timing</source>
         <translation>Temps réel</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="426"/>
+        <location filename="../app/gui/session/session_page.cpp" line="428"/>
         <source>Outcome</source>
         <translation>Résultat</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="427"/>
+        <location filename="../app/gui/session/session_page.cpp" line="429"/>
         <source>Therapist&apos;s &amp;note on this session (in the progress report):</source>
         <translation>&amp;Note du thérapeute sur cette séance (dans le rapport de progression) :</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="428"/>
+        <location filename="../app/gui/session/session_page.cpp" line="430"/>
         <source>How the patient tolerated the exercise, pain, fatigue, what to change next time…</source>
         <translation>Tolérance de l’exercice, douleur, fatigue, ce qu’il faut changer la prochaine fois…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="429"/>
+        <location filename="../app/gui/session/session_page.cpp" line="431"/>
         <source>Save note</source>
         <translation>Enregistrer la note</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="430"/>
+        <location filename="../app/gui/session/session_page.cpp" line="432"/>
         <source>RTE (%)</source>
         <translation>RTE (%)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="430"/>
+        <location filename="../app/gui/session/session_page.cpp" line="432"/>
         <source>MCV (N·m)</source>
         <translation>MCV (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="430"/>
+        <location filename="../app/gui/session/session_page.cpp" line="432"/>
         <source>τh RMS (N·m)</source>
         <translation>τh RMS (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="430"/>
+        <location filename="../app/gui/session/session_page.cpp" line="432"/>
         <source>τh peak (N·m)</source>
         <translation>τh crête (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="535"/>
+        <location filename="../app/gui/session/session_page.cpp" line="537"/>
         <source>The patients and protocols could not be read: %1</source>
         <translation>Impossible de lire les patients et les protocoles : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="588"/>
+        <location filename="../app/gui/session/session_page.cpp" line="590"/>
         <source>The station&apos;s robot settings: %1</source>
         <translation>Les paramètres du robot du poste : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="594"/>
+        <location filename="../app/gui/session/session_page.cpp" line="596"/>
         <source>Referencing</source>
         <translation>Référencement</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="607"/>
+        <location filename="../app/gui/session/session_page.cpp" line="609"/>
         <source>Simulated spasms: %1</source>
         <translation>Spasmes simulés : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="612"/>
-        <location filename="../app/gui/session/session_page.cpp" line="625"/>
+        <location filename="../app/gui/session/session_page.cpp" line="614"/>
+        <location filename="../app/gui/session/session_page.cpp" line="627"/>
         <source>Checking the database…</source>
         <translation>Vérification de la base de données…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="645"/>
+        <location filename="../app/gui/session/session_page.cpp" line="647"/>
         <source>Access</source>
         <translation>Accès</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="646"/>
+        <location filename="../app/gui/session/session_page.cpp" line="648"/>
         <source>Range</source>
         <translation>Amplitude</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="647"/>
+        <location filename="../app/gui/session/session_page.cpp" line="649"/>
         <source>Duration</source>
         <translation>Durée</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="652"/>
+        <location filename="../app/gui/session/session_page.cpp" line="654"/>
         <source>Database</source>
         <translation>Base de données</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="654"/>
+        <location filename="../app/gui/session/session_page.cpp" line="656"/>
         <source>OK</source>
         <translation>OK</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="655"/>
+        <location filename="../app/gui/session/session_page.cpp" line="657"/>
         <source>NOT READY</source>
         <translation>PAS PRÊT</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="656"/>
+        <location filename="../app/gui/session/session_page.cpp" line="658"/>
         <source>checking</source>
         <translation>vérification</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="658"/>
+        <location filename="../app/gui/session/session_page.cpp" line="660"/>
         <source>%1 — %2: %3</source>
         <translation>%1 — %2 : %3</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="658"/>
+        <location filename="../app/gui/session/session_page.cpp" line="660"/>
         <source>…</source>
         <translation>…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="677"/>
+        <location filename="../app/gui/session/session_page.cpp" line="679"/>
         <source>The pre-check has not passed: the session cannot start.</source>
         <translation>Les vérifications préalables ont échoué : la séance ne peut pas démarrer.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="696"/>
+        <location filename="../app/gui/session/session_page.cpp" line="693"/>
+        <source>Starting the robot: the drives are switched on with their brakes on; nothing moves yet.</source>
+        <translation>Démarrage du robot : les variateurs sont mis sous tension, freins serrés ; rien ne bouge encore.</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/session/session_page.cpp" line="754"/>
         <source>The robot is not ready: %1</source>
         <translation>Le robot n’est pas prêt : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="698"/>
+        <location filename="../app/gui/session/session_page.cpp" line="756"/>
         <source>The session could not be prepared: %1</source>
         <translation>La séance n’a pas pu être préparée : %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/session/session_page.cpp" line="786"/>
+        <location filename="../app/gui/session/session_page.cpp" line="849"/>
         <source>The display missed %n telemetry samples</source>
         <translation>
             <numerusform>L’affichage a manqué %n échantillon de télémétrie</numerusform>
@@ -3662,92 +3677,92 @@ terminées</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="802"/>
+        <location filename="../app/gui/session/session_page.cpp" line="865"/>
         <source>The end of the session could not be stored: %1. The next start of the station marks it interrupted.</source>
         <translation>La fin de la séance n’a pas pu être enregistrée : %1. Le prochain démarrage de la station la marquera interrompue.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="823"/>
+        <location filename="../app/gui/session/session_page.cpp" line="887"/>
         <source>Completed</source>
         <translation>Terminée</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="826"/>
+        <location filename="../app/gui/session/session_page.cpp" line="890"/>
         <source>Stopped</source>
         <translation>Arrêtée</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="829"/>
+        <location filename="../app/gui/session/session_page.cpp" line="893"/>
         <source>Faulted</source>
         <translation>En défaut</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="847"/>
+        <location filename="../app/gui/session/session_page.cpp" line="911"/>
         <source>Session %1: %2 after %3 s.</source>
         <translation>Séance %1 : %2 après %3 s.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="848"/>
+        <location filename="../app/gui/session/session_page.cpp" line="912"/>
         <source>Reason: %1</source>
         <translation>Motif : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="876"/>
+        <location filename="../app/gui/session/session_page.cpp" line="940"/>
         <source>Saved at %1.</source>
         <translation>Enregistrée à %1.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="888"/>
+        <location filename="../app/gui/session/session_page.cpp" line="953"/>
         <source>The pre-check has not passed</source>
         <translation>Les vérifications préalables ont échoué</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="907"/>
+        <location filename="../app/gui/session/session_page.cpp" line="972"/>
         <source>Phase: %1</source>
         <translation>Phase : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="911"/>
+        <location filename="../app/gui/session/session_page.cpp" line="976"/>
         <source>Set %1 of %2, repetition %3 of %4 (%5)</source>
         <translation>Série %1 sur %2, répétition %3 sur %4 (%5)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="917"/>
+        <location filename="../app/gui/session/session_page.cpp" line="982"/>
         <source>Set %1 of %2, repetition %3 of %4</source>
         <translation>Série %1 sur %2, répétition %3 sur %4</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="919"/>
+        <location filename="../app/gui/session/session_page.cpp" line="984"/>
         <source>Set %1 of %2: rest</source>
         <translation>Série %1 sur %2 : repos</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="921"/>
+        <location filename="../app/gui/session/session_page.cpp" line="986"/>
         <source>Sets: %1, repetitions: %2</source>
         <translation>Séries : %1, répétitions : %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="923"/>
+        <location filename="../app/gui/session/session_page.cpp" line="988"/>
         <source>Time left: about %1 (min:s)</source>
         <translation>Temps restant : environ %1 (min:s)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="925"/>
+        <location filename="../app/gui/session/session_page.cpp" line="990"/>
         <source>Phase: session over</source>
         <translation>Phase : séance terminée</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="925"/>
+        <location filename="../app/gui/session/session_page.cpp" line="990"/>
         <source>Phase: no session</source>
         <translation>Phase : aucune séance</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="927"/>
+        <location filename="../app/gui/session/session_page.cpp" line="992"/>
         <source>Planned: %1 (min:s)</source>
         <translation>Prévu : %1 (min:s)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/session/session_page.cpp" line="932"/>
+        <location filename="../app/gui/session/session_page.cpp" line="997"/>
         <source>%n alarm(s) waiting for acknowledgement</source>
         <translation>
             <numerusform>%n alarme en attente d’acquittement</numerusform>
@@ -3755,42 +3770,42 @@ terminées</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="933"/>
+        <location filename="../app/gui/session/session_page.cpp" line="998"/>
         <source>No alarm waiting</source>
         <translation>Aucune alarme en attente</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="939"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1004"/>
         <source>Display: %1 samples shown, %2 missed; events dropped: %3. Clock: %4.</source>
         <translation>Affichage : %1 échantillons affichés, %2 manqués ; événements perdus : %3. Horloge : %4.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="943"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1008"/>
         <source>real time (1 kHz)</source>
         <translation>temps réel (1 kHz)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="944"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1009"/>
         <source>lockstep (test)</source>
         <translation>pas à pas (test)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="947"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1012"/>
         <source>%1 cycles, %2 overruns; wake-up latency p99 %3 µs, max %4 µs; compute p50 %5 µs, max %6 µs; telemetry samples dropped: %7, events dropped: %8; display samples shown: %9.</source>
         <translation>%1 cycles, %2 dépassements ; latence de réveil p99 %3 µs, max %4 µs ; calcul p50 %5 µs, max %6 µs ; échantillons de télémétrie perdus : %7, événements perdus : %8 ; échantillons affichés : %9.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="957"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1022"/>
         <source>No session yet.</source>
         <translation>Pas encore de séance.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1012"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1082"/>
         <source>Tolerated the exercise well; no pain reported. Slight fatigue in the last set.</source>
         <translation>Exercice bien toléré ; aucune douleur signalée. Légère fatigue lors de la dernière série.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.hpp" line="66"/>
+        <location filename="../app/gui/session/session_page.hpp" line="67"/>
         <source>Run session</source>
         <translation>Séance</translation>
     </message>
@@ -3798,62 +3813,62 @@ terminées</translation>
 <context>
     <name>ulel::app::SessionPreCheck</name>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="36"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="37"/>
         <source>Not checked: see above</source>
         <translation>Non vérifié : voir ci-dessus</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="39"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="40"/>
         <source>Nobody is logged in</source>
         <translation>Personne n’est connecté</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="45"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="47"/>
         <source>%1 may run sessions</source>
         <translation>%1 peut conduire des séances</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="56"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="58"/>
         <source>Choose a patient</source>
         <translation>Choisissez un patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="58"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="60"/>
         <source>Choose a protocol</source>
         <translation>Choisissez un protocole</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="85"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="87"/>
         <source>Within the device&apos;s range and the range prescribed for %1</source>
         <translation>Dans l’amplitude de l’appareil et dans celle prescrite pour %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="103"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="105"/>
         <source>About %1 (min:s): ramp-in %2 s, exercise %3 s, ramp-out %4 s</source>
         <translation>Environ %1 (min:s) : approche %2 s, exercice %3 s, retour %4 s</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="121"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="123"/>
         <source>Checking the robot on %1…</source>
         <translation>Vérification du robot sur %1…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="135"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="137"/>
         <source>Simulated arm ready (%1 m, %2 kg)</source>
         <translation>Bras simulé prêt (%1 m, %2 kg)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="138"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="140"/>
         <source>Simulated robot ready (no arm)</source>
         <translation>Robot simulé prêt (sans bras)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="162"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="164"/>
         <source>Database sound and writable</source>
         <translation>Base de données saine et accessible en écriture</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="163"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="165"/>
         <source>Database not usable: %1</source>
         <translation>Base de données inutilisable : %1</translation>
     </message>
@@ -3906,188 +3921,194 @@ terminées</translation>
 <context>
     <name>ulel::app::SettingsPage</name>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="154"/>
-        <location filename="../app/gui/shell/settings_page.cpp" line="157"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="155"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="158"/>
         <source>Settings</source>
         <translation>Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="158"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="159"/>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="159"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="160"/>
         <source>Automatic log-off after inactivity</source>
         <translation>Déconnexion automatique après inactivité</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="160"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="161"/>
         <source> min</source>
         <translation> min</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="161"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="162"/>
         <source>Recording rate of the stored series</source>
         <translation>Fréquence d&apos;enregistrement des séries stockées</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="162"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="163"/>
         <source>100 Hz (every 10th control cycle)</source>
         <translation>100 Hz (un cycle de commande sur 10)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="163"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="164"/>
         <source>1000 Hz (every control cycle, lossless)</source>
         <translation>1000 Hz (chaque cycle de commande, sans perte)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="164"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="165"/>
         <source>Units</source>
         <translation>Unités</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="166"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="167"/>
         <source>Angles in degrees (°), speeds in degrees per second (°/s), torques in N·m. Fixed: the station computes in SI units and always shows degrees.</source>
         <translation>Angles en degrés (°), vitesses en degrés par seconde (°/s), couples en N·m. Fixe : le poste calcule en unités SI et affiche toujours des degrés.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="169"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="170"/>
         <source>Changes apply at once and are kept for your user account on this computer. The log-off never happens while a session runs.</source>
         <translation>Les modifications s&apos;appliquent immédiatement et sont conservées pour votre compte utilisateur sur cet ordinateur. La déconnexion n&apos;a jamais lieu pendant une séance.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="171"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="172"/>
         <source>Clinic (the header of every progress report)</source>
         <translation>Établissement (l’en-tête de chaque rapport de progression)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="172"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="173"/>
         <source>Clinic name</source>
         <translation>Nom de l’établissement</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="173"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="174"/>
         <source>Address and phone</source>
         <translation>Adresse et téléphone</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="174"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="175"/>
         <source>e.g. Rehabilitation Centre Saint-Jacques</source>
         <translation>p. ex. Centre de rééducation Saint-Jacques</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="175"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="176"/>
         <source>one line, e.g. 12 rue des Lilas, Lyon · 04 72 00 00 00</source>
         <translation>une ligne, p. ex. 12 rue des Lilas, Lyon · 04 72 00 00 00</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="176"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="177"/>
         <source>Save clinic</source>
         <translation>Enregistrer l’établissement</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="178"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="179"/>
         <source>Kept in the station&apos;s database: the PDF reports of every user, and of &apos;ulel report --pdf&apos;, show it.</source>
         <translation>Conservé dans la base de données du poste : les rapports PDF de chaque utilisateur, et ceux de « ulel report --pdf », l’affichent.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="180"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="181"/>
         <source>Only an administrator can change the clinic.</source>
         <translation>Seul un administrateur peut modifier l’établissement.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="181"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="182"/>
         <source>Robot of this station</source>
         <translation>Robot de ce poste</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="182"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="183"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="183"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="184"/>
         <source>Simulated arm only (no real robot)</source>
         <translation>Bras simulé seulement (pas de robot réel)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="184"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="185"/>
         <source>CANopen drives on a CAN interface</source>
         <translation>Variateurs CANopen sur une interface CAN</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="185"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="186"/>
         <source>CAN interface</source>
         <translation>Interface CAN</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="186"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="187"/>
         <source>e.g. can0 (empty: the device file&apos;s, else can0)</source>
         <translation>p. ex. can0 (vide : celle du fichier d’appareil, sinon can0)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="187"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="188"/>
         <source>Device configuration file</source>
         <translation>Fichier de configuration d’appareil</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="188"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="189"/>
         <source>e.g. /etc/ulel/device-config.json (empty: the built-in default)</source>
         <translation>p. ex. /etc/ulel/device-config.json (vide : la configuration intégrée)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="189"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="190"/>
         <source>Control period</source>
         <translation>Période de commande</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="190"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="191"/>
         <source>The device file&apos;s (else 1 ms)</source>
         <translation>Celle du fichier d’appareil (sinon 1 ms)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="192"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="193"/>
         <source>%1 ms</source>
         <translation>%1 ms</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="193"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="194"/>
         <source>Save robot</source>
         <translation>Enregistrer le robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="195"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="196"/>
         <source>Not while a session runs.</source>
         <translation>Pas pendant une séance.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="197"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="198"/>
         <source>Checked as a session uses it, then kept on this computer. The Run-session screen offers it and checks the drives before every session.</source>
         <translation>Vérifié comme une séance l’utilise, puis conservé sur cet ordinateur. L’écran Séance le propose et vérifie les variateurs avant chaque séance.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="199"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="200"/>
         <source>Only an administrator can change the station&apos;s robot.</source>
         <translation>Seul un administrateur peut changer le robot du poste.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="257"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="262"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="266"/>
         <source>Not saved: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="266"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="276"/>
+        <source>Saved: %1. The device file is approved: therapists may run sessions on it. After any change to the file, save it here again.</source>
+        <translation>Enregistré : %1. Le fichier d’appareil est approuvé : les thérapeutes peuvent mener des séances avec lui. Après toute modification du fichier, enregistrez-le à nouveau ici.</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/shell/settings_page.cpp" line="280"/>
         <source>Saved: %1.</source>
         <translation>Enregistré : %1.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="267"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="281"/>
         <source>Saved: sessions on this station run on the simulated arm only.</source>
         <translation>Enregistré : les séances de ce poste se déroulent sur le bras simulé seulement.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="296"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="311"/>
         <source>Saved: the reports are headed “%1”.</source>
         <translation>Enregistré : les rapports portent l’en-tête « %1 ».</translation>
     </message>
@@ -6117,51 +6138,48 @@ est lu comme pour « therapist add ».</translation>
         <translation>la séance ne peut pas être planifiée : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="113"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="115"/>
         <location filename="../app/session/session_service.cpp" line="136"/>
         <source>the real robot runs at the wall clock: a lockstep session over CAN needs drives that step per SYNC (`ulel drives simulate --sync-clock`)</source>
         <translation>le robot réel fonctionne en temps réel : une séance en pas à pas sur le bus CAN nécessite des variateurs qui avancent à chaque SYNC (`ulel drives simulate --sync-clock`)</translation>
     </message>
     <message>
-        <location filename="../app/session/robot_referencing.cpp" line="18"/>
+        <location filename="../app/session/robot_referencing.cpp" line="36"/>
         <source>the drives could not be referenced: %1</source>
         <translation>les variateurs n&apos;ont pas pu être référencés : %1</translation>
     </message>
     <message>
-        <location filename="../app/session/robot_referencing.cpp" line="26"/>
+        <location filename="../app/session/robot_referencing.cpp" line="44"/>
         <source>the %1 drive (node %2) is not referenced (incremental encoder): place the exoskeleton at the device&apos;s reference pose and confirm it (`ulel hardware reference --confirm-pose`, or `session run --confirm-reference-pose`)</source>
         <translation>le variateur de l&apos;articulation %1 (nœud %2) n&apos;est pas référencé (codeur incrémental) : placez l&apos;exosquelette à la pose de référence du dispositif et confirmez-la (`ulel hardware reference --confirm-pose`, ou `session run --confirm-reference-pose`)</translation>
     </message>
     <message>
-        <location filename="../app/session/robot_referencing.cpp" line="46"/>
-        <location filename="../app/session/session_service.cpp" line="162"/>
+        <location filename="../app/session/robot_referencing.cpp" line="23"/>
         <source>the CAN configuration: %1</source>
         <translation>la configuration CAN : %1</translation>
     </message>
     <message>
-        <location filename="../app/session/robot_referencing.cpp" line="48"/>
-        <location filename="../app/session/session_service.cpp" line="164"/>
+        <location filename="../app/session/robot_referencing.cpp" line="25"/>
         <source>the CAN bus %1: %2</source>
         <translation>le bus CAN %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/session/robot_referencing.cpp" line="52"/>
-        <location filename="../app/session/session_service.cpp" line="168"/>
+        <location filename="../app/session/robot_referencing.cpp" line="29"/>
         <source>the drives did not start up: %1</source>
         <translation>les variateurs n&apos;ont pas démarré : %1</translation>
     </message>
     <message>
-        <location filename="../app/session/session_service.cpp" line="175"/>
+        <location filename="../app/session/session_service.cpp" line="162"/>
         <source>the drives did not switch on: %1</source>
         <translation>les variateurs ne se sont pas mis sous tension : %1</translation>
     </message>
     <message>
-        <location filename="../app/session/session_service.cpp" line="184"/>
+        <location filename="../app/session/session_service.cpp" line="171"/>
         <source>the robot gave no healthy sample after switching on: %1</source>
         <translation>le robot n&apos;a donné aucune mesure saine après la mise sous tension : %1</translation>
     </message>
     <message>
-        <location filename="../app/session/session_service.cpp" line="190"/>
+        <location filename="../app/session/session_service.cpp" line="177"/>
         <source>the CAN transport failed: %1</source>
         <translation>le transport CAN a échoué : %1</translation>
     </message>

@@ -2,6 +2,7 @@
 
 #include "ulel/database/audit.hpp"
 #include "ulel/database/database.hpp"
+#include "ulel/database/device_approvals.hpp"
 #include "ulel/database/error.hpp"
 
 namespace ulel::app {
@@ -88,6 +89,28 @@ void AccessControl::require(const Actor& actor, Permission p) {
          UiText("AccessControl", QT_TRANSLATE_NOOP("AccessControl", "the role %1 may not %2"),
                 {QString::fromLatin1(database::toText(current.role)), QString::fromLatin1(toString(p))}));
   }
+}
+
+void AccessControl::requireDeviceConfig(const Actor& actor, const std::string& document) {
+  if (document.empty()) return require(actor, Permission::ManageDeviceConfig);
+  if (database::DeviceApprovals(db_).isApproved(document)) return;
+  // A device file, not (or no longer) approved: those who may approve it may run it; the others are told why.
+  const bool may = actor.isSetupMode() ? !loginRequired() : [&] {
+    const database::Therapist current = accounts_.get(actor.account()->id);
+    return current.active && roleAllows(current.role, Permission::ManageDeviceConfig);
+  }();
+  if (may) return;
+  deny(actor, std::string("permission:") + toString(Permission::ManageDeviceConfig),
+       UiText("AccessControl",
+              QT_TRANSLATE_NOOP("AccessControl",
+                                "this device file is not approved for sessions (new, or changed since an "
+                                "administrator approved it): an administrator saves the station's robot in the "
+                                "Settings again")));
+}
+
+void AccessControl::approveDeviceConfig(const Actor& actor, const std::string& document) {
+  require(actor, Permission::ManageDeviceConfig);
+  (void)database::DeviceApprovals(db_).approve(document, actor.therapistId());
 }
 
 void AccessControl::requireMayAddAccount(const Actor& by, const std::string& username, Role role) {

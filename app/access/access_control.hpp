@@ -38,7 +38,7 @@ enum class Permission : std::uint8_t {
   RunSessions,         ///< run, pause, resume, stop sessions
   ViewReports,         ///< progress reports
   ManageAccounts,      ///< create, disable, enable accounts, reset others' passwords, lockout policy
-  ManageDeviceConfig,  ///< run with a device configuration other than the default
+  ManageDeviceConfig,  ///< run with a device configuration other than the default, approve one for everyone
   ViewAudit,           ///< list, export and verify the audit trail
   ManageClinic,        ///< set the clinic's name and contact line (the reports' header)
 };
@@ -111,6 +111,13 @@ class AccessControl {
   /// Throws AccessDenied unless the actor may do p (setup mode: allowed until a login account
   /// exists; an account actor: its role, and it must still be active).
   void require(const Actor& actor, Permission p);
+  /// A session on a device configuration other than the built-in default: allowed for an actor with
+  /// ManageDeviceConfig, or when `document` (hardware::CanDeviceConfig::document, "" for none) is a device file an
+  /// administrator approved (database/device_approvals.hpp). Throws AccessDenied otherwise.
+  void requireDeviceConfig(const Actor& actor, const std::string& document);
+  /// Approves a device file's canonical document for the sessions of every account that may run them (the
+  /// station's robot, set in Settings). Needs ManageDeviceConfig; audited ('device_config.approve') when new.
+  void approveDeviceConfig(const Actor& actor, const std::string& document);
 
   /// The first account (setup mode) must be an admin; afterwards only an admin creates accounts.
   /// Returns the id. Throws AccessDenied, or database::ValidationError / ConstraintError for bad input.

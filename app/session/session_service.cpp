@@ -9,6 +9,7 @@
 #include "cli/cli_support.hpp"
 #include "cli/patient_identifier.hpp"
 #include "session/backend_keep_alive.hpp"
+#include "session/device_document.hpp"
 #include "session/display_tap.hpp"
 #include "session/passive_resistance_tap.hpp"
 #include "session/robot_referencing.hpp"
@@ -51,7 +52,7 @@ SessionService::SessionService(database::Database& db, const Actor& actor, const
   // 1. Who may.
   AccessControl access(db);
   access.require(actor, Permission::RunSessions);
-  if (request.device) access.require(actor, Permission::ManageDeviceConfig);
+  if (request.device) access.requireDeviceConfig(actor, deviceDocumentOf(request));  // unless an admin approved it
   if (request.record_clock && request.record_clock() > std::chrono::system_clock::now() + std::chrono::seconds(1))
     throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "a session cannot be recorded as starting in the future"));
 

@@ -219,6 +219,8 @@ constexpr std::array kTemplates{
     ErrorTemplate{
         "clinic.contact.invalid",
         QT_TRANSLATE_NOOP("error", "the clinic's address and phone line {problem} (one line of up to 200 characters)")},
+    ErrorTemplate{"device_config.document.invalid",
+                  QT_TRANSLATE_NOOP("error", "the device configuration to approve {problem} (up to 1 MiB of JSON)")},
     ErrorTemplate{"session.note.invalid",
                   QT_TRANSLATE_NOOP("error", "the session note {problem} (1 to 4000 characters of text)")},
     ErrorTemplate{"session.note.running",

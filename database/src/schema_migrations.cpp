@@ -289,6 +289,17 @@ CREATE TRIGGER IF NOT EXISTS session_notes_no_delete BEFORE DELETE ON session_no
 BEGIN SELECT RAISE(ABORT, 'session_notes are kept: DELETE refused'); END;
 )sql";
 
+// Version 11 (issue 9, the station's robot): device configurations an admin approved for sessions
+// (device_approvals.hpp): the canonical JSON of a device file, once each, with who and when.
+constexpr const char* kV11DeviceApprovals = R"sql(
+CREATE TABLE IF NOT EXISTS approved_device_configs (
+  id           INTEGER PRIMARY KEY,
+  document     TEXT NOT NULL UNIQUE CHECK (length(document) > 0),   -- canonical JSON
+  approved_at  TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  approved_by  INTEGER REFERENCES therapists(id)
+) STRICT;
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "therapists, patients, protocols, audit log", kV1People},
     {2, "sessions, per-joint results, timing, events, chunked time series", kV2Sessions},
@@ -301,6 +312,7 @@ constexpr Migration kMigrations[] = {
     {9, "protocols assigned to patients", kV9PatientProtocols},
     {10, "the clinic's identity for report headers; therapists' session notes (kept, never changed)",
      kV10ClinicAndNotes},
+    {11, "device configurations approved for sessions", kV11DeviceApprovals},
 };
 /// Versions 1, 2, ..., kSchemaVersion, each once, in order.
 constexpr bool contiguous() {

@@ -48,6 +48,7 @@ CanDeviceConfig parseCanDeviceConfig(const std::string& json_text) {
   CanDeviceConfig c;
   c.robot.device = parseDeviceConfig(json_text);  // validates the device part, and the JSON itself
   const json doc = json::parse(json_text);
+  c.document = doc.dump();  // nlohmann's objects keep their keys sorted: canonical
   const json* can = object(doc, "can", "");
   if (can == nullptr) return c;
   const std::string w = "can.";

@@ -10,13 +10,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <thread>
 
 #include "access/access_control.hpp"
 #include "cli/cli_support.hpp"
 #include "cli_fixture.hpp"
+#include "session/can_backend_choice.hpp"
 #include "session/session_service.hpp"
 #include "ulel/database/database.hpp"
 #include "ulel/database/device_lock.hpp"
@@ -259,8 +262,8 @@ TEST_F(SessionServiceCanTest, AnEmergencyStopEndsWithTheBrakesEngagedWhateverThe
 
 // No session starts unreferenced: drives fresh from power-on (incremental encoders) refuse a session without the
 // therapist's confirmation of the reference pose, naming the joint and what to do; nothing is stored and the drives
-// are left disabled. Confirmed, the session runs and the drives stay referenced (that a later master finds them
-// referenced is CanopenRobotReferencing's: here the drives on the SYNC clock stand still between sessions).
+// are left disabled. Confirmed, the session runs and the drives stay referenced: the next session, by a new master
+// on the same drives, needs no confirmation.
 TEST_F(SessionServiceCanTest, UnreferencedDrivesRefuseTheSessionUntilTheReferencePoseIsConfirmed) {
   startDrives();
   try {
@@ -287,6 +290,18 @@ TEST_F(SessionServiceCanTest, UnreferencedDrivesRefuseTheSessionUntilTheReferenc
   EXPECT_EQ(count("SELECT COUNT(*) FROM sessions"), 1);
   EXPECT_FALSE(std::any_of(first.events.begin(), first.events.end(),
                            [](const database::StoredEvent& e) { return e.code == "prechecks.not_referenced"; }));
+  // The next session at once (well within the drives' 30 s SYNC-clock gap): its master's start-up resets the drives'
+  // communication, and their clock follows CLOCK_MONOTONIC again until its first SYNC, so boot-ups, heartbeats and
+  // the CiA 402 transitions come as from real drives (before, the clock stood at the last session's last SYNC and
+  // this start-up timed out).
+  const app::SessionOutcome second = [&] {
+    SessionService service(*db_conn_, *actor_, canRequest("short", false));
+    EXPECT_EQ(service.start(), CommandRefusal::None);
+    return service.finish();
+  }();
+  EXPECT_EQ(second.summary.status, session::SessionStatus::Completed);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM sessions"), 2);
+  for (int j = 0; j < kJoints; ++j) EXPECT_TRUE(drives_->referenced(j)) << j;
 }
 
 // A homing error on a drive: the session is refused with the drive named, nothing stored.
@@ -312,6 +327,84 @@ TEST_F(SessionServiceCanTest, LockstepWithDrivesOnTheirOwnClockIsRefused) {
   EXPECT_THROW(SessionService(*db_conn_, *actor_, r), app::UsageError);
   EXPECT_EQ(count("SELECT COUNT(*) FROM sessions"), 0);
   EXPECT_EQ(drives_->nmtState(0), hardware::canopen::NmtState::PreOperational) << "the drives were not touched";
+}
+
+// The station's robot always runs on its device file, a configuration other than the built-in default, which needs
+// ManageDeviceConfig (admins). An admin's approval of the file (AccessControl::approveDeviceConfig, what Settings do
+// on saving the station's robot) lets a therapist run sessions on exactly that file: a re-indented copy still, an
+// edited one no longer; a refusal stores nothing and says why.
+TEST_F(SessionServiceCanTest, ATherapistRunsTheRobotOnItsDeviceFileOnceAnAdminApprovedItAndNotOnceItIsEdited) {
+  startDrives();
+  std::ifstream example(std::string(ULEL_SOURCE_DIR) + "/hardware/examples/device-config.json");
+  ASSERT_TRUE(example.good());
+  std::stringstream read;
+  read << example.rdbuf();
+  std::string text = read.str();
+  // The example's own CAN side is the thesis's EPOS2 drives; the simulated drives here are EPOS4s on a socketpair.
+  const std::size_t can_at = text.find(",\n  \"can\": {");
+  ASSERT_NE(can_at, std::string::npos);
+  text.replace(can_at, std::string::npos,
+               ",\n  \"can\": {\"interface\": \"socketpair\", \"max_missed_cycles\": 3}\n}\n");
+  const auto write = [&](const std::string& name, const std::string& content) {
+    std::ofstream(path(name)) << content;
+    return path(name);
+  };
+  std::string reindented = text;
+  for (std::size_t at = 0; (at = reindented.find('\n', at)) != std::string::npos; at += 3)
+    reindented.insert(at + 1, "  ");
+  std::string edited = text;
+  edited.replace(edited.find("\"max_missed_cycles\": 3"), 22, "\"max_missed_cycles\": 4");
+  const std::string file = write("station-device.json", text);
+  // The request the station makes from its settings: the device file's model and CAN side, then the test's bus.
+  const auto requestOn = [&](const std::string& device_file) {
+    app::SessionRequest r = canRequest("short");
+    app::CanBackendChoice choice;
+    choice.device_config_path = device_file;
+    choice.drives_on_sync_clock = true;
+    app::SessionRequest loaded;
+    app::applyCanBackendChoice(choice, loaded);
+    EXPECT_TRUE(loaded.device.has_value());
+    r.device = loaded.device;
+    auto& can = std::get<app::CanRobotBackend>(r.backend);
+    const Vec3 reference = can.can.robot.reference_pose_rad;
+    can.can = std::get<app::CanRobotBackend>(loaded.backend).can;
+    can.can.robot.reference_pose_rad = reference;
+    return r;
+  };
+  const auto refusal = [&](const app::SessionRequest& r) -> std::string {
+    try {
+      SessionService service(*db_conn_, *actor_, r);
+    } catch (const app::AccessDenied& e) {
+      return e.what();
+    }
+    return "(not refused)";
+  };
+  const std::string before = refusal(requestOn(file));
+  EXPECT_NE(before.find("not approved"), std::string::npos) << before;
+  EXPECT_EQ(count("SELECT COUNT(*) FROM sessions"), 0);
+  EXPECT_FALSE(drives_->referenced(0)) << "refused before the drives were touched";
+
+  app::AccessControl access(*db_conn_, database::PasswordCost::Minimum);
+  const std::string document = std::get<app::CanRobotBackend>(requestOn(file).backend).can.document;
+  EXPECT_THROW(access.approveDeviceConfig(*actor_, document), app::AccessDenied) << "a therapist may not approve";
+  access.approveDeviceConfig(access.login("admin", kPassword), document);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM audit_log WHERE action = 'device_config.approve'"), 1);
+
+  const app::SessionOutcome o = [&] {
+    SessionService service(*db_conn_, *actor_, requestOn(write("reindented.json", reindented)));
+    EXPECT_EQ(service.start(), CommandRefusal::None);
+    return service.finish();
+  }();
+  EXPECT_EQ(o.summary.status, session::SessionStatus::Completed);
+  EXPECT_EQ(o.record.backend, "canopen");
+
+  const std::string after_edit = refusal(requestOn(write("edited.json", edited)));
+  EXPECT_NE(after_edit.find("not approved"), std::string::npos) << after_edit;
+  EXPECT_EQ(count("SELECT COUNT(*) FROM sessions"), 1);
+  // A request whose device is not its document's (the model changed after loading) is not covered by the approval.
+  app::SessionRequest changed = requestOn(file);
+  changed.device->max_session_s = 1800.0;
+  EXPECT_NE(refusal(changed).find("may not"), std::string::npos);
 }
 
 struct FailureCase {

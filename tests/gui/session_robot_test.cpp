@@ -12,6 +12,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QFile>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QProgressBar>
@@ -139,8 +140,18 @@ TEST_F(SessionRobotTest, TheRobotCheckShowsEachDriveAndALockstepSessionRunsOnThe
   EXPECT_FALSE(row(QStringLiteral("Referencing — OK: ")).isEmpty()) << preCheckRows().join('\n').toStdString();
   EXPECT_TRUE(page_->preCheck().ready()) << preCheckRows().join('\n').toStdString();
 
-  // The session: through the SessionService on the CanRobotBackend, as `session run --backend can`.
-  ASSERT_NO_FATAL_FAILURE(startSession());
+  // The session: through the SessionService on the CanRobotBackend, as `session run --backend can`. The drives'
+  // start-up runs off the GUI thread: right after Start the page answers, Start and the form are disabled, the busy
+  // indicator shows, and no service exists yet (its result comes back through the event loop).
+  QTest::mouseClick(button("sessionStart"), Qt::LeftButton);
+  EXPECT_TRUE(page_->robotStarting());
+  EXPECT_EQ(page_->service(), nullptr);
+  EXPECT_FALSE(button("sessionStart")->isEnabled());
+  EXPECT_FALSE(find<QComboBox>(QStringLiteral("sessionPatient"))->isEnabled());
+  EXPECT_TRUE(find<QProgressBar>(QStringLiteral("sessionRobotProgress"))->isVisible());
+  EXPECT_TRUE(find<QLabel>(QStringLiteral("sessionMessage"))->text().startsWith(QStringLiteral("Starting the robot")));
+  ASSERT_TRUE(waitFor([this] { return !page_->robotStarting(); }));
+  ASSERT_NE(page_->service(), nullptr) << find<QLabel>(QStringLiteral("sessionMessage"))->text().toStdString();
   EXPECT_EQ(page_->service()->clockMode(), session::ClockMode::Lockstep);
   EXPECT_TRUE(window_->emergencyStopButton()->isVisible());
   ASSERT_TRUE(waitForOutcome());
@@ -266,6 +277,8 @@ TEST_F(SessionRobotTest, TheRobotSettingIsAnAdminsCheckedAndKept) {
   QTest::mouseClick(save, Qt::LeftButton);
   EXPECT_TRUE(status->text().startsWith(QStringLiteral("Saved: CANopen drives on can1")))
       << status->text().toStdString();
+  EXPECT_TRUE(status->text().contains(QStringLiteral("therapists may run sessions on it")))
+      << status->text().toStdString();
   const StationRobot expected{true, QStringLiteral("can1"), device, 2};
   EXPECT_EQ(station_->settings().robot, expected);
 
@@ -287,6 +300,30 @@ TEST_F(SessionRobotTest, TheRobotSettingIsAnAdminsCheckedAndKept) {
   EXPECT_EQ(can.can.interface, "can1");
   EXPECT_DOUBLE_EQ(can.can.robot.period_s, 0.002);
   EXPECT_TRUE(request.device.has_value()) << "the device file's configuration";
+  // The admin's save approved the file: a therapist may run sessions on it (without, only ManageDeviceConfig may).
+  EXPECT_EQ(count("SELECT COUNT(*) FROM approved_device_configs"), 1);
+  const PreCheckItem access = checkSessionRequest(station_->database(), station_->actor(), request).access;
+  EXPECT_TRUE(access.passed()) << access.text.toStdString();
+  // A device file nobody approved (the settings pointed elsewhere by hand): refused, and why.
+  {
+    QFile original(device);
+    ASSERT_TRUE(original.open(QIODevice::ReadOnly));
+    QByteArray edited = original.readAll();
+    edited.replace("\"max_session_s\": 3600.0", "\"max_session_s\": 1800.0");
+    QFile copy(dir_.filePath(QStringLiteral("edited-device.json")));
+    ASSERT_TRUE(copy.open(QIODevice::WriteOnly));
+    copy.write(edited);
+    copy.close();
+    StationSettings by_hand = station_->settings();
+    by_hand.robot.device_config = copy.fileName();
+    station_->setSettings(by_hand);
+    const PreCheckItem refused =
+        checkSessionRequest(station_->database(), station_->actor(), session->request()).access;
+    EXPECT_FALSE(refused.passed());
+    EXPECT_TRUE(refused.text.contains(QStringLiteral("not approved"))) << refused.text.toStdString();
+    by_hand.robot.device_config = device;
+    station_->setSettings(by_hand);
+  }
 
   // Back to the simulated arm only: the session screen no longer offers the robot.
   station_->logIn(AccessControl(station_->database()).login("admin", kPassword));

@@ -6,6 +6,7 @@
 
 #include "cli/cli_support.hpp"
 #include "cli/patient_identifier.hpp"
+#include "session/device_document.hpp"
 #include "session/session_recording.hpp"
 #include "session/session_setup.hpp"
 #include "text/error_text.hpp"
@@ -40,8 +41,9 @@ PreCheck checkSessionRequest(database::Database& db, const std::optional<Actor>&
   } else {
     try {
       AccessControl(db).require(*actor, Permission::RunSessions);
-      // A device configuration other than the default (the station robot's device file): as the service.
-      if (request.device) AccessControl(db).require(*actor, Permission::ManageDeviceConfig);
+      // A device configuration other than the default (the station robot's device file): as the service, allowed
+      // for everyone who may run sessions once an administrator approved the file.
+      if (request.device) AccessControl(db).requireDeviceConfig(*actor, deviceDocumentOf(request));
       c.access = passed(QCoreApplication::translate("ulel::app::SessionPreCheck", "%1 may run sessions")
                             .arg(QString::fromStdString(actor->name())));
     } catch (const AccessError& e) {

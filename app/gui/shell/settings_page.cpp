@@ -16,6 +16,7 @@
 #include "gui/session/robot_precheck.hpp"
 #include "gui/station.hpp"
 #include "report/clinic_identity.hpp"
+#include "session/device_document.hpp"
 #include "text/error_text.hpp"
 #include "ulel/database/error.hpp"
 
@@ -249,12 +250,20 @@ void SettingsPage::saveRobot() {
     r.device_config = robot_device_->text().trimmed();
     r.period_ms = robot_period_->currentData().toInt();
     // As a session will use it: the device file loads (the failing field named), the period is one of 1, 2, 5, 10 ms.
+    // Saved by an administrator, the file is approved: every account that may run sessions may run them on it
+    // (AccessControl::approveDeviceConfig; an edit of the file needs saving here again).
     try {
       SessionRequest probe;
       applyCanBackendChoice(robotChoice(r), probe);
+      const std::string document = deviceDocumentOf(probe);
+      if (!document.empty()) station().access().approveDeviceConfig(*station().actor(), document);
     } catch (const UsageError& e) {
       robot_status_error_ = true;
       robot_status_->setText(tr("Not saved: %1").arg(e.cause() ? errorText(*e.cause()) : e.text()));
+      return;
+    } catch (const std::exception& e) {  // the approval could not be stored (AccessDenied, database)
+      robot_status_error_ = true;
+      robot_status_->setText(tr("Not saved: %1").arg(QString::fromStdString(e.what())));
       return;
     }
   }
@@ -263,8 +272,14 @@ void SettingsPage::saveRobot() {
   station().setSettings(s);
   robot_status_error_ = false;
   retranslate();
-  robot_status_->setText(r.can ? tr("Saved: %1.").arg(robotDescription(r))
-                               : tr("Saved: sessions on this station run on the simulated arm only."));
+  if (r.can && !r.device_config.isEmpty()) {
+    robot_status_->setText(tr("Saved: %1. The device file is approved: therapists may run sessions on it. After any "
+                              "change to the file, save it here again.")
+                               .arg(robotDescription(r)));
+  } else {
+    robot_status_->setText(r.can ? tr("Saved: %1.").arg(robotDescription(r))
+                                 : tr("Saved: sessions on this station run on the simulated arm only."));
+  }
 }
 
 bool SettingsPage::mayEditClinic() const {

@@ -62,6 +62,8 @@ inline constexpr const char* kSafetyTrip = "safety.trip";
 inline constexpr const char* kReportExport = "report.export";
 inline constexpr const char* kAuditExport = "audit.export";
 inline constexpr const char* kClinicSet = "clinic.set";  ///< the clinic's identity (report header) set
+inline constexpr const char* kDeviceConfigApprove =
+    "device_config.approve";  ///< a device configuration approved for sessions (device_approvals.hpp)
 }  // namespace audit_action
 
 struct AuditEntry {

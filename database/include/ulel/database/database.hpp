@@ -49,7 +49,7 @@ struct DatabaseOptions {
 class Database {
  public:
   /// Schema version this build creates and understands (number of migrations).
-  static constexpr int kSchemaVersion = 10;
+  static constexpr int kSchemaVersion = 11;
   /// PRAGMA application_id of a ULEL database: 'ULEL' in ASCII. A file with another id, or
   /// with id 0 and tables that are not ULEL's, is refused with ForeignDatabaseError before
   /// anything is written; an empty file is marked when it is created, and a ULEL database of

@@ -31,6 +31,10 @@ namespace ulel::hardware {
 struct CanDeviceConfig {
   std::string interface = "can0";
   CanopenRobotConfig robot{};  ///< robot.device: the file's device configuration
+  /// The parsed file's JSON in one canonical form (keys sorted, no white space): equal for two files that say the
+  /// same, whatever their layout. What an administrator approves for the therapists' sessions
+  /// (database/device_approvals.hpp). Empty for the built-in default (no file).
+  std::string document;
 };
 
 /// Parses the whole file's JSON text (the device part and the "can" object). Throws DeviceConfigError.
