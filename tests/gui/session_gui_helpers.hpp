@@ -91,6 +91,8 @@ class SessionGuiTest : public GuiTest {
     ASSERT_TRUE(waitFor([this] { return button("sessionStart")->isEnabled(); }))
         << "pre-check: " << page_->preCheck().range.text.toStdString();
     QTest::mouseClick(button("sessionStart"), Qt::LeftButton);
+    // The station's robot starts up on a worker thread (SessionPage::robotStarting()); the simulated arm at once.
+    ASSERT_TRUE(waitFor([this] { return !page_->robotStarting(); }));
     ASSERT_NE(page_->service(), nullptr) << find<QLabel>(QStringLiteral("sessionMessage"))->text().toStdString();
   }
   bool waitForPhase(session::Phase phase, int timeout_ms = 120000) {

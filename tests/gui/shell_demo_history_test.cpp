@@ -9,6 +9,7 @@
 
 #include "gui/shell/demo_clinic.hpp"
 #include "gui_fixture.hpp"
+#include "session/session_service.hpp"
 #include "ulel/database/database.hpp"
 #include "ulel/database/patients.hpp"
 #include "ulel/database/sessions.hpp"
@@ -52,6 +53,34 @@ TEST_F(ShellDemoHistoryTest, TheHistoryShowsTheSpasticityEasingWithNoSafetyTrip)
     EXPECT_LT(*last.mcv_Nm, *first.mcv_Nm) << p.data.name;
   }
   EXPECT_EQ(histories, 2);
+
+  // The next session, as the tour runs it (the demo exercise, demoNextSpasticity's arm), continues the recovery:
+  // the elbow's viscosity a little below the last session's, not a sudden drop to a reflex-free arm.
+  EXPECT_FALSE(demoNextSpasticity("P-1063")) << "no past session";
+  EXPECT_FALSE(demoNextSpasticity("P-0000")) << "not a demo patient";
+  const auto louise = database::PatientRepository(db).getByIdentifier("P-1042");
+  auto rows = sessions.listByPatient(louise.id);
+  ASSERT_FALSE(rows.empty());
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.started_at < b.started_at; });
+  const std::optional<double> last_viscosity = rows.back().joints[1].viscosity_Nms_per_rad;
+  const std::optional<double> spasticity = demoNextSpasticity("P-1042");
+  ASSERT_TRUE(spasticity && last_viscosity);
+  SessionRequest request;
+  request.patient_identifier = "P-1042";
+  request.protocol_id = kDemoSessionProtocol;
+  request.clock = session::ClockMode::Lockstep;
+  SimulatedArmBackend arm;
+  arm.spasticity_gain_Nmsprad = *spasticity;
+  request.backend = arm;
+  SessionService service(db, Actor::setupMode(), request);
+  ASSERT_EQ(service.start(), session::CommandRefusal::None);
+  const SessionOutcome next = service.finish();
+  ASSERT_EQ(next.summary.status, session::SessionStatus::Completed);
+  const std::optional<double> next_viscosity =
+      database::SessionRepository(db).get(next.session_id).joints[1].viscosity_Nms_per_rad;
+  ASSERT_TRUE(next_viscosity);
+  EXPECT_LT(*next_viscosity, 1.1 * *last_viscosity);
+  EXPECT_GT(*next_viscosity, 0.75 * *last_viscosity) << "the reflex is still there";
 }
 
 }  // namespace

@@ -35,6 +35,7 @@
 #include "gui/session/robot_precheck.hpp"
 #include "gui/session/session_alarms.hpp"
 #include "gui/session/session_progress.hpp"
+#include "gui/shell/demo_clinic.hpp"
 #include "gui/station.hpp"
 #include "session/session_notes.hpp"
 #include "session/session_setup.hpp"
@@ -42,6 +43,7 @@
 #include "text/error_text.hpp"
 #include "text/event_text.hpp"
 #include "text/joint_text.hpp"
+#include "ulel/database/database.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/protocols_store.hpp"
 #include "ulel/hardware/canopen_sim/failure_injection.hpp"
@@ -439,7 +441,7 @@ void SessionPage::retranslate() {
 }
 
 void SessionPage::activated() {
-  if (service_) return;  // nothing changes under a running session
+  if (service_ || robot_starting_) return;  // nothing changes under a running session
   reloadChoices();
   reloadBackends();
   startDatabaseCheck();
@@ -475,17 +477,17 @@ void SessionPage::showBackendRows() {
   const bool robot = robotChosen();
   form_->setRowVisible(robot_label_, robot);
   for (QWidget* w : std::initializer_list<QWidget*>{subject_, spasticity_, spasms_}) form_->setRowVisible(w, !robot);
-  robot_check_->setEnabled(robot && !robot_check_running_ && !service_);
-  robot_progress_->setVisible(robot && robot_check_running_);
+  robot_check_->setEnabled(robot && !robot_check_running_ && !robot_starting_ && !service_);
+  robot_progress_->setVisible(robot && (robot_check_running_ || robot_starting_));
   robot_reference_->setVisible(robot);
-  robot_reference_->setEnabled(robot && !service_);
+  robot_reference_->setEnabled(robot && !service_ && !robot_starting_);
   // The drives' rows are five lines each: room for the robot's row and a drive at a glance (it scrolls).
   precheck_list_->setMinimumHeight(robot ? 330 : 120);
   precheck_list_->setMaximumHeight(robot ? 520 : 170);
 }
 
 void SessionPage::checkRobot() {
-  if (service_ || !robotChosen()) return;
+  if (service_ || robot_starting_ || !robotChosen()) return;
   if (robot_check_running_) {
     robot_check_again_ = true;
     return;
@@ -671,7 +673,7 @@ void SessionPage::setFormEnabled(bool enabled) {
 }
 
 void SessionPage::startSession() {
-  if (service_) return;
+  if (service_ || robot_starting_) return;
   runPreCheck();
   if (!precheck_.ready()) {
     message_ = tr("The pre-check has not passed: the session cannot start.");
@@ -683,12 +685,68 @@ void SessionPage::startSession() {
     for (const QString& s : spasms_->text().split(QLatin1Char(' '), Qt::SkipEmptyParts))
       arm->spasms.add(sim::parseSpasm(s.toStdString()));  // checked by the pre-check
   }
+  if (std::holds_alternative<CanRobotBackend>(r.backend)) {
+    // The drives' start-up (NMT, SDO configuration, referencing, switch-on with bounded waits) takes seconds on a
+    // real bus: a worker thread makes the service, on a connection of its own (one per thread), and the page
+    // answers meanwhile. Nothing moves until start(): the brakes stay on.
+    robot_starting_ = true;
+    message_ = tr("Starting the robot: the drives are switched on with their brakes on; nothing moves yet.");
+    for (QWidget* w : std::initializer_list<QWidget*>{patient_, protocol_, backend_}) w->setEnabled(false);
+    showBackendRows();
+    refreshButtons();
+    refreshStatus();
+    struct Prepared {
+      std::unique_ptr<database::Database> db;
+      std::unique_ptr<SessionService> service;
+      std::exception_ptr error;
+    };
+    auto* watcher = new QFutureWatcher<std::shared_ptr<Prepared>>(this);
+    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher] {
+      const std::shared_ptr<Prepared> p = watcher->result();
+      watcher->deleteLater();
+      robot_starting_ = false;
+      if (p->error) {
+        setFormEnabled(true);
+        showPrepareError(p->error);
+        showPreCheck();
+        refreshButtons();
+        refreshStatus();
+        return;
+      }
+      sessionPrepared(std::move(p->service), std::move(p->db));
+    });
+    watcher->setFuture(
+        QtConcurrent::run([path = station().database().path(), actor = *station().actor(), r = std::move(r)] {
+          auto p = std::make_shared<Prepared>();
+          try {
+            p->db = std::make_unique<database::Database>(path);
+            p->service = std::make_unique<SessionService>(*p->db, actor, r);
+          } catch (...) {
+            p->error = std::current_exception();
+            p->service.reset();
+            p->db.reset();
+          }
+          return p;
+        }));
+    return;
+  }
+  std::unique_ptr<SessionService> service;
   try {
     // Validates and prepares again (a second station may have taken the robot since): nothing is
     // stored unless it all holds; then the row exists, brakes on, waiting for start().
-    service_ = std::make_unique<SessionService>(station().database(), *station().actor(), r);
-    const QSignalBlocker quiet(robot_reference_);
-    robot_reference_->setChecked(false);  // a confirmation is for this session's start only
+    service = std::make_unique<SessionService>(station().database(), *station().actor(), r);
+  } catch (...) {
+    showPrepareError(std::current_exception());
+    showPreCheck();
+    refreshStatus();
+    return;
+  }
+  sessionPrepared(std::move(service), nullptr);
+}
+
+void SessionPage::showPrepareError(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
   } catch (const UsageError& e) {
     message_ = e.cause() ? errorText(*e.cause()) : QString::fromStdString(e.what());
   } catch (const SessionBackendError& e) {
@@ -697,10 +755,14 @@ void SessionPage::startSession() {
   } catch (const std::exception& e) {
     message_ = tr("The session could not be prepared: %1").arg(QString::fromStdString(e.what()));
   }
-  if (!service_) {
-    showPreCheck();
-    refreshStatus();
-    return;
+}
+
+void SessionPage::sessionPrepared(std::unique_ptr<SessionService> service, std::unique_ptr<database::Database> db) {
+  service_db_ = std::move(db);
+  service_ = std::move(service);
+  {
+    const QSignalBlocker quiet(robot_reference_);
+    robot_reference_->setChecked(false);  // a confirmation is for this session's start only
   }
   station().setActiveSession(service_.get());
   outcome_.reset();
@@ -727,6 +789,7 @@ void SessionPage::startSession() {
   const CommandRefusal refusal = service_->start();
   if (refusal != CommandRefusal::None) showRefusal(SessionCommand::Start, refusal);
   timer_.start();
+  showBackendRows();
   refreshButtons();
   refreshStatus();
 }
@@ -806,6 +869,7 @@ void SessionPage::finishSession() {
   station().setActiveSession(nullptr);
   progress_.reset();
   service_.reset();  // the device lock goes with it
+  service_db_.reset();
   setFormEnabled(true);
   robot_report_.reset();
   if (robotChosen()) checkRobot();  // the drives as the session left them
@@ -884,8 +948,9 @@ void SessionPage::saveNote() {
 void SessionPage::refreshButtons() {
   const bool live =
       service_ && (service_->state() == ServiceState::Ready || service_->state() == ServiceState::Running);
-  start_->setEnabled(!service_ && precheck_.ready());
-  start_->setToolTip(start_->isEnabled() || service_ ? QString() : tr("The pre-check has not passed"));
+  start_->setEnabled(!service_ && !robot_starting_ && precheck_.ready());
+  start_->setToolTip(start_->isEnabled() || service_ || robot_starting_ ? QString()
+                                                                        : tr("The pre-check has not passed"));
   const Phase phase = service_ ? service_->phase() : Phase::Idle;
   // The engine's own rule table (command_rules.hpp) says which command applies in this phase.
   auto apply = [&](QPushButton* b, SessionCommand c) {
@@ -967,6 +1032,11 @@ void SessionPage::tour(TourCamera& camera) {
   // The tour's session runs on the simulated arm, whatever robot this computer's station has.
   backend_->setCurrentIndex(backend_->findData(QStringLiteral("sim")));
   if (patient_->currentIndex() < 0 && patient_->count() > 0) patient_->setCurrentIndex(0);
+  // On the demo clinic: her next session, the demo exercise on an arm a little less spastic than last time, so
+  // the session continues the trends the review page shows.
+  if (const int i = protocol_->findData(QString::fromLatin1(kDemoSessionProtocol)); i >= 0)
+    protocol_->setCurrentIndex(i);
+  if (const auto spasticity = demoNextSpasticity(request().patient_identifier)) spasticity_->setValue(*spasticity);
   auto wait = [](const std::function<bool()>& pred, int timeout_ms) {
     QElapsedTimer t;
     t.start();

@@ -22,6 +22,7 @@
 // deterministic) is for the tests and the tour only, through setClockMode(); no setting shows it.
 #include <QPointer>
 #include <QTimer>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -85,6 +86,9 @@ class SessionPage : public StationPage {
   [[nodiscard]] const std::optional<RobotCheckReport>& robotReport() const noexcept { return robot_report_; }
   /// The running (or ended, not yet finished) service; nullptr otherwise.
   [[nodiscard]] SessionService* service() const noexcept { return service_.get(); }
+  /// Start was pressed for the station's robot and its drives are being started up (NMT, SDO configuration,
+  /// referencing, switch-on: seconds on a real bus) on a worker thread; the page answers meanwhile.
+  [[nodiscard]] bool robotStarting() const noexcept { return robot_starting_; }
   /// The last finished session's outcome.
   [[nodiscard]] const std::optional<SessionOutcome>& outcome() const noexcept { return outcome_; }
   [[nodiscard]] const PreCheck& preCheck() const noexcept { return precheck_; }
@@ -110,6 +114,10 @@ class SessionPage : public StationPage {
   void startDatabaseCheck();
   void showPreCheck();
   void startSession();
+  /// The rest of Start once a service exists (from the GUI thread, or the robot's start-up worker).
+  void sessionPrepared(std::unique_ptr<SessionService> service, std::unique_ptr<database::Database> db);
+  /// What the service's construction threw, as the pre-check and the message show it.
+  void showPrepareError(const std::exception_ptr& error);
   void command(session::SessionCommand c);
   void showRefusal(session::SessionCommand c, session::CommandRefusal r);
   void refreshButtons();
@@ -120,7 +128,11 @@ class SessionPage : public StationPage {
   void setFormEnabled(bool enabled);
 
   session::ClockMode clock_ = session::ClockMode::WallClock;
+  // Declared before service_, so destroyed after it: the connection a robot session's service was made on (the
+  // worker's, see robotStarting(); empty for a session made on the station's own connection).
+  std::unique_ptr<database::Database> service_db_;
   std::unique_ptr<SessionService> service_;
+  bool robot_starting_ = false;
   std::unique_ptr<SessionProgressTracker> progress_;
   std::optional<SessionOutcome> outcome_;
   std::vector<session::TelemetrySample> samples_;  // reused each frame

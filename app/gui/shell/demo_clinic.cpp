@@ -170,6 +170,15 @@ QStringList exampleProtocolResources() {
   return files;
 }
 
+std::optional<double> demoNextSpasticity(const std::string& patient_identifier) {
+  for (const DemoPatient& p : demoPatients()) {
+    if (patient_identifier != p.identifier) continue;
+    if (p.history.empty()) return std::nullopt;
+    return 0.95 * p.history.back().spasticity;
+  }
+  return std::nullopt;
+}
+
 DemoClinicSummary seedDemoClinic(database::Database& db, const Actor& actor) {
   {
     AccessControl access(db, database::PasswordCost::Minimum);  // no log-in here: the cost is not used

@@ -19,6 +19,7 @@
 // for a patient that has none yet.
 #include <QString>
 #include <QStringList>
+#include <optional>
 #include <string>
 
 #include "access/access_control.hpp"
@@ -40,6 +41,11 @@ struct DemoClinicSummary {
 /// The short exercise the demo sessions run (about 35 s of session time each; the elbow
 /// faster than the simulated stretch reflex's threshold).
 inline constexpr const char* kDemoSessionProtocol = "demo-elbow-short";
+
+/// The simulated arm's spasticity (N·m·s/rad) for a demo patient's next session: her last demo session's, eased
+/// a little (5 %), so a session run after the seeding (the tour's) continues her recovery. nullopt for a patient
+/// that is not one of the demo clinic's, or has no past session.
+[[nodiscard]] std::optional<double> demoNextSpasticity(const std::string& patient_identifier);
 
 /// Seeds `db` as described above. Throws AccessDenied if `actor` may not, UsageError /
 /// database errors if a step is refused (what was stored before stays).
