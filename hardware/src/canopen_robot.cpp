@@ -377,7 +377,8 @@ BackendStatus CanopenRobot::referenceAtConfirmedPose() {
   bool homed = true;
   for (int i = 0; i < kJoints && homed; ++i) {
     const auto home = static_cast<std::uint32_t>(scaling_[i].positionToIncrements(config_.reference_pose_rad[i]));
-    homed = sdoWrite(i, homing::kHomeOffsetObject, home, 4) &&
+    const canopen::ProfileObjects objects = canopen::profileObjects(config_.profiles[i]);
+    homed = sdoWrite(i, objects.home_move_index, 0U, 4) && sdoWrite(i, objects.home_position_index, home, 4) &&
             sdoWrite(i, homing::kMethodObject, static_cast<std::uint8_t>(homing::kMethodCurrentPosition), 1) &&
             selectMode(i, homing::kMode);
     if (!homed) why = last_error_.str();
@@ -394,7 +395,7 @@ BackendStatus CanopenRobot::referenceAtConfirmedPose() {
       char text[200];
       std::snprintf(text, sizeof text,
                     "drive node %d: after the homing the position reads %.4f rad, not the reference %.4f rad "
-                    "(home offset 0x607C not applied?)",
+                    "(home position not applied?)",
                     config_.nodes[j], q, config_.reference_pose_rad[j]);
       why = text;
       homed = false;

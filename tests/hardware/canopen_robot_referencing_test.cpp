@@ -73,6 +73,13 @@ TEST(CanopenRobotReferencing, ConfirmedPoseReferencesTheDrivesAndTheyReadTheRefe
   for (int j = 0; j < kJoints; ++j) {
     EXPECT_TRUE(robot->positionReferenced(j)) << j;
     EXPECT_TRUE(bus.drives->referenced(j)) << j;
+    // maxon's EPOS4 objects: the home position (0x30B0) holds the reference angle in increments, the home offset
+    // move distance (0x30B1) is 0: nothing moved.
+    const auto& od = bus.drives->dictionary(j);
+    EXPECT_EQ(static_cast<std::int32_t>(od.number(0x30B0, 0).value_or(0)),
+              bus.drives->scaling()[static_cast<std::size_t>(j)].positionToIncrements(kQ0[j]))
+        << j;
+    EXPECT_EQ(od.number(0x30B1, 0).value_or(1), 0u) << j;
     // Back in the profile's cyclic mode (CST), disabled.
     EXPECT_EQ(bus.drives->dictionary(j).number(0x6061, 0).value_or(0), 10u) << j;
     EXPECT_EQ(bus.drives->cia402State(j), canopen::Cia402State::SwitchOnDisabled) << j;

@@ -23,6 +23,9 @@ SimulatedDrivesConfig incremental() {
   return c;
 }
 
+constexpr std::uint16_t kEpos4HomePosition = 0x30B0;      // maxon EPOS4 "home position"
+constexpr std::uint16_t kEpos4HomeMoveDistance = 0x30B1;  // maxon EPOS4 "home offset move distance"
+
 std::int32_t position(const Bench& b, int drive) {
   return static_cast<std::int32_t>(b.drives->dictionary(drive).number(0x6064, 0).value_or(0));
 }
@@ -30,7 +33,7 @@ std::int32_t position(const Bench& b, int drive) {
 // Drive 1 into homing mode, Operation enabled, with home offset `home` (the others stay disabled).
 void enableHoming(Bench& b, std::int32_t home) {
   b.startCstDrives();
-  ASSERT_EQ(b.download(1, 0x607C, 0, static_cast<std::uint32_t>(home), 4), 0u);
+  ASSERT_EQ(b.download(1, kEpos4HomePosition, 0, static_cast<std::uint32_t>(home), 4), 0u);
   ASSERT_EQ(b.download(1, 0x6098, 0, 37, 1), 0u);
   ASSERT_EQ(b.download(1, 0x6060, 0, 6, 1), 0u);
   EXPECT_EQ(b.upload(1, 0x6061, 0), 6u);
@@ -109,6 +112,22 @@ TEST(SimulatedDrivesHoming, Method37MakesTheCurrentPositionReadTheHomeOffsetAndS
   EXPECT_EQ(b.upload(1, kReferencedObject, 0), 0u);
   const auto& s = b.drives->scaling()[0];
   EXPECT_EQ(position(b, 0), s.positionToIncrements(b.drives->plant().measurement().q_rad[0]) + kPowerOnCount);
+}
+
+// maxon's home offset is a move after the home is found (0x30B1 "home offset move distance" on the EPOS4): these
+// drives never move to a home, so a non-zero distance is a homing error, and the drive stays unreferenced.
+TEST(SimulatedDrivesHoming, ANonZeroHomeMoveDistanceIsAHomingError) {
+  Bench b(incremental());
+  (void)b.drain();
+  enableHoming(b, 1000);
+  ASSERT_EQ(b.download(1, kEpos4HomeMoveDistance, 0, 500, 4), 0u);
+  (void)syncWith(b, 0x000F);
+  const std::uint16_t sw = statusword(syncWith(b, 0x001F));
+  EXPECT_EQ(sw & 0x2000, 0x2000) << std::hex << sw;
+  EXPECT_EQ(sw & 0x1000, 0) << std::hex << sw;
+  EXPECT_FALSE(b.drives->referenced(0));
+  // The EPOS2 profile has its own objects (0x2081 home position, 0x607C move distance); not the EPOS4's.
+  EXPECT_EQ(b.download(1, 0x2081, 0, 1000, 4), 0x06020000u);  // "object does not exist in the dictionary"
 }
 
 TEST(SimulatedDrivesHoming, NoHomingOutsideOperationEnabledOrWithoutTheEdge) {

@@ -286,7 +286,10 @@ void SimulatedDrives::resetCommunication(Drive& d, std::int64_t now_ns) {
                  return m == kHomingOnCurrentPosition || m == kHomingOnCurrentPositionOld ? 0U
                                                                                           : sdo_abort::kInvalidValue;
                });
-  od.addNumber(0x607C, 0, keep(0x607C, 0), 4, OdAccess::ReadWrite);
+  const canopen::ProfileObjects homing_objects = profileObjects(profile(d));
+  od.addNumber(homing_objects.home_position_index, 0, keep(homing_objects.home_position_index, 0), 4,
+               OdAccess::ReadWrite);
+  od.addNumber(homing_objects.home_move_index, 0, keep(homing_objects.home_move_index, 0), 4, OdAccess::ReadWrite);
   od.addNumber(kReferencedObject, 0, d.referenced ? 1U : 0U, 1, OdAccess::ReadOnly);
   od.addNumber(0x6061, 0, keep(0x6060, 0), 1, OdAccess::ReadOnly);
   od.addNumber(0x6064, 0, 0, 4, OdAccess::ReadOnly);
@@ -555,14 +558,18 @@ void SimulatedDrives::onControlword(Drive& d, std::uint16_t cw, std::int64_t now
   }
 }
 
-// Method 37 (35): the current position becomes the home position, 0x6064 reads 0x607C there.
+// Method 37 (35): the current position becomes the home position, 0x6064 reads the profile's home position object
+// there. These drives do not move to a home: a non-zero home move distance is a homing error (a real drive would
+// move the arm by it).
 void SimulatedDrives::runHoming(Drive& d) {
   d.homing_requested = false;
-  if (d.inject_homing_error || d.device.state() != Cia402State::OperationEnabled) {
+  const canopen::ProfileObjects objects = profileObjects(profile(d));
+  if (d.inject_homing_error || d.device.state() != Cia402State::OperationEnabled ||
+      d.od.number(objects.home_move_index, 0).value_or(0) != 0) {
     d.homing_failed = true;
     return;
   }
-  const std::int32_t home = static_cast<std::int32_t>(d.od.number(0x607C, 0).value_or(0));
+  const std::int32_t home = static_cast<std::int32_t>(d.od.number(objects.home_position_index, 0).value_or(0));
   const std::int32_t raw = scaling_[d.index].positionToIncrements(plant_->measurement().q_rad[d.index]);
   d.count_shift_inc = home - raw;
   d.referenced = true;

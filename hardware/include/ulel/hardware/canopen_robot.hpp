@@ -69,9 +69,10 @@
 //   referenceAtConfirmedPose() (not RT, in Inactive, before activate()) is the
 //   "confirm the known pose" step: the therapist has placed the exoskeleton at the
 //   device's reference pose (CanopenRobotConfig::reference_pose_rad) and confirms.
-//   Per drive over SDO: home offset 0x607C = the reference angle in increments
-//   (JointScaling), homing method 0x6098 = 37 (on the current position: nothing
-//   moves), mode 0x6060 = 6 (checked in 0x6061). Then SYNC cycles: the drives to
+//   Per drive over SDO: the profile's home move distance = 0 (0x30B1 EPOS4, 0x607C
+//   EPOS2: a move after the home is found), its home position = the reference angle
+//   in increments (JointScaling; 0x30B0 EPOS4, 0x2081 EPOS2), homing method 0x6098 =
+//   37 (on the current position: nothing moves), mode 0x6060 = 6 (checked in 0x6061). Then SYNC cycles: the drives to
 //   Operation enabled (in homing mode the drive holds the joint itself), controlword
 //   bit 4 (homing operation start) until every statusword shows bit 12 (homing
 //   attained) or one shows bit 13 (homing error), at most lifecycle_timeout_ns;

@@ -6,9 +6,12 @@
 //   0x6098              homing method: 37 "homing on the current position" (35 in older
 //                       CiA 402 / maxon documents): no motion, the current position becomes
 //                       the home position
-//   0x607C              home offset, increments (INTEGER32): what 0x6064 reads at the home
-//                       position after the homing (the reference pose of the device
-//                       configuration, converted with the joint's scaling)
+//   home position       per profile (drive_profile.hpp: 0x30B0 EPOS4, 0x2081 EPOS2), increments
+//                       (INTEGER32): what 0x6064 reads at the home position after the homing (the
+//                       reference pose of the device configuration, converted with the joint's
+//                       scaling)
+//   home move distance  per profile (0x30B1 EPOS4, 0x607C EPOS2): a move after the home is found;
+//                       written 0, so that referencing never moves the arm
 //   controlword bit 4   homing operation start (rising edge, in Operation enabled)
 //   statusword bit 12   homing attained, bit 13 homing error, bit 10 target reached
 //                       (mode-specific: meaningful only while 0x6061 = 6)
@@ -27,7 +30,6 @@ inline constexpr std::int8_t kMode = 6;
 inline constexpr std::int8_t kMethodCurrentPosition = 37;
 inline constexpr std::int8_t kMethodCurrentPositionOld = 35;
 inline constexpr std::uint16_t kMethodObject = 0x6098;
-inline constexpr std::uint16_t kHomeOffsetObject = 0x607C;
 inline constexpr std::uint16_t kReferencedObject = 0x2FF0;
 inline constexpr std::uint16_t kControlwordStart = 1U << 4;
 inline constexpr std::uint16_t kStatuswordAttained = 1U << 12;

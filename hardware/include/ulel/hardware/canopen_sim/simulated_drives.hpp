@@ -45,17 +45,17 @@
 //   referenced and 0x6064 counts from an arbitrary power-on count (the plant's absolute count
 //   plus SimulatedDrivesConfig::power_on_count_inc; nothing may rely on it). Objects: 0x6098
 //   homing method (37, or 35 as older documents number it: "homing on the current position";
-//   anything else is refused with 0x06090030), 0x607C home offset (increments). In mode 6 and
-//   Operation enabled a rising edge of controlword bit 4 (homing operation start) runs the
-//   method at the next SYNC: the drive shifts its count so that 0x6064 reads the home offset at
-//   the current position (nothing moves: in mode 6 the drive holds the joint as the brake
-//   emulation does), then statusword bit 12 (homing attained) and bit 10 (target reached) are
-//   set in mode 6; an injected homing error sets bit 13 (homing error) instead, and the drive
-//   stays unreferenced. Bits 12/13 are mode-specific: only in mode 6. The drive keeps its shift
-//   and its flag over a communication reset and a mode change (as an EPOS until power-off);
-//   reset node and power-on clear both. 0x2FF0 (manufacturer area, read-only UNSIGNED8,
-//   kReferencedObject): 1 once referenced; what the master reads back to know that a powered
-//   drive is still referenced (a real drive without the object is treated as unreferenced).
+//   anything else is refused with 0x06090030), the profile's home position (0x30B0 EPOS4, 0x2081
+//   EPOS2; increments) and home move distance (0x30B1, 0x607C; these drives never move to a home,
+//   so a non-zero distance ends the homing in a homing error). In mode 6 and Operation enabled a
+//   rising edge of controlword bit 4 (homing operation start) runs the method at the next SYNC:
+//   the drive shifts its count so that 0x6064 reads the home position at the current position (nothing moves: in mode 6
+//   the drive holds the joint as the brake emulation does), then statusword bit 12 (homing attained) and bit 10 (target
+//   reached) are set in mode 6; an injected homing error sets bit 13 (homing error) instead, and the drive stays
+//   unreferenced. Bits 12/13 are mode-specific: only in mode 6. The drive keeps its shift and its flag over a
+//   communication reset and a mode change (as an EPOS until power-off); reset node and power-on clear both. 0x2FF0
+//   (manufacturer area, read-only UNSIGNED8, kReferencedObject): 1 once referenced; what the master reads back to know
+//   that a powered drive is still referenced (a real drive without the object is treated as unreferenced).
 //
 // Failure injection (on command, between polls; failure_injection.hpp parses
 // them from text): heartbeat loss, EMCY, a drive fault, missing or late TPDOs,
