@@ -3659,17 +3659,28 @@ done</translation>
         <translation>Starting the robot: the drives are switched on with their brakes on; nothing moves yet.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="754"/>
+        <location filename="../app/gui/session/session_page.cpp" line="714"/>
+        <source>The session was not started: the therapist logged off while the robot started up.</source>
+        <translation>The session was not started: the therapist logged off while the robot started up.</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/session/session_page.cpp" line="766"/>
         <source>The robot is not ready: %1</source>
         <translation>The robot is not ready: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="756"/>
+        <location filename="../app/gui/session/session_page.cpp" line="768"/>
+        <location filename="../app/gui/session/session_page.cpp" line="770"/>
         <source>The session could not be prepared: %1</source>
         <translation>The session could not be prepared: %1</translation>
     </message>
+    <message>
+        <location filename="../app/gui/session/session_page.cpp" line="770"/>
+        <source>unknown error</source>
+        <translation>unknown error</translation>
+    </message>
     <message numerus="yes">
-        <location filename="../app/gui/session/session_page.cpp" line="849"/>
+        <location filename="../app/gui/session/session_page.cpp" line="863"/>
         <source>The display missed %n telemetry samples</source>
         <translation>
             <numerusform>The display missed %n telemetry samples</numerusform>
@@ -3677,92 +3688,92 @@ done</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="865"/>
+        <location filename="../app/gui/session/session_page.cpp" line="879"/>
         <source>The end of the session could not be stored: %1. The next start of the station marks it interrupted.</source>
         <translation>The end of the session could not be stored: %1. The next start of the station marks it interrupted.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="887"/>
+        <location filename="../app/gui/session/session_page.cpp" line="901"/>
         <source>Completed</source>
         <translation>Completed</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="890"/>
+        <location filename="../app/gui/session/session_page.cpp" line="904"/>
         <source>Stopped</source>
         <translation>Stopped</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="893"/>
+        <location filename="../app/gui/session/session_page.cpp" line="907"/>
         <source>Faulted</source>
         <translation>Faulted</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="911"/>
+        <location filename="../app/gui/session/session_page.cpp" line="925"/>
         <source>Session %1: %2 after %3 s.</source>
         <translation>Session %1: %2 after %3 s.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="912"/>
+        <location filename="../app/gui/session/session_page.cpp" line="926"/>
         <source>Reason: %1</source>
         <translation>Reason: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="940"/>
+        <location filename="../app/gui/session/session_page.cpp" line="954"/>
         <source>Saved at %1.</source>
         <translation>Saved at %1.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="953"/>
+        <location filename="../app/gui/session/session_page.cpp" line="967"/>
         <source>The pre-check has not passed</source>
         <translation>The pre-check has not passed</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="972"/>
+        <location filename="../app/gui/session/session_page.cpp" line="986"/>
         <source>Phase: %1</source>
         <translation>Phase: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="976"/>
+        <location filename="../app/gui/session/session_page.cpp" line="990"/>
         <source>Set %1 of %2, repetition %3 of %4 (%5)</source>
         <translation>Set %1 of %2, repetition %3 of %4 (%5)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="982"/>
+        <location filename="../app/gui/session/session_page.cpp" line="996"/>
         <source>Set %1 of %2, repetition %3 of %4</source>
         <translation>Set %1 of %2, repetition %3 of %4</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="984"/>
+        <location filename="../app/gui/session/session_page.cpp" line="998"/>
         <source>Set %1 of %2: rest</source>
         <translation>Set %1 of %2: rest</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="986"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1000"/>
         <source>Sets: %1, repetitions: %2</source>
         <translation>Sets: %1, repetitions: %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="988"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1002"/>
         <source>Time left: about %1 (min:s)</source>
         <translation>Time left: about %1 (min:s)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="990"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1004"/>
         <source>Phase: session over</source>
         <translation>Phase: session over</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="990"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1004"/>
         <source>Phase: no session</source>
         <translation>Phase: no session</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="992"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1006"/>
         <source>Planned: %1 (min:s)</source>
         <translation>Planned: %1 (min:s)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/session/session_page.cpp" line="997"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1011"/>
         <source>%n alarm(s) waiting for acknowledgement</source>
         <translation>
             <numerusform>%n alarm waiting for acknowledgement</numerusform>
@@ -3770,37 +3781,37 @@ done</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="998"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1012"/>
         <source>No alarm waiting</source>
         <translation>No alarm waiting</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1004"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1018"/>
         <source>Display: %1 samples shown, %2 missed; events dropped: %3. Clock: %4.</source>
         <translation>Display: %1 samples shown, %2 missed; events dropped: %3. Clock: %4.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1008"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1022"/>
         <source>real time (1 kHz)</source>
         <translation>real time (1 kHz)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1009"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1023"/>
         <source>lockstep (test)</source>
         <translation>lockstep (test)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1012"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1026"/>
         <source>%1 cycles, %2 overruns; wake-up latency p99 %3 µs, max %4 µs; compute p50 %5 µs, max %6 µs; telemetry samples dropped: %7, events dropped: %8; display samples shown: %9.</source>
         <translation>%1 cycles, %2 overruns; wake-up latency p99 %3 µs, max %4 µs; compute p50 %5 µs, max %6 µs; telemetry samples dropped: %7, events dropped: %8; display samples shown: %9.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1022"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1036"/>
         <source>No session yet.</source>
         <translation>No session yet.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1082"/>
+        <location filename="../app/gui/session/session_page.cpp" line="1096"/>
         <source>Tolerated the exercise well; no pain reported. Slight fatigue in the last set.</source>
         <translation>Tolerated the exercise well; no pain reported. Slight fatigue in the last set.</translation>
     </message>

@@ -176,6 +176,32 @@ TEST_F(SessionRobotTest, TheRobotCheckShowsEachDriveAndALockstepSessionRunsOnThe
       << preCheckRows().join('\n').toStdString();
 }
 
+// Logged off while the drives start up (on the worker thread): the service that comes back is not started for
+// nobody; it ends without motion (stored as stopped, as any session that never started), the drives are left
+// disabled with their brakes on.
+TEST_F(SessionRobotTest, ALogOffDuringTheRobotsStartUpStartsNoSession) {
+  ASSERT_NO_FATAL_FAILURE(makeBus(true));
+  ASSERT_NO_FATAL_FAILURE(choose(patient_id_, QStringLiteral("short")));
+  ASSERT_NO_FATAL_FAILURE(chooseRobot());
+  ASSERT_TRUE(waitFor([this] { return !page_->robotCheckRunning() && page_->robotReport(); }));
+  find<QCheckBox>(QStringLiteral("sessionRobotConfirmReference"))->setChecked(true);
+  ASSERT_TRUE(waitFor([this] { return button("sessionStart")->isEnabled(); }));
+  QTest::mouseClick(button("sessionStart"), Qt::LeftButton);
+  ASSERT_TRUE(page_->robotStarting());
+  ASSERT_TRUE(station_->logOff());
+  ASSERT_TRUE(waitFor([this] { return !page_->robotStarting(); }));
+  EXPECT_EQ(page_->service(), nullptr);
+  EXPECT_EQ(station_->activeSession(), nullptr);
+  EXPECT_TRUE(find<QLabel>(QStringLiteral("sessionMessage"))->text().contains(QStringLiteral("logged off")))
+      << find<QLabel>(QStringLiteral("sessionMessage"))->text().toStdString();
+  EXPECT_EQ(count("SELECT COUNT(*) FROM sessions WHERE status = 'completed'"), 0);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM sessions WHERE status = 'running'"), 0);
+  for (int j = 0; j < kJoints; ++j) {
+    EXPECT_TRUE(drives_->brakeEngaged(j)) << j;
+    EXPECT_NE(drives_->cia402State(j), Cia402State::OperationEnabled) << j;
+  }
+}
+
 TEST_F(SessionRobotTest, AbsentDrivesFailThePreCheckAndNothingStarts) {
   ASSERT_NO_FATAL_FAILURE(makeBus(false));
   ASSERT_NO_FATAL_FAILURE(choose(patient_id_, QStringLiteral("short")));

@@ -701,10 +701,22 @@ void SessionPage::startSession() {
       std::exception_ptr error;
     };
     auto* watcher = new QFutureWatcher<std::shared_ptr<Prepared>>(this);
-    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher] {
+    const std::optional<std::int64_t> started_by = station().actor()->therapistId();
+    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, started_by] {
       const std::shared_ptr<Prepared> p = watcher->result();
       watcher->deleteLater();
       robot_starting_ = false;
+      if (!p->error && (!station().actor() || station().actor()->therapistId() != started_by)) {
+        // Logged off (or another therapist logged in) during the start-up: no session for nobody. The service
+        // ends Ready, without motion, and its end is stored.
+        p->service.reset();
+        p->db.reset();
+        message_ = tr("The session was not started: the therapist logged off while the robot started up.");
+        setFormEnabled(true);
+        refreshButtons();
+        refreshStatus();
+        return;
+      }
       if (p->error) {
         setFormEnabled(true);
         showPrepareError(p->error);
@@ -754,6 +766,8 @@ void SessionPage::showPrepareError(const std::exception_ptr& error) {
     message_ = tr("The robot is not ready: %1").arg(e.text());
   } catch (const std::exception& e) {
     message_ = tr("The session could not be prepared: %1").arg(QString::fromStdString(e.what()));
+  } catch (...) {
+    message_ = tr("The session could not be prepared: %1").arg(tr("unknown error"));
   }
 }
 
