@@ -3,7 +3,7 @@
 # This is the only place that wires backends, recorder and engine together.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Charts Concurrent)
 file(GLOB_RECURSE app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/access/*.cpp
-                  ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp
+                  ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/patients/*.cpp
                   ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/protocols/*.cpp
                   ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
                   ${CMAKE_CURRENT_SOURCE_DIR}/session/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/text/*.cpp)

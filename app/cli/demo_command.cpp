@@ -15,7 +15,7 @@
 #include "cli/commands.hpp"
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 #include "cli/session_run.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/patients.hpp"

@@ -13,7 +13,7 @@
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/database_option.hpp"
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 #include "gui/main_window.hpp"
 #include "gui/shell/demo_clinic.hpp"
 #include "gui/shell/station_tour.hpp"

@@ -7,7 +7,7 @@
 #include "cli/cli_support.hpp"
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 #include "cli/patient_options.hpp"
 #include "cli/terminal_text.hpp"
 #include "ulel/database/error.hpp"

@@ -11,7 +11,7 @@
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
 #include "cli/patient_changes_command.hpp"
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 #include "cli/patient_json.hpp"
 #include "cli/patient_options.hpp"
 #include "cli/terminal_text.hpp"

@@ -4,7 +4,7 @@
 #include <array>
 
 #include "cli/cli_support.hpp"
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 #include "text/joint_text.hpp"
 #include "ulel/angles.hpp"
 

@@ -11,7 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 #include "cli/patient_json.hpp"
 #include "cli/report_pdf.hpp"
 #include "cli/terminal_text.hpp"

@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "cli/cli_support.hpp"
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 #include "session/backend_keep_alive.hpp"
 #include "session/device_document.hpp"
 #include "session/display_tap.hpp"

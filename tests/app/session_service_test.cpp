@@ -16,7 +16,7 @@
 
 #include "access/access_control.hpp"
 #include "cli/cli_support.hpp"
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 #include "cli_fixture.hpp"
 #include "session/display_tap.hpp"
 #include "session/session_setup.hpp"

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 #include "gui/patients/patient_editor.hpp"
 #include "patients_test_support.hpp"
 #include "ulel/database/therapists.hpp"

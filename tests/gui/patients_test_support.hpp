@@ -20,7 +20,7 @@
 
 #include <QProcess>
 #include <QProcessEnvironment>
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 #include "ulel/database/protocols_store.hpp"
 #include "ulel/database/sessions.hpp"
 

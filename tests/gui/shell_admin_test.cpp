@@ -12,7 +12,7 @@
 #include <QTest>
 
 #include "access/access_control.hpp"
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 #include "gui/shell/accounts_model.hpp"
 #include "gui/shell/accounts_page.hpp"
 #include "gui/shell/audit_model.hpp"

@@ -4,7 +4,7 @@
 #include <QLineEdit>
 #include <QTest>
 
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 #include "gui/shell/inactivity_monitor.hpp"
 #include "gui_fixture.hpp"
 #include "session/session_service.hpp"

@@ -17,7 +17,7 @@
 #include <functional>
 
 #include "access/access_control.hpp"
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 #include "gui/patients/field_message.hpp"
 #include "gui/station.hpp"
 #include "text/error_text.hpp"

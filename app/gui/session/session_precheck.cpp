@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "cli/cli_support.hpp"
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 #include "session/device_document.hpp"
 #include "session/session_recording.hpp"
 #include "session/session_setup.hpp"

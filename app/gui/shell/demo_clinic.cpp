@@ -6,7 +6,7 @@
 #include <chrono>
 #include <optional>
 
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 #include "session/session_service.hpp"
 #include "ulel/angles.hpp"
 #include "ulel/database/database.hpp"

@@ -1,4 +1,4 @@
-#include "cli/patient_identifier.hpp"
+#include "patients/patient_identifier.hpp"
 
 namespace ulel::app {
 
