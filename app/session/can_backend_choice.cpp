@@ -5,8 +5,6 @@
 
 namespace ulel::app {
 
-bool isCanPeriodMs(long long ms) noexcept { return ms == 1 || ms == 2 || ms == 5 || ms == 10; }
-
 void applyCanBackendChoice(const CanBackendChoice& choice, SessionRequest& request) {
   CanRobotBackend can;
   std::optional<model::DeviceConfig> device;
@@ -24,7 +22,7 @@ void applyCanBackendChoice(const CanBackendChoice& choice, SessionRequest& reque
     can.can.interface = *choice.interface;
   }
   if (choice.period_ms) {
-    if (!isCanPeriodMs(*choice.period_ms))
+    if (!hardware::isSupportedCanPeriodMs(*choice.period_ms))
       throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--period-ms must be 1, 2, 5 or 10"));
     can.can.robot.period_s = static_cast<double>(*choice.period_ms) * 1e-3;
   }

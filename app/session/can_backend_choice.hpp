@@ -18,9 +18,6 @@ struct CanBackendChoice {
   bool drives_on_sync_clock = false;              ///< CanRobotBackend::drives_on_sync_clock
 };
 
-/// The control periods a CAN session may run at (ms).
-[[nodiscard]] bool isCanPeriodMs(long long ms) noexcept;
-
 /// Fills request.backend (CanRobotBackend) and, with a device file, request.device (the service then
 /// checks ManageDeviceConfig). Throws UsageError: an empty interface, a period other than 1, 2, 5,
 /// 10 ms, a device file that does not load (the failing field named). `request` is unchanged then.

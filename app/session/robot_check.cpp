@@ -11,17 +11,17 @@ namespace ulel::app {
 
 using namespace hardware::canopen;
 
-Cia402State DriveReport::cia402State() const noexcept {
-  return statusword ? decodeStatusword(*statusword) : Cia402State::Unknown;
+DriveState DriveReport::cia402State() const noexcept {
+  return statusword ? decodeStatusword(*statusword) : DriveState::Unknown;
 }
 
 std::vector<DriveIssue> driveIssues(const DriveReport& d) {
   if (!d.found) return {DriveIssue::NotFound};
   std::vector<DriveIssue> issues;
   if (!d.isCia402Drive()) issues.push_back(DriveIssue::NotCia402Drive);
-  const Cia402State s = d.cia402State();
-  if (s == Cia402State::Unknown) issues.push_back(DriveIssue::StateUnknown);
-  if (s == Cia402State::Fault || s == Cia402State::FaultReactionActive) issues.push_back(DriveIssue::Fault);
+  const DriveState s = d.cia402State();
+  if (s == DriveState::Unknown) issues.push_back(DriveIssue::StateUnknown);
+  if (s == DriveState::Fault || s == DriveState::FaultReactionActive) issues.push_back(DriveIssue::Fault);
   if (d.fault_code != 0) issues.push_back(DriveIssue::FaultCode);
   if (d.negative_limit.value_or(false) || d.positive_limit.value_or(false)) issues.push_back(DriveIssue::LimitSwitch);
   return issues;

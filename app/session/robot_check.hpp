@@ -51,7 +51,7 @@ struct DriveReport {
   std::optional<bool> referenced;
 
   [[nodiscard]] bool isCia402Drive() const noexcept { return (device_type & 0xFFFFU) == 402U; }
-  [[nodiscard]] hardware::canopen::Cia402State cia402State() const noexcept;
+  [[nodiscard]] session::DriveState cia402State() const noexcept;
 };
 
 /// What fails a drive's check (see the header).

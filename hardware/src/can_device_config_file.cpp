@@ -68,7 +68,7 @@ CanDeviceConfig parseCanDeviceConfig(const std::string& json_text) {
   if (can->contains("period_ms")) {
     int ms = 0;
     readInt(*can, "period_ms", w, 1, 10, ms);
-    if (ms != 1 && ms != 2 && ms != 5 && ms != 10) throw canInvalid("field 'can.period_ms' must be 1, 2, 5 or 10");
+    if (!isSupportedCanPeriodMs(ms)) throw canInvalid("field 'can.period_ms' must be 1, 2, 5 or 10");
     c.robot.period_s = 1e-3 * ms;
   }
   readInt(*can, "master_node", w, 1, 127, c.robot.master_node);

@@ -7,7 +7,7 @@
 #include <string>
 #include <thread>
 
-#include "ulel/model/dynamics.hpp"
+#include "holding_brake.hpp"
 
 namespace ulel::hardware {
 
@@ -248,15 +248,10 @@ BackendStatus SimulatedRobot::write(const session::JointCommand& command) noexce
   bool any_brake = false;
   for (bool b : brake) any_brake = any_brake || b;
   if (any_brake) {
-    const model::Geometry& geo = config_.plant.device.geometry;
-    const Chi chi = plant_->trueExoskeletonChi() + plant_->armChi();
-    Vec3 inertia = model::inertiaMatrix(geo, chi, truth.q_rad).diagonal();
-    if (config_.plant.include_reflected_inertia) inertia += config_.plant.device.reflectedInertia();
-    const Vec3 g = model::gravityVector(geo, chi, truth.q_rad);
-    const double w = config_.brake_bandwidth_radps;
+    const HoldingBrake law(*plant_, config_.plant, config_.brake_bandwidth_radps);
     for (int j = 0; j < kJoints; ++j) {
       if (!brake[static_cast<std::size_t>(j)]) continue;
-      tau[j] = g[j] + inertia[j] * (w * w * (brake_q_rad_[j] - truth.q_rad[j]) - 2.0 * w * truth.dq_radps[j]);
+      tau[j] = law.holdTorqueNm(j, brake_q_rad_[j]);
     }
   }
   for (int i = 0; i < fault_count_; ++i) {

@@ -143,7 +143,7 @@ TEST_F(SessionServiceCanTest, AWholeLockstepSessionOverCanIsStoredAndStartsFromT
   EXPECT_EQ(can.record.samples_stored, (can.summary.samples + 9) / 10);
   EXPECT_FALSE(std::isnan(can.summary.rte_percent[1]));
   for (int j = 0; j < kJoints; ++j) {
-    EXPECT_EQ(drives_->cia402State(j), hardware::canopen::Cia402State::SwitchOnDisabled) << j;
+    EXPECT_EQ(drives_->cia402State(j), session::DriveState::SwitchOnDisabled) << j;
     EXPECT_TRUE(drives_->brakeEngaged(j)) << j;
   }
 
@@ -203,7 +203,7 @@ TEST_F(SessionServiceCanTest, ASessionLeftWaitingLongerThanTheDrivesConsumerTime
   EXPECT_EQ(drives_->counters().master_heartbeat_timeouts, 0U);
   EXPECT_EQ(drives_->counters().emcys_sent, 0U);
   for (int j = 0; j < kJoints; ++j) {
-    EXPECT_EQ(drives_->cia402State(j), hardware::canopen::Cia402State::SwitchedOn) << j;
+    EXPECT_EQ(drives_->cia402State(j), session::DriveState::SwitchedOn) << j;
     EXPECT_TRUE(drives_->brakeEngaged(j)) << j << ": brakes on while waiting";
   }
   ASSERT_EQ(service.start(), CommandRefusal::None);
@@ -229,7 +229,7 @@ TEST_F(SessionServiceCanTest, APoseOutsideTheSessionRangeIsRefusedAndTheDrivesAr
   EXPECT_NO_THROW((void)database::DeviceLock::acquire(db_, "canopen", "socketpair", "test"));
   drives_->stop();
   for (int j = 0; j < kJoints; ++j) {
-    EXPECT_EQ(drives_->cia402State(j), hardware::canopen::Cia402State::SwitchOnDisabled) << j;
+    EXPECT_EQ(drives_->cia402State(j), session::DriveState::SwitchOnDisabled) << j;
     EXPECT_TRUE(drives_->brakeEngaged(j)) << j;
   }
 }
@@ -253,7 +253,7 @@ TEST_F(SessionServiceCanTest, AnEmergencyStopEndsWithTheBrakesEngagedWhateverThe
                             [](const database::StoredEvent& e) { return e.command == "emergency-stop"; }));
     for (const auto& e : o.events) EXPECT_NE(e.code, "safety.brake_not_engaged") << e.t_s << " s: " << e.message;
     for (int j = 0; j < kJoints; ++j) {
-      EXPECT_EQ(drives_->cia402State(j), hardware::canopen::Cia402State::SwitchOnDisabled) << j;
+      EXPECT_EQ(drives_->cia402State(j), session::DriveState::SwitchOnDisabled) << j;
       EXPECT_TRUE(drives_->brakeEngaged(j)) << j;
     }
     drives_.reset();
@@ -278,7 +278,7 @@ TEST_F(SessionServiceCanTest, UnreferencedDrivesRefuseTheSessionUntilTheReferenc
   EXPECT_NO_THROW((void)database::DeviceLock::acquire(db_, "canopen", "socketpair", "test"));
   for (int j = 0; j < kJoints; ++j) {
     EXPECT_FALSE(drives_->referenced(j)) << j;
-    EXPECT_EQ(drives_->cia402State(j), hardware::canopen::Cia402State::SwitchOnDisabled) << j;
+    EXPECT_EQ(drives_->cia402State(j), session::DriveState::SwitchOnDisabled) << j;
   }
   const app::SessionOutcome first = [&] {
     SessionService service(*db_conn_, *actor_, canRequest("short", true));
@@ -443,8 +443,8 @@ TEST_P(SessionServiceCanFailure, EndsInTheSafeStopAndIsStoredWithItsEventCodes) 
   for (int j = 0; j < kJoints; ++j) {
     EXPECT_TRUE(drives_->brakeEngaged(j)) << j;
     const auto s = drives_->cia402State(j);
-    EXPECT_TRUE(s == hardware::canopen::Cia402State::QuickStopActive ||
-                s == hardware::canopen::Cia402State::SwitchOnDisabled || s == hardware::canopen::Cia402State::Fault)
+    EXPECT_TRUE(s == session::DriveState::QuickStopActive || s == session::DriveState::SwitchOnDisabled ||
+                s == session::DriveState::Fault)
         << j << ": " << toString(s);
   }
 }

@@ -32,7 +32,7 @@
 namespace ulel::app::testing {
 namespace {
 
-using hardware::canopen::Cia402State;
+using session::DriveState;
 
 class SessionRobotTest : public SessionGuiTest {
  protected:
@@ -115,7 +115,7 @@ TEST_F(SessionRobotTest, TheRobotCheckShowsEachDriveAndALockstepSessionRunsOnThe
     ASSERT_FALSE(r.isEmpty()) << j << "\n" << preCheckRows().join('\n').toStdString();
     EXPECT_TRUE(r.contains(QStringLiteral("node %1,").arg(j + 1))) << r.toStdString();
     // The drives are idle: CiA 402 "switch on disabled" (statusword 0x0240 = bits 6 and 9 set), no switch pressed.
-    EXPECT_EQ(drives_->cia402State(j), Cia402State::SwitchOnDisabled);
+    EXPECT_EQ(drives_->cia402State(j), DriveState::SwitchOnDisabled);
     EXPECT_TRUE(r.contains(QStringLiteral("CiA 402: switch on disabled"))) << r.toStdString();
     EXPECT_TRUE(r.contains(QStringLiteral("limit switches: negative released, positive released; no fault")))
         << r.toStdString();
@@ -198,7 +198,7 @@ TEST_F(SessionRobotTest, ALogOffDuringTheRobotsStartUpStartsNoSession) {
   EXPECT_EQ(count("SELECT COUNT(*) FROM sessions WHERE status = 'running'"), 0);
   for (int j = 0; j < kJoints; ++j) {
     EXPECT_TRUE(drives_->brakeEngaged(j)) << j;
-    EXPECT_NE(drives_->cia402State(j), Cia402State::OperationEnabled) << j;
+    EXPECT_NE(drives_->cia402State(j), DriveState::OperationEnabled) << j;
   }
 }
 
@@ -241,7 +241,7 @@ TEST_F(SessionRobotTest, AFaultyDriveFailsThePreCheckWithItsFaultAndNothingStart
   QTest::mouseClick(button("sessionStart"), Qt::LeftButton);
   EXPECT_EQ(page_->service(), nullptr);
   EXPECT_EQ(count("SELECT COUNT(*) FROM sessions"), 0);
-  EXPECT_EQ(drives_->cia402State(1), Cia402State::Fault) << "the check reads, never resets";
+  EXPECT_EQ(drives_->cia402State(1), DriveState::Fault) << "the check reads, never resets";
 }
 
 TEST_F(SessionRobotTest, TheRobotsRowsAndControlsSwitchToFrenchLive) {

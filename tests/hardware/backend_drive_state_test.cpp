@@ -15,7 +15,6 @@
 namespace ulel::hardware {
 namespace {
 
-using canopen::Cia402State;
 using session::BackendState;
 using session::BackendStatus;
 using session::DriveState;
@@ -33,7 +32,7 @@ JointCommand pushing(const JointState& js) {
   return c;
 }
 
-TEST(CanopenDriveState, EachJointReportsTheCia402StateItsDriveIsIn) {
+TEST(CanopenDriveState, EachJointReportsTheDriveStateItsDriveIsIn) {
   Rig rig;
   rig.startUp();
   JointState js;
@@ -41,7 +40,7 @@ TEST(CanopenDriveState, EachJointReportsTheCia402StateItsDriveIsIn) {
   for (int i = 0; i < 5; ++i) (void)rig.cycle(braked, js);
   for (int j = 0; j < kJoints; ++j) {
     EXPECT_EQ(js.joints[j].drive_state, DriveState::SwitchedOn) << j;
-    EXPECT_EQ(rig.drives->cia402State(j), Cia402State::SwitchedOn);
+    EXPECT_EQ(rig.drives->cia402State(j), DriveState::SwitchedOn);
     EXPECT_EQ(js.joints[j].fault_code, 0);
     EXPECT_EQ(js.joints[j].warnings & session::drive_warning::kNotRemote, 0) << "the simulated drives are remote";
   }
@@ -56,7 +55,7 @@ TEST(CanopenDriveState, ADriveFaultCarriesItsErrorCodeAndStateOnItsJointOnly) {
   for (int i = 0; i < 10; ++i) (void)rig.cycle(pushing, js);
   rig.drives->raiseFault(1, 0x3210, rig.t_ns);  // DC link over-voltage
   for (int i = 0; i < 10; ++i) (void)rig.cycle(pushing, js);
-  ASSERT_EQ(rig.drives->cia402State(1), Cia402State::Fault);
+  ASSERT_EQ(rig.drives->cia402State(1), DriveState::Fault);
   EXPECT_EQ(js.joints[1].drive_state, DriveState::Fault);
   EXPECT_EQ(js.joints[1].fault_code, 0x3210);
   EXPECT_TRUE(js.joints[1].drive_fault);
@@ -73,11 +72,11 @@ TEST(CanopenQuickStop, TheDrivesReportQuickStopActiveAndTakeNoTorqueUntilDeactiv
   rig.startUp();
   JointState js;
   for (int i = 0; i < 20; ++i) (void)rig.cycle(pushing, js);
-  ASSERT_EQ(rig.drives->cia402State(0), Cia402State::OperationEnabled);
+  ASSERT_EQ(rig.drives->cia402State(0), DriveState::OperationEnabled);
   ASSERT_EQ(rig.robot->quickStop(), BackendStatus::Ok);
   for (int i = 0; i < 10; ++i) (void)rig.cycle(pushing, js);  // the engine's command is ignored from now on
   for (int j = 0; j < kJoints; ++j) {
-    EXPECT_EQ(rig.drives->cia402State(j), Cia402State::QuickStopActive) << j;
+    EXPECT_EQ(rig.drives->cia402State(j), DriveState::QuickStopActive) << j;
     EXPECT_EQ(js.joints[j].drive_state, DriveState::QuickStopActive) << j;
     EXPECT_EQ(rig.drives->targetTorquePermille(j), 0) << j;
     EXPECT_FALSE(js.joints[j].drive_fault) << j;
@@ -87,7 +86,7 @@ TEST(CanopenQuickStop, TheDrivesReportQuickStopActiveAndTakeNoTorqueUntilDeactiv
   rig.drives->start();
   ASSERT_EQ(rig.robot->deactivate(), BackendStatus::Ok) << rig.robot->lastError();
   for (int j = 0; j < kJoints; ++j) {
-    EXPECT_EQ(rig.drives->cia402State(j), Cia402State::SwitchOnDisabled) << j;
+    EXPECT_EQ(rig.drives->cia402State(j), DriveState::SwitchOnDisabled) << j;
     EXPECT_TRUE(rig.drives->brakeEngaged(j)) << j;
   }
   // Not latched like a fault: the next session enables the drives without an acknowledgement.
@@ -109,7 +108,7 @@ TEST(CanopenQuickStop, WithTheDefaultOptionTheDrivesEndInSwitchOnDisabledWithThe
   }
   EXPECT_TRUE(saw_quick_stop);
   for (int j = 0; j < kJoints; ++j) {
-    EXPECT_EQ(rig.drives->cia402State(j), Cia402State::SwitchOnDisabled) << j;
+    EXPECT_EQ(rig.drives->cia402State(j), DriveState::SwitchOnDisabled) << j;
     EXPECT_TRUE(rig.drives->brakeEngaged(j)) << j;
     EXPECT_EQ(js.joints[j].drive_state, DriveState::SwitchOnDisabled) << j;
   }
@@ -139,13 +138,13 @@ TEST(CanopenQuickStop, ADriveHeldInQuickStopActiveIsDisabledForItsBrakeOnceTheEn
   EXPECT_GE(cycles, hold_cycles) << "not before the drive's hold time";
   EXPECT_LE(cycles, hold_cycles + 5) << "brakes engaged within " << cycles << " cycles";
   for (int j = 0; j < kJoints; ++j) {
-    EXPECT_EQ(rig.drives->cia402State(j), Cia402State::SwitchOnDisabled) << j;
+    EXPECT_EQ(rig.drives->cia402State(j), DriveState::SwitchOnDisabled) << j;
     EXPECT_TRUE(rig.drives->brakeEngaged(j)) << j;
     EXPECT_EQ(rig.drives->targetTorquePermille(j), 0) << j;
   }
   // Still quick-stopped: the engine's released brakes do not bring the drives back.
   for (int i = 0; i < 20; ++i) (void)rig.cycle(pushing, js);
-  for (int j = 0; j < kJoints; ++j) EXPECT_NE(rig.drives->cia402State(j), Cia402State::OperationEnabled) << j;
+  for (int j = 0; j < kJoints; ++j) EXPECT_NE(rig.drives->cia402State(j), DriveState::OperationEnabled) << j;
 }
 
 TEST(CanopenQuickStop, IsRefusedOutsideActive) {

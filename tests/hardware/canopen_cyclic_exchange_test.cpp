@@ -38,9 +38,9 @@ TEST(CyclicExchange, DecodesTpdosAndTracksFreshness) {
   EXPECT_EQ(x.sample(0).torque_actual_permille, -250);
   EXPECT_EQ(x.sample(0).rx_time_ns, 1000);
   EXPECT_EQ(x.sample(1).position_inc, 123456789);
-  EXPECT_EQ(x.tracker(0).state(), Cia402State::OperationEnabled);
-  EXPECT_EQ(x.tracker(1).state(), Cia402State::SwitchedOn);
-  EXPECT_EQ(x.tracker(2).state(), Cia402State::SwitchOnDisabled);
+  EXPECT_EQ(x.tracker(0).state(), DriveState::OperationEnabled);
+  EXPECT_EQ(x.tracker(1).state(), DriveState::SwitchedOn);
+  EXPECT_EQ(x.tracker(2).state(), DriveState::SwitchOnDisabled);
   x.beginCycle();
   EXPECT_FALSE(x.allFresh());
   EXPECT_EQ(x.sample(0).position_inc, -40000) << "stale samples keep their last values";
@@ -54,7 +54,7 @@ TEST(CyclicExchange, ShortTpdoIsCountedNotDecoded) {
   EXPECT_TRUE(x.onFrame(f, 0));
   EXPECT_EQ(x.malformed(), 1U);
   EXPECT_FALSE(x.sample(0).fresh);
-  EXPECT_EQ(x.tracker(0).state(), Cia402State::Unknown);
+  EXPECT_EQ(x.tracker(0).state(), DriveState::Unknown);
 }
 
 TEST(CyclicExchange, RpdosCarryTheDecidedControlwordAndGatedTorque) {

@@ -124,37 +124,37 @@ TEST(PdoMapping, BitFieldsPackAcrossByteBoundaries) {
 // ---- CiA 402 ----
 
 TEST(Cia402Decode, StatuswordsOfTheStateTable) {
-  EXPECT_EQ(decodeStatusword(0x0000), Cia402State::NotReadyToSwitchOn);
-  EXPECT_EQ(decodeStatusword(0x0040), Cia402State::SwitchOnDisabled);
-  EXPECT_EQ(decodeStatusword(0x0250), Cia402State::SwitchOnDisabled);  // remote + voltage present
-  EXPECT_EQ(decodeStatusword(0x0221), Cia402State::ReadyToSwitchOn);
-  EXPECT_EQ(decodeStatusword(0x0231), Cia402State::ReadyToSwitchOn);
-  EXPECT_EQ(decodeStatusword(0x0233), Cia402State::SwitchedOn);
-  EXPECT_EQ(decodeStatusword(0x0237), Cia402State::OperationEnabled);
-  EXPECT_EQ(decodeStatusword(0x0637), Cia402State::OperationEnabled);  // + target reached
-  EXPECT_EQ(decodeStatusword(0x0217), Cia402State::QuickStopActive);   // quick stop bit 5 low
-  EXPECT_EQ(decodeStatusword(0x021F), Cia402State::FaultReactionActive);
-  EXPECT_EQ(decodeStatusword(0x0208), Cia402State::Fault);
-  EXPECT_EQ(decodeStatusword(0x0218), Cia402State::Fault);
-  EXPECT_EQ(decodeStatusword(0x0041), Cia402State::Unknown);
-  EXPECT_EQ(decodeStatusword(0x0003), Cia402State::Unknown);
-  EXPECT_EQ(decodeStatusword(0x0027 | statusword::kWarning), Cia402State::OperationEnabled);
+  EXPECT_EQ(decodeStatusword(0x0000), DriveState::NotReadyToSwitchOn);
+  EXPECT_EQ(decodeStatusword(0x0040), DriveState::SwitchOnDisabled);
+  EXPECT_EQ(decodeStatusword(0x0250), DriveState::SwitchOnDisabled);  // remote + voltage present
+  EXPECT_EQ(decodeStatusword(0x0221), DriveState::ReadyToSwitchOn);
+  EXPECT_EQ(decodeStatusword(0x0231), DriveState::ReadyToSwitchOn);
+  EXPECT_EQ(decodeStatusword(0x0233), DriveState::SwitchedOn);
+  EXPECT_EQ(decodeStatusword(0x0237), DriveState::OperationEnabled);
+  EXPECT_EQ(decodeStatusword(0x0637), DriveState::OperationEnabled);  // + target reached
+  EXPECT_EQ(decodeStatusword(0x0217), DriveState::QuickStopActive);   // quick stop bit 5 low
+  EXPECT_EQ(decodeStatusword(0x021F), DriveState::FaultReactionActive);
+  EXPECT_EQ(decodeStatusword(0x0208), DriveState::Fault);
+  EXPECT_EQ(decodeStatusword(0x0218), DriveState::Fault);
+  EXPECT_EQ(decodeStatusword(0x0041), DriveState::Unknown);
+  EXPECT_EQ(decodeStatusword(0x0003), DriveState::Unknown);
+  EXPECT_EQ(decodeStatusword(0x0027 | statusword::kWarning), DriveState::OperationEnabled);
 }
 
 TEST(Cia402Decode, EveryStatuswordMatchesAtMostOneRowAndDecodesToIt) {
   struct Row {
     std::uint16_t mask, value;
-    Cia402State state;
+    DriveState state;
   };
   const Row rows[] = {
-      {0x4F, 0x00, Cia402State::NotReadyToSwitchOn},  {0x4F, 0x40, Cia402State::SwitchOnDisabled},
-      {0x6F, 0x21, Cia402State::ReadyToSwitchOn},     {0x6F, 0x23, Cia402State::SwitchedOn},
-      {0x6F, 0x27, Cia402State::OperationEnabled},    {0x6F, 0x07, Cia402State::QuickStopActive},
-      {0x4F, 0x0F, Cia402State::FaultReactionActive}, {0x4F, 0x08, Cia402State::Fault},
+      {0x4F, 0x00, DriveState::NotReadyToSwitchOn},  {0x4F, 0x40, DriveState::SwitchOnDisabled},
+      {0x6F, 0x21, DriveState::ReadyToSwitchOn},     {0x6F, 0x23, DriveState::SwitchedOn},
+      {0x6F, 0x27, DriveState::OperationEnabled},    {0x6F, 0x07, DriveState::QuickStopActive},
+      {0x4F, 0x0F, DriveState::FaultReactionActive}, {0x4F, 0x08, DriveState::Fault},
   };
   for (std::uint32_t sw = 0; sw <= 0xFFFF; ++sw) {
     int matches = 0;
-    Cia402State expected = Cia402State::Unknown;
+    DriveState expected = DriveState::Unknown;
     for (const Row& r : rows) {
       if ((sw & r.mask) == r.value) {
         ++matches;
@@ -169,7 +169,7 @@ TEST(Cia402Decode, EveryStatuswordMatchesAtMostOneRowAndDecodesToIt) {
 // A CiA 402 drive as the specification's device-side command decoding describes it (IEC 61800-7-201
 // table "command coding": bits 7, 3, 2, 1, 0), written here independently of the master's code.
 struct DriveModel {
-  Cia402State state = Cia402State::SwitchOnDisabled;
+  DriveState state = DriveState::SwitchOnDisabled;
   std::uint16_t last_cw = 0;
   void apply(std::uint16_t cw) {
     const bool fault_reset_edge = (cw & 0x80) && !(last_cw & 0x80);
@@ -180,43 +180,43 @@ struct DriveModel {
     const bool disable_voltage = (cw & 0x82) == 0x00;
     const bool quick_stop = (cw & 0x86) == 0x02;
     switch (state) {
-      case Cia402State::SwitchOnDisabled:
-        if (shutdown) state = Cia402State::ReadyToSwitchOn;
+      case DriveState::SwitchOnDisabled:
+        if (shutdown) state = DriveState::ReadyToSwitchOn;
         break;
-      case Cia402State::ReadyToSwitchOn:
+      case DriveState::ReadyToSwitchOn:
         if (switch_on)
-          state = Cia402State::SwitchedOn;
+          state = DriveState::SwitchedOn;
         else if (enable_op)
-          state = Cia402State::SwitchedOn;  // 3 then 4 on the next
+          state = DriveState::SwitchedOn;  // 3 then 4 on the next
         else if (disable_voltage || quick_stop)
-          state = Cia402State::SwitchOnDisabled;
+          state = DriveState::SwitchOnDisabled;
         break;
-      case Cia402State::SwitchedOn:
+      case DriveState::SwitchedOn:
         if (enable_op)
-          state = Cia402State::OperationEnabled;
+          state = DriveState::OperationEnabled;
         else if (shutdown)
-          state = Cia402State::ReadyToSwitchOn;
+          state = DriveState::ReadyToSwitchOn;
         else if (disable_voltage || quick_stop)
-          state = Cia402State::SwitchOnDisabled;
+          state = DriveState::SwitchOnDisabled;
         break;
-      case Cia402State::OperationEnabled:
+      case DriveState::OperationEnabled:
         if (switch_on)
-          state = Cia402State::SwitchedOn;
+          state = DriveState::SwitchedOn;
         else if (shutdown)
-          state = Cia402State::ReadyToSwitchOn;
+          state = DriveState::ReadyToSwitchOn;
         else if (quick_stop)
-          state = Cia402State::QuickStopActive;
+          state = DriveState::QuickStopActive;
         else if (disable_voltage)
-          state = Cia402State::SwitchOnDisabled;
+          state = DriveState::SwitchOnDisabled;
         break;
-      case Cia402State::QuickStopActive:
+      case DriveState::QuickStopActive:
         if (disable_voltage)
-          state = Cia402State::SwitchOnDisabled;
+          state = DriveState::SwitchOnDisabled;
         else if (enable_op)
-          state = Cia402State::OperationEnabled;  // transition 16 (option code 5..8)
+          state = DriveState::OperationEnabled;  // transition 16 (option code 5..8)
         break;
-      case Cia402State::Fault:
-        if (fault_reset_edge) state = Cia402State::SwitchOnDisabled;
+      case DriveState::Fault:
+        if (fault_reset_edge) state = DriveState::SwitchOnDisabled;
         break;
       default:
         break;
@@ -224,17 +224,17 @@ struct DriveModel {
   }
   [[nodiscard]] std::uint16_t statusword() const {
     switch (state) {
-      case Cia402State::SwitchOnDisabled:
+      case DriveState::SwitchOnDisabled:
         return 0x0250;
-      case Cia402State::ReadyToSwitchOn:
+      case DriveState::ReadyToSwitchOn:
         return 0x0231;
-      case Cia402State::SwitchedOn:
+      case DriveState::SwitchedOn:
         return 0x0233;
-      case Cia402State::OperationEnabled:
+      case DriveState::OperationEnabled:
         return 0x0237;
-      case Cia402State::QuickStopActive:
+      case DriveState::QuickStopActive:
         return 0x0217;
-      case Cia402State::Fault:
+      case DriveState::Fault:
         return 0x0218;
       default:
         return 0x0000;
@@ -247,7 +247,7 @@ std::vector<std::uint16_t> drive(DriveModel& d, Cia402Goal goal, bool ack, int m
   std::vector<std::uint16_t> sent;
   std::uint16_t cw = 0;
   for (int i = 0; i < max_steps; ++i) {
-    const Cia402State s = decodeStatusword(d.statusword());
+    const DriveState s = decodeStatusword(d.statusword());
     if (reached(s, goal)) break;
     cw = nextControlword(s, goal, cw, ack);
     sent.push_back(cw);
@@ -260,14 +260,14 @@ TEST(Cia402Transitions, EnableFromSwitchOnDisabledTakesShutdownSwitchOnEnable) {
   DriveModel d;
   const auto sent = drive(d, Cia402Goal::OperationEnabled, false);
   EXPECT_EQ(sent, (std::vector<std::uint16_t>{0x0006, 0x0007, 0x000F}));
-  EXPECT_EQ(d.state, Cia402State::OperationEnabled);
+  EXPECT_EQ(d.state, DriveState::OperationEnabled);
 }
 
 TEST(Cia402Transitions, QuickStopThenBackOnlyThroughSwitchOnDisabled) {
   DriveModel d;
   (void)drive(d, Cia402Goal::OperationEnabled, false);
   EXPECT_EQ(drive(d, Cia402Goal::QuickStop, false), (std::vector<std::uint16_t>{0x0002}));
-  EXPECT_EQ(d.state, Cia402State::QuickStopActive);
+  EXPECT_EQ(d.state, DriveState::QuickStopActive);
   // The master does not use transition 16 (quick stop -> operation enabled) even though the drive allows it.
   EXPECT_EQ(drive(d, Cia402Goal::OperationEnabled, false),
             (std::vector<std::uint16_t>{0x0000, 0x0006, 0x0007, 0x000F}));
@@ -277,28 +277,28 @@ TEST(Cia402Transitions, DisableAndSwitchedOnGoals) {
   DriveModel d;
   (void)drive(d, Cia402Goal::OperationEnabled, false);
   EXPECT_EQ(drive(d, Cia402Goal::SwitchedOn, false), (std::vector<std::uint16_t>{0x0007}));
-  EXPECT_EQ(d.state, Cia402State::SwitchedOn);
+  EXPECT_EQ(d.state, DriveState::SwitchedOn);
   EXPECT_EQ(drive(d, Cia402Goal::Disabled, false), (std::vector<std::uint16_t>{0x0000}));
-  EXPECT_EQ(d.state, Cia402State::SwitchOnDisabled);
+  EXPECT_EQ(d.state, DriveState::SwitchOnDisabled);
 }
 
 TEST(Cia402Transitions, FaultNeedsAnAcknowledgedRisingEdge) {
   DriveModel d;
-  d.state = Cia402State::Fault;
+  d.state = DriveState::Fault;
   EXPECT_EQ(drive(d, Cia402Goal::OperationEnabled, false, 5),
             (std::vector<std::uint16_t>{0x0000, 0x0000, 0x0000, 0x0000, 0x0000}))
       << "no acknowledgement: the fault stays";
-  EXPECT_EQ(d.state, Cia402State::Fault);
+  EXPECT_EQ(d.state, DriveState::Fault);
   const auto sent = drive(d, Cia402Goal::OperationEnabled, true);
   EXPECT_EQ(sent, (std::vector<std::uint16_t>{0x0080, 0x0006, 0x0007, 0x000F}));
-  EXPECT_EQ(d.state, Cia402State::OperationEnabled);
+  EXPECT_EQ(d.state, DriveState::OperationEnabled);
   // With bit 7 still high from the previous command, the reset must first drop it to make an edge.
-  EXPECT_EQ(nextControlword(Cia402State::Fault, Cia402Goal::OperationEnabled, 0x0080, true), 0x0000);
-  EXPECT_EQ(nextControlword(Cia402State::Fault, Cia402Goal::OperationEnabled, 0x0000, true), 0x0080);
+  EXPECT_EQ(nextControlword(DriveState::Fault, Cia402Goal::OperationEnabled, 0x0080, true), 0x0000);
+  EXPECT_EQ(nextControlword(DriveState::Fault, Cia402Goal::OperationEnabled, 0x0000, true), 0x0080);
 }
 
 TEST(Cia402Transitions, StatesTheMasterCannotDriveGetDisableVoltage) {
-  for (Cia402State s : {Cia402State::Unknown, Cia402State::NotReadyToSwitchOn, Cia402State::FaultReactionActive}) {
+  for (DriveState s : {DriveState::Unknown, DriveState::NotReadyToSwitchOn, DriveState::FaultReactionActive}) {
     for (Cia402Goal g :
          {Cia402Goal::Disabled, Cia402Goal::SwitchedOn, Cia402Goal::OperationEnabled, Cia402Goal::QuickStop}) {
       EXPECT_EQ(nextControlword(s, g, 0x000F, true), 0x0000) << toString(s) << " / " << toString(g);
@@ -310,12 +310,12 @@ TEST(Cia402Tracker, ReportsChangesAndFlags) {
   Cia402Tracker t;
   auto u = t.onStatusword(0x0250);
   EXPECT_TRUE(u.changed());
-  EXPECT_EQ(u.current, Cia402State::SwitchOnDisabled);
+  EXPECT_EQ(u.current, DriveState::SwitchOnDisabled);
   EXPECT_TRUE(t.remote());
   EXPECT_FALSE(t.onStatusword(0x0250).changed());
   u = t.onStatusword(0x0A37 | statusword::kWarning);
-  EXPECT_EQ(u.previous, Cia402State::SwitchOnDisabled);
-  EXPECT_EQ(u.current, Cia402State::OperationEnabled);
+  EXPECT_EQ(u.previous, DriveState::SwitchOnDisabled);
+  EXPECT_EQ(u.current, DriveState::OperationEnabled);
   EXPECT_TRUE(t.warning());
   EXPECT_TRUE(t.internalLimitActive());
   EXPECT_EQ(t.statuswordsSeen(), 3U);

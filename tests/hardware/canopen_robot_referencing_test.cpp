@@ -82,7 +82,7 @@ TEST(CanopenRobotReferencing, ConfirmedPoseReferencesTheDrivesAndTheyReadTheRefe
     EXPECT_EQ(od.number(0x30B1, 0).value_or(1), 0u) << j;
     // Back in the profile's cyclic mode (CST), disabled.
     EXPECT_EQ(bus.drives->dictionary(j).number(0x6061, 0).value_or(0), 10u) << j;
-    EXPECT_EQ(bus.drives->cia402State(j), canopen::Cia402State::SwitchOnDisabled) << j;
+    EXPECT_EQ(bus.drives->cia402State(j), session::DriveState::SwitchOnDisabled) << j;
   }
   ASSERT_EQ(robot->activate(), BackendStatus::Ok) << robot->lastError();
   const session::JointState js = readActive(*robot);
@@ -124,7 +124,7 @@ TEST(CanopenRobotReferencing, AHomingErrorIsNamedAndLeavesTheDrivesUnreferencedA
   EXPECT_EQ(robot->state(), BackendState::Inactive);
   for (int j = 0; j < kJoints; ++j) {
     EXPECT_FALSE(robot->positionReferenced(j)) << j;
-    EXPECT_EQ(bus.drives->cia402State(j), canopen::Cia402State::SwitchOnDisabled) << j;
+    EXPECT_EQ(bus.drives->cia402State(j), session::DriveState::SwitchOnDisabled) << j;
     EXPECT_EQ(bus.drives->dictionary(j).number(0x6061, 0).value_or(0), 10u) << j;
   }
   // Not in Inactive: refused, nothing done.

@@ -16,10 +16,10 @@
 namespace ulel::hardware {
 namespace {
 
-using canopen::Cia402State;
 using canopen_sim::FailureKind;
 using session::BackendState;
 using session::BackendStatus;
+using session::DriveState;
 using test::kQ0;
 using test::Rig;
 
@@ -34,8 +34,8 @@ session::JointCommand holdPose(const session::JointState& js) {
   return c;
 }
 
-bool stopped(Cia402State s) {
-  return s == Cia402State::QuickStopActive || s == Cia402State::SwitchOnDisabled || s == Cia402State::Fault;
+bool stopped(DriveState s) {
+  return s == DriveState::QuickStopActive || s == DriveState::SwitchOnDisabled || s == DriveState::Fault;
 }
 
 struct Case {
@@ -54,7 +54,7 @@ TEST_P(SafeStopOnInjectedFailure, MasterLatchesZeroTorqueQuickStopAndTheDrivesSt
   rig.startUp();
   session::JointState js;
   for (int k = 0; k < 30; ++k) ASSERT_EQ(rig.cycle(holdPose, js), BackendStatus::Ok) << k;
-  for (int j = 0; j < 3; ++j) ASSERT_EQ(rig.drives->cia402State(j), Cia402State::OperationEnabled);
+  for (int j = 0; j < 3; ++j) ASSERT_EQ(rig.drives->cia402State(j), DriveState::OperationEnabled);
   ASSERT_FALSE(rig.robot->safeStop().active());
 
   canopen_sim::inject(*rig.drives, {c.kind, 1}, rig.t_ns);
@@ -91,7 +91,7 @@ TEST_P(SafeStopOnInjectedFailure, MasterLatchesZeroTorqueQuickStopAndTheDrivesSt
   EXPECT_LT(rig.drives->plant().state().dq_radps.cwiseAbs().maxCoeff(), 0.05) << "the arm is held";
   if (c.kind == FailureKind::DriveFault) {
     EXPECT_TRUE(js.joints[1].drive_fault);
-    EXPECT_EQ(rig.drives->cia402State(1), Cia402State::Fault);
+    EXPECT_EQ(rig.drives->cia402State(1), DriveState::Fault);
   }
   if (c.cause == SafeStopCause::BusOff) {
     EXPECT_TRUE(js.comm_timeout);
@@ -184,10 +184,10 @@ TEST(SafeStop, LatchSurvivesDeactivateAndOnlyRecoverClearsIt) {
   EXPECT_TRUE(js.joints[2].drive_fault) << "an EMCY is reported on its joint";
   rig.drives->start();
   ASSERT_EQ(rig.robot->deactivate(), BackendStatus::Ok) << rig.robot->lastError();
-  for (int j = 0; j < 3; ++j) EXPECT_EQ(rig.drives->cia402State(j), Cia402State::SwitchOnDisabled);
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(rig.drives->cia402State(j), DriveState::SwitchOnDisabled);
   EXPECT_EQ(rig.robot->activate(), BackendStatus::Error);
   EXPECT_NE(std::string(rig.robot->lastError()).find("acknowledge"), std::string::npos) << rig.robot->lastError();
-  for (int j = 0; j < 3; ++j) EXPECT_EQ(rig.drives->cia402State(j), Cia402State::SwitchOnDisabled);
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(rig.drives->cia402State(j), DriveState::SwitchOnDisabled);
   ASSERT_EQ(rig.robot->recover(), BackendStatus::Ok) << rig.robot->lastError();
   EXPECT_FALSE(rig.robot->safeStop().active());
   ASSERT_EQ(rig.robot->activate(), BackendStatus::Ok) << rig.robot->lastError();
@@ -204,7 +204,7 @@ TEST(SafeStop, AnSdoAbortStopsTheConfigurationAndNamesTheDrive) {
   EXPECT_NE(e.find("0x08000022"), std::string::npos) << e;
   EXPECT_NE(e.find("2"), std::string::npos) << e;
   EXPECT_EQ(rig.robot->state(), BackendState::Unconfigured);
-  for (int j = 0; j < 3; ++j) EXPECT_NE(rig.drives->cia402State(j), Cia402State::OperationEnabled);
+  for (int j = 0; j < 3; ++j) EXPECT_NE(rig.drives->cia402State(j), DriveState::OperationEnabled);
 }
 
 TEST(FailureInjection, ParsesKindsNodesAndTimesAndNamesWhatIsWrong) {

@@ -19,11 +19,11 @@
 namespace ulel::hardware {
 namespace {
 
-using canopen::Cia402State;
 using canopen_sim::SimulatedDrives;
 using canopen_sim::SimulatedDrivesConfig;
 using session::BackendState;
 using session::BackendStatus;
+using session::DriveState;
 using test::kQ0;
 using test::Rig;
 
@@ -49,7 +49,7 @@ TEST(CanopenRobot, ConfiguresTheDrivesOverSdoAndStartsThem) {
   EXPECT_EQ(rig.robot->state(), BackendState::Active);
   for (int j = 0; j < 3; ++j) {
     EXPECT_EQ(rig.drives->nmtState(j), canopen::NmtState::Operational);
-    EXPECT_EQ(rig.drives->cia402State(j), Cia402State::SwitchedOn);  // brakes still engaged
+    EXPECT_EQ(rig.drives->cia402State(j), DriveState::SwitchedOn);  // brakes still engaged
     EXPECT_TRUE(rig.drives->brakeEngaged(j));
     const auto& od = rig.drives->dictionary(j);
     EXPECT_EQ(od.number(0x6060, 0), 10u);
@@ -142,7 +142,7 @@ void compareWithDirect(bool quantize, double tolerance_rad) {
     max_excursion = std::max(max_excursion, std::fabs(rig.drives->plant().state().q_rad[1] - kQ0[1]));
     max_track = std::max(max_track, (js_can.q_rad - rig.drives->plant().measurement().q_rad).cwiseAbs().maxCoeff());
   }
-  for (int j = 0; j < 3; ++j) EXPECT_EQ(rig.drives->cia402State(j), Cia402State::OperationEnabled);
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(rig.drives->cia402State(j), DriveState::OperationEnabled);
   // The motion happened (the law moves every joint by up to its amplitude) ...
   EXPECT_GT(max_excursion, 0.2);  // elbow amplitude 0.3 rad
   // ... and over CAN the controller sees what it sees on the direct simulation: the bus is the plant's
@@ -198,7 +198,7 @@ TEST(CanopenRobot, DriveFaultIsReportedAndNeedsRecover) {
   ASSERT_EQ(rig.robot->deactivate(), BackendStatus::Error);  // the faulted drive cannot be brought to Switched on
   EXPECT_NE(std::string(rig.robot->lastError()).find("Fault"), std::string::npos) << rig.robot->lastError();
   ASSERT_EQ(rig.robot->recover(), BackendStatus::Ok) << rig.robot->lastError();
-  EXPECT_EQ(rig.drives->cia402State(0), Cia402State::SwitchOnDisabled);
+  EXPECT_EQ(rig.drives->cia402State(0), DriveState::SwitchOnDisabled);
   ASSERT_EQ(rig.robot->activate(), BackendStatus::Ok) << rig.robot->lastError();
   rig.drives->stop();
 }
@@ -268,12 +268,12 @@ TEST(CanopenRobot, DeactivateEngagesBrakesThenDisables) {
   long k = 0;
   const auto run = [&](const session::JointState& s) { return law(s, k++); };
   for (int i = 0; i < 50; ++i) (void)rig.cycle(run, js);
-  ASSERT_EQ(rig.drives->cia402State(1), Cia402State::OperationEnabled);
+  ASSERT_EQ(rig.drives->cia402State(1), DriveState::OperationEnabled);
   rig.drives->start();
   ASSERT_EQ(rig.robot->deactivate(), BackendStatus::Ok) << rig.robot->lastError();
   rig.drives->stop();
   for (int j = 0; j < 3; ++j) {
-    EXPECT_EQ(rig.drives->cia402State(j), Cia402State::SwitchOnDisabled);
+    EXPECT_EQ(rig.drives->cia402State(j), DriveState::SwitchOnDisabled);
     EXPECT_TRUE(rig.drives->brakeEngaged(j));
   }
   EXPECT_EQ(rig.robot->state(), BackendState::Inactive);

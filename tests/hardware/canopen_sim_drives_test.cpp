@@ -20,8 +20,8 @@ using can::RxFrame;
 using can::RxStatus;
 using can::SocketCanTransport;
 using can_test::frame;
-using canopen::Cia402State;
 using canopen::NmtState;
+using session::DriveState;
 using test::Bench;
 using test::kMs;
 using test::le16;
@@ -100,13 +100,13 @@ TEST(SimulatedDrives, Cia402WalkThroughRpdoAndSyncWithStatuswordsInTheTpdo) {
   struct Step {
     std::uint16_t cw;
     std::uint16_t sw;
-    Cia402State state;
+    DriveState state;
   };
   // Statuswords by hand: bit 9 remote, 4 voltage enabled, 5 quick stop, 6 switch on disabled, 0-2.
-  const Step steps[] = {{0x0000, 0x0250, Cia402State::SwitchOnDisabled},
-                        {0x0006, 0x0231, Cia402State::ReadyToSwitchOn},
-                        {0x0007, 0x0233, Cia402State::SwitchedOn},
-                        {0x000F, 0x0237, Cia402State::OperationEnabled}};
+  const Step steps[] = {{0x0000, 0x0250, DriveState::SwitchOnDisabled},
+                        {0x0006, 0x0231, DriveState::ReadyToSwitchOn},
+                        {0x0007, 0x0233, DriveState::SwitchedOn},
+                        {0x000F, 0x0237, DriveState::OperationEnabled}};
   for (const auto& s : steps) {
     const auto f = b.cycle(s.cw);
     ASSERT_EQ(f.size(), 3u) << "one TPDO1 per drive";
@@ -134,7 +134,7 @@ TEST(SimulatedDrives, TorqueActsFromTheNextSyncAndTheTpdoSamplesBeforeTheStep) {
   (void)b.drain();
   b.startCstDrives();
   for (const int cw : {0x0006, 0x0007, 0x000F}) (void)b.cycle(static_cast<std::uint16_t>(cw));
-  ASSERT_EQ(b.drives->cia402State(2), Cia402State::OperationEnabled);
+  ASSERT_EQ(b.drives->cia402State(2), DriveState::OperationEnabled);
   const Vec3 q_before = b.drives->plant().measurement().q_rad;
   const auto f = b.cycle(0x000F, {0, 0, 500});
   // The TPDO carries the measurement at the SYNC, before the plant stepped: increments = q / (2 pi / (16384 N)).
@@ -197,7 +197,7 @@ TEST(SimulatedDrives, HeartbeatProducerAtItsPeriod) {
 
 struct ConsumerCase {
   std::uint16_t abort_option;
-  Cia402State after_timeout;
+  DriveState after_timeout;
 };
 class HeartbeatConsumer : public ::testing::TestWithParam<ConsumerCase> {};
 
@@ -210,24 +210,24 @@ TEST_P(HeartbeatConsumer, MasterSilenceAppliesTheAbortConnectionOption) {
   for (const int cw : {0x0006, 0x0007, 0x000F}) (void)b.cycle(static_cast<std::uint16_t>(cw));
   // Not armed before the first heartbeat.
   for (int k = 0; k < 80; ++k) (void)b.cycle(0x000F);
-  ASSERT_EQ(b.drives->cia402State(0), Cia402State::OperationEnabled);
+  ASSERT_EQ(b.drives->cia402State(0), DriveState::OperationEnabled);
   b.send(frame(0x77F, {0x05}));
   // Received at the first of these SYNCs; 50 ms later it is exactly at the consumer time, not past it.
   for (int k = 0; k < 51; ++k) (void)b.cycle(0x000F);
-  EXPECT_EQ(b.drives->cia402State(0), Cia402State::OperationEnabled);
+  EXPECT_EQ(b.drives->cia402State(0), DriveState::OperationEnabled);
   const auto f = b.cycle(0x000F);
   const can_frame* e = Bench::find(f, 0x081U);
   ASSERT_NE(e, nullptr) << "EMCY 0x8130 at the timeout";
   EXPECT_EQ(le16(*e, 0), 0x8130);
   EXPECT_EQ(b.drives->cia402State(0), GetParam().after_timeout);
-  EXPECT_EQ(b.drives->cia402State(1), Cia402State::OperationEnabled);  // node 2 does not consume
+  EXPECT_EQ(b.drives->cia402State(1), DriveState::OperationEnabled);  // node 2 does not consume
   EXPECT_EQ(b.drives->counters().master_heartbeat_timeouts, 1u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Options, HeartbeatConsumer,
-                         ::testing::Values(ConsumerCase{2, Cia402State::SwitchOnDisabled},
-                                           ConsumerCase{3, Cia402State::QuickStopActive},
-                                           ConsumerCase{1, Cia402State::FaultReactionActive}));
+                         ::testing::Values(ConsumerCase{2, DriveState::SwitchOnDisabled},
+                                           ConsumerCase{3, DriveState::QuickStopActive},
+                                           ConsumerCase{1, DriveState::FaultReactionActive}));
 
 TEST(SimulatedDrives, InjectedFaultsMissingAndLateTpdosAndSdoAbort) {
   Bench b;
@@ -257,11 +257,11 @@ TEST(SimulatedDrives, InjectedFaultsMissingAndLateTpdosAndSdoAbort) {
   EXPECT_EQ(f[0].can_id, 0x081U);
   EXPECT_EQ(le16(f[0], 0), 0x2310);
   for (int k = 0; k < 10; ++k) (void)b.cycle(0x000F);  // past the 5 ms fault reaction
-  EXPECT_EQ(b.drives->cia402State(0), Cia402State::Fault);
+  EXPECT_EQ(b.drives->cia402State(0), DriveState::Fault);
   EXPECT_EQ(b.upload(1, 0x603F, 0), 0x2310u);
   EXPECT_EQ(b.upload(1, 0x6041, 0) & 0x004F, 0x0008u);
   (void)b.cycle(0x0080);  // fault reset edge
-  EXPECT_EQ(b.drives->cia402State(0), Cia402State::SwitchOnDisabled);
+  EXPECT_EQ(b.drives->cia402State(0), DriveState::SwitchOnDisabled);
 
   b.drives->forceLimitSwitch(1, true, true);
   f = b.cycle(0x000F);

@@ -15,8 +15,8 @@
 namespace ulel::hardware::canopen_sim {
 namespace {
 
-using canopen::Cia402State;
 using canopen::DriveProfile;
+using session::DriveState;
 using test::Bench;
 using test::le16;
 using test::le32;
@@ -82,7 +82,7 @@ TEST(SimulatedEpos2, CurrentSetpointInMilliampsGivesTheJointTorqueOfEq430) {
   for (std::uint8_t n = 1; n <= 3; ++n) configureCurrentMode(b, n);
   (void)b.exchange(can_test::frame(0x000, {0x01, 0x00}));
   for (const int cw : {0x0006, 0x0007, 0x000F}) (void)b.cycle(static_cast<std::uint16_t>(cw));
-  ASSERT_EQ(b.drives->cia402State(2), Cia402State::OperationEnabled);
+  ASSERT_EQ(b.drives->cia402State(2), DriveState::OperationEnabled);
   (void)b.cycle(0x000F, {0, 0, 1500});
   // 1500 mA at the wrist: tau = 1.5 A x K_c x N, by hand from the device data.
   const model::JointSpec wrist = model::defaultDeviceConfig().joints[2];

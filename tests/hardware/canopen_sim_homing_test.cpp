@@ -42,7 +42,7 @@ void enableHoming(Bench& b, std::int32_t home) {
     b.now += test::kMs;
     (void)b.exchange(frame(0x080, {}));
   }
-  ASSERT_EQ(b.drives->cia402State(0), canopen::Cia402State::OperationEnabled);
+  ASSERT_EQ(b.drives->cia402State(0), session::DriveState::OperationEnabled);
 }
 
 std::uint16_t statusword(const std::vector<can_frame>& fs) {

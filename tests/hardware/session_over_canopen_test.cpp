@@ -84,7 +84,7 @@ SessionRun canSession() {
   r.samples = sink.samples;
   r.events = sink.events;
   for (int j = 0; j < kJoints; ++j) {
-    EXPECT_EQ(drives.cia402State(j), canopen::Cia402State::SwitchOnDisabled) << "drives disabled at the end";
+    EXPECT_EQ(drives.cia402State(j), session::DriveState::SwitchOnDisabled) << "drives disabled at the end";
     EXPECT_TRUE(drives.brakeEngaged(j));
   }
   EXPECT_EQ(robot.missedCycles(), 0u);

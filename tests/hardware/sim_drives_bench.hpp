@@ -16,8 +16,8 @@ namespace ulel::hardware::canopen_sim::test {
 using can::RxFrame;
 using can::RxStatus;
 using can::SocketCanTransport;
-using canopen::Cia402State;
 using canopen::NmtState;
+using session::DriveState;
 
 inline constexpr std::int64_t kMs = 1'000'000;
 

@@ -44,8 +44,8 @@
 namespace ulel::hardware {
 namespace {
 
-using canopen::Cia402State;
 using session::BackendStatus;
+using session::DriveState;
 
 constexpr std::int64_t kPeriodNs = 10'000'000;
 constexpr std::uint16_t kDriveConsumerMs = 500;  // 0x1016 on the drives: the master's heartbeat timeout
@@ -202,9 +202,8 @@ int runCycles(CanopenRobot& robot, int max_cycles, session::JointState& js, Vec3
 
 bool allStopped(const CanopenRobot& robot) {
   for (int j = 0; j < 3; ++j) {
-    const Cia402State s = robot.exchange().tracker(j).state();
-    if (s != Cia402State::QuickStopActive && s != Cia402State::SwitchOnDisabled && s != Cia402State::Fault)
-      return false;
+    const DriveState s = robot.exchange().tracker(j).state();
+    if (s != DriveState::QuickStopActive && s != DriveState::SwitchOnDisabled && s != DriveState::Fault) return false;
   }
   return true;
 }
@@ -228,7 +227,7 @@ TEST_P(VcanDrivesProcess, InjectedFailureEndsInTheSafeStop) {
   Vec3 q0 = Vec3::Zero();
   const auto enabled = [&] {
     for (int j = 0; j < 3; ++j) {
-      if (robot->exchange().tracker(j).state() != Cia402State::OperationEnabled) return false;
+      if (robot->exchange().tracker(j).state() != DriveState::OperationEnabled) return false;
     }
     return true;
   };
@@ -318,7 +317,7 @@ TEST(VcanDrivesProcessKill, SigkillOfTheMasterQuickStopsTheDrivesWithinTheirHear
       runCycles(*robot, 10, js, q0, [] { return false; });
       bool enabled = true;
       for (int j = 0; j < 3; ++j)
-        enabled = enabled && robot->exchange().tracker(j).state() == Cia402State::OperationEnabled;
+        enabled = enabled && robot->exchange().tracker(j).state() == DriveState::OperationEnabled;
       if (enabled && !told) {
         (void)!::write(ready[1], "1", 1);
         told = true;
@@ -347,7 +346,7 @@ TEST(VcanDrivesProcessKill, SigkillOfTheMasterQuickStopsTheDrivesWithinTheirHear
   while (can::monotonicNowNs() < deadline && (emcy_ns[0] == 0 || emcy_ns[1] == 0 || emcy_ns[2] == 0)) {
     if (listen.receive(rx, 100'000'000) != can::RxStatus::Frame) continue;
     const auto e = canopen::decodeEmcy(rx.frame);
-    if (e && e->error_code == canopen_sim::kHeartbeatConsumerError && e->node >= 1 && e->node <= 3)
+    if (e && e->error_code == canopen::kHeartbeatConsumerError && e->node >= 1 && e->node <= 3)
       emcy_ns[e->node - 1] = rx.rx_time_mono_ns;
   }
   for (int j = 0; j < 3; ++j) {

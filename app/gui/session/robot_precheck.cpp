@@ -12,32 +12,32 @@ namespace ulel::app {
 
 namespace {
 
-using hardware::canopen::Cia402State;
 using hardware::canopen::NmtState;
+using session::DriveState;
 
 QString hex(std::uint64_t v, int width) {
   return QStringLiteral("0x%1").arg(QStringLiteral("%1").arg(v, width, 16, QLatin1Char('0')).toUpper());
 }
 
-QString cia402Text(Cia402State s) {
+QString cia402Text(DriveState s) {
   switch (s) {
-    case Cia402State::NotReadyToSwitchOn:
+    case DriveState::NotReadyToSwitchOn:
       return QCoreApplication::translate("ulel::app::RobotPreCheck", "not ready to switch on");
-    case Cia402State::SwitchOnDisabled:
+    case DriveState::SwitchOnDisabled:
       return QCoreApplication::translate("ulel::app::RobotPreCheck", "switch on disabled");
-    case Cia402State::ReadyToSwitchOn:
+    case DriveState::ReadyToSwitchOn:
       return QCoreApplication::translate("ulel::app::RobotPreCheck", "ready to switch on");
-    case Cia402State::SwitchedOn:
+    case DriveState::SwitchedOn:
       return QCoreApplication::translate("ulel::app::RobotPreCheck", "switched on");
-    case Cia402State::OperationEnabled:
+    case DriveState::OperationEnabled:
       return QCoreApplication::translate("ulel::app::RobotPreCheck", "operation enabled");
-    case Cia402State::QuickStopActive:
+    case DriveState::QuickStopActive:
       return QCoreApplication::translate("ulel::app::RobotPreCheck", "quick stop active");
-    case Cia402State::FaultReactionActive:
+    case DriveState::FaultReactionActive:
       return QCoreApplication::translate("ulel::app::RobotPreCheck", "fault reaction active");
-    case Cia402State::Fault:
+    case DriveState::Fault:
       return QCoreApplication::translate("ulel::app::RobotPreCheck", "fault");
-    case Cia402State::Unknown:
+    case DriveState::Unknown:
       break;
   }
   return QCoreApplication::translate("ulel::app::RobotPreCheck", "unknown");

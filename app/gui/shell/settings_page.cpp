@@ -19,6 +19,7 @@
 #include "session/device_document.hpp"
 #include "text/error_text.hpp"
 #include "ulel/database/error.hpp"
+#include "ulel/hardware/can_device_config_file.hpp"
 
 namespace ulel::app {
 
@@ -110,7 +111,8 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   robot_device_->setObjectName(QStringLiteral("robotDeviceConfigEdit"));
   robot_period_ = new QComboBox(robot_box_);
   robot_period_->setObjectName(QStringLiteral("robotPeriodCombo"));
-  for (int ms : {0, 1, 2, 5, 10}) robot_period_->addItem(QString(), ms);
+  robot_period_->addItem(QString(), 0);
+  for (int ms : hardware::kCanPeriodsMs) robot_period_->addItem(QString(), ms);
   for (QWidget* w : std::initializer_list<QWidget*>{robot_kind_, robot_interface_, robot_device_, robot_period_})
     w->setMinimumHeight(kControlHeight_px);
   robot_save_ = new QPushButton(robot_box_);

@@ -7,6 +7,7 @@
 
 #include "sim/plant_dynamics.hpp"
 #include "ulel/model/dynamics.hpp"
+#include "ulel/sim/encoder_step.hpp"
 
 namespace ulel::sim {
 namespace {
@@ -113,9 +114,7 @@ Plant::Plant(const PlantConfig& config) : config_(config) {
   for (int i = 0; i < kJoints; ++i) {
     const model::JointSpec& j = dev.joints[static_cast<std::size_t>(i)];
     peak_[i] = j.peak_torque_Nm;
-    quant_step_[i] = config_.encoder_counts_per_rev > 0.0
-                         ? 2.0 * std::numbers::pi / (config_.encoder_counts_per_rev * j.transmission_ratio)
-                         : 0.0;
+    quant_step_[i] = encoderStep_rad(config_.encoder_counts_per_rev, j.transmission_ratio);
   }
   if (config_.position_snr_db)
     noise_sigma_rad_ = config_.position_signal_rms_rad * std::pow(10.0, -*config_.position_snr_db / 20.0);

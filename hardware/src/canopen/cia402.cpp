@@ -2,30 +2,6 @@
 
 namespace ulel::hardware::canopen {
 
-const char* toString(Cia402State s) noexcept {
-  switch (s) {
-    case Cia402State::Unknown:
-      return "unknown";
-    case Cia402State::NotReadyToSwitchOn:
-      return "not ready to switch on";
-    case Cia402State::SwitchOnDisabled:
-      return "switch on disabled";
-    case Cia402State::ReadyToSwitchOn:
-      return "ready to switch on";
-    case Cia402State::SwitchedOn:
-      return "switched on";
-    case Cia402State::OperationEnabled:
-      return "operation enabled";
-    case Cia402State::QuickStopActive:
-      return "quick stop active";
-    case Cia402State::FaultReactionActive:
-      return "fault reaction active";
-    case Cia402State::Fault:
-      return "fault";
-  }
-  return "?";
-}
-
 const char* toString(Cia402Goal g) noexcept {
   switch (g) {
     case Cia402Goal::Disabled:
@@ -40,24 +16,24 @@ const char* toString(Cia402Goal g) noexcept {
   return "?";
 }
 
-std::uint16_t nextControlword(Cia402State state, Cia402Goal goal, std::uint16_t previous_controlword,
+std::uint16_t nextControlword(DriveState state, Cia402Goal goal, std::uint16_t previous_controlword,
                               bool fault_reset_acknowledged) noexcept {
   using namespace controlword;
   switch (state) {
-    case Cia402State::Fault:
+    case DriveState::Fault:
       if (goal == Cia402Goal::Disabled || goal == Cia402Goal::QuickStop || !fault_reset_acknowledged) {
         return kDisableVoltage;
       }
       // Transition 15 needs a 0 -> 1 edge on bit 7.
       return (previous_controlword & kFaultReset) != 0 ? kDisableVoltage : kFaultReset;
-    case Cia402State::FaultReactionActive:
-    case Cia402State::NotReadyToSwitchOn:
-    case Cia402State::Unknown:
+    case DriveState::FaultReactionActive:
+    case DriveState::NotReadyToSwitchOn:
+    case DriveState::Unknown:
       return kDisableVoltage;
-    case Cia402State::SwitchOnDisabled:
+    case DriveState::SwitchOnDisabled:
       if (goal == Cia402Goal::SwitchedOn || goal == Cia402Goal::OperationEnabled) return kShutdown;  // 2
       return goal == Cia402Goal::QuickStop ? kQuickStop : kDisableVoltage;
-    case Cia402State::ReadyToSwitchOn:
+    case DriveState::ReadyToSwitchOn:
       switch (goal) {
         case Cia402Goal::SwitchedOn:
         case Cia402Goal::OperationEnabled:
@@ -68,7 +44,7 @@ std::uint16_t nextControlword(Cia402State state, Cia402Goal goal, std::uint16_t 
           return kQuickStop;  // 7
       }
       break;
-    case Cia402State::SwitchedOn:
+    case DriveState::SwitchedOn:
       switch (goal) {
         case Cia402Goal::OperationEnabled:
           return kEnableOperation;  // 4
@@ -80,7 +56,7 @@ std::uint16_t nextControlword(Cia402State state, Cia402Goal goal, std::uint16_t 
           return kQuickStop;  // 10
       }
       break;
-    case Cia402State::OperationEnabled:
+    case DriveState::OperationEnabled:
       switch (goal) {
         case Cia402Goal::OperationEnabled:
           return kEnableOperation;  // stay
@@ -92,7 +68,7 @@ std::uint16_t nextControlword(Cia402State state, Cia402Goal goal, std::uint16_t 
           return kQuickStop;  // 11
       }
       break;
-    case Cia402State::QuickStopActive:
+    case DriveState::QuickStopActive:
       // Hold the quick stop while asked; otherwise leave it through Switch on disabled (transition 12).
       return goal == Cia402Goal::QuickStop ? kQuickStop : kDisableVoltage;
   }

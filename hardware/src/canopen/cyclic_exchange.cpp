@@ -67,8 +67,8 @@ void CyclicExchange::buildRpdos(const std::array<std::int16_t, kMaxDrives>& torq
                                 std::array<can_frame, kMaxDrives>& out) noexcept {
   for (int i = 0; i < count_; ++i) {
     const Cia402Goal goal = goals[static_cast<std::size_t>(i)];
-    const Cia402State state = trackers_[i].state();
-    const bool torque_on = state == Cia402State::OperationEnabled && goal == Cia402Goal::OperationEnabled;
+    const DriveState state = trackers_[i].state();
+    const bool torque_on = state == DriveState::OperationEnabled && goal == Cia402Goal::OperationEnabled;
     std::uint16_t cw = nextControlword(state, goal, controlwords_[i], fault_reset_acknowledged);
     if (torque_on) cw |= mode_bits_;
     controlwords_[i] = cw;

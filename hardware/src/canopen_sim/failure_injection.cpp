@@ -3,9 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "canopen_sim/drive.hpp"
 #include "ulel/hardware/canopen/emcy.hpp"
 
 namespace ulel::hardware::canopen_sim {
+
+using namespace canopen;
 
 namespace {
 struct KindName {
@@ -122,6 +125,87 @@ void inject(SimulatedDrives& drives, const Failure& f, std::int64_t now_ns) {
       drives.clearInjections();
       break;
   }
+}
+
+// ---- the setters of SimulatedDrives (under the lock) ----
+
+void SimulatedDrives::setHeartbeatSilenced(int drive, bool silenced) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  drives_[checked(drive)]->heartbeat_silenced = silenced;
+}
+
+void SimulatedDrives::sendEmcy(int drive, std::uint16_t code, std::uint8_t error_register, std::int64_t) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  emcy(*drives_[checked(drive)], code, error_register);
+}
+
+void SimulatedDrives::raiseFault(int drive, std::uint16_t code, std::int64_t now_ns) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Drive& d = *drives_[checked(drive)];
+  d.device.raiseFault(code, now_ns);
+  emcy(d, code, kErrGeneric);
+  refresh(d);
+}
+
+void SimulatedDrives::dropTpdos(int drive, int count) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  drives_[checked(drive)]->drop_tpdos = count;
+}
+
+void SimulatedDrives::delayTpdos(int drive, int count) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  drives_[checked(drive)]->delay_tpdos = count;
+}
+
+void SimulatedDrives::abortSdo(int drive, std::uint16_t index, std::uint8_t sub, std::uint32_t code) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto& rules = drives_[checked(drive)]->aborts;
+  std::erase_if(rules, [&](const Drive::AbortRule& r) { return r.index == index && r.sub == sub; });
+  if (code != 0) rules.push_back({index, sub, code});
+}
+
+void SimulatedDrives::forceLimitSwitch(int drive, bool high, bool pressed) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Drive& d = *drives_[checked(drive)];
+  (high ? d.force_high : d.force_low) = pressed;
+  refresh(d);
+}
+
+void SimulatedDrives::setBusOff(bool off) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (off != bus_off_) {  // bus-off, or the controller's restart after it
+    can_frame f{};
+    f.can_id = CAN_ERR_FLAG | (off ? CAN_ERR_BUSOFF : CAN_ERR_RESTARTED);
+    f.len = CAN_ERR_DLC;
+    (void)bus_.send(f);
+  }
+  bus_off_ = off;
+}
+
+void SimulatedDrives::setRxTxStalled(bool stalled) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stalled_ = stalled;
+}
+
+void SimulatedDrives::clearInjections() {
+  setBusOff(false);
+  std::lock_guard<std::mutex> lock(mutex_);
+  stalled_ = false;
+  for (auto& dp : drives_) {
+    Drive& d = *dp;
+    d.heartbeat_silenced = false;
+    d.drop_tpdos = 0;
+    d.delay_tpdos = 0;
+    d.aborts.clear();
+    d.force_low = d.force_high = false;
+    d.inject_homing_error = false;
+    refresh(d);
+  }
+}
+
+void SimulatedDrives::setHomingError(int drive, bool error) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  drives_[checked(drive)]->inject_homing_error = error;
 }
 
 }  // namespace ulel::hardware::canopen_sim

@@ -1,7 +1,7 @@
 #pragma once
 // The seam between the session engine and a robot: the simulated robot
-// (hardware/simulated_robot.hpp) implements it now, a SocketCAN/CANopen CiA 402
-// robot later. Modelled on ros2_control's hardware interface lifecycle:
+// (hardware/simulated_robot.hpp) and the SocketCAN/CANopen CiA 402 robot
+// (hardware/canopen_robot.hpp) implement it. Modelled on ros2_control's hardware interface lifecycle:
 //
 //   Unconfigured --configure()--> Inactive --activate()--> Active
 //        Active --deactivate()--> Inactive
@@ -12,7 +12,7 @@
 //   activate():   enable the drives (CiA 402: shutdown -> switch on -> operation
 //                 enabled) with zero torque; brakes stay engaged until a write()
 //                 releases them. Not RT.
-//   read()/write(): the 1 kHz cyclic exchange (CAN: receive the TPDOs of the last
+//   read()/write(): the cyclic exchange, once per period (CAN: receive the TPDOs of the last
 //                 SYNC / send the RPDOs). RT-safe in every implementation: no
 //                 allocation, lock, exception or blocking I/O; they never throw and
 //                 report problems through the returned status and the health flags.
@@ -30,6 +30,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "ulel/session/drive_state.hpp"
 #include "ulel/types.hpp"
 
 namespace ulel::session {
@@ -46,22 +47,6 @@ enum class BackendStatus : std::uint8_t {
   Error,      ///< hard failure; the backend has entered the Error state
 };
 [[nodiscard]] const char* toString(BackendStatus s) noexcept;
-
-/// A drive's CiA 402 (IEC 61800-7-201) state. The CAN robot decodes it from the drive's
-/// statusword (0x6041); the simulated robot reports the state its simulated drive is in.
-enum class DriveState : std::uint8_t {
-  Unknown,  ///< not reported yet, or a statusword that is none of the eight states
-  NotReadyToSwitchOn,
-  SwitchOnDisabled,
-  ReadyToSwitchOn,
-  SwitchedOn,
-  OperationEnabled,
-  QuickStopActive,
-  FaultReactionActive,
-  Fault,
-};
-/// Stable name, e.g. "operation enabled". RT-safe.
-[[nodiscard]] const char* toString(DriveState s) noexcept;
 
 /// Drive warnings, bits of JointHealth::warnings: the drive keeps running.
 namespace drive_warning {

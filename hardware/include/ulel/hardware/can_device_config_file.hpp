@@ -21,12 +21,20 @@
 // Every field is optional and defaults to CanopenRobotConfig's; unknown fields, wrong types and
 // out-of-range values are refused with DeviceConfigError naming the field ("can.joints[1].profile ...").
 // Not RT.
+#include <algorithm>
+#include <array>
 #include <string>
 
 #include "ulel/hardware/canopen_robot.hpp"
 #include "ulel/hardware/device_config_file.hpp"
 
 namespace ulel::hardware {
+
+/// The control periods the CAN robot runs at, ms: the one list (device files, session requests, settings).
+inline constexpr std::array<int, 4> kCanPeriodsMs{1, 2, 5, 10};
+[[nodiscard]] constexpr bool isSupportedCanPeriodMs(long long ms) noexcept {
+  return std::find(kCanPeriodsMs.begin(), kCanPeriodsMs.end(), ms) != kCanPeriodsMs.end();
+}
 
 struct CanDeviceConfig {
   std::string interface = "can0";

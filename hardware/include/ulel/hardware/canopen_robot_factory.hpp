@@ -2,8 +2,8 @@
 // One call from a CAN interface name to the CANopen backend: opens the raw CAN
 // socket with exactly the COB-IDs the master receives (each drive's SDO
 // response, TPDO1, heartbeat and EMCY) and the default error-frame classes, and
-// builds the CanopenRobot on it. What `ulel session run --backend can` and the
-// vcan tests use. Not RT.
+// builds the CanopenRobot on it. What a CAN session and the vcan tests use.
+// Not RT.
 #include <memory>
 #include <string>
 
@@ -21,8 +21,7 @@ namespace ulel::hardware {
                                                              const CanopenRobotConfig& config);
 
 /// The same from a device configuration file's contents (can_device_config_file.hpp): its interface,
-/// unless `interface_override` is not empty (the command line's --interface), and its period, unless
-/// `period_override_s` > 0 (--period-ms). `ulel session run --backend can` is this one call.
+/// unless `interface_override` is not empty, and its period, unless `period_override_s` > 0.
 [[nodiscard]] std::unique_ptr<CanopenRobot> openCanopenRobot(const CanDeviceConfig& file,
                                                              const std::string& interface_override = {},
                                                              double period_override_s = 0.0);

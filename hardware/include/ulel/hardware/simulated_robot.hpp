@@ -3,9 +3,9 @@
 // period per write() (lockstep with the engine, in either clock mode).
 //
 // Brakes: the plant has no brake model, so an engaged brake is emulated at the
-// joint as a stiff PD about the position where it engaged plus the true gravity
-// torque (bandwidth brake_bandwidth_radps on the true joint inertia), i.e. a
-// brake that holds the arm against gravity with a few mrad of give.
+// joint by the holding-brake law the simulated drives use too: a stiff PD about the
+// position where it engaged plus the true gravity torque (bandwidth
+// brake_bandwidth_radps on the true joint inertia), a few mrad of give.
 //
 // Fault injection at the backend seam (QGroundControl MockLink style), each
 // active over [start_s, start_s + duration_s) of simulated time:

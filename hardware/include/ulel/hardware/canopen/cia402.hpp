@@ -25,20 +25,12 @@
 // Everything here is RT-safe.
 #include <cstdint>
 
+#include "ulel/session/drive_state.hpp"
+
 namespace ulel::hardware::canopen {
 
-enum class Cia402State : std::uint8_t {
-  Unknown,  ///< a bit pattern that is none of the eight states (a broken or foreign statusword)
-  NotReadyToSwitchOn,
-  SwitchOnDisabled,
-  ReadyToSwitchOn,
-  SwitchedOn,
-  OperationEnabled,
-  QuickStopActive,
-  FaultReactionActive,
-  Fault,
-};
-[[nodiscard]] const char* toString(Cia402State s) noexcept;
+/// The state decoded from the statusword is core's drive state (one type, one name table).
+using session::DriveState;
 
 namespace statusword {
 inline constexpr std::uint16_t kReadyToSwitchOn = 1U << 0;
@@ -64,18 +56,18 @@ inline constexpr std::uint16_t kDisableOperation = 0x0007;
 inline constexpr std::uint16_t kFaultReset = 0x0080;
 }  // namespace controlword
 
-[[nodiscard]] constexpr Cia402State decodeStatusword(std::uint16_t sw) noexcept {
+[[nodiscard]] constexpr DriveState decodeStatusword(std::uint16_t sw) noexcept {
   const std::uint16_t a = sw & 0x004F;
   const std::uint16_t b = sw & 0x006F;
-  if (a == 0x0000) return Cia402State::NotReadyToSwitchOn;
-  if (a == 0x0040) return Cia402State::SwitchOnDisabled;
-  if (b == 0x0021) return Cia402State::ReadyToSwitchOn;
-  if (b == 0x0023) return Cia402State::SwitchedOn;
-  if (b == 0x0027) return Cia402State::OperationEnabled;
-  if (b == 0x0007) return Cia402State::QuickStopActive;
-  if (a == 0x000F) return Cia402State::FaultReactionActive;
-  if (a == 0x0008) return Cia402State::Fault;
-  return Cia402State::Unknown;
+  if (a == 0x0000) return DriveState::NotReadyToSwitchOn;
+  if (a == 0x0040) return DriveState::SwitchOnDisabled;
+  if (b == 0x0021) return DriveState::ReadyToSwitchOn;
+  if (b == 0x0023) return DriveState::SwitchedOn;
+  if (b == 0x0027) return DriveState::OperationEnabled;
+  if (b == 0x0007) return DriveState::QuickStopActive;
+  if (a == 0x000F) return DriveState::FaultReactionActive;
+  if (a == 0x0008) return DriveState::Fault;
+  return DriveState::Unknown;
 }
 
 /// What the master wants the drive to be in.
@@ -95,21 +87,21 @@ enum class Cia402Goal : std::uint8_t {
 ///    finishes on its own; the master never pushes a drive it cannot read.
 ///  - Quick stop active towards OperationEnabled or SwitchedOn: 0x0000 (to Switch on disabled); the master
 ///    never resumes torque straight from a quick stop (transition 16 is not used).
-[[nodiscard]] std::uint16_t nextControlword(Cia402State state, Cia402Goal goal, std::uint16_t previous_controlword,
+[[nodiscard]] std::uint16_t nextControlword(DriveState state, Cia402Goal goal, std::uint16_t previous_controlword,
                                             bool fault_reset_acknowledged) noexcept;
 
 /// True when the drive in `state` has reached `goal` (QuickStop is reached in Quick stop active, or in
 /// Switch on disabled once the ramp has ended with a disable).
-[[nodiscard]] constexpr bool reached(Cia402State state, Cia402Goal goal) noexcept {
+[[nodiscard]] constexpr bool reached(DriveState state, Cia402Goal goal) noexcept {
   switch (goal) {
     case Cia402Goal::Disabled:
-      return state == Cia402State::SwitchOnDisabled;
+      return state == DriveState::SwitchOnDisabled;
     case Cia402Goal::SwitchedOn:
-      return state == Cia402State::SwitchedOn;
+      return state == DriveState::SwitchedOn;
     case Cia402Goal::OperationEnabled:
-      return state == Cia402State::OperationEnabled;
+      return state == DriveState::OperationEnabled;
     case Cia402Goal::QuickStop:
-      return state == Cia402State::QuickStopActive || state == Cia402State::SwitchOnDisabled;
+      return state == DriveState::QuickStopActive || state == DriveState::SwitchOnDisabled;
   }
   return false;
 }
@@ -118,8 +110,8 @@ enum class Cia402Goal : std::uint8_t {
 class Cia402Tracker {
  public:
   struct Update {
-    Cia402State previous = Cia402State::Unknown;
-    Cia402State current = Cia402State::Unknown;
+    DriveState previous = DriveState::Unknown;
+    DriveState current = DriveState::Unknown;
     [[nodiscard]] bool changed() const noexcept { return previous != current; }
   };
   Update onStatusword(std::uint16_t sw) noexcept {
@@ -129,7 +121,7 @@ class Cia402Tracker {
     ++count_;
     return u;
   }
-  [[nodiscard]] Cia402State state() const noexcept { return state_; }
+  [[nodiscard]] DriveState state() const noexcept { return state_; }
   [[nodiscard]] std::uint16_t statusword() const noexcept { return statusword_; }
   [[nodiscard]] bool warning() const noexcept { return (statusword_ & statusword::kWarning) != 0; }
   /// Bit 9: the drive accepts commands over the bus (EPOS: "remote").
@@ -140,7 +132,7 @@ class Cia402Tracker {
   [[nodiscard]] std::uint64_t statuswordsSeen() const noexcept { return count_; }
 
  private:
-  Cia402State state_ = Cia402State::Unknown;
+  DriveState state_ = DriveState::Unknown;
   std::uint16_t statusword_ = 0;
   std::uint64_t count_ = 0;
 };

@@ -46,22 +46,22 @@ class Cia402Device {
   /// The master's heartbeat timed out: apply 0x6007.
   void onCommunicationLoss(std::int64_t now_ns) noexcept;
 
-  [[nodiscard]] Cia402State state() const noexcept { return state_; }
+  [[nodiscard]] DriveState state() const noexcept { return state_; }
   [[nodiscard]] std::uint16_t statusword() const noexcept;
   [[nodiscard]] std::uint16_t errorCode() const noexcept { return error_code_; }  ///< 0x603F
-  [[nodiscard]] bool torqueEnabled() const noexcept { return state_ == Cia402State::OperationEnabled; }
+  [[nodiscard]] bool torqueEnabled() const noexcept { return state_ == DriveState::OperationEnabled; }
   [[nodiscard]] const Cia402DeviceConfig& config() const noexcept { return config_; }
   void setConfig(const Cia402DeviceConfig& c) noexcept { config_ = c; }
 
  private:
-  void enter(Cia402State s, std::int64_t now_ns) noexcept {
+  void enter(DriveState s, std::int64_t now_ns) noexcept {
     state_ = s;
     entered_ns_ = now_ns;
   }
   void quickStop(std::int64_t now_ns) noexcept;
 
   Cia402DeviceConfig config_;
-  Cia402State state_ = Cia402State::NotReadyToSwitchOn;
+  DriveState state_ = DriveState::NotReadyToSwitchOn;
   std::int64_t entered_ns_ = 0;
   std::uint16_t last_cw_ = 0;
   std::uint16_t error_code_ = 0;

@@ -10,6 +10,7 @@
 //   torque actual       0x6077 [per mille of 0x6076], same scaling
 //   EPOS2 current mode  0x2030 / 0x6078 [mA] = round(1000 d tau_joint / (N K_c)) (eq. 4.30), saturated
 //   position actual     0x6064 [increments] = round(d (q - q_offset) / dQ),  dQ = 2 pi / (counts N)
+//   (sim/encoder_step.hpp)
 //
 // with N the transmission ratio, d = +1 or -1 the direction (motor turning positive for a positive
 // joint motion or not) and q_offset the joint position at increment 0 (the encoders are incremental).
@@ -17,9 +18,9 @@
 // All functions are RT-safe.
 #include <cmath>
 #include <cstdint>
-#include <numbers>
 
 #include "ulel/model/device_config.hpp"
+#include "ulel/sim/encoder_step.hpp"
 
 namespace ulel::hardware::canopen {
 
@@ -72,7 +73,7 @@ struct JointScaling {
   }
   /// Joint angle per increment dQ, rad.
   [[nodiscard]] double radPerIncrement() const noexcept {
-    return 2.0 * std::numbers::pi / (counts_per_rev * transmission_ratio);
+    return sim::encoderStep_rad(counts_per_rev, transmission_ratio);
   }
   [[nodiscard]] std::int32_t positionToIncrements(double q_rad) const noexcept {
     const double v = direction * (q_rad - offset_rad) / radPerIncrement();

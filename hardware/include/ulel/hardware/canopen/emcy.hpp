@@ -24,6 +24,12 @@ enum ErrorRegisterBit : std::uint8_t {
   kErrManufacturer = 0x80,
 };
 
+/// Emergency error codes the drives send and the master acts on.
+inline constexpr std::uint16_t kPdoLengthError = 0x8210;            ///< CiA 301: PDO not processed, length error
+inline constexpr std::uint16_t kHeartbeatConsumerError = 0x8130;    ///< CiA 301: life guard / heartbeat error
+inline constexpr std::uint16_t kPositiveLimitSwitchError = 0x8A85;  ///< EPOS4 "positive limit switch error"
+inline constexpr std::uint16_t kNegativeLimitSwitchError = 0x8A84;  ///< EPOS4 "negative limit switch error"
+
 struct Emcy {
   std::uint8_t node = 0;
   std::uint16_t error_code = 0;

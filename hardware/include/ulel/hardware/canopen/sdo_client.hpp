@@ -2,7 +2,7 @@
 // SDO client (CiA 301 §7.2.4.3): expedited and segmented upload (read) and
 // download (write) as a state machine over frames, independent of the transport.
 // Not RT (it allocates for the data); the master runs it during configuration,
-// never from the 1 kHz thread.
+// never from the cyclic (RT) thread.
 //
 // Frames (client request on 0x600 + node, server response on 0x580 + node),
 // byte 0 = command specifier:

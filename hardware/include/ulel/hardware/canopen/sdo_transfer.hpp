@@ -1,7 +1,7 @@
 #pragma once
 // Blocking SDO transfers over the SocketCAN transport, for configuration and
 // diagnostics (start-up PDO mapping, `hardware check`). Not RT: never call from
-// the 1 kHz thread. Bounded: a transfer ends within (segments + 1) x timeout_ns
+// the cyclic (RT) thread. Bounded: a transfer ends within (segments + 1) x timeout_ns
 // (every server response restarts the timeout, see SdoClient); on a timeout the
 // client sends the abort frame (0x05040000) before it returns.
 #include <cstdint>
