@@ -15,6 +15,7 @@
 #include "ulel/observe/sliding_mode_observer.hpp"
 #include "ulel/observe/sm_momentum_observer.hpp"
 #include "ulel/observe/velocity_cascade_observer.hpp"
+#include "ulel/sim/encoder_step.hpp"
 
 namespace ulel::app {
 namespace {
@@ -68,8 +69,8 @@ std::unique_ptr<observe::InteractionObserver> makeObserver(const std::string& na
     if (encoder_counts_per_rev > 0.0) {
       for (int i = 0; i < kJoints; ++i) {
         // Quantization step at the joint, uniform error sigma = step / sqrt(12).
-        const double step = 2.0 * std::numbers::pi /
-                            (encoder_counts_per_rev * device.joints[static_cast<size_t>(i)].transmission_ratio);
+        const double step =
+            sim::encoderStep_rad(encoder_counts_per_rev, device.joints[static_cast<size_t>(i)].transmission_ratio);
         c.boundary_layer_rad[i] = 3.0 * step / std::sqrt(12.0);
       }
     }
@@ -102,10 +103,8 @@ std::unique_ptr<observe::InteractionObserver> makeObserver(const std::string& na
     e.torque_process_std = Vec3(30.0, 9.0, 0.9);
     e.velocity_process_std = Vec3::Constant(0.1);
     for (int i = 0; i < kJoints; ++i) {
-      const double step = encoder_counts_per_rev > 0.0
-                              ? 2.0 * std::numbers::pi /
-                                    (encoder_counts_per_rev * device.joints[static_cast<size_t>(i)].transmission_ratio)
-                              : 0.0;
+      const double step =
+          sim::encoderStep_rad(encoder_counts_per_rev, device.joints[static_cast<size_t>(i)].transmission_ratio);
       const double sigma = position_noise_std_rad[i];
       e.position_noise_std_rad[i] = std::max(1e-5, std::sqrt(sigma * sigma + step * step / 12.0));
     }

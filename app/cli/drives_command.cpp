@@ -39,7 +39,7 @@ QString driveStatus(const hardware::canopen_sim::SimulatedDrives& drives) {
     out += Cli::tr("node %1: %2, %3, brake %4, joint torque %5 N·m (motor or brake), set-point %6\n")
                .arg(drives.config().nodes[static_cast<std::size_t>(i)])
                .arg(hardware::canopen::toString(drives.nmtState(i)))
-               .arg(hardware::canopen::toString(drives.cia402State(i)))
+               .arg(session::toString(drives.cia402State(i)))
                .arg(drives.brakeEngaged(i) ? Cli::tr("engaged", "brake") : Cli::tr("released", "brake"))
                .arg(drives.appliedTorqueNm(i), 0, 'f', 3)
                .arg(target);

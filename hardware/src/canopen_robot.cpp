@@ -183,7 +183,7 @@ BackendStatus CanopenRobot::activate() {
     return BackendStatus::Error;
   }
   std::string why;
-  const std::array<Cia402Goal, kJoints> on{Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn};
+  const auto on = everyDrive(Cia402Goal::SwitchedOn);
   if (!runUntil(on, false, why)) return fail(why, false);
   // One more SYNC, so that the first read() has this period's samples.
   (void)sendCycle({0, 0, 0}, on, false, false);
@@ -205,8 +205,8 @@ BackendStatus CanopenRobot::deactivate() {
     return BackendStatus::NotActive;
   }
   std::string why;
-  const std::array<Cia402Goal, kJoints> on{Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn};
-  const std::array<Cia402Goal, kJoints> off{Cia402Goal::Disabled, Cia402Goal::Disabled, Cia402Goal::Disabled};
+  const auto on = everyDrive(Cia402Goal::SwitchedOn);
+  const auto off = everyDrive(Cia402Goal::Disabled);
   state_ = BackendState::Inactive;
   // Brakes first (Switched on engages them), then the power stage off. After a safe stop the drives are
   // quick-stopped or disabled already: never power them up again on the way out.
@@ -230,8 +230,8 @@ BackendStatus CanopenRobot::recover() {
   std::string why;
   // The fault reset (an edge on controlword bit 7) is given on the way up to Switched on (brakes still
   // engaged), then the power stage goes off again.
-  const std::array<Cia402Goal, kJoints> on{Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn};
-  const std::array<Cia402Goal, kJoints> off{Cia402Goal::Disabled, Cia402Goal::Disabled, Cia402Goal::Disabled};
+  const auto on = everyDrive(Cia402Goal::SwitchedOn);
+  const auto off = everyDrive(Cia402Goal::Disabled);
   if (!runUntil(on, true, why) || !runUntil(off, false, why)) return fail(why, true);
   emcy_code_ = {};
   emcy_error_ = {};

@@ -18,8 +18,7 @@ using session::BackendStatus;
 // Cycles with controlword bit 4 until every drive reports homing attained (bit 12) or one a homing error (bit 13).
 bool CanopenRobot::runHoming(std::string& why) {
   const std::int64_t deadline = can::monotonicNowNs() + config_.lifecycle_timeout_ns;
-  const std::array<Cia402Goal, kJoints> enabled{Cia402Goal::OperationEnabled, Cia402Goal::OperationEnabled,
-                                                Cia402Goal::OperationEnabled};
+  const auto enabled = everyDrive(Cia402Goal::OperationEnabled);
   exchange_.setModeBits(homing::kControlwordStart);
   std::array<int, kJoints> started{};  // cycles since bit 4 went out to the drive in Operation enabled
   can::RxFrame rx;
@@ -97,8 +96,7 @@ BackendStatus CanopenRobot::referenceAtConfirmedPose() {
     if (!homed) why = last_error_.str();
   }
   if (homed) {
-    const std::array<Cia402Goal, kJoints> enabled{Cia402Goal::OperationEnabled, Cia402Goal::OperationEnabled,
-                                                  Cia402Goal::OperationEnabled};
+    const auto enabled = everyDrive(Cia402Goal::OperationEnabled);
     homed = runUntil(enabled, false, why) && runHoming(why);
   }
   std::array<bool, kJoints> referenced{};
@@ -117,8 +115,8 @@ BackendStatus CanopenRobot::referenceAtConfirmedPose() {
   }
   // Always back: brakes (Switched on), power stage off, the cyclic mode of the profile.
   std::string back;
-  const std::array<Cia402Goal, kJoints> on{Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn, Cia402Goal::SwitchedOn};
-  const std::array<Cia402Goal, kJoints> off{Cia402Goal::Disabled, Cia402Goal::Disabled, Cia402Goal::Disabled};
+  const auto on = everyDrive(Cia402Goal::SwitchedOn);
+  const auto off = everyDrive(Cia402Goal::Disabled);
   bool restored = runUntil(on, false, back) && runUntil(off, false, back);
   for (int i = 0; i < kJoints && restored; ++i) {
     restored = selectMode(i, profileObjects(config_.profiles[i]).mode);

@@ -169,6 +169,9 @@ class CanopenRobot final : public session::RobotBackend {
   bool sdoWrite(int i, std::uint16_t index, std::uint32_t value, int size);
   bool selectMode(int i, std::int8_t mode);
   bool runHoming(std::string& why);
+  static constexpr std::array<canopen::Cia402Goal, kJoints> everyDrive(canopen::Cia402Goal g) noexcept {
+    return {g, g, g};
+  }
   // Lifecycle cycles on the wall clock until every drive has reached its goal; false on timeout.
   bool runUntil(const std::array<canopen::Cia402Goal, kJoints>& goals, bool fault_reset, std::string& why);
   [[nodiscard]] bool sendCycle(const std::array<std::int16_t, kJoints>& torque,
