@@ -4,10 +4,11 @@
 // drive's heartbeat consumer (0x1016) times (100 ms by default) before it faults and applies its abort-connection
 // option (0x6007). A session then waits in ServiceState::Ready until the therapist presses Start, which may be
 // minutes; the engine's RT thread does not run yet. BackendKeepAlive cycles the backend meanwhile, on a thread of
-// its own (not RT, SCHED_OTHER): every period on absolute CLOCK_MONOTONIC deadlines, read() then write() with zero
-// torque and every brake engaged, exactly what the engine's cycle sends while its phase is Idle. stop() joins that
-// thread, so the backend is handed over to the engine's RT thread with a happens-before edge and never used by two
-// threads at once: the next frame on the bus is the engine's first cycle, at most a period or so later.
+// its own (not RT, SCHED_OTHER): every period on the engine's PeriodicClock (absolute CLOCK_MONOTONIC deadlines),
+// read() then write() with zero torque and every brake engaged, exactly what the engine's cycle sends while its phase
+// is Idle. stop() joins that thread, so the backend is handed over to the engine's RT thread with a happens-before edge
+// and never used by two threads at once: the next frame on the bus is the engine's first cycle, at most a period or so
+// later.
 //
 // A fault meanwhile (a drive fault, an EMCY, a lost heartbeat) is latched by the backend as in a session (the
 // CANopen master's safe stop); the keep-alive goes on cycling (the drives still need the master), and the engine's

@@ -18,26 +18,11 @@ SessionStatus parseStatus(std::string_view text) {
   throw DatabaseError("unknown session status '" + std::string(text) + "' in database");
 }
 
-const char* eventKindText(EventKind k) noexcept {
-  switch (k) {
-    case EventKind::Transition:
-      return "transition";
-    case EventKind::SafetyTrip:
-      return "safety_trip";
-    case EventKind::Alarm:
-      return "alarm";
-    case EventKind::Command:
-      return "command";
-    case EventKind::Info:
-      return "info";
-  }
-  return "info";
-}
+// The stored text is core's name of the kind (events.kind CHECKs the same words).
+const char* eventKindText(EventKind k) noexcept { return session::toString(k); }
 
 EventKind parseEventKind(std::string_view text) {
-  for (auto k : {EventKind::Transition, EventKind::SafetyTrip, EventKind::Alarm, EventKind::Command, EventKind::Info}) {
-    if (text == eventKindText(k)) return k;
-  }
+  if (const auto k = session::eventKindFromString(text)) return *k;
   throw DatabaseError("unknown event kind '" + std::string(text) + "' in database");
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// Text stored in the database for core enums (kept here so the stored values
-// never change if core renames its display strings).
+// Text stored in the database for core enums: core's own names (one table each, in core), which the
+// schema's CHECKs list too; renaming one in core needs a migration.
 #include <string>
 #include <string_view>
 

@@ -24,6 +24,19 @@ TEST(SessionEventCodes, EveryCodeHasADistinctDottedKey) {
   EXPECT_STREQ(toString(EventCode::Transition), "transition");
 }
 
+TEST(SessionEventCodes, EveryEventKindHasOneStableNameThatParsesBack) {
+  // The database stores these words (events.kind); telemetry and the JSON report print them.
+  std::set<std::string> names;
+  for (const EventKind k :
+       {EventKind::Transition, EventKind::SafetyTrip, EventKind::Alarm, EventKind::Command, EventKind::Info}) {
+    const std::string name = toString(k);
+    EXPECT_TRUE(names.insert(name).second) << name;
+    EXPECT_EQ(eventKindFromString(name), k) << name;
+  }
+  EXPECT_STREQ(toString(EventKind::SafetyTrip), "safety_trip");
+  EXPECT_EQ(eventKindFromString("safety-trip"), std::nullopt);
+}
+
 TEST(SessionEventCodes, EveryEventOfASessionCarriesItsCodeAndParameters) {
   SessionRig rig;
   ASSERT_TRUE(rig.runUntil(2.0));

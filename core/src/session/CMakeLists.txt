@@ -2,6 +2,8 @@ target_sources(ulel_core PRIVATE
   command_rules.cpp
   event_code.cpp
   latency_histogram.cpp
+  periodic_clock.cpp
+  realtime_thread.cpp
   recorder.cpp
   safety_supervisor.cpp
   session_cycle.cpp

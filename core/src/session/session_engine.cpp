@@ -1,53 +1,21 @@
-// Session engine: construction, lifecycle, the two clock loops and the summary.
-// The RT primitives (clock_nanosleep, SCHED_FIFO, mlock of the RT thread's memory) live here.
+// Session engine: construction, lifecycle, the two clock loops and the summary. The OS
+// primitives they use are in periodic_clock.cpp and realtime_thread.cpp.
 #include "ulel/session/session_engine.hpp"
 
-#include <pthread.h>
-#include <sched.h>
-#include <sys/mman.h>
-#include <time.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <tuple>
 
+#include "ulel/session/periodic_clock.hpp"
+#include "ulel/session/realtime_thread.hpp"
 #include "ulel/session/recorder.hpp"
 
 namespace ulel::session {
-
-namespace {
-
-constexpr long kNsPerS = 1000000000L;
-
-double nowSeconds() noexcept {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-void addNs(timespec& t, long ns) noexcept {
-  t.tv_nsec += ns;
-  while (t.tv_nsec >= kNsPerS) {
-    t.tv_nsec -= kNsPerS;
-    ++t.tv_sec;
-  }
-}
-
-double diffSeconds(const timespec& a, const timespec& b) noexcept {  // a - b
-  return static_cast<double>(a.tv_sec - b.tv_sec) + 1e-9 * static_cast<double>(a.tv_nsec - b.tv_nsec);
-}
-
-/// Touches stack pages so the RT loop does not page-fault on first use.
-void prefaultStack() noexcept {
-  volatile unsigned char buffer[64 * 1024];
-  for (std::size_t i = 0; i < sizeof(buffer); i += 4096) buffer[i] = 0;
-}
-
-}  // namespace
 
 SessionEngine::SessionEngine(RobotBackend& backend, control::Controller& controller,
                              observe::InteractionObserver* observer, const SessionPlan& plan,
@@ -156,35 +124,23 @@ void SessionEngine::publish(const SafetyVerdict& v, std::uint32_t flags) noexcep
 }
 
 std::size_t SessionEngine::lockRtMemory() noexcept {
+  // The top of this thread's stack, the engine object and the two rings.
+  const LockedRegion regions[] = {stackTop(kRtStackLockBytes),
+                                  {this, sizeof(*this)},
+                                  {telemetry_.get(), sizeof(TelemetryRing)},
+                                  {events_.get(), sizeof(EventRing)}};
+  static_assert(std::size(regions) == std::tuple_size_v<decltype(locked_)>);
   std::size_t total = 0;
   int error = 0;
-  bool all = true;
-  auto lock = [&](std::size_t slot, const void* address, std::size_t bytes) {
-    if (address != nullptr && mlock(address, bytes) == 0) {  // mlock also faults the pages in
-      locked_[slot] = {address, bytes};
-      total += bytes;
+  for (std::size_t i = 0; i < std::size(regions); ++i) {
+    if (const int e = lockRegion(regions[i]); e == 0) {  // mlock also faults the pages in
+      locked_[i] = regions[i];
+      total += regions[i].bytes;
     } else {
-      all = false;
-      error = address != nullptr ? errno : EINVAL;
+      error = e;
     }
-  };
-  // The top of this thread's stack (it grows down from stack_addr + stack_size).
-  void* stack_addr = nullptr;
-  std::size_t stack_size = 0;
-  pthread_attr_t attr;
-  if (pthread_getattr_np(pthread_self(), &attr) == 0) {
-    if (pthread_attr_getstack(&attr, &stack_addr, &stack_size) != 0) stack_addr = nullptr;
-    pthread_attr_destroy(&attr);
   }
-  if (stack_addr != nullptr) {
-    const std::size_t bytes = std::min(stack_size, kRtStackLockBytes);
-    lock(0, static_cast<const unsigned char*>(stack_addr) + (stack_size - bytes), bytes);
-  } else {
-    lock(0, nullptr, 0);
-  }
-  lock(1, this, sizeof(*this));
-  lock(2, telemetry_.get(), sizeof(TelemetryRing));
-  lock(3, events_.get(), sizeof(EventRing));
+  const bool all = error == 0;
   memory_locked_ = all;
   SessionEvent m = all ? makeEvent(0.0, EventKind::Info, EventCode::MemoryLocked,
                                    "realtime: RT thread memory locked (stack, engine, rings)")
@@ -195,10 +151,7 @@ std::size_t SessionEngine::lockRtMemory() noexcept {
 }
 
 void SessionEngine::unlockRtMemory() noexcept {
-  for (LockedRegion& r : locked_) {
-    if (r.bytes != 0) (void)munlock(r.address, r.bytes);
-    r = LockedRegion{};
-  }
+  for (LockedRegion& r : locked_) unlockRegion(r);
 }
 
 BackendStatus SessionEngine::acknowledgeBackendFault() {
@@ -210,9 +163,9 @@ BackendStatus SessionEngine::acknowledgeBackendFault() {
 
 bool SessionEngine::stepCycle() noexcept {
   if (finished_ || terminal() || interrupted_) return false;
-  const double t0 = nowSeconds();
+  const double t0 = monotonicSeconds();
   cycle(0.0);
-  compute_.record(1e6 * (nowSeconds() - t0));
+  compute_.record(1e6 * (monotonicSeconds() - t0));
   if (config_.max_cycles != 0 && cycle_ >= config_.max_cycles && !terminal()) interrupted_ = true;
   return !terminal() && !interrupted_;
 }
@@ -266,9 +219,7 @@ void SessionEngine::runLockstepThread() noexcept {
 
 void SessionEngine::runWallClock() noexcept {
   if (config_.request_realtime) {
-    sched_param sp{};
-    sp.sched_priority = config_.rt_priority;
-    const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+    const int rc = requestFifoScheduling(config_.rt_priority);
     realtime_ = rc == 0;
     SessionEvent e = realtime_ ? makeEvent(0.0, EventKind::Info, EventCode::SchedFifo, "realtime: SCHED_FIFO obtained")
                                : makeEvent(0.0, EventKind::Alarm, EventCode::SchedFifoDenied,
@@ -282,34 +233,20 @@ void SessionEngine::runWallClock() noexcept {
   }
   prefaultStack();
 
-  const long period_ns = std::lround(config_.period_s * 1e9);
-  timespec next{};
+  PeriodicClock clock(config_.period_s);
   double skipped_s = 0.0;
-  clock_gettime(CLOCK_MONOTONIC, &next);
-  addNs(next, period_ns);
   while (true) {
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr) == EINTR) {
-    }
-    timespec wake{}, end{};
-    clock_gettime(CLOCK_MONOTONIC, &wake);
-    const double lateness_s = diffSeconds(wake, next);
+    const double lateness_s = clock.wait();
     latency_.record(1e6 * lateness_s);
     // The watchdog sees how late this cycle is against the schedule, including
     // the time skipped by a resynchronisation after the previous cycle.
     cycle(lateness_s + skipped_s);
-    skipped_s = 0.0;
-    clock_gettime(CLOCK_MONOTONIC, &end);
-    compute_.record(1e6 * diffSeconds(end, wake));
-    addNs(next, period_ns);
-    if (diffSeconds(end, next) > 0.0) {
+    const PeriodicClock::CycleEnd end = clock.endCycle();
+    compute_.record(1e6 * end.busy_s);
+    skipped_s = end.skipped_s;
+    if (end.overrun_s > 0.0) {
       ++overruns_;
       ++consecutive_overruns_;
-      // Far behind (e.g. a stalled read): restart the schedule instead of bursting.
-      if (diffSeconds(end, next) > 10.0 * config_.period_s) {
-        skipped_s = diffSeconds(end, next);
-        next = end;
-        addNs(next, period_ns);
-      }
     } else {
       consecutive_overruns_ = 0;
     }

@@ -49,19 +49,15 @@ const char* toString(SessionStatus s) noexcept {
 }
 
 const char* toString(EventKind k) noexcept {
-  switch (k) {
-    case EventKind::Transition:
-      return "transition";
-    case EventKind::SafetyTrip:
-      return "safety-trip";
-    case EventKind::Alarm:
-      return "alarm";
-    case EventKind::Command:
-      return "command";
-    case EventKind::Info:
-      return "info";
-  }
+  for (const EventKindName& n : kEventKindNames)
+    if (n.kind == k) return n.name;
   return "unknown";
+}
+
+std::optional<EventKind> eventKindFromString(std::string_view name) noexcept {
+  for (const EventKindName& n : kEventKindNames)
+    if (name == n.name) return n.kind;
+  return std::nullopt;
 }
 
 const char* toString(SessionCommand c) noexcept {

@@ -2,10 +2,10 @@
 // The real-time session engine. One worker thread runs, every period:
 //   commands -> read -> reference/phase -> observer -> controller -> safety -> write -> telemetry
 // in one of two clock modes:
-//   WallClock: sleeps with clock_nanosleep on absolute CLOCK_MONOTONIC deadlines,
-//     asks for SCHED_FIFO and locks the RT thread's memory (falls back with an Alarm
-//     event when not permitted) and counts overruns (a cycle that ends after the next
-//     deadline).
+//   WallClock: sleeps on absolute CLOCK_MONOTONIC deadlines (periodic_clock.hpp),
+//     asks for SCHED_FIFO and locks the RT thread's memory (realtime_thread.hpp; falls
+//     back with an Alarm event when not permitted) and counts overruns (a cycle that
+//     ends after the next deadline).
 //     Memory locking: not mlockall(), which is process-wide and, with MCL_FUTURE,
 //     would lock every later allocation of the GUI or any other thread. The RT thread
 //     instead prefaults and mlock()s only what it touches every cycle and owns: the
@@ -68,6 +68,7 @@
 #include "ulel/session/command_rules.hpp"
 #include "ulel/session/event_ring.hpp"
 #include "ulel/session/latency_histogram.hpp"
+#include "ulel/session/realtime_thread.hpp"
 #include "ulel/session/robot_backend.hpp"
 #include "ulel/session/safety_supervisor.hpp"
 #include "ulel/session/seqlock.hpp"
@@ -312,10 +313,6 @@ class SessionEngine {
   std::uint64_t overruns_ = 0;
   std::uint32_t consecutive_overruns_ = 0;
   bool realtime_ = false, memory_locked_ = false;
-  struct LockedRegion {
-    const void* address = nullptr;
-    std::size_t bytes = 0;
-  };
   std::array<LockedRegion, 4> locked_{};  ///< wall-clock: regions mlock()ed, munlock()ed at the end
   bool prepared_ = false, finished_ = false, interrupted_ = false;
   bool recording_fault_handled_ = false;

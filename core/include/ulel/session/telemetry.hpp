@@ -6,7 +6,9 @@
 // the RT thread, so implementations may allocate, lock and do I/O.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -37,7 +39,22 @@ struct TelemetrySample {
 static_assert(std::is_trivially_copyable_v<TelemetrySample>);
 
 enum class EventKind : std::uint8_t { Transition, SafetyTrip, Alarm, Command, Info };
+
+/// The one spelling of each event kind: telemetry, logs, the JSON report and the database's
+/// events.kind (whose CHECK lists the same words; a rename needs a migration).
+struct EventKindName {
+  EventKind kind;
+  const char* name;
+};
+inline constexpr EventKindName kEventKindNames[] = {{EventKind::Transition, "transition"},
+                                                    {EventKind::SafetyTrip, "safety_trip"},
+                                                    {EventKind::Alarm, "alarm"},
+                                                    {EventKind::Command, "command"},
+                                                    {EventKind::Info, "info"}};
+/// "transition", "safety_trip", "alarm", "command", "info"; "unknown" otherwise.
 [[nodiscard]] const char* toString(EventKind k) noexcept;
+/// The kind named `name` (exact), or nullopt.
+[[nodiscard]] std::optional<EventKind> eventKindFromString(std::string_view name) noexcept;
 
 /// A discrete event. Message is a fixed buffer (no allocation on the RT side). The
 /// code (event_code.hpp) and the parameters identify the event for front ends, which
