@@ -79,12 +79,16 @@ SafetySupervisor::SafetySupervisor(const SafetyConfig& config) : config_(config)
   if (auto error = validate(config)) throw std::invalid_argument("SafetyConfig: " + *error);
 }
 
+JointRangeOfMotion SafetySupervisor::rangeOfMotion(int j) const noexcept {
+  const auto& l = config_.joints[static_cast<std::size_t>(j)];
+  const double lo = std::fmax(l.device_min_rad, l.patient_min_rad);
+  return {lo, std::fmax(lo, std::fmin(l.device_max_rad, l.patient_max_rad))};
+}
+
 bool SafetySupervisor::insideRangeOfMotion(const Vec3& q, double tol) const noexcept {
   for (int j = 0; j < kJoints; ++j) {
-    const auto& l = config_.joints[static_cast<std::size_t>(j)];
-    const double lo = std::fmax(l.device_min_rad, l.patient_min_rad) - tol;
-    const double hi = std::fmin(l.device_max_rad, l.patient_max_rad) + tol;
-    if (!(q[j] >= lo && q[j] <= hi)) return false;
+    const JointRangeOfMotion r = rangeOfMotion(j);
+    if (!(q[j] >= r.lo_rad - tol && q[j] <= r.hi_rad + tol)) return false;
   }
   return true;
 }
@@ -142,12 +146,13 @@ SafetyVerdict SafetySupervisor::check(const SafetyInput& in) const noexcept {
     const auto& l = config_.joints[static_cast<std::size_t>(j)];
     // Range of motion (measured, and the reference while tracking).
     if (in.scope != SupervisionScope::Braking) {
-      const double lo = std::fmax(l.device_min_rad, l.patient_min_rad);
-      const double hi = std::fmax(lo, std::fmin(l.device_max_rad, l.patient_max_rad));
+      const JointRangeOfMotion rom = rangeOfMotion(j);
+      const double lo = rom.lo_rad, hi = rom.hi_rad;
       const double tol = config_.rom_tolerance_rad;
       if (m.q_rad[j] < lo - tol) trip(v, SafetyRule::RangeOfMotion, SafetyAction::ControlledStop, j, m.q_rad[j], lo);
       if (m.q_rad[j] > hi + tol) trip(v, SafetyRule::RangeOfMotion, SafetyAction::ControlledStop, j, m.q_rad[j], hi);
-      if (in.scope == SupervisionScope::Tracking && (r.q_rad[j] < lo || r.q_rad[j] > hi))
+      if (in.scope == SupervisionScope::Tracking &&
+          (r.q_rad[j] < lo - kRangeRounding_rad || r.q_rad[j] > hi + kRangeRounding_rad))
         trip(v, SafetyRule::RangeOfMotion, SafetyAction::ControlledStop, j, r.q_rad[j], r.q_rad[j] < lo ? lo : hi);
     }
     // Velocity (not while braking: the controlled stop is what takes the speed out).

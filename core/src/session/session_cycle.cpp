@@ -93,26 +93,42 @@ void SessionEngine::startMove(const trajectory::ReferenceSample& from, const tra
 
 void SessionEngine::planDeceleration(const trajectory::ReferenceSample& from, double preferred_s,
                                      trajectory::ReferenceSample& target, double& duration_s) const noexcept {
-  // A quintic from (q, v, a) to rest at q + v T / 2 decelerates without overshoot (for a = 0 its
-  // speed is v (1 - s)^2 (1 + 2 s), s = t / T): the stop lies exactly v T / 2 ahead. Where that
-  // would pass the edge of the range of motion, T is shortened so the stop lands on the edge
-  // (a harder deceleration, never a range trip).
+  // The stop is the quintic from (q, v, a) to rest at q + D(T), D(T) = v T / 2 + a T^2 / 12: a quartic
+  // whose speed (1 - s)^2 (v (1 + 2 s) + a T s), s = t / T, keeps the sign of v as long as a does not
+  // oppose v or T <= 3 |v / a|. It never turns back, so it never passes its end. T is preferred_s,
+  // shortened until every joint's end lies inside the range of motion that the supervisor enforces
+  // (D grows with T over that interval), the room ahead counted from the farther of the reference and
+  // the measured position: neither the reference nor the arm, which lags or leads it, is planned past
+  // the edge. By construction: no overshoot, no range-of-motion trip from the stop itself.
   double T = preferred_s;
+  Vec3 start = from.q_rad;
   for (int j = 0; j < kJoints; ++j) {
-    const auto& l = supervisor_.config().joints[static_cast<std::size_t>(j)];
-    const double lo = std::fmax(l.device_min_rad, l.patient_min_rad);
-    const double hi = std::fmax(lo, std::fmin(l.device_max_rad, l.patient_max_rad));
-    const double v = from.dq_radps[j];
-    const double room = v > 0.0 ? hi - from.q_rad[j] : from.q_rad[j] - lo;  // distance to the edge ahead
-    if (std::fabs(v) > 1e-9 && 0.5 * std::fabs(v) * T > room) T = 2.0 * std::fmax(room, 0.0) / std::fabs(v);
+    const JointRangeOfMotion r = supervisor_.rangeOfMotion(j);
+    start[j] = std::fmin(std::fmax(from.q_rad[j], r.lo_rad), r.hi_rad);
+    const double v = from.dq_radps[j], a = from.ddq_radps2[j];
+    double dir = 0.0;  // the direction the joint is going
+    if (std::fabs(v) > 1e-9) {
+      dir = std::copysign(1.0, v);
+    } else if (std::fabs(a) > 1e-9) {
+      dir = std::copysign(1.0, a);
+    } else {
+      continue;
+    }
+    const double vd = dir * v, ad = dir * a;  // along the motion: vd >= 0
+    if (ad < 0.0 && vd > 0.0) T = std::fmin(T, 3.0 * vd / -ad);
+    const double ahead = dir > 0.0 ? std::fmax(start[j], measured_.q_rad[j]) : std::fmin(start[j], measured_.q_rad[j]);
+    const double room = std::fmax(0.0, dir > 0.0 ? r.hi_rad - ahead : ahead - r.lo_rad);
+    if (0.5 * vd * T + ad * T * T / 12.0 > room) {  // the largest T with D(T) = room
+      const double disc = std::fmax(0.0, 0.25 * vd * vd + ad * room / 3.0);
+      T = std::fmin(T, 2.0 * room / (0.5 * vd + std::sqrt(disc)));
+    }
   }
   T = std::fmax(T, 2.0 * config_.period_s);
-  target = atRest(from.q_rad + from.dq_radps * (0.5 * T));
-  for (int j = 0; j < kJoints; ++j) {  // already outside (or a stop in 2 cycles cannot stay inside): hold at the edge
-    const auto& l = supervisor_.config().joints[static_cast<std::size_t>(j)];
-    const double lo = std::fmax(l.device_min_rad, l.patient_min_rad);
-    const double hi = std::fmax(lo, std::fmin(l.device_max_rad, l.patient_max_rad));
-    target.q_rad[j] = std::fmin(std::fmax(target.q_rad[j], std::fmin(lo, from.q_rad[j])), std::fmax(hi, from.q_rad[j]));
+  target = atRest(start);
+  for (int j = 0; j < kJoints; ++j) {  // already at the edge: a stop in 2 cycles holds on it
+    const JointRangeOfMotion r = supervisor_.rangeOfMotion(j);
+    const double end = start[j] + 0.5 * from.dq_radps[j] * T + from.ddq_radps2[j] * T * T / 12.0;
+    target.q_rad[j] = std::fmin(std::fmax(end, r.lo_rad), r.hi_rad);
   }
   duration_s = T;
 }

@@ -20,13 +20,11 @@ std::optional<std::string> validate(const SessionPlan& plan, const SafetySupervi
     m << "exercise_end_s (" << ex << " s) exceeds the trajectory duration (" << duration << " s)";
     return m.str();
   }
-  const SafetyConfig& sc = supervisor.config();
   auto outside = [&](const Vec3& q, const char* what, double t) -> std::optional<std::string> {
     for (int j = 0; j < kJoints; ++j) {
-      const auto& l = sc.joints[static_cast<std::size_t>(j)];
-      const double lo = std::fmax(l.device_min_rad, l.patient_min_rad);
-      const double hi = std::fmin(l.device_max_rad, l.patient_max_rad);
-      if (!(q[j] >= lo && q[j] <= hi)) {
+      const JointRangeOfMotion rom = supervisor.rangeOfMotion(j);
+      const double lo = rom.lo_rad, hi = rom.hi_rad;
+      if (!(q[j] >= lo - kRangeRounding_rad && q[j] <= hi + kRangeRounding_rad)) {
         std::ostringstream m;
         m << what << " leaves the range of motion on joint " << j;
         if (t >= 0.0) m << " at t = " << t << " s";

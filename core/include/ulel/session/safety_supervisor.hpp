@@ -135,6 +135,15 @@ struct SafetyVerdict {
   double value = 0.0, limit = 0.0;     ///< the offending value and its bound (SI)
 };
 
+/// The range of motion a joint may use: the device's and the patient's, intersected (rad).
+struct JointRangeOfMotion {
+  double lo_rad = 0.0, hi_rad = 0.0;
+};
+
+/// A reference within this of the range's edge is on it: the rounding of a trajectory that
+/// ends exactly at a turning point on the edge (q0 + h), not a movement past it.
+inline constexpr double kRangeRounding_rad = 1e-9;
+
 class SafetySupervisor {
  public:
   /// Throws std::invalid_argument (naming the field) if the config is invalid.
@@ -143,6 +152,8 @@ class SafetySupervisor {
   [[nodiscard]] SafetyVerdict check(const SafetyInput& in) const noexcept;
   /// True if q lies inside both ROMs on every joint (with the tolerance). RT-safe.
   [[nodiscard]] bool insideRangeOfMotion(const Vec3& q_rad, double tolerance_rad) const noexcept;
+  /// The range the range-of-motion rule enforces on joint j (both ROMs). RT-safe.
+  [[nodiscard]] JointRangeOfMotion rangeOfMotion(int j) const noexcept;
   [[nodiscard]] const SafetyConfig& config() const noexcept { return config_; }
 
  private:
