@@ -11,8 +11,16 @@
 #include "access/access_control.hpp"
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/gui_entry.hpp"
+#include "gui/shell/demo_clinic.hpp"
+#include "gui/shell/station_tour.hpp"
+#include "gui/station.hpp"
+#include "gui/station_window.hpp"
+#include "patients/patient_identifier.hpp"
+#include "session/session_request_error.hpp"
 #include "session/session_service.hpp"
 #include "text/error_text.hpp"
+#include "ulel/database/patients.hpp"
 
 namespace {
 
@@ -60,6 +68,26 @@ constexpr std::array kSubcommands{
                QT_TRANSLATE_NOOP("ulel", "The clinic's name and contact line on the reports: show, set (admins)."),
                &ulel::app::runClinicCommand},
 };
+
+// `ulel gui` without --tour: the station's window (the CLI parsed the options and opened the database).
+int openStation(std::unique_ptr<ulel::database::Database> db, bool add_demo_clinic) {
+  using namespace ulel::app;
+  Station station(std::move(db));
+  station.applyLanguage();
+  if (add_demo_clinic && !station.access().loginRequired() &&
+      patientRepository(station.database()).list(ulel::database::PatientFilter::All).empty()) {
+    const DemoClinicSummary seeded = seedDemoClinic(
+        station.database(), station.access().systemActor("demo", "Demo therapist (system account, no login)"));
+    printErr(Cli::tr("ulel gui: added the demo clinic (%1 patients, %2 protocols, %3 sessions)")
+                 .arg(seeded.patients_added)
+                 .arg(seeded.protocols_added)
+                 .arg(seeded.sessions_run) +
+             QStringLiteral("\n"));
+  }
+  auto window = buildStationWindow(station);
+  window->show();
+  return QApplication::exec();
+}
 
 QString usage() {
   QString text = QCoreApplication::translate("ulel", "Usage: ulel <command> [options]") + QStringLiteral("\n\n") +
@@ -119,6 +147,7 @@ int main(int argc, char** argv) {
     return args.isEmpty() ? 2 : 0;
   }
   const QString name = args.takeFirst();
+  ulel::app::setGuiEntry({&openStation, &ulel::app::runStationTour});
   for (const auto& c : kSubcommands) {
     if (name != QLatin1String(c.name)) continue;
     try {
@@ -130,6 +159,9 @@ int main(int argc, char** argv) {
       ulel::app::printOut(QString::fromUtf8(e.what()));
       return 0;
     } catch (const ulel::app::UsageError& e) {  // translated here, where it is printed
+      ulel::app::printErr(QStringLiteral("ulel %1: %2\n").arg(name, e.text()));
+      return 2;
+    } catch (const ulel::app::SessionRequestError& e) {  // a request the session service refused
       ulel::app::printErr(QStringLiteral("ulel %1: %2\n").arg(name, e.text()));
       return 2;
     } catch (const ulel::CodedError& e) {  // a lower layer's error no command turned into a UsageError

@@ -13,7 +13,7 @@ namespace ulel::app {
 namespace {
 
 /// JSON key for each estimator of the run. "smo" is the product's SMO (thesis gains and
-/// implicit discretization, boundary layer + measured velocity, see controller_factory.hpp);
+/// implicit discretization, boundary layer + measured velocity, see ulel/observe/observer_factory.hpp);
 /// "smo_thesis" is the observer exactly as ch. 5 specifies it.
 QString keyFor(const std::string& label) {
   if (label == "smo-bl-mv") return QStringLiteral("smo");

@@ -6,22 +6,21 @@
 // as `ulel demo` does, so the first-admin setup stays open; then open the station. Where there
 // is no display (no DISPLAY, WAYLAND_DISPLAY or QT_QPA_PLATFORM), it says so and runs the
 // headless demo session instead (`ulel demo`: one session, then the report).
-#include <QApplication>
 #include <QCommandLineParser>
+#include <stdexcept>
 
-#include "access/access_control.hpp"
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/database_option.hpp"
-#include "patients/patient_identifier.hpp"
-#include "gui/main_window.hpp"
-#include "gui/shell/demo_clinic.hpp"
-#include "gui/shell/station_tour.hpp"
-#include "gui/station.hpp"
-#include "gui/station_window.hpp"
-#include "ulel/database/patients.hpp"
+#include "cli/gui_entry.hpp"
 
 namespace ulel::app {
+
+namespace {
+GuiEntry gui_entry;  // set by main() (the executable links the GUI; this library does not)
+}  // namespace
+
+void setGuiEntry(const GuiEntry& entry) { gui_entry = entry; }
 
 int runGuiCommand(const QStringList& args) {
   QCommandLineParser p;
@@ -39,7 +38,7 @@ int runGuiCommand(const QStringList& args) {
       {"demo-clinic", Cli::tr("On a new database, add the demo clinic first (patients, the example protocols, past "
                               "sessions).\nWithout a display, run the headless demo session instead (ulel demo).")});
   parseArguments(p, QStringList{"ulel gui"} + args);
-  if (qobject_cast<QApplication*>(QCoreApplication::instance()) == nullptr) {
+  if (!QCoreApplication::instance()->inherits("QApplication")) {
     // main() makes a QApplication for `gui` only where there is a display (guiHasDisplay()).
     if (!p.isSet("demo-clinic"))
       throw UsageError(
@@ -50,26 +49,14 @@ int runGuiCommand(const QStringList& args) {
     if (p.isSet("db")) demo_args << QStringLiteral("--db") << p.value("db");
     return runDemoCommand(demo_args);
   }
+  if (gui_entry.open_station == nullptr || gui_entry.run_tour == nullptr)
+    throw std::logic_error("ulel gui: the executable registered no station (setGuiEntry)");
   if (p.isSet("tour")) {
     if (p.isSet("db"))
       throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--tour uses a scratch database of its own: leave out --db"));
-    return runStationTour(p.value("tour"));
+    return gui_entry.run_tour(p.value("tour"));
   }
-  Station station(openDatabase(p, DatabaseAccess::Write));
-  station.applyLanguage();
-  if (p.isSet("demo-clinic") && !station.access().loginRequired() &&
-      patientRepository(station.database()).list(database::PatientFilter::All).empty()) {
-    const DemoClinicSummary seeded = seedDemoClinic(
-        station.database(), station.access().systemActor("demo", "Demo therapist (system account, no login)"));
-    printErr(Cli::tr("ulel gui: added the demo clinic (%1 patients, %2 protocols, %3 sessions)")
-                 .arg(seeded.patients_added)
-                 .arg(seeded.protocols_added)
-                 .arg(seeded.sessions_run) +
-             QStringLiteral("\n"));
-  }
-  auto window = buildStationWindow(station);
-  window->show();
-  return QApplication::exec();
+  return gui_entry.open_station(openDatabase(p, DatabaseAccess::Write), p.isSet("demo-clinic"));
 }
 
 }  // namespace ulel::app

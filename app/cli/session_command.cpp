@@ -10,6 +10,7 @@
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
 #include "cli/session_can_options.hpp"
+#include "cli/session_field_flags.hpp"
 #include "cli/session_run.hpp"
 #include "session/session_notes.hpp"
 #include "ulel/angles.hpp"
@@ -92,13 +93,17 @@ int run(const QStringList& args) {
   if (seed < 0) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--seed must not be negative"));
   arm.seed = static_cast<std::uint64_t>(seed);
   request.backend = arm;
-  if (backend == can) applyCanBackendOptions(p, request);
-
-  auto db = openDatabase(p, DatabaseAccess::Write);
-  requireSoundDatabase(*db);
-  // The service checks the actor's permissions (RunSessions; ManageDeviceConfig with --config).
-  const Actor actor = authenticate(p, *db);
-  return runSessionAndReport(*db, actor, request, p.isSet("json"));
+  const bool on_can = backend == can;
+  try {  // the service names the field of the request; the command line names its option
+    if (on_can) applyCanBackendOptions(p, request);
+    auto db = openDatabase(p, DatabaseAccess::Write);
+    requireSoundDatabase(*db);
+    // The service checks the actor's permissions (RunSessions; ManageDeviceConfig with --config).
+    const Actor actor = authenticate(p, *db);
+    return runSessionAndReport(*db, actor, request, p.isSet("json"));
+  } catch (const SessionRequestError& e) {
+    throw sessionUsageError(e, on_can);
+  }
 }
 
 int note(const QStringList& args) {

@@ -3,11 +3,13 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
-#include "cli/controller_factory.hpp"
+#include "session/controller_factory.hpp"
+#include "session/session_request_error.hpp"
 #include "text/joint_text.hpp"
 #include "ulel/angles.hpp"
 #include "ulel/control/controller_kind.hpp"
@@ -134,10 +136,20 @@ int runSimulateCommand(const QStringList& args) {
         "ulel::cli", "the metrics window must satisfy 0 <= --metrics-from < --metrics-to and start before the end"));
 
   const model::NominalModel nominal = model::NominalModel::fromDevice(pc.device);
-  auto controller = makeController(p.value("controller").toStdString(), nominal);
+  std::unique_ptr<control::Controller> controller;
+  try {
+    controller = makeController(p.value("controller").toStdString(), nominal);
+  } catch (const SessionRequestError& e) {  // an unknown name: this command's option
+    throw UsageError(UiText(QStringLiteral("--controller: ") + e.text()));
+  }
   Vec3 noise_sigma = Vec3::Zero();
   if (pc.position_snr_db) noise_sigma = pc.position_signal_rms_rad * std::pow(10.0, -*pc.position_snr_db / 20.0);
-  auto observer = makeObserver(p.value("observer").toStdString(), pc.device, pc.encoder_counts_per_rev, noise_sigma);
+  std::unique_ptr<observe::InteractionObserver> observer;
+  try {
+    observer = makeObserver(p.value("observer").toStdString(), pc.device, pc.encoder_counts_per_rev, noise_sigma);
+  } catch (const SessionRequestError& e) {
+    throw UsageError(UiText(QStringLiteral("--observer: ") + e.text()));
+  }
   opt.controller_uses_observer_velocity = p.isSet("observer-velocity");
   if (opt.controller_uses_observer_velocity && !observer)
     throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--observer-velocity needs an --observer"));

@@ -1,5 +1,7 @@
 #include "protocols/protocol_service.hpp"
 
+#include "patients/patient_identifier.hpp"
+
 #include "ulel/database/audit.hpp"
 #include "ulel/database/database.hpp"
 #include "ulel/database/patients.hpp"
@@ -69,12 +71,12 @@ void ProtocolService::exportFile(const Actor& actor, const std::string& id, cons
 
 database::Patient ProtocolService::patient(const Actor& actor, std::int64_t patient_id) {
   access_.require(actor, Permission::ViewPatients);
-  return database::PatientRepository(db_).get(patient_id);
+  return patientRepository(db_).get(patient_id);
 }
 
 void ProtocolService::assign(const Actor& actor, std::int64_t patient_id, const std::string& protocol_id) {
   access_.require(actor, Permission::ManageProtocols);
-  const database::Patient patient = database::PatientRepository(db_).get(patient_id);
+  const database::Patient patient = patientRepository(db_).get(patient_id);
   const protocols::Prescription p = protocols::parseProtocol(database::ProtocolStore(db_).exportJson(protocol_id));
   protocols::validateOrThrow(p, device_, patientRangeOf(patient));
   database::ProtocolAssignmentRepository(db_).assign(patient_id, protocol_id, actor.therapistId());

@@ -1,6 +1,6 @@
 #include "session/can_backend_choice.hpp"
 
-#include "cli/cli_support.hpp"
+#include "session/session_request_error.hpp"
 #include "ulel/hardware/can_device_config_file.hpp"
 
 namespace ulel::app {
@@ -14,18 +14,20 @@ void applyCanBackendChoice(const CanBackendChoice& choice, SessionRequest& reque
     try {
       can.can = hardware::loadCanDeviceConfig(*choice.device_config_path);
     } catch (const hardware::DeviceConfigError& e) {
-      throw UsageError(e);
+      throw SessionRequestError(SessionField::DeviceConfig, e);
     }
     device = can.can.robot.device;
   }
   if (choice.interface) {
     if (choice.interface->empty())
-      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--interface must name a CAN interface"));
+      throw SessionRequestError(SessionField::Interface, "session.interface.empty",
+                                QT_TRANSLATE_NOOP("ulel::session", "the CAN interface must be named"));
     can.can.interface = *choice.interface;
   }
   if (choice.period_ms) {
     if (!isCanPeriodMs(*choice.period_ms))
-      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--period-ms must be 1, 2, 5 or 10"));
+      throw SessionRequestError(SessionField::Period, "session.period.not_supported",
+                                QT_TRANSLATE_NOOP("ulel::session", "the control period must be 1, 2, 5 or 10 ms"));
     can.can.robot.period_s = static_cast<double>(*choice.period_ms) * 1e-3;
   }
   can.drives_on_sync_clock = choice.drives_on_sync_clock;

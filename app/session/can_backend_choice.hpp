@@ -22,7 +22,7 @@ struct CanBackendChoice {
 [[nodiscard]] bool isCanPeriodMs(long long ms) noexcept;
 
 /// Fills request.backend (CanRobotBackend) and, with a device file, request.device (the service then
-/// checks ManageDeviceConfig). Throws UsageError: an empty interface, a period other than 1, 2, 5,
+/// checks ManageDeviceConfig). Throws SessionRequestError: an empty interface, a period other than 1, 2, 5,
 /// 10 ms, a device file that does not load (the failing field named). `request` is unchanged then.
 void applyCanBackendChoice(const CanBackendChoice& choice, SessionRequest& request);
 

@@ -30,20 +30,20 @@ struct ReferencingResult {
 /// does: a session running on that bus refuses it), opens the bus (or can.open_bus), starts the drives up
 /// (configure: NMT, SDO; drives disabled, brakes on), references them at the confirmed pose and leaves them
 /// disabled. `device` replaces can.can.robot.device (one device description, as in a session).
-/// Throws UsageError (a bad configuration, the bus in use) or SessionBackendError (the bus, the drives, a
+/// Throws SessionRequestError (a bad configuration, the bus in use) or SessionBackendError (the bus, the drives, a
 /// homing error: named).
 [[nodiscard]] ReferencingResult referenceByConfirmedPose(const database::Database& db, const CanRobotBackend& can,
                                                          const model::DeviceConfig& device);
 
 /// Opens the bus (can.open_bus, else SocketCAN on can.can.interface with the master's filters) and starts the
 /// drives up (configure: NMT, SDO configuration; disabled, brakes on), as a session and the referencing do.
-/// Throws UsageError (the configuration, named) or SessionBackendError (the transport, the drives).
+/// Throws SessionRequestError (the configuration, named) or SessionBackendError (the transport, the drives).
 [[nodiscard]] std::unique_ptr<hardware::CanopenRobot> openConfiguredCanRobot(const CanRobotBackend& can,
                                                                              const hardware::CanopenRobotConfig& rc);
 
 /// The referencing on a configured (Inactive) robot. Throws SessionBackendError naming the cause.
 void referenceConfirmedPose(hardware::CanopenRobot& robot);
-/// Throws UsageError naming the first unreferenced joint and its drive, and what to do.
+/// Throws SessionRequestError (ReferencePose) naming the first unreferenced joint and its drive, and what to do.
 void requireReferenced(const hardware::CanopenRobot& robot);
 
 }  // namespace ulel::app

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <utility>
 
-#include "cli/cli_support.hpp"
+#include "session/session_request_error.hpp"
 #include "ulel/database/error.hpp"
 
 namespace ulel::app {
@@ -11,12 +11,15 @@ namespace ulel::app {
 database::DeviceLock SessionRecording::lockDevice(const database::Database& db, const std::string& backend,
                                                   const std::string& device, const std::string& holder) {
   if (db.path().empty() || db.path() == ":memory:")
-    throw UsageError(QT_TRANSLATE_NOOP(
-        "ulel::cli", "a recorded session needs a database file (the recorder opens a connection of its own)"));
+    throw SessionRequestError(
+        SessionField::None, "session.database.no_file",
+        QT_TRANSLATE_NOOP("ulel::session",
+                          "a recorded session needs a database file (the recorder opens a connection of its own)"));
   try {
     return database::DeviceLock::acquire(db.path(), backend, device, holder);
   } catch (const database::DatabaseError& e) {
-    throw UsageError(e);  // busy robot, or no write access beside the database: nothing was written
+    throw SessionRequestError(SessionField::None,
+                              e);  // busy robot, or no write access beside the database: nothing was written
   }
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The storage side of one session run, in the order a station needs it:
 //  1. the station's device lock for the backend and device (a second session on
-//     the same robot is refused with a UsageError naming the running one),
+//     the same robot is refused with a SessionRequestError naming the running one),
 //     taken with lockDevice() before the backend is activated;
 //  2. once the backend is active, the session row, owned by this process through its lease (no other
 //     process or connection marks it interrupted while this one lives);
@@ -26,7 +26,7 @@ namespace ulel::app {
 class SessionRecording {
  public:
   /// The station's lock on the robot `backend`/`device` (e.g. "sim"/"sim", session/backend_kind.hpp); nothing is
-  /// written. Throws UsageError for a database without a file (the recorder needs a connection
+  /// written. Throws SessionRequestError for a database without a file (the recorder needs a connection
   /// of its own), if another session drives that robot, or if the database directory does not
   /// allow the lock files.
   [[nodiscard]] static database::DeviceLock lockDevice(const database::Database& db, const std::string& backend,

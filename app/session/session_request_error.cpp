@@ -24,6 +24,8 @@ std::string_view sessionFieldId(SessionField field) noexcept {
       return "subject";
     case SessionField::Spasticity:
       return "spasticity";
+    case SessionField::Spasms:
+      return "spasms";
     case SessionField::StartPose:
       return "start_pose";
     case SessionField::ReferencePose:

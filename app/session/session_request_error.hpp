@@ -30,13 +30,14 @@ enum class SessionField : std::uint8_t {
   DeviceConfig,   ///< SessionRequest::device / the CAN device file
   Subject,        ///< SimulatedArmBackend::subject
   Spasticity,     ///< SimulatedArmBackend::spasticity_gain_Nmsprad
+  Spasms,         ///< SimulatedArmBackend::spasms
   StartPose,      ///< SimulatedArmBackend::start_pose_rad, or the robot's measured pose
   ReferencePose,  ///< CanRobotBackend::confirm_reference_pose (referencing)
   ClockMode,      ///< SessionRequest::clock
 };
 
 /// The field's stable identifier ("patient", "protocol", "backend", "interface", "period",
-/// "device_config", "subject", "spasticity", "start_pose", "reference_pose", "clock", "" for None).
+/// "device_config", "subject", "spasticity", "spasms", "start_pose", "reference_pose", "clock", "" for None).
 [[nodiscard]] std::string_view sessionFieldId(SessionField field) noexcept;
 
 class SessionRequestError : public std::runtime_error {

@@ -6,7 +6,6 @@
 #include <thread>
 #include <utility>
 
-#include "cli/cli_support.hpp"
 #include "patients/patient_identifier.hpp"
 #include "session/backend_keep_alive.hpp"
 #include "session/device_document.hpp"
@@ -14,6 +13,7 @@
 #include "session/passive_resistance_tap.hpp"
 #include "session/robot_referencing.hpp"
 #include "session/session_recording.hpp"
+#include "session/session_request_error.hpp"
 #include "ulel/database/error.hpp"
 #include "ulel/database/protocols_store.hpp"
 #include "ulel/hardware/device_config_file.hpp"
@@ -54,16 +54,22 @@ SessionService::SessionService(database::Database& db, const Actor& actor, const
   access.require(actor, Permission::RunSessions);
   if (request.device) access.requireDeviceConfig(actor, deviceDocumentOf(request));  // unless an admin approved it
   if (request.record_clock && request.record_clock() > std::chrono::system_clock::now() + std::chrono::seconds(1))
-    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "a session cannot be recorded as starting in the future"));
+    throw SessionRequestError(
+        SessionField::None, "session.record_clock.future",
+        QT_TRANSLATE_NOOP("ulel::session", "a session cannot be recorded as starting in the future"));
 
   // 2. What: the patient, the protocol, and everything built from them (validated there).
   protocols::Prescription prescription;
   try {
     patient_ = patientRepository(db).getByIdentifier(
         normalizePatientIdentifier(QString::fromStdString(request.patient_identifier)));
+  } catch (const database::NotFoundError& e) {
+    throw SessionRequestError(SessionField::Patient, e);
+  }
+  try {
     prescription = protocols::parseProtocol(database::ProtocolStore(db).get(request.protocol_id).document_json);
   } catch (const database::NotFoundError& e) {
-    throw UsageError(e);
+    throw SessionRequestError(SessionField::Protocol, e);
   }
   const model::DeviceConfig device = request.device.value_or(model::defaultDeviceConfig());
   const std::string holder = "patient " + patient_.data.identifier + ", protocol " + prescription.id;
@@ -122,8 +128,9 @@ void SessionService::makeEngine(const session::EngineConfig& ec) {
     engine_ = std::make_unique<session::SessionEngine>(*setup_.robot, *setup_.controller, setup_.observer.get(),
                                                        setup_.plan, setup_.safety, ec);
   } catch (const std::invalid_argument& e) {  // a plan the supervisor would not follow
-    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "the session cannot be planned: %1"),
-                     {QString::fromUtf8(e.what())});
+    throw SessionRequestError(SessionField::None, "session.plan.invalid",
+                              QT_TRANSLATE_NOOP("ulel::session", "the session cannot be planned: %1"),
+                              {QString::fromUtf8(e.what())});
   }
 }
 
@@ -132,10 +139,11 @@ database::DeviceLock SessionService::prepareCanRobot(database::Database& db, con
                                                      const protocols::Prescription& prescription,
                                                      const std::string& holder, session::EngineConfig& ec) {
   if (clock_ == session::ClockMode::Lockstep && !can.drives_on_sync_clock)
-    throw UsageError(
-        QT_TRANSLATE_NOOP("ulel::cli",
+    throw SessionRequestError(
+        SessionField::ClockMode, "session.clock.lockstep_needs_sync_drives",
+        QT_TRANSLATE_NOOP("ulel::session",
                           "the real robot runs at the wall clock: a lockstep session over CAN needs drives that step "
-                          "per SYNC (`ulel drives simulate --sync-clock`)"));
+                          "per SYNC (simulated drives on the SYNC clock)"));
   hardware::CanopenRobotConfig rc = can.can.robot;
   rc.device = device;  // one device description for the model, the safety limits and the drives' scaling
   const auto period_ns = static_cast<std::int64_t>(std::llround(rc.period_s * 1e9));
@@ -159,7 +167,7 @@ database::DeviceLock SessionService::prepareCanRobot(database::Database& db, con
   if (can.confirm_reference_pose) referenceConfirmedPose(*robot);
   requireReferenced(*robot);
   if (robot->activate() != session::BackendStatus::Ok)
-    throw SessionBackendError(QT_TRANSLATE_NOOP("ulel::cli", "the drives did not switch on: %1"),
+    throw SessionBackendError(QT_TRANSLATE_NOOP("ulel::session", "the drives did not switch on: %1"),
                               {QString::fromUtf8(robot->lastError())});
   can_robot_ = robot;
   // The trajectory starts where the arm is: the pose the encoders measure now (incremental encoders:
@@ -168,16 +176,16 @@ database::DeviceLock SessionService::prepareCanRobot(database::Database& db, con
     session::JointState measured;
     if (robot->read(measured) != session::BackendStatus::Ok || !measured.healthy())
       throw SessionBackendError(
-          QT_TRANSLATE_NOOP("ulel::cli", "the robot gave no healthy sample after switching on: %1"),
+          QT_TRANSLATE_NOOP("ulel::session", "the robot gave no healthy sample after switching on: %1"),
           {QString::fromUtf8(robot->lastError())});
     planFromPose(setup_, patient_, device, measured.q_rad);
     makeEngine(ec);
     // One more cycle with the brakes on and zero torque, so that prepare() reads a sample of its own.
     if (robot->write(session::JointCommand{}) != session::BackendStatus::Ok)
-      throw SessionBackendError(QT_TRANSLATE_NOOP("ulel::cli", "the CAN transport failed: %1"),
+      throw SessionBackendError(QT_TRANSLATE_NOOP("ulel::session", "the CAN transport failed: %1"),
                                 {QString::fromUtf8(robot->lastError())});
     engine_->prepare();
-  } catch (const UsageError&) {
+  } catch (const SessionRequestError&) {
     (void)robot->deactivate();
     throw;
   } catch (const SessionBackendError&) {

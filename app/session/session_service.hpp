@@ -15,13 +15,13 @@
 //      the real robot (CanRobotBackend): its bus opened and the drives started up
 //      (configure, activate: Switched on, brakes on), then one sample read and
 //      the trajectory planned from that MEASURED pose (planFromPose: outside the
-//      range the session may use is a UsageError, and the drives are switched
+//      range the session may use is a SessionRequestError, and the drives are switched
 //      off again); the lock names the CAN interface. Lockstep over CAN only with
 //      drives on the SYNC clock (CanRobotBackend::drives_on_sync_clock). Between
 //      configure and activate the referencing: with confirm_reference_pose the
 //      drives are referenced at the device's reference pose
 //      (robot_referencing.hpp), and a drive still unreferenced refuses the
-//      session (UsageError naming the joint and what to do);
+//      session (SessionRequestError naming the joint and what to do);
 //   5. only then the session row (status 'running', audit 'session.start' by the
 //      actor), the recorder's own connection, the storage sink, the
 //      passive-resistance tap and the display tap (display_tap.hpp).
@@ -33,7 +33,8 @@
 //
 // Errors (front ends show what()):
 //   AccessError / AccessDenied   the actor may not do this;
-//   UsageError                   the request cannot run (unknown patient or protocol, a
+//   SessionRequestError          the request cannot run (the field it is about, a stable code) (unknown patient or
+//   protocol, a
 //                                protocol outside the device or patient range, bad
 //                                simulated arm, busy robot, no database file);
 //   SessionBackendError          the backend did not configure or activate;
@@ -68,8 +69,8 @@
 #include <vector>
 
 #include "access/access_control.hpp"
-#include "cli/cli_support.hpp"
 #include "session/session_request.hpp"
+#include "session/session_request_error.hpp"
 #include "session/session_setup.hpp"
 #include "ulel/database/device_lock.hpp"
 #include "ulel/database/patients.hpp"
@@ -101,9 +102,9 @@ class SessionBackendError : public std::runtime_error {
   /// The backend's own (English) text.
   explicit SessionBackendError(const std::string& english)
       : std::runtime_error(english), message_(QString::fromStdString(english)) {}
-  /// A message of the service: `source` marked QT_TRANSLATE_NOOP("ulel::cli", …); `args` fill %1, %2, ….
+  /// A message of the service: `source` marked QT_TRANSLATE_NOOP("ulel::session", …); `args` fill %1, %2, ….
   explicit SessionBackendError(const char* source, std::initializer_list<UiText> args)
-      : SessionBackendError(UiText(kCliContext, source, args)) {}
+      : SessionBackendError(UiText(kSessionContext, source, args)) {}
   [[nodiscard]] QString text() const { return message_.translated(); }
 
  private:

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cli/cli_support.hpp"
-#include "cli/controller_factory.hpp"
+#include "session/controller_factory.hpp"
+#include "session/session_request_error.hpp"
 #include "text/error_text.hpp"
 #include "text/joint_text.hpp"
 #include "text/local_format.hpp"
@@ -79,12 +79,13 @@ void checkStartPose(const Vec3& q0_rad, const model::DeviceConfig& device, const
     if (!(q >= lo && q <= hi)) {
       const QLocale locale;
       const auto deg = [&](double rad) { return locale.toString(radToDeg(rad), 'f', 1); };
-      throw UsageError(
-          pr ? QT_TRANSLATE_NOOP("ulel::cli",
+      throw SessionRequestError(
+          SessionField::StartPose, "session.start_pose.outside_range",
+          pr ? QT_TRANSLATE_NOOP("ulel::session",
                                  "the arm's start pose: %1 %2° is outside %3° to %4°, the range the session may use "
                                  "(the limit switches %5° to %6° less the safety margin, and the "
                                  "patient's prescribed range)")
-             : QT_TRANSLATE_NOOP("ulel::cli",
+             : QT_TRANSLATE_NOOP("ulel::session",
                                  "the arm's start pose: %1 %2° is outside %3° to %4°, the range the session may use "
                                  "(the limit switches %5° to %6° less the safety margin)"),
           {jointLabel(static_cast<int>(j)), deg(q), deg(lo), deg(hi), deg(device.joints[j].q_min_rad),
@@ -92,16 +93,25 @@ void checkStartPose(const Vec3& q0_rad, const model::DeviceConfig& device, const
     }
   }
 }
-}  // namespace
+[[noreturn]] void throwCannotBuild(const std::invalid_argument& e) {
+  throw SessionRequestError(SessionField::None, "session.build.invalid",
+                            QT_TRANSLATE_NOOP("ulel::session", "the session cannot be built: %1"),
+                            {QString::fromUtf8(e.what())});
+}
 
-namespace {
+[[noreturn]] void throwUnsafe(const std::string& problem) {
+  throw SessionRequestError(SessionField::None, "session.safety.invalid",
+                            QT_TRANSLATE_NOOP("ulel::session", "safety configuration: %1"),
+                            {QString::fromStdString(problem)});
+}
 
 void refuseArchived(const database::Patient& patient) {
   if (patient.archived()) {  // the schema refuses the session row too; this says why, before anything is built
-    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli",
-                                       "patient %1 is archived (since %2): no session can be started; "
-                                       "'ulel patient restore --patient %1' makes the patient active again"),
-                     {QString::fromStdString(patient.data.identifier), localDateTime(*patient.archived_at)});
+    throw SessionRequestError(SessionField::Patient, "session.patient.archived",
+                              QT_TRANSLATE_NOOP("ulel::session",
+                                                "patient %1 is archived (since %2): no session can be started "
+                                                "until the patient is restored"),
+                              {QString::fromStdString(patient.data.identifier), localDateTime(*patient.archived_at)});
   }
 }
 
@@ -111,8 +121,9 @@ void validateProtocol(const protocols::Prescription& prescription, const model::
   if (!issues.empty()) {
     QString details;  // each issue in the user's language (its code), as text/error_text.hpp shows it
     for (const auto& i : issues) details += QStringLiteral("\n  ") + errorText(i.code, i.params, i.message);
-    throw UsageError(
-        QT_TRANSLATE_NOOP("ulel::cli", "protocol \"%1\" is not acceptable for patient %2:%3"),
+    throw SessionRequestError(
+        SessionField::Protocol, "session.protocol.not_acceptable",
+        QT_TRANSLATE_NOOP("ulel::session", "protocol \"%1\" is not acceptable for patient %2:%3"),
         {QString::fromStdString(prescription.id), QString::fromStdString(patient.data.identifier), details});
   }
 }
@@ -124,10 +135,11 @@ std::optional<sim::HumanArmConfig> expectedArm(const database::PatientData& d) {
     return sim::HumanArmConfig::fromAnthropometry(*d.height_m, *d.mass_kg);
   } catch (const std::invalid_argument&) {
     const QLocale locale;
-    throw UsageError(
-        QT_TRANSLATE_NOOP("ulel::cli",
+    throw SessionRequestError(
+        SessionField::Subject, "session.subject.patient_outside_model",
+        QT_TRANSLATE_NOOP("ulel::session",
                           "patient %1 (%2 m, %3 kg) is outside what the simulated arm models (height 1.0 to "
-                          "2.5 m, mass 20 to 250 kg); give --subject to simulate another arm"),
+                          "2.5 m, mass 20 to 250 kg); choose another simulated arm"),
         {QString::fromStdString(d.identifier), locale.toString(*d.height_m, 'f', 2),
          locale.toString(*d.mass_kg, 'f', 1)});
   }
@@ -142,8 +154,9 @@ void buildControl(SessionSetup& s, const database::Patient& patient, const model
   s.observer_name = s.observer_defaulted ? device.default_observer : s.prescription.observer;
   s.observer = makeObserver(s.observer_name, device, encoder_counts_per_rev);
   if (!s.observer)
-    throw UsageError(
-        QT_TRANSLATE_NOOP("ulel::cli", "the device's default_observer must name an observer, not \"none\""));
+    throw SessionRequestError(
+        SessionField::DeviceConfig, "session.device.default_observer_none",
+        QT_TRANSLATE_NOOP("ulel::session", "the device's default_observer must name an observer, not \"none\""));
 
   // Safety: device ROM, the patient's own range, and an interaction limit above the
   // expected weight of the patient's arm (the observer sees that weight too).
@@ -169,15 +182,16 @@ void planFromPose(SessionSetup& s, const database::Patient& patient, const model
     s.trajectory =
         std::make_unique<protocols::ProtocolTrajectory>(s.prescription, q0_rad, device, patientRange(patient));
   } catch (const protocols::ProtocolError& e) {
-    throw UsageError(e);
+    throw SessionRequestError(SessionField::Protocol, e);
   } catch (const std::invalid_argument& e) {  // the core's English detail
-    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "the session cannot be built: %1"), {QString::fromUtf8(e.what())});
+    throwCannotBuild(e);
   }
   // The device's longest session, ramps and pre-checks included (the engine enforces it again).
   if (const double total_s = s.trajectory->duration(); !(total_s <= device.max_session_s)) {
     const QLocale locale;
-    throw UsageError(
-        QT_TRANSLATE_NOOP("ulel::cli",
+    throw SessionRequestError(
+        SessionField::Protocol, "session.protocol.too_long",
+        QT_TRANSLATE_NOOP("ulel::session",
                           "protocol \"%1\" would last %2 s (%3 min) from this start pose, longer than the device's "
                           "maximum session length of %4 s (%5 min)"),
         {QString::fromStdString(s.prescription.id), locale.toString(total_s, 'f', 0),
@@ -205,17 +219,23 @@ SessionSetup buildSimulatedSession(const database::Patient& patient, const proto
     try {
       s.simulated_arm = sim::parseSubject(*options.subject);
     } catch (const std::invalid_argument& e) {
-      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--subject: %1"), {QString::fromUtf8(e.what())});
+      throw SessionRequestError(SessionField::Subject, "session.subject.invalid",
+                                QT_TRANSLATE_NOOP("ulel::session", "the simulated arm: %1"),
+                                {QString::fromUtf8(e.what())});
     }
   } else {
     s.simulated_arm = expected;
   }
   if (options.spasticity_gain_Nmsprad != 0.0) {
     if (!(options.spasticity_gain_Nmsprad > 0.0) || !std::isfinite(options.spasticity_gain_Nmsprad))
-      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--spasticity must be a positive gain in N·m·s/rad"));
+      throw SessionRequestError(SessionField::Spasticity, "session.spasticity.not_positive",
+                                QT_TRANSLATE_NOOP("ulel::session", "the spasticity gain must be positive (N·m·s/rad)"));
     if (!s.simulated_arm)
-      throw UsageError(QT_TRANSLATE_NOOP(
-          "ulel::cli", "--spasticity needs a simulated arm (--subject, or the patient's height and mass)"));
+      throw SessionRequestError(
+          SessionField::Spasticity, "session.spasticity.needs_arm",
+          QT_TRANSLATE_NOOP(
+              "ulel::session",
+              "the spasticity gain needs a simulated arm (one chosen, or the patient's height and mass)"));
     s.simulated_arm->reflex_gain_Nmsprad = Vec3::Constant(options.spasticity_gain_Nmsprad);
   }
   if (expected) s.expected_arm_chi = sim::armBaseParameters(options.device.geometry, *expected);
@@ -228,14 +248,16 @@ SessionSetup buildSimulatedSession(const database::Patient& patient, const proto
   rc.plant.spasms = options.spasms;
   rc.fail_activation = options.fail_activation;
   if (options.spasms.count > 0 && !s.simulated_arm)
-    throw UsageError(
-        QT_TRANSLATE_NOOP("ulel::cli", "--spasm needs a simulated arm (--subject, or the patient's height and mass)"));
+    throw SessionRequestError(
+        SessionField::Spasms, "session.spasms.needs_arm",
+        QT_TRANSLATE_NOOP("ulel::session",
+                          "spasms need a simulated arm (one chosen, or the patient's height and mass)"));
   rc.q0_rad = options.start_pose_rad.value_or(prescription.rest_pose_rad);
   planFromPose(s, patient, options.device, rc.q0_rad);
   try {
     s.robot = std::make_unique<hardware::SimulatedRobot>(rc);
   } catch (const std::invalid_argument& e) {  // the core's English detail
-    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "the session cannot be built: %1"), {QString::fromUtf8(e.what())});
+    throwCannotBuild(e);
   }
   buildControl(s, patient, options.device, rc.plant.encoder_counts_per_rev);
   // The simulated robot advances one period per write, in step with the engine, so a late
@@ -244,8 +266,7 @@ SessionSetup buildSimulatedSession(const database::Patient& patient, const proto
   // wake-ups several milliseconds late.
   s.safety.max_lateness_s = 0.05;
   s.safety.max_consecutive_overruns = 100;
-  if (auto problem = session::validate(s.safety))
-    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "safety configuration: %1"), {QString::fromStdString(*problem)});
+  if (auto problem = session::validate(s.safety)) throwUnsafe(*problem);
   return s;
 }
 
@@ -259,8 +280,7 @@ SessionSetup buildRobotSession(const database::Patient& patient, const protocols
     s.expected_arm_chi = sim::armBaseParameters(device.geometry, *expected);
   buildControl(s, patient, device, encoder_counts_per_rev);
   // A real drive holds the last command over a late cycle: the default watchdog (5 ms, 10 overruns).
-  if (auto problem = session::validate(s.safety))
-    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "safety configuration: %1"), {QString::fromStdString(*problem)});
+  if (auto problem = session::validate(s.safety)) throwUnsafe(*problem);
   return s;
 }
 

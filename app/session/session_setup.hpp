@@ -59,7 +59,7 @@ struct SessionSetup {
   Vec3 fit_reference_rad = Vec3::Zero();  ///< q0 of the passive-resistance fit (centre of each motion)
 };
 
-/// Throws UsageError naming the problem (an archived patient, protocol outside the device or
+/// Throws SessionRequestError naming the problem (an archived patient, protocol outside the device or
 /// patient range, bad subject, ...). Nothing is written anywhere.
 [[nodiscard]] SessionSetup buildSimulatedSession(const database::Patient& patient,
                                                  const protocols::Prescription& prescription,
@@ -68,13 +68,13 @@ struct SessionSetup {
 /// The real robot's session, without the robot and the trajectory: the protocol checked against the
 /// device and the patient, controller, observer (at the drives' encoder resolution), safety with the
 /// real drive's deadline watchdog. The trajectory starts where the robot is: planFromPose() with the
-/// pose it measures once active. Throws UsageError. Nothing is written anywhere.
+/// pose it measures once active. Throws SessionRequestError. Nothing is written anywhere.
 [[nodiscard]] SessionSetup buildRobotSession(const database::Patient& patient,
                                              const protocols::Prescription& prescription,
                                              const model::DeviceConfig& device, double encoder_counts_per_rev);
 
 /// The protocol trajectory from q0_rad (the simulated arm's start pose, or the pose the real robot
-/// measured), its plan and the passive-resistance fit reference. Throws UsageError when the pose is
+/// measured), its plan and the passive-resistance fit reference. Throws SessionRequestError when the pose is
 /// outside what the session may use (device range less the safety margin, the patient's range) or the
 /// session would exceed the device's maximum length.
 void planFromPose(SessionSetup& setup, const database::Patient& patient, const model::DeviceConfig& device,

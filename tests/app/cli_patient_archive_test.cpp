@@ -79,8 +79,8 @@ TEST_F(CliPatientArchive, HiddenFromTheListKeptInTheReportAndRefusedASession) {
   // No new session: a clear error, exit 2, and nothing recorded.
   r = runSession("P-1");
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
-  EXPECT_THAT(r.err, HasSubstr("patient P-1 is archived"));
-  EXPECT_THAT(r.err, HasSubstr("ulel patient restore --patient P-1"));
+  EXPECT_THAT(r.err, HasSubstr("--patient: patient P-1 is archived"));  // the CLI names its option
+  EXPECT_THAT(r.err, HasSubstr("until the patient is restored"));
   EXPECT_FALSE(looksRaw(r.err)) << r.err;
   EXPECT_EQ(reportedSessions("P-1"), 1u);
   EXPECT_EQ(runSession("P-2").exit_code, 0);  // the others are unaffected

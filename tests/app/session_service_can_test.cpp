@@ -17,7 +17,7 @@
 #include <thread>
 
 #include "access/access_control.hpp"
-#include "cli/cli_support.hpp"
+#include "cli/session_field_flags.hpp"
 #include "cli_fixture.hpp"
 #include "session/can_backend_choice.hpp"
 #include "session/session_service.hpp"
@@ -224,7 +224,13 @@ TEST_F(SessionServiceCanTest, APoseOutsideTheSessionRangeIsRefusedAndTheDrivesAr
   start_ = rest_;
   start_[1] = model::defaultDeviceConfig().joints[1].q_max_rad - 0.01;
   startDrives();
-  EXPECT_THROW(SessionService(*db_conn_, *actor_, canRequest("short")), app::UsageError);
+  try {
+    SessionService refused(*db_conn_, *actor_, canRequest("short"));
+    ADD_FAILURE() << "expected a SessionRequestError";
+  } catch (const app::SessionRequestError& e) {
+    EXPECT_EQ(e.field(), app::SessionField::StartPose);
+    EXPECT_EQ(e.code(), "session.start_pose.outside_range");
+  }
   EXPECT_EQ(count("SELECT COUNT(*) FROM sessions"), 0);
   EXPECT_NO_THROW((void)database::DeviceLock::acquire(db_, "canopen", "socketpair", "test"));
   drives_->stop();
@@ -268,11 +274,16 @@ TEST_F(SessionServiceCanTest, UnreferencedDrivesRefuseTheSessionUntilTheReferenc
   startDrives();
   try {
     SessionService refused(*db_conn_, *actor_, canRequest("short", false));
-    FAIL() << "expected a UsageError";
-  } catch (const app::UsageError& e) {
+    FAIL() << "expected a SessionRequestError";
+  } catch (const app::SessionRequestError& e) {
     const std::string text = e.text().toStdString();
     EXPECT_NE(text.find("shoulder drive (node 1) is not referenced"), std::string::npos) << text;
-    EXPECT_NE(text.find("--confirm-reference-pose"), std::string::npos) << text;
+    EXPECT_NE(text.find("confirm it"), std::string::npos) << text;  // what to do, in the domain's words
+    EXPECT_EQ(text.find("--"), std::string::npos) << "no command-line flag in the service's text: " << text;
+    EXPECT_EQ(e.field(), app::SessionField::ReferencePose);
+    EXPECT_EQ(e.code(), "session.reference.not_referenced");
+    // The command line names its option for the field.
+    EXPECT_EQ(app::sessionUsageError(e, true).text().toStdString(), "--confirm-reference-pose: " + text);
   }
   EXPECT_EQ(count("SELECT COUNT(*) FROM sessions"), 0);
   EXPECT_NO_THROW((void)database::DeviceLock::acquire(db_, "canopen", "socketpair", "test"));
@@ -324,7 +335,13 @@ TEST_F(SessionServiceCanTest, LockstepWithDrivesOnTheirOwnClockIsRefused) {
   startDrives();
   app::SessionRequest r = canRequest("short");
   std::get<app::CanRobotBackend>(r.backend).drives_on_sync_clock = false;
-  EXPECT_THROW(SessionService(*db_conn_, *actor_, r), app::UsageError);
+  try {
+    SessionService refused(*db_conn_, *actor_, r);
+    ADD_FAILURE() << "expected a SessionRequestError";
+  } catch (const app::SessionRequestError& e) {
+    EXPECT_EQ(e.field(), app::SessionField::ClockMode);
+    EXPECT_EQ(e.code(), "session.clock.lockstep_needs_sync_drives");
+  }
   EXPECT_EQ(count("SELECT COUNT(*) FROM sessions"), 0);
   EXPECT_EQ(drives_->nmtState(0), hardware::canopen::NmtState::PreOperational) << "the drives were not touched";
 }

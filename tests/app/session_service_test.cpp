@@ -15,10 +15,10 @@
 #include <vector>
 
 #include "access/access_control.hpp"
-#include "cli/cli_support.hpp"
-#include "patients/patient_identifier.hpp"
 #include "cli_fixture.hpp"
+#include "patients/patient_identifier.hpp"
 #include "session/display_tap.hpp"
+#include "session/session_request_error.hpp"
 #include "session/session_setup.hpp"
 #include "ulel/database/audit.hpp"
 #include "ulel/database/database.hpp"
@@ -250,15 +250,31 @@ TEST_F(SessionServiceTest, RefusedRequestsStoreNothing) {
   app::SessionRequest custom = request("short", session::ClockMode::Lockstep);
   custom.device = model::defaultDeviceConfig();
   EXPECT_THROW(SessionService(*db_conn_, *actor_, custom), app::AccessDenied);  // a therapist: no device configs
-  EXPECT_THROW(SessionService(*db_conn_, *actor_, request("missing", session::ClockMode::Lockstep)), app::UsageError);
+  // Each refusal names the field of the request it is about, for the front end to mark (the CLI: its option).
+  const auto refusedField = [&](const app::SessionRequest& r) {
+    try {
+      SessionService refused(*db_conn_, *actor_, r);
+    } catch (const app::SessionRequestError& e) {
+      return e.field();
+    }
+    ADD_FAILURE() << "not refused";
+    return app::SessionField::None;
+  };
+  EXPECT_EQ(refusedField(request("missing", session::ClockMode::Lockstep)), app::SessionField::Protocol);
   app::SessionRequest nobody = request("short", session::ClockMode::Lockstep);
   nobody.patient_identifier = "P-404";
-  EXPECT_THROW(SessionService(*db_conn_, *actor_, nobody), app::UsageError);
+  EXPECT_EQ(refusedField(nobody), app::SessionField::Patient);
   app::SessionRequest far = request("short", session::ClockMode::Lockstep);
   app::SimulatedArmBackend outside;
   outside.start_pose_rad = Vec3(0.3, 3.0, 0.0);  // the elbow beyond its range
   far.backend = outside;
-  EXPECT_THROW(SessionService(*db_conn_, *actor_, far), app::UsageError);
+  EXPECT_EQ(refusedField(far), app::SessionField::StartPose);
+  app::SessionRequest stiff = request("short", session::ClockMode::Lockstep);
+  app::SimulatedArmBackend negative;
+  negative.subject = "A";
+  negative.spasticity_gain_Nmsprad = -1.0;
+  stiff.backend = negative;
+  EXPECT_EQ(refusedField(stiff), app::SessionField::Spasticity);
   EXPECT_EQ(count("SELECT COUNT(*) FROM sessions"), 0);
 }
 

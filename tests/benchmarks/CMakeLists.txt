@@ -10,11 +10,11 @@ foreach(src IN LISTS bench_sources)
   if((name STREQUAL "bench_recorder" OR name STREQUAL "bench_login") AND NOT TARGET ulel_database)
     continue()  # needs ulel::database
   endif()
-  # The GUI's benchmarks: ulel::app, their own main() with a QApplication (offscreen).
+  # The GUI's benchmarks: ulel::gui, their own main() with a QApplication (offscreen).
   if(name STREQUAL "bench_review" OR name MATCHES "^bench_gui_")
-    if(TARGET ulel_app)
+    if(TARGET ulel_gui)
       add_executable(${name} ${src})
-      target_link_libraries(${name} PRIVATE ulel::app benchmark::benchmark ulel::project_options)
+      target_link_libraries(${name} PRIVATE ulel::gui benchmark::benchmark ulel::project_options)
       add_dependencies(benchmarks ${name})
     endif()
     continue()

@@ -86,9 +86,10 @@ TEST(ObserverNames, OneTableRoundTripsAndNamesWhatTheCoreBuilds) {
   }
   EXPECT_EQ(observe::observerNameList(), "sm-momentum, ekf-sm-momentum, smo, ekf, momentum, none");
   EXPECT_EQ(observe::observerNameList(false), "sm-momentum, ekf-sm-momentum, smo, ekf, momentum");
-  for (const auto kind : observe::kFactoryObservers) {
-    const auto obs = observe::makeObserver(observe::toString(kind), test::exactNominalModel());
-    EXPECT_EQ(obs->name(), observe::toString(kind));
+  for (const auto& o : observe::kObservers) {
+    if (o.kind == observe::ObserverKind::None) continue;
+    const auto obs = observe::makeObserver(o.name, model::defaultDeviceConfig(), 4096.0);
+    EXPECT_EQ(obs->name(), o.name);
   }
 }
 

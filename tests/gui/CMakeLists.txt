@@ -4,7 +4,7 @@
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Test)
 file(GLOB gui_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 ulel_add_test_suite(gui_tests LABEL gui OWN_MAIN SOURCES ${gui_test_sources}
-                    LIBS ulel::app ulel::core ulel::database Qt6::Widgets Qt6::Test)
+                    LIBS ulel::gui ulel::services ulel::core ulel::database Qt6::Widgets Qt6::Test)
 target_sources(gui_tests PRIVATE gui_test_main.cpp gui_fixture.cpp)
 # GuiTest::waitFor's time limits scale like the tests' own timeouts (the dev preset: x5 under the sanitizers).
 set_source_files_properties(gui_fixture.cpp PROPERTIES COMPILE_DEFINITIONS ULEL_TEST_TIMEOUT_SCALE=${ULEL_TEST_TIMEOUT_SCALE})
