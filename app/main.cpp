@@ -12,6 +12,7 @@
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/gui_entry.hpp"
+#include "gui/main_window.hpp"
 #include "gui/shell/demo_clinic.hpp"
 #include "gui/shell/station_tour.hpp"
 #include "gui/station.hpp"

@@ -1,7 +1,6 @@
 #include "protocols/protocol_service.hpp"
 
 #include "patients/patient_identifier.hpp"
-
 #include "ulel/database/audit.hpp"
 #include "ulel/database/database.hpp"
 #include "ulel/database/patients.hpp"
