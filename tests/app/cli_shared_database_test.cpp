@@ -1,7 +1,7 @@
 // One database, many processes, with real `ulel` processes: readers and writers
 // during a real-time session do not end its recording, a second session on the
 // station's robot is refused clearly, and a write lock another process holds for
-// 8 s costs the session nothing.
+// 8 s costs a (lockstep) session nothing.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "run_ulel.hpp"
 #include "ulel/database/database.hpp"
@@ -49,9 +50,12 @@ class CliSharedDatabase : public ::testing::Test {
     return runUlel(args);
   }
   /// Starts a real-time session in the background; returns once its row records samples.
-  void startRealtimeSession() {
-    pid_ =
-        ulel::test::spawnUlel({"session", "run", "--db", db_, "--patient", "S-1", "--protocol", "short", "--realtime"});
+  void startRealtimeSession() { startSession({"--protocol", "short", "--realtime"}); }
+  /// Starts `ulel session run --patient S-1 <args>` in the background; returns once its row records samples.
+  void startSession(const std::vector<std::string>& args) {
+    std::vector<std::string> command{"session", "run", "--db", db_, "--patient", "S-1"};
+    command.insert(command.end(), args.begin(), args.end());
+    pid_ = ulel::test::spawnUlel(command);
     for (int i = 0; i < 500; ++i) {
       std::this_thread::sleep_for(10ms);
       db::DatabaseOptions o;
@@ -63,7 +67,7 @@ class CliSharedDatabase : public ::testing::Test {
         return;
       }
     }
-    FAIL() << "the real-time session did not start recording";
+    FAIL() << "the session did not start recording";
   }
   int waitForSession() {
     int status = 0;
@@ -159,20 +163,27 @@ TEST_F(CliSharedDatabase, SecondSessionOnTheStationsRobotIsRefusedClearly) {
 }
 
 TEST_F(SlowCliSharedDatabase, WriteLockHeldEightSecondsByAnotherProcessLosesNothing) {
-  startRealtimeSession();
+  // Lockstep: the session has no deadline, and its recorder holds it back while storage is locked,
+  // so it waits the lock out and then runs to its end (no deadline watchdog, however loaded the machine).
+  // Elbow 30°–60°, 40 cycles of 4 s: far longer than the lock is taken after its first commit.
+  ASSERT_EQ(
+      ulel({"protocol", "add", "--id", "long", "--name", "Long", "--joint", "elbow:30:60:4", "--repetitions", "40"})
+          .exit_code,
+      0);
+  startSession({"--protocol", "long"});
   {
     db::Database locker(db_);
     locker.execute("BEGIN IMMEDIATE");  // as `sqlite3 clinic.db 'BEGIN IMMEDIATE'` would
+    ASSERT_EQ(waitpid(pid_, nullptr, WNOHANG), 0) << "the session ended before the lock was taken";
     std::this_thread::sleep_for(8s);
+    EXPECT_EQ(waitpid(pid_, nullptr, WNOHANG), 0) << "the session ended while the lock was held";
     locker.execute("COMMIT");
   }
   const int exit_code = waitForSession();
   const auto r = storedSession();
-  const bool completed = expectRanToItsEnd(exit_code, r);
-  expectEverySampleStored(r);  // whatever ended it, nothing recorded is lost
-  if (!completed && *r.duration_s <= 8.0)
-    GTEST_SKIP() << "the deadline watchdog ended the session before the lock was released (loaded machine)";
-  EXPECT_GT(*r.duration_s, 8.0);
+  EXPECT_EQ(r.status, ulel::session::SessionStatus::Completed);
+  EXPECT_EQ(exit_code, 0);
+  expectEverySampleStored(r);
   EXPECT_TRUE(hasEvent("storage: commit failed, retrying"));
   EXPECT_TRUE(hasEvent("database is locked"));
   EXPECT_TRUE(hasEvent("storage: commits accepted again after"));

@@ -16,8 +16,8 @@
 
 #include "access/access_control.hpp"
 #include "cli/cli_support.hpp"
-#include "patients/patient_identifier.hpp"
 #include "cli_fixture.hpp"
+#include "patients/patient_identifier.hpp"
 #include "session/display_tap.hpp"
 #include "session/session_setup.hpp"
 #include "ulel/database/audit.hpp"
@@ -166,12 +166,12 @@ TEST_F(SessionServiceTest, EmergencyStopFromAnotherThreadDuringALockstepSession)
             (std::vector<std::string>{"session.start", "session.estop", "session.stopped"}));
 }
 
-TEST_F(SessionServiceTest, EmergencyStopFromAnotherThreadDuringAWallClockSession) {
-  SessionService service(*db_conn_, *actor_, request("short", session::ClockMode::WallClock));
+TEST_F(SessionServiceTest, EmergencyStopFromAnotherThreadAsSoonAsTheArmMovesStoresEverySampleUpToIt) {
+  // Lockstep on the service's own engine thread: no deadline, so nothing but the e-stop can end it.
+  SessionService service(*db_conn_, *actor_, request("long", session::ClockMode::Lockstep));
   ASSERT_EQ(service.start(), CommandRefusal::None);
   std::atomic<bool> posted{false};
   std::thread estop([&] {
-    // Wall-clock: the ramp-in starts after 20 ms of pre-checks; never assert how fast.
     if (waitForPhase(service, {Phase::RampIn, Phase::Exercise}, 120s))
       posted.store(service.emergencyStop() == CommandRefusal::None);
   });
@@ -179,13 +179,13 @@ TEST_F(SessionServiceTest, EmergencyStopFromAnotherThreadDuringAWallClockSession
   ASSERT_TRUE(posted.load()) << "phase " << session::toString(service.phase());
   ASSERT_TRUE(service.waitUntilEnded(120s));
   const app::SessionOutcome o = service.finish();
-  if (o.record.status == session::SessionStatus::Faulted && hasEvent(o, "deadline-watchdog"))
-    GTEST_SKIP() << "the machine was too loaded for the 1 kHz thread (deadline watchdog) before the e-stop";
   EXPECT_EQ(service.phase(), Phase::Stopped);
   EXPECT_EQ(o.record.status, session::SessionStatus::Stopped);
-  EXPECT_TRUE(hasEvent(o, "stopped: emergency stop, zero torque, brakes engaged") ||
-              hasEvent(o, "stopped: emergency stop"));
+  EXPECT_TRUE(hasEvent(o, "-> stopped: emergency stop: zero torque, brakes engaged"));
+  EXPECT_FALSE(hasEvent(o, "deadline-watchdog"));
   EXPECT_GT(o.record.samples_stored, 0);
+  ASSERT_TRUE(o.record.samples_produced.has_value());
+  EXPECT_EQ(o.record.samples_stored, (*o.record.samples_produced + 9) / 10);  // 100 Hz storage, none lost
   EXPECT_EQ(auditActions(o.session_id),
             (std::vector<std::string>{"session.start", "session.estop", "session.stopped"}));
 }

@@ -39,11 +39,11 @@ TEST(SessionMemoryLock, LocksOnlyTheRtThreadsRegionsAndReleasesThemAtTheEnd) {
   ASSERT_GE(before_kib, 0) << "no VmLck in /proc/self/status";
   FakeBackend backend;
   TestPdController controller;
-  CosineExercise traj(kStartPose, Vec3(0.1, 0.1, 0.1), 0.6, 5);  // 3 s: long enough to measure during it
+  CosineExercise traj(kStartPose, Vec3(0.1, 0.1, 0.1), 0.6, 100);  // 60 s: stopped once measured
   SessionPlan plan;
   plan.reference = &traj;
   plan.ramp_in_end_s = 0.1;
-  plan.exercise_end_s = 2.9;
+  plan.exercise_end_s = 59.5;
   plan.rest_pose_rad = kStartPose;
   SafetyConfig safety = SafetyConfig::fromDevice(model::defaultDeviceConfig());
   safety.watchdog_enabled = false;  // a loaded CI machine must not fail this test
@@ -64,11 +64,12 @@ TEST(SessionMemoryLock, LocksOnlyTheRtThreadsRegionsAndReleasesThemAtTheEnd) {
   std::memset(big.get(), 0x5a, kBig);
   const long during_kib = lockedKiB();
   ASSERT_TRUE(engine.running()) << "the session must still run while the allocation is measured";
+  EXPECT_EQ(engine.request(SessionCommand::Stop), CommandRefusal::None);
   const SessionSummary summary = engine.join();
   recorder.finish(summary);
   const long after_kib = lockedKiB();
 
-  EXPECT_EQ(summary.status, SessionStatus::Completed) << [&] {  // locked or not, the session runs
+  EXPECT_EQ(summary.status, SessionStatus::Stopped) << [&] {  // locked or not, the session runs
     std::string all;
     for (const SessionEvent& e : sink.events) all += std::string(e.message.data()) + "\n";
     return all;

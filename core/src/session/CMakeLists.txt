@@ -6,8 +6,10 @@ target_sources(ulel_core PRIVATE
   realtime_thread.cpp
   recorder.cpp
   safety_supervisor.cpp
+  session_commands.cpp
   session_cycle.cpp
   session_engine.cpp
+  session_motion.cpp
   session_plan.cpp
   session_recording_fault.cpp
   session_spasm.cpp

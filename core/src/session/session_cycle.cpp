@@ -2,22 +2,15 @@
 // here allocates, locks, does I/O or throws.
 #include <cmath>
 
+#include "engine_internal.hpp"
 #include "ulel/session/session_engine.hpp"
 
 namespace ulel::session {
 
+using detail::atRest;
+using detail::following;
+
 namespace {
-
-trajectory::ReferenceSample atRest(const Vec3& q) noexcept {
-  trajectory::ReferenceSample s;
-  s.q_rad = q;
-  return s;
-}
-
-/// Faster than this (any joint) counts as moving: a move to rest decelerates first.
-constexpr double kMovingThreshold_radps = 1e-3;
-
-bool following(Phase p) noexcept { return p == Phase::RampIn || p == Phase::Exercise || p == Phase::RampOut; }
 
 /// The event code of a supervisor trip.
 EventCode tripCode(SafetyRule r) noexcept {
@@ -83,85 +76,6 @@ void SessionEngine::engageBrakes() noexcept {
   command_.brake_engaged = {true, true, true};
 }
 
-void SessionEngine::startMove(const trajectory::ReferenceSample& from, const trajectory::ReferenceSample& to,
-                              double duration_s, double t_s, AfterMove after) noexcept {
-  move_ = trajectory::QuinticMove(from, to, duration_s);
-  move_start_s_ = t_s;
-  motion_ = Motion::Move;
-  after_move_ = after;
-}
-
-void SessionEngine::planDeceleration(const trajectory::ReferenceSample& from, double preferred_s,
-                                     trajectory::ReferenceSample& target, double& duration_s) const noexcept {
-  // The stop is the quintic from (q, v, a) to rest at q + D(T), D(T) = v T / 2 + a T^2 / 12: a quartic
-  // whose speed (1 - s)^2 (v (1 + 2 s) + a T s), s = t / T, keeps the sign of v as long as a does not
-  // oppose v or T <= 3 |v / a|. It never turns back, so it never passes its end. T is preferred_s,
-  // shortened until every joint's end lies inside the range of motion that the supervisor enforces
-  // (D grows with T over that interval), the room ahead counted from the farther of the reference and
-  // the measured position: neither the reference nor the arm, which lags or leads it, is planned past
-  // the edge. By construction: no overshoot, no range-of-motion trip from the stop itself.
-  double T = preferred_s;
-  Vec3 start = from.q_rad;
-  for (int j = 0; j < kJoints; ++j) {
-    const JointRangeOfMotion r = supervisor_.rangeOfMotion(j);
-    start[j] = std::fmin(std::fmax(from.q_rad[j], r.lo_rad), r.hi_rad);
-    const double v = from.dq_radps[j], a = from.ddq_radps2[j];
-    double dir = 0.0;  // the direction the joint is going
-    if (std::fabs(v) > 1e-9) {
-      dir = std::copysign(1.0, v);
-    } else if (std::fabs(a) > 1e-9) {
-      dir = std::copysign(1.0, a);
-    } else {
-      continue;
-    }
-    const double vd = dir * v, ad = dir * a;  // along the motion: vd >= 0
-    if (ad < 0.0 && vd > 0.0) T = std::fmin(T, 3.0 * vd / -ad);
-    const double ahead = dir > 0.0 ? std::fmax(start[j], measured_.q_rad[j]) : std::fmin(start[j], measured_.q_rad[j]);
-    const double room = std::fmax(0.0, dir > 0.0 ? r.hi_rad - ahead : ahead - r.lo_rad);
-    if (0.5 * vd * T + ad * T * T / 12.0 > room) {  // the largest T with D(T) = room
-      const double disc = std::fmax(0.0, 0.25 * vd * vd + ad * room / 3.0);
-      T = std::fmin(T, 2.0 * room / (0.5 * vd + std::sqrt(disc)));
-    }
-  }
-  T = std::fmax(T, 2.0 * config_.period_s);
-  target = atRest(start);
-  for (int j = 0; j < kJoints; ++j) {  // already at the edge: a stop in 2 cycles holds on it
-    const JointRangeOfMotion r = supervisor_.rangeOfMotion(j);
-    const double end = start[j] + 0.5 * from.dq_radps[j] * T + from.ddq_radps2[j] * T * T / 12.0;
-    target.q_rad[j] = std::fmin(std::fmax(end, r.lo_rad), r.hi_rad);
-  }
-  duration_s = T;
-}
-
-void SessionEngine::holdFrom(const trajectory::ReferenceSample& from, double decel_s, double t_s) noexcept {
-  trajectory::ReferenceSample target;
-  double duration = decel_s;
-  planDeceleration(from, decel_s, target, duration);
-  startMove(from, target, duration, t_s, AfterMove::Hold);
-}
-
-void SessionEngine::moveToRest(const trajectory::ReferenceSample& from, double t_s, AfterMove after) noexcept {
-  // Moving: take the speed out first (inside the range of motion), then go to the rest pose. A quintic
-  // straight from a moving state to a rest pose behind it would carry on past where it is, perhaps past
-  // the range's edge, before it turns.
-  if (from.dq_radps.cwiseAbs().maxCoeff() > kMovingThreshold_radps) {
-    double comfortable_s = config_.pause_decel_s;  // at most the ramp acceleration: |a| <= 1.5 v / T
-    for (int j = 0; j < kJoints; ++j)
-      comfortable_s = std::fmax(comfortable_s, 1.5 * std::fabs(from.dq_radps[j]) / config_.ramp_accel_radps2[j]);
-    trajectory::ReferenceSample target;
-    double duration = comfortable_s;
-    planDeceleration(from, comfortable_s, target, duration);
-    rest_after_ = after;
-    startMove(from, target, duration, t_s, AfterMove::ThenRest);
-    return;
-  }
-  const Vec3 displacement = plan_.rest_pose_rad - from.q_rad;
-  double duration = 1.5 * trajectory::QuinticMove::minimumRestToRestDuration(displacement, config_.ramp_speed_radps,
-                                                                             config_.ramp_accel_radps2);
-  if (!(duration >= config_.stop_min_s)) duration = config_.stop_min_s;
-  startMove(from, atRest(plan_.rest_pose_rad), duration, t_s, after);
-}
-
 SupervisionScope SessionEngine::scope() const noexcept {
   switch (motion_) {
     case Motion::Brakes:
@@ -180,90 +94,6 @@ SupervisionScope SessionEngine::scope() const noexcept {
 bool SessionEngine::terminal() const noexcept {
   return motion_ == Motion::Brakes &&
          (phase_ == Phase::Completed || phase_ == Phase::Stopped || phase_ == Phase::Faulted);
-}
-
-void SessionEngine::handleCommand(SessionCommand c, double t_s) noexcept {
-  CommandRefusal refusal = commandRefusal(c, phase_);
-  // Faulted and already braked (not holding under a controlled stop): nothing left to stop.
-  if (c == SessionCommand::EmergencyStop && refusal == CommandRefusal::None && terminal())
-    refusal = CommandRefusal::SessionEnded;
-  if (refusal != CommandRefusal::None) {
-    SessionEvent r =
-        makeEvent(t_s, EventKind::Command, EventCode::CommandRefused, "command refused: ", toString(c), " (");
-    appendMessage(r, toString(refusal));
-    appendMessage(r, ")");
-    r.command = c;
-    r.refusal = refusal;
-    emit(r);
-    return;
-  }
-  SessionEvent accepted = makeEvent(t_s, EventKind::Command, EventCode::CommandAccepted, "command: ", toString(c));
-  accepted.command = c;
-  emit(accepted);
-  switch (c) {
-    case SessionCommand::Start:
-      if (phase_ == Phase::Idle) {
-        pre_checks_until_s_ = t_s + config_.pre_checks_s;
-        transition(Phase::PreChecks, t_s, "start");
-      }
-      return;
-    case SessionCommand::Pause:
-      if (following(phase_) && motion_ != Motion::Brakes) {
-        paused_from_ = phase_;
-        holdFrom(last_ref_, config_.pause_decel_s, t_s);
-        transition(Phase::Paused, t_s, "pause");
-      }
-      return;
-    case SessionCommand::Resume:
-      if (phase_ == Phase::Paused) {
-        if (paused_from_ == Phase::RampOut && final_move_planned_) {
-          moveToRest(last_ref_, t_s, AfterMove::Complete);
-        } else {
-          startMove(last_ref_, plan_.reference->sample(t_ref_s_), config_.resume_s, t_s, AfterMove::Follow);
-        }
-        transition(paused_from_, t_s, "resume");
-      }
-      return;
-    case SessionCommand::Stop:
-      if (phase_ == Phase::Idle || phase_ == Phase::PreChecks) {
-        engageBrakes();
-        transition(Phase::Stopped, t_s, "stop");
-      } else if (following(phase_) || phase_ == Phase::Paused) {
-        moveToRest(last_ref_, t_s, AfterMove::Stopped);
-        transition(Phase::Stopping, t_s, "stop: ramp-out to the rest pose");
-      }
-      return;
-    case SessionCommand::EmergencyStop:
-      sticky_flags_ |= bit(SafetyRule::EmergencyStop);
-      quickStopDrives();
-      engageBrakes();
-      if (phase_ == Phase::Faulted) {
-        emit(makeEvent(t_s, EventKind::Alarm, EventCode::EmergencyStopInFault,
-                       "emergency stop: zero torque, brakes engaged"));
-      } else {
-        transition(Phase::Stopped, t_s, "emergency stop: zero torque, brakes engaged");
-      }
-      return;
-  }
-}
-
-void SessionEngine::enforceSessionLength(double t_s) noexcept {
-  if (session_length_reached_ || config_.max_session_s <= 0.0 || t_s + 0.5 * config_.period_s < config_.max_session_s)
-    return;
-  session_length_reached_ = true;
-  if (terminal() || phase_ == Phase::Stopping || phase_ == Phase::Faulted) return;  // already on its way out
-  SessionEvent e =
-      makeEvent(t_s, EventKind::Alarm, EventCode::SessionMaxLength, "maximum session length reached: controlled stop");
-  e.value = t_s;
-  e.limit = config_.max_session_s;
-  emit(e);
-  if (phase_ == Phase::Idle || phase_ == Phase::PreChecks) {
-    engageBrakes();
-    transition(Phase::Stopped, t_s, "maximum session length reached");
-  } else {
-    moveToRest(last_ref_, t_s, AfterMove::Stopped);
-    transition(Phase::Stopping, t_s, "maximum session length: ramp-out to the rest pose");
-  }
 }
 
 void SessionEngine::runPreChecks(double t_s) noexcept {

@@ -103,7 +103,7 @@ struct SessionSummary {
 class SessionSink {
  public:
   virtual ~SessionSink() = default;
-  /// A batch of consecutive samples (at the 1 kHz cycle rate; the sink decimates if configured).
+  /// A batch of consecutive samples (one per control cycle; the sink decimates if configured).
   virtual void writeSamples(const TelemetrySample* samples, std::size_t count) = 0;
   virtual void writeEvent(const SessionEvent& event) = 0;
   /// Makes everything written so far durable. The recorder calls it at least every 200 ms.
