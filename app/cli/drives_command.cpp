@@ -118,7 +118,7 @@ int runDrivesCommand(const QStringList& args) {
        "AT_S:KIND[:NODE]"});
   p.addOption({"sync-clock",
                Cli::tr("Step on the SYNC clock: one period per SYNC while SYNCs arrive (heartbeats, transitions and "
-                       "--fail times then follow the master's cycles: for `ulel session run --backend can "
+                       "--fail times then follow the master's cycles: for `ulel session run --backend canopen "
                        "--sync-clock-drives`).")});
   parseArguments(p, QStringList{"ulel drives"} + args);
   if (p.positionalArguments() != QStringList{"simulate"})

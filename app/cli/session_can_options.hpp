@@ -1,5 +1,5 @@
 #pragma once
-// `ulel session run --backend can`: the real robot's options, and the SessionRequest they make.
+// `ulel session run --backend canopen`: the real robot's options, and the SessionRequest they make.
 //
 //   --interface IF         the CAN interface (default: the device file's "can.interface", else can0)
 //   --device-config FILE   the device configuration with its "can" object (can_device_config_file.hpp);

@@ -24,14 +24,14 @@ int run(const QStringList& args) {
   QCommandLineParser p;
   p.setApplicationDescription(Cli::tr(
       "Run one therapy session for a patient with a stored protocol on the simulated robot (or the real one:\n"
-      "--backend can), and record it.\n"
+      "--backend canopen), and record it.\n"
       "Lockstep by default (as fast as the CPU allows, deterministic); --realtime paces it at 1 kHz wall clock."));
   p.addHelpOption();
   addDatabaseOption(p);
   p.addOption({"patient", Cli::tr("Patient identifier."), "ID"});
   p.addOption({"protocol", Cli::tr("Protocol identifier."), "ID"});
   const std::string sim(session::toString(session::BackendKind::Sim));
-  const std::string can("can");  // the real robot: CANopen over SocketCAN (session_can_options.hpp)
+  const std::string can(session::toString(session::BackendKind::Canopen));  // session_can_options.hpp
   p.addOption({"backend",
                Cli::tr("Robot backend: %1 (simulated robot) or %2 (the real robot over CAN).")
                    .arg(QString::fromStdString(sim), QString::fromStdString(can)),
@@ -60,9 +60,9 @@ int run(const QStringList& args) {
   if (!p.isSet("patient") || !p.isSet("protocol"))
     throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--patient and --protocol are required"));
   const std::string backend = p.value("backend").toStdString();
-  if (backend != sim && backend != can)
+  if (!session::parseBackend(backend))
     throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "unknown backend '%1' (valid: %2)"),
-                     {p.value("backend"), QString::fromStdString(sim + ", " + can)});
+                     {p.value("backend"), QString::fromStdString(session::backendNames())});
 
   SessionRequest request;
   request.patient_identifier = p.value("patient").toStdString();

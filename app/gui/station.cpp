@@ -12,6 +12,11 @@
 
 namespace ulel::app {
 
+session::BackendKind storedBackend(const QString& stored) {
+  if (stored == QLatin1String("can")) return session::BackendKind::Canopen;  // stored before the table's names
+  return session::parseBackend(stored.toStdString()).value_or(session::BackendKind::Sim);  // "simulated" too
+}
+
 Station::Station(std::unique_ptr<database::Database> db, QObject* parent) : QObject(parent), db_(std::move(db)) {
   access_ = std::make_unique<AccessControl>(*db_);
   loadSettings();
@@ -79,7 +84,8 @@ void Station::loadSettings() {
   if (settings_.language != QLatin1String("fr")) settings_.language = QStringLiteral("en");
   settings_.auto_logoff_min = std::clamp(s.value(QStringLiteral("gui/auto_logoff_min"), 10).toInt(), 1, 240);
   settings_.recording_rate_hz = s.value(QStringLiteral("gui/recording_rate_hz"), 100).toInt();
-  settings_.robot.can = s.value(QStringLiteral("robot/backend")).toString() == QLatin1String("can");
+  settings_.robot.can =
+      storedBackend(s.value(QStringLiteral("robot/backend")).toString()) == session::BackendKind::Canopen;
   settings_.robot.interface = s.value(QStringLiteral("robot/interface")).toString();
   settings_.robot.device_config = s.value(QStringLiteral("robot/device_config")).toString();
   settings_.robot.period_ms = s.value(QStringLiteral("robot/period_ms"), 0).toInt();
@@ -91,7 +97,8 @@ void Station::saveSettings() const {
   s.setValue(QStringLiteral("gui/auto_logoff_min"), settings_.auto_logoff_min);
   s.setValue(QStringLiteral("gui/recording_rate_hz"), settings_.recording_rate_hz);
   s.setValue(QStringLiteral("robot/backend"),
-             settings_.robot.can ? QStringLiteral("can") : QStringLiteral("simulated"));
+             QString::fromUtf8(
+                 session::toString(settings_.robot.can ? session::BackendKind::Canopen : session::BackendKind::Sim)));
   s.setValue(QStringLiteral("robot/interface"), settings_.robot.interface);
   s.setValue(QStringLiteral("robot/device_config"), settings_.robot.device_config);
   s.setValue(QStringLiteral("robot/period_ms"), settings_.robot.period_ms);

@@ -15,6 +15,7 @@
 
 #include "access/access_control.hpp"
 #include "ulel/database/database.hpp"
+#include "ulel/session/backend_kind.hpp"
 
 namespace ulel::app {
 
@@ -32,6 +33,10 @@ struct StationRobot {
   int period_ms = 0;      ///< 1, 2, 5 or 10; 0: the device file's, else 1
   friend bool operator==(const StationRobot&, const StationRobot&) = default;
 };
+
+/// The backend a stored "robot/backend" setting names: the table's names (backend_kind.hpp), and the
+/// names stored before them ("simulated", "can"); nothing stored, or anything else: the simulated arm.
+[[nodiscard]] session::BackendKind storedBackend(const QString& stored);
 
 /// The GUI settings (QSettings of the computer's user account the station runs under). Units are
 /// always degrees in the UI.

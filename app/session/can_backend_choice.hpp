@@ -1,7 +1,7 @@
 #pragma once
 // The real robot a front end chose, as typed: the CAN interface, the device configuration file and
 // the control period, each optional. One function turns it into the SessionRequest's CanRobotBackend
-// (and its device), for every front end: the CLI's `session run --backend can --interface IF
+// (and its device), for every front end: the CLI's `session run --backend canopen --interface IF
 // --device-config FILE --period-ms N` (cli/session_can_options.cpp) and the GUI's station robot
 // (gui/station.hpp, StationRobot). Not RT.
 #include <optional>

@@ -6,7 +6,7 @@
 // position reads the reference angles. The drives keep the reference while powered: a
 // later session finds them referenced; a drive that reboots loses it.
 //
-// For every front end: `ulel hardware reference --confirm-pose`, `session run --backend can
+// For every front end: `ulel hardware reference --confirm-pose`, `session run --backend canopen
 // --confirm-reference-pose` (SessionService), and the GUI (call referenceByConfirmedPose()
 // off the GUI thread: it blocks on the bus for up to a few lifecycle timeouts). Not RT.
 #include <array>

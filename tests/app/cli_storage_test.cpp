@@ -139,8 +139,12 @@ TEST_F(CliStorage, SessionRefusesProtocolOutsideThePatientsRangeAndStoresNothing
   EXPECT_EQ(r.exit_code, 2);
   r = ulel({"session", "run", "--patient", "P-1", "--protocol", "missing", "--backend", "sim"});
   EXPECT_EQ(r.exit_code, 2);
+  r = ulel({"session", "run", "--patient", "P-1", "--protocol", "wide", "--backend", "canopen"});
+  EXPECT_EQ(r.exit_code, 2);
+  // The backend names are the table's (backend_kind.hpp): the old "can" is no alias.
   r = ulel({"session", "run", "--patient", "P-1", "--protocol", "wide", "--backend", "can"});
   EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown backend 'can' (valid: sim, canopen)"), std::string::npos) << r.err;
   r = ulel({"report", "--patient", "P-1", "--json"});
   ASSERT_EQ(r.exit_code, 0);
   EXPECT_TRUE(json::parse(r.out)["sessions"].empty());

@@ -140,7 +140,7 @@ TEST_F(SessionRobotTest, TheRobotCheckShowsEachDriveAndALockstepSessionRunsOnThe
   EXPECT_FALSE(row(QStringLiteral("Referencing — OK: ")).isEmpty()) << preCheckRows().join('\n').toStdString();
   EXPECT_TRUE(page_->preCheck().ready()) << preCheckRows().join('\n').toStdString();
 
-  // The session: through the SessionService on the CanRobotBackend, as `session run --backend can`. The drives'
+  // The session: through the SessionService on the CanRobotBackend, as `session run --backend canopen`. The drives'
   // start-up runs off the GUI thread: right after Start the page answers, Start and the form are disabled, the busy
   // indicator shows, and no service exists yet (its result comes back through the event loop).
   QTest::mouseClick(button("sessionStart"), Qt::LeftButton);
@@ -286,7 +286,7 @@ TEST_F(SessionRobotTest, TheRobotSettingIsAnAdminsCheckedAndKept) {
   station_->logIn(AccessControl(station_->database()).login("admin", kPassword));
   page->activated();
   ASSERT_TRUE(kind->isEnabled());
-  kind->setCurrentIndex(kind->findData(QStringLiteral("can")));
+  kind->setCurrentIndex(kind->findData(QStringLiteral("canopen")));
   EXPECT_TRUE(interface->isVisible());
   interface->setText(QStringLiteral("can1"));
   // A device file that does not load: said inline, nothing kept.
@@ -356,11 +356,11 @@ TEST_F(SessionRobotTest, TheRobotSettingIsAnAdminsCheckedAndKept) {
   auto* settings = find<SettingsPage>(QStringLiteral("settings"));
   settings->activated();
   auto* kind2 = find<QComboBox>(QStringLiteral("robotBackendCombo"));
-  kind2->setCurrentIndex(kind2->findData(QStringLiteral("simulated")));
+  kind2->setCurrentIndex(kind2->findData(QStringLiteral("sim")));
   QTest::mouseClick(find<QPushButton>(QStringLiteral("robotSaveButton")), Qt::LeftButton);
   EXPECT_FALSE(station_->settings().robot.can);
   EXPECT_FALSE(session->robotChosen());
-  EXPECT_EQ(QSettings().value(QStringLiteral("robot/backend")).toString(), QStringLiteral("simulated"));
+  EXPECT_EQ(QSettings().value(QStringLiteral("robot/backend")).toString(), QStringLiteral("sim"));
 }
 
 }  // namespace

@@ -8,8 +8,10 @@
 #include <QSettings>
 #include <QSpinBox>
 #include <QTest>
+#include <tuple>
 
 #include "gui/shell/settings_page.hpp"
+#include "gui/station.hpp"
 #include "gui_fixture.hpp"
 
 namespace ulel::app::testing {
@@ -82,6 +84,21 @@ TEST_F(ShellSettingsTest, AutoLogoffAndRecordingRateAreKept) {
   openStation();  // a new station reads them back
   EXPECT_EQ(station_->settings().auto_logoff_min, 1);
   EXPECT_EQ(station_->settings().recording_rate_hz, 1000);
+}
+
+TEST_F(ShellSettingsTest, TheStationsRobotIsStoredByTheBackendTablesNameAndOldNamesAreMigrated) {
+  // The names stored before the backend table (backend_kind.hpp): "can", "simulated".
+  for (const auto& [stored, can, migrated] :
+       {std::tuple{"can", true, "canopen"}, std::tuple{"simulated", false, "sim"},
+        std::tuple{"canopen", true, "canopen"}, std::tuple{"sim", false, "sim"}}) {
+    QSettings().setValue(QStringLiteral("robot/backend"), QString::fromLatin1(stored));
+    openStation();
+    EXPECT_EQ(station_->settings().robot.can, can) << stored;
+    station_->setSettings(station_->settings());  // saved again: by the table's name
+    EXPECT_EQ(QSettings().value(QStringLiteral("robot/backend")).toString(), QString::fromLatin1(migrated)) << stored;
+  }
+  EXPECT_EQ(storedBackend(QString()), session::BackendKind::Sim);
+  EXPECT_EQ(storedBackend(QStringLiteral("unknown")), session::BackendKind::Sim);
 }
 
 }  // namespace

@@ -4,7 +4,7 @@ add_test(NAME VcanDrivesCli.SimulateThenHardwareCheck COMMAND ${CMAKE_CURRENT_SO
                                                               $<TARGET_FILE:ulel>)
 set_tests_properties(VcanDrivesCli.SimulateThenHardwareCheck PROPERTIES LABELS "integration;vcan" TIMEOUT 600 RESOURCE_LOCK vcan0
                                                                         SKIP_RETURN_CODE 77)
-# A whole session over CAN between `ulel drives simulate --sync-clock` and `ulel session run --backend can`: it
+# A whole session over CAN between `ulel drives simulate --sync-clock` and `ulel session run --backend canopen`: it
 # completes and is stored, and a drive fault injected on the drives' clock ends the next one faulted, stored with
 # its code (vcan_session_cli_test.sh; about 70 s inside vcan-vm).
 add_test(NAME VcanSessionCli.AWholeSessionAndAnInjectedDriveFaultOverCan

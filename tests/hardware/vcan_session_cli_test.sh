@@ -1,7 +1,7 @@
 #!/bin/sh
 # vcan: a whole therapy session over CAN between two processes at a 5 ms period (at 10 ms the AITSMC tuned for
 # 1 kHz saturates and chatters: torque-saturation trips): `ulel drives simulate
-# --sync-clock` on vcan0 and `ulel session run --backend can --sync-clock-drives` (lockstep with the drives'
+# --sync-clock` on vcan0 and `ulel session run --backend canopen --sync-clock-drives` (lockstep with the drives'
 # SYNC clock, so the VM's slowness changes nothing but the wall time). 1. A short session completes and is
 # stored as backend 'canopen'. 2. A drive fault injected on the drives' clock (--fail) ends the next session
 # faulted (exit 3) with the backend-health trip stored with its code. Skips (77) without AF_CAN.
@@ -41,7 +41,7 @@ drives() {
 session() {
   p="$1"
   shift
-  "$ulel" session run --db "$db" --patient P-1 --protocol "$p" --backend can --device-config "$out/device.json" \
+  "$ulel" session run --db "$db" --patient P-1 --protocol "$p" --backend canopen --device-config "$out/device.json" \
     --sync-clock-drives --json "$@" >"$out/run" 2>"$out/err"
 }
 stop_drives() {

@@ -102,8 +102,8 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   robot_period_label_ = new QLabel(robot_box_);
   robot_kind_ = new QComboBox(robot_box_);
   robot_kind_->setObjectName(QStringLiteral("robotBackendCombo"));
-  robot_kind_->addItem(QString(), QStringLiteral("simulated"));
-  robot_kind_->addItem(QString(), QStringLiteral("can"));
+  robot_kind_->addItem(QString(), QString::fromUtf8(session::toString(session::BackendKind::Sim)));
+  robot_kind_->addItem(QString(), QString::fromUtf8(session::toString(session::BackendKind::Canopen)));
   robot_interface_ = new QLineEdit(robot_box_);
   robot_interface_->setObjectName(QStringLiteral("robotInterfaceEdit"));
   robot_device_ = new QLineEdit(robot_box_);

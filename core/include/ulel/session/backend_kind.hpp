@@ -1,6 +1,6 @@
 #pragma once
-// The robot backends, one table: each one's stable name, used alike on the command line
-// (--backend), by RobotBackend::name(), in the sessions table's backend column and in the
+// The robot backends, one table: each one's stable name, used alike by the CLI's --backend, the
+// GUI's saved settings, RobotBackend::name(), the sessions table's backend column and the
 // station's device-lock file names.
 #include <array>
 #include <optional>
@@ -27,6 +27,16 @@ inline constexpr std::array<BackendInfo, 2> kBackends{{
     if (b.kind == kind) return b.name;
   }
   return "unknown";
+}
+
+/// The names, in the table's order, joined by `separator` ("sim, canopen"): for help and error texts.
+[[nodiscard]] inline std::string backendNames(std::string_view separator = ", ") {
+  std::string names;
+  for (const auto& b : kBackends) {
+    if (!names.empty()) names += separator;
+    names += b.name;
+  }
+  return names;
 }
 
 /// nullopt for a name not in the table.
