@@ -17,12 +17,7 @@ void storeProtocol(database::Database& db, const protocols::Prescription& prescr
 }
 
 protocols::PatientRange patientRangeOf(const database::Patient& patient) {
-  protocols::PatientRange r;
-  for (size_t j = 0; j < kJoints; ++j) {
-    const auto& pr = patient.data.prescribed_range[j];
-    if (pr) r.joints[j] = protocols::JointRange{pr->min_rad, pr->max_rad};
-  }
-  return r;
+  return protocols::patientRangeFrom(patient.data.prescribed_range);
 }
 
 ProtocolService::ProtocolService(database::Database& db, AccessControl& access, model::DeviceConfig device)

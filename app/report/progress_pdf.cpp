@@ -11,7 +11,6 @@
 #include <QTextDocument>
 #include <QUrl>
 #include <cmath>
-#include <numbers>
 
 #include "report/export_file.hpp"
 #include "report/report_text.hpp"
@@ -69,8 +68,6 @@ QString sensitivityText(session::SpasmSensitivity s) {
   }
   return {};
 }
-
-QString deg(double rad, const QLocale& l) { return l.toString(rad * 180.0 / std::numbers::pi, 'f', 0); }
 
 QString row(const QString& label, const QString& value) {
   return QStringLiteral("<tr><td class='k'>%1</td><td>%2</td></tr>").arg(label.toHtmlEscaped(), value);
@@ -173,7 +170,7 @@ QString ProgressPdfBuilder::buildHtml() const {
   for (int j = 0; j < kJoints; ++j) {
     const auto& r = p.prescribed_range[static_cast<std::size_t>(j)];
     ranges << (r ? pdfText(QT_TRANSLATE_NOOP("ProgressPdf", "%1 %2° to %3°"))
-                       .arg(jointLabel(j), deg(r->min_rad, l), deg(r->max_rad, l))
+                       .arg(jointLabel(j), degreesText(r->min_rad, 0, l), degreesText(r->max_rad, 0, l))
                  : pdfText(QT_TRANSLATE_NOOP("ProgressPdf", "%1 not prescribed")).arg(jointLabel(j)));
   }
   h += row(pdfText(QT_TRANSLATE_NOOP("ProgressPdf", "Prescribed range")),

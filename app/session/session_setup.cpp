@@ -20,12 +20,7 @@ namespace ulel::app {
 namespace {
 
 protocols::PatientRange patientRange(const database::Patient& patient) {
-  protocols::PatientRange r;
-  for (size_t j = 0; j < kJoints; ++j) {
-    const auto& pr = patient.data.prescribed_range[j];
-    if (pr) r.joints[j] = protocols::JointRange{pr->min_rad, pr->max_rad};
-  }
-  return r;
+  return protocols::patientRangeFrom(patient.data.prescribed_range);
 }
 
 /// Largest |G_arm(q)| per joint over the device's range (a coarse grid is enough: G is smooth).
@@ -77,8 +72,6 @@ void checkStartPose(const Vec3& q0_rad, const model::DeviceConfig& device, const
     }
     const double q = q0_rad[static_cast<int>(j)];
     if (!(q >= lo && q <= hi)) {
-      const QLocale locale;
-      const auto deg = [&](double rad) { return locale.toString(radToDeg(rad), 'f', 1); };
       throw UsageError(
           pr ? QT_TRANSLATE_NOOP("ulel::cli",
                                  "the arm's start pose: %1 %2° is outside %3° to %4°, the range the session may use "
@@ -87,8 +80,8 @@ void checkStartPose(const Vec3& q0_rad, const model::DeviceConfig& device, const
              : QT_TRANSLATE_NOOP("ulel::cli",
                                  "the arm's start pose: %1 %2° is outside %3° to %4°, the range the session may use "
                                  "(the limit switches %5° to %6° less the safety margin)"),
-          {jointLabel(static_cast<int>(j)), deg(q), deg(lo), deg(hi), deg(device.joints[j].q_min_rad),
-           deg(device.joints[j].q_max_rad)});
+          {jointLabel(static_cast<int>(j)), degreesText(q), degreesText(lo), degreesText(hi),
+           degreesText(device.joints[j].q_min_rad), degreesText(device.joints[j].q_max_rad)});
     }
   }
 }

@@ -59,7 +59,6 @@ constexpr const char* kRefusals[][2] = {
 QString joint(int j) {
   return j >= 0 && j < kJoints ? jointLabel(j) : QCoreApplication::translate("ulel::event", "arm");
 }
-QString deg(double rad, int decimals = 1) { return QLocale().toString(radToDeg(rad), 'f', decimals); }
 QString fixed(double v, int decimals) { return QLocale().toString(v, 'f', decimals); }
 
 }  // namespace
@@ -76,16 +75,16 @@ QString eventText(const database::StoredEvent& e) {
         .arg(named(kCommands, e.command), named(kRefusals, e.refusal));
   if (c == "safety.joint_limit")
     return QCoreApplication::translate("ulel::event", "Range of motion exceeded on the %1: %2° (limit %3°)")
-        .arg(joint(e.joint), deg(e.value), deg(e.limit));
+        .arg(joint(e.joint), degreesText(e.value), degreesText(e.limit));
   if (c == "safety.velocity_limit")
     return QCoreApplication::translate("ulel::event", "Speed limit exceeded on the %1: %2°/s (limit %3°/s)")
-        .arg(joint(e.joint), deg(e.value), deg(e.limit));
+        .arg(joint(e.joint), degreesText(e.value), degreesText(e.limit));
   if (c == "safety.torque_limit")
     return QCoreApplication::translate("ulel::event", "Torque limit exceeded on the %1: %2 N·m (limit %3 N·m)")
         .arg(joint(e.joint), fixed(e.value, 2), fixed(e.limit, 2));
   if (c == "safety.tracking_error")
     return QCoreApplication::translate("ulel::event", "Tracking error too large on the %1: %2° (limit %3°)")
-        .arg(joint(e.joint), deg(e.value), deg(e.limit));
+        .arg(joint(e.joint), degreesText(e.value), degreesText(e.limit));
   if (c == "safety.interaction_limit")
     return QCoreApplication::translate("ulel::event", "Interaction torque too large on the %1: %2 N·m (limit %3 N·m)")
         .arg(joint(e.joint), fixed(e.value, 2), fixed(e.limit, 2));
@@ -115,7 +114,7 @@ QString eventText(const database::StoredEvent& e) {
   if (c == "prechecks.not_at_start")
     return QCoreApplication::translate("ulel::event",
                                        "Pre-checks failed: the %1 is %2° from the start position (tolerance %3°)")
-        .arg(joint(e.joint), deg(std::fabs(e.value)), deg(e.limit));
+        .arg(joint(e.joint), degreesText(std::fabs(e.value)), degreesText(e.limit));
   if (c == "safety.backend_health" && e.joint >= 0 && e.joint < kJoints) {  // a drive fault: value = error code
     const QString code =
         QString::number(static_cast<unsigned>(std::lround(e.value)) & 0xFFFFu, 16).rightJustified(4, u'0').toUpper();

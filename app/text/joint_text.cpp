@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <array>
 
+#include "ulel/angles.hpp"
 #include "ulel/joints.hpp"
 
 namespace ulel::app {
@@ -17,6 +18,10 @@ QString jointKey(int joint) { return QString::fromLatin1(jointNameOf(joint).data
 QString jointLabel(int joint) {
   if (joint < 0 || joint >= kJoints) return QCoreApplication::translate("joint", "unknown joint");
   return QCoreApplication::translate("joint", kLabels[static_cast<std::size_t>(joint)]);
+}
+
+QString degreesText(double rad, int decimals, const QLocale& locale) {
+  return locale.toString(radToDeg(rad), 'f', decimals);
 }
 
 }  // namespace ulel::app

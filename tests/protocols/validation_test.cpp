@@ -3,8 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "test_prescriptions.hpp"
 #include "ulel/protocols/protocol_error.hpp"
@@ -84,6 +86,20 @@ TEST(ProtocolValidation, PatientRangeNarrowerThanDeviceIsEnforced) {
   p.rest_pose_rad[1] = 20.0 * kDeg;
   EXPECT_THAT(messages(validate(p, device(), patient)),
               ::testing::ElementsAre("elbow: rest pose 20.0° is below the patient's prescribed minimum 40.0°"));
+}
+
+TEST(ProtocolValidation, APatientRecordsRangesBecomeThePatientRangeJointByJoint) {
+  struct StoredRange {  // as a patient record holds them (database::JointRange)
+    double min_rad, max_rad;
+  };
+  std::array<std::optional<StoredRange>, kJoints> stored{};
+  stored[1] = StoredRange{40.0 * kDeg, 80.0 * kDeg};
+  const PatientRange r = patientRangeFrom(stored);
+  EXPECT_FALSE(r.joints[0].has_value());
+  ASSERT_TRUE(r.joints[1].has_value());
+  EXPECT_EQ(r.joints[1]->min_rad, 40.0 * kDeg);
+  EXPECT_EQ(r.joints[1]->max_rad, 80.0 * kDeg);
+  EXPECT_FALSE(r.joints[2].has_value());
 }
 
 TEST(ProtocolValidation, SpeedCapsClinicalAndNominal) {

@@ -16,18 +16,17 @@
 #include <QValueAxis>
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "report/report_text.hpp"
 #include "report/trend_chart.hpp"
 #include "text/event_text.hpp"
 #include "text/joint_text.hpp"
+#include "ulel/angles.hpp"
 
 namespace ulel::app {
 namespace {
 
 constexpr std::array<QRgb, kJoints> kJointColours{0xff0072b2, 0xffd55e00, 0xff009e73};
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 double sampleValue(const database::RecordedSample& s, SessionDetailView::Plot plot, int series) {
   const auto j = static_cast<std::size_t>(series % kJoints);

@@ -3,7 +3,6 @@
 #include <QCoreApplication>
 #include <QLocale>
 #include <QStringList>
-#include <numbers>
 
 #include "text/joint_text.hpp"
 #include "ulel/hardware/canopen/emcy.hpp"
@@ -182,7 +181,7 @@ std::vector<PreCheckRow> driveRows(const RobotCheckReport& r) {
                    .arg(switchText(d.negative_limit), switchText(d.positive_limit),
                         d.fault_code != 0 ? issueText(DriveIssue::FaultCode, d)
                                           : QCoreApplication::translate("ulel::app::RobotPreCheck", "no fault"));
-      // REFERENCING (h19-homing): the drive's reference state once the check reports it.
+      // The drive's reference state (lost at a power-off or reset; unknown until the check reads it).
       lines << (d.referenced
                     ? (*d.referenced
                            ? QCoreApplication::translate("ulel::app::RobotPreCheck", "position referenced")
@@ -208,10 +207,9 @@ PreCheckItem referenceItem(const RobotCheckReport& r, bool pose_confirmed, const
   if (unreferenced.isEmpty())
     return {PreCheckItem::Status::Passed,
             QCoreApplication::translate("ulel::app::RobotPreCheck", "every drive is referenced since its power-on")};
-  const QLocale locale;
-  const auto deg = [&](int j) { return locale.toString(reference_pose_rad[j] * 180.0 / std::numbers::pi, 'f', 1); };
   const QString pose = QCoreApplication::translate("ulel::app::RobotPreCheck", "shoulder %1°, elbow %2°, wrist %3°")
-                           .arg(deg(0), deg(1), deg(2));
+                           .arg(degreesText(reference_pose_rad[0]), degreesText(reference_pose_rad[1]),
+                                degreesText(reference_pose_rad[2]));
   const QString drives = unreferenced.join(QStringLiteral(", "));
   if (pose_confirmed)
     return {PreCheckItem::Status::Passed,

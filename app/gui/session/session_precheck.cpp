@@ -64,12 +64,8 @@ PreCheck checkSessionRequest(database::Database& db, const std::optional<Actor>&
         protocols::parseProtocol(database::ProtocolStore(db).get(request.protocol_id).document_json);
     const model::DeviceConfig device = request.device.value_or(model::defaultDeviceConfig());
     // The range issues in the user's language (the shared error codes), then the rest of the build.
-    protocols::PatientRange range;
-    for (std::size_t j = 0; j < range.joints.size(); ++j) {
-      const auto& r = patient.data.prescribed_range[j];
-      if (r) range.joints[j] = protocols::JointRange{r->min_rad, r->max_rad};
-    }
-    const auto issues = protocols::validate(prescription, device, range);
+    const auto issues =
+        protocols::validate(prescription, device, protocols::patientRangeFrom(patient.data.prescribed_range));
     if (!issues.empty()) {
       QStringList lines;
       for (const auto& i : issues) lines << errorText(i.code, i.params, i.message);

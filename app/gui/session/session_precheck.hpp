@@ -42,9 +42,8 @@ struct PreCheckRow {
 
 struct PreCheck {
   PreCheckItem access, range, duration, backend, database;
-  /// The real robot's drives (robot_precheck.hpp), after the backend row; empty for the simulated arm.
-  /// REFERENCING (h19-homing): the per-joint "position referenced" row goes right after these, gating
-  /// ready() like them once the backends report it (DriveReport::referenced, session/robot_check.hpp).
+  /// The real robot's drives (robot_precheck.hpp), after the backend row, and its "Referencing" row
+  /// (referenceItem()); empty for the simulated arm. Each gates ready().
   std::vector<PreCheckRow> drives;
   std::optional<double> duration_s;  ///< planned session length (s), when the range check passed
   [[nodiscard]] bool ready() const noexcept {

@@ -29,6 +29,17 @@ struct PatientRange {
   std::array<std::optional<JointRange>, kJoints> joints{};
 };
 
+/// The patient's range from a patient record's per-joint optional ranges (anything with min_rad
+/// and max_rad: the database's prescribed_range): the one conversion every caller uses.
+template <class PerJointRanges>
+[[nodiscard]] PatientRange patientRangeFrom(const PerJointRanges& per_joint) {
+  PatientRange r;
+  for (std::size_t j = 0; j < kJoints; ++j) {
+    if (const auto& pr = per_joint[j]) r.joints[j] = JointRange{pr->min_rad, pr->max_rad};
+  }
+  return r;
+}
+
 struct ValidationLimits {
   /// Kept clear of each limit switch (rad). Default 5°.
   double range_margin_rad = degToRad(5.0);
