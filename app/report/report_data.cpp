@@ -22,11 +22,7 @@ ReportData loadReportData(database::Database& db, std::int64_t patient_id) {
 }
 
 ReportData loadReportData(const QString& database_path, std::int64_t patient_id) {
-  database::DatabaseOptions options;
-  options.create_if_missing = false;
-  options.read_only = true;
-  options.mark_running_sessions_interrupted = false;
-  database::Database db(database_path.toStdString(), options);
+  database::Database db(database_path.toStdString(), database::DatabaseOptions::reader());
   return loadReportData(db, patient_id);
 }
 

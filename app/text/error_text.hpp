@@ -1,10 +1,11 @@
 #pragma once
-// Coded errors of the lower layers (ulel/error.hpp) as text in the user's language: one
-// translatable template per stable code (context "error"), its {placeholders} filled from the
-// error's parameters. Angles arrive in rad and are shown in degrees ({value_deg} from
-// value_rad, {limit_degps} from limit_radps, ...), numbers in the locale's format, joints by
-// their translated names. Where the user's language has no translation of a code (English),
-// the error's own English sentence is shown unchanged.
+// Coded errors of the lower layers (ulel/error.hpp) as text in the user's language. The English
+// text is written once, by the lower layer (what()); the translations key on the stable code
+// (context "error", source text the code itself), their {placeholders} filled from the error's
+// parameters. Angles arrive in rad and are shown in degrees ({value_deg} from value_rad,
+// {limit_degps} from limit_radps, ...), numbers in the locale's format, joints by their
+// translated names. Where the user's language has no translation of a code (English), the
+// error's own English sentence is shown unchanged.
 #include <QString>
 #include <span>
 #include <string>
@@ -14,13 +15,9 @@
 
 namespace ulel::app {
 
-struct ErrorTemplate {
-  const char* code;    ///< e.g. "protocol.range.below_device_limit"
-  const char* source;  ///< English template, the translation's source text (context "error")
-};
-
-/// Every code the lower layers throw, with its template.
-[[nodiscard]] std::span<const ErrorTemplate> errorTemplates() noexcept;
+/// Every code the lower layers throw ("protocol.range.below_device_limit", ...), each the source
+/// text of its translation.
+[[nodiscard]] std::span<const char* const> errorCodes() noexcept;
 
 /// The error in the user's language; a refused protocol lists each of its details.
 [[nodiscard]] QString errorText(const CodedError& error);

@@ -42,13 +42,19 @@ chi = sp.symbols(" ".join(CHI_NAMES), real=True)
 syms = {s.name: s for s in (*q, *dq, l1, l2, r3, g, *chi)}
 
 
-def load():
+def read_expressions(symbols):
+    """The model card's expressions by name ("M11", "G2", ...), over `symbols` (name -> SymPy symbol)."""
     exprs = {}
     for line in (HERE / "model_card_expressions.txt").read_text().splitlines():
         if "=" not in line:
             continue
         name, rhs = (p.strip() for p in line.split("=", 1))
-        exprs[name] = sp.sympify(rhs, locals=syms)
+        exprs[name] = sp.sympify(rhs, locals=symbols)
+    return exprs
+
+
+def load():
+    exprs = read_expressions(syms)
     M = sp.Matrix(3, 3, lambda i, j: exprs[f"M{i + 1}{j + 1}"])
     C = sp.Matrix(3, 3, lambda i, j: exprs[f"C{i + 1}{j + 1}"])
     G = sp.Matrix(3, 1, lambda i, _: exprs[f"G{i + 1}"])

@@ -14,11 +14,11 @@ sin/cos(q2 +- q3) are expanded by the addition formulas.
 Usage (regenerate after changing the expressions; the output is committed):
   python3 core/codegen/gen_plant_dynamics.py > core/src/sim/plant_dynamics_generated.hpp
 """
-import pathlib
 
 import sympy as sp
 
-HERE = pathlib.Path(__file__).resolve().parent
+from gen_dynamics import read_expressions
+
 CHI_NAMES = ["ZZ1R", "MX1R", "MY1", "ZZ2R", "MX2R", "MY2R", "XX3R", "XY3", "XZ3",
              "YZ3", "ZZ3", "MX3", "MY3"]
 q = sp.symbols("q1 q2 q3", real=True)
@@ -31,13 +31,7 @@ TRIG = list(T.values())
 
 
 def load():
-    exprs = {}
-    for line in (HERE / "model_card_expressions.txt").read_text().splitlines():
-        if "=" not in line:
-            continue
-        name, rhs = (p.strip() for p in line.split("=", 1))
-        exprs[name] = sp.sympify(rhs, locals=syms)
-    return exprs
+    return read_expressions(syms)
 
 
 def to_trig(e):

@@ -12,8 +12,6 @@
 namespace ulel::database {
 namespace {
 
-constexpr const char* kRangeFields[kJoints] = {"shoulder_range", "elbow_range", "wrist_range"};
-
 bool sameRange(const std::optional<JointRange>& a, const std::optional<JointRange>& b) {
   if (a.has_value() != b.has_value()) return false;
   return !a || (a->min_rad == b->min_rad && a->max_rad == b->max_rad);
@@ -53,20 +51,20 @@ void setArchived(Database& db, const PatientRepository& repo, std::int64_t id, b
 
 std::vector<std::string> changedPatientFields(const PatientData& before, const PatientData& after) {
   std::vector<std::string> changed;
-  const auto note = [&](bool differs, const char* field) {
-    if (differs) changed.emplace_back(field);
+  const auto note = [&](bool differs, PatientField field) {
+    if (differs) changed.emplace_back(toString(field));
   };
-  note(before.identifier != after.identifier, "identifier");
-  note(before.name != after.name, "name");
-  note(before.birth_date != after.birth_date, "birth_date");
-  note(before.sex != after.sex, "sex");
-  note(before.height_m != after.height_m, "height_m");
-  note(before.mass_kg != after.mass_kg, "mass_kg");
-  note(before.affected_side != after.affected_side, "affected_side");
+  note(before.identifier != after.identifier, PatientField::Identifier);
+  note(before.name != after.name, PatientField::Name);
+  note(before.birth_date != after.birth_date, PatientField::BirthDate);
+  note(before.sex != after.sex, PatientField::Sex);
+  note(before.height_m != after.height_m, PatientField::Height);
+  note(before.mass_kg != after.mass_kg, PatientField::Mass);
+  note(before.affected_side != after.affected_side, PatientField::AffectedSide);
   for (std::size_t j = 0; j < kJoints; ++j)
-    note(!sameRange(before.prescribed_range[j], after.prescribed_range[j]), kRangeFields[j]);
-  note(before.notes != after.notes, "notes");
-  note(before.spasm_sensitivity != after.spasm_sensitivity, "spasm_sensitivity");
+    note(!sameRange(before.prescribed_range[j], after.prescribed_range[j]), rangeField(j));
+  note(before.notes != after.notes, PatientField::Notes);
+  note(before.spasm_sensitivity != after.spasm_sensitivity, PatientField::SpasmSensitivity);
   return changed;
 }
 

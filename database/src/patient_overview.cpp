@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "patient_row.hpp"
 #include "ulel/database/database.hpp"
@@ -10,44 +11,34 @@
 namespace ulel::database {
 namespace {
 
-// activity: per patient, the newest session of any status and the number completed.
-// ranked_rte / ranked_mcv: per patient and joint, the completed sessions that have that value,
-// newest first. recent_rte / recent_mcv: the two newest of those, spread into columns (joint j:
-// last, previous).
-constexpr const char* kOverviewCte = R"sql(
-WITH activity AS (
-  SELECT patient_id AS activity_patient, max(started_at) AS last_session_at,
-         sum(status = 'completed') AS sessions_completed
-  FROM sessions GROUP BY patient_id),
-ranked_rte AS (
-  SELECT s.patient_id AS ranked_patient, r.joint AS joint, r.rte_percent AS v,
-         row_number() OVER (PARTITION BY s.patient_id, r.joint ORDER BY s.started_at DESC, s.id DESC) AS recency
-  FROM sessions s JOIN session_joint_results r ON r.session_id = s.id
-  WHERE s.status = 'completed' AND r.rte_percent IS NOT NULL),
-ranked_mcv AS (
-  SELECT s.patient_id AS ranked_patient, r.joint AS joint, r.mcv_Nm AS v,
-         row_number() OVER (PARTITION BY s.patient_id, r.joint ORDER BY s.started_at DESC, s.id DESC) AS recency
-  FROM sessions s JOIN session_joint_results r ON r.session_id = s.id
-  WHERE s.status = 'completed' AND r.mcv_Nm IS NOT NULL),
-recent_rte AS (
-  SELECT ranked_patient AS recent_patient,
-         max(CASE WHEN joint = 0 AND recency = 1 THEN v END) AS rte0_last,
-         max(CASE WHEN joint = 0 AND recency = 2 THEN v END) AS rte0_previous,
-         max(CASE WHEN joint = 1 AND recency = 1 THEN v END) AS rte1_last,
-         max(CASE WHEN joint = 1 AND recency = 2 THEN v END) AS rte1_previous,
-         max(CASE WHEN joint = 2 AND recency = 1 THEN v END) AS rte2_last,
-         max(CASE WHEN joint = 2 AND recency = 2 THEN v END) AS rte2_previous
-  FROM ranked_rte WHERE recency <= 2 GROUP BY ranked_patient),
-recent_mcv AS (
-  SELECT ranked_patient AS mcv_patient,
-         max(CASE WHEN joint = 0 AND recency = 1 THEN v END) AS mcv0_last,
-         max(CASE WHEN joint = 0 AND recency = 2 THEN v END) AS mcv0_previous,
-         max(CASE WHEN joint = 1 AND recency = 1 THEN v END) AS mcv1_last,
-         max(CASE WHEN joint = 1 AND recency = 2 THEN v END) AS mcv1_previous,
-         max(CASE WHEN joint = 2 AND recency = 1 THEN v END) AS mcv2_last,
-         max(CASE WHEN joint = 2 AND recency = 2 THEN v END) AS mcv2_previous
-  FROM ranked_mcv WHERE recency <= 2 GROUP BY ranked_patient)
-)sql";
+// ranked_<name>: per patient and joint, the completed sessions that have `column`, newest first.
+// recent_<name>: the two newest of those, spread into columns (joint j: <name>j_last,
+// <name>j_previous), keyed by `patient`.
+std::string recentValuesCte(const std::string& name, const std::string& column, const std::string& patient) {
+  std::string spread;
+  for (int j = 0; j < kJoints; ++j) {
+    for (const auto& [recency, suffix] : {std::pair{1, "last"}, std::pair{2, "previous"}}) {
+      spread += spread.empty() ? "" : ",\n";
+      spread += "         max(CASE WHEN joint = " + std::to_string(j) + " AND recency = " + std::to_string(recency) +
+                " THEN v END) AS " + name + std::to_string(j) + "_" + suffix;
+    }
+  }
+  return ",\nranked_" + name + " AS (\n  SELECT s.patient_id AS ranked_patient, r.joint AS joint, r." + column +
+         " AS v,\n         row_number() OVER (PARTITION BY s.patient_id, r.joint ORDER BY s.started_at DESC, s.id "
+         "DESC) AS recency\n  FROM sessions s JOIN session_joint_results r ON r.session_id = s.id\n  WHERE s.status = "
+         "'completed' AND r." +
+         column + " IS NOT NULL),\nrecent_" + name + " AS (\n  SELECT ranked_patient AS " + patient + ",\n" + spread +
+         "\n  FROM ranked_" + name + " WHERE recency <= 2 GROUP BY ranked_patient)";
+}
+
+// activity: per patient, the newest session of any status and the number completed; then the
+// recent RTE and MCV of each joint (recentValuesCte).
+std::string overviewCte() {
+  return "\nWITH activity AS (\n  SELECT patient_id AS activity_patient, max(started_at) AS last_session_at,\n"
+         "         sum(status = 'completed') AS sessions_completed\n  FROM sessions GROUP BY patient_id)" +
+         recentValuesCte("rte", "rte_percent", "recent_patient") + recentValuesCte("mcv", "mcv_Nm", "mcv_patient") +
+         "\n";
+}
 
 }  // namespace
 
@@ -82,7 +73,7 @@ RteTrend RecentMcv::trend() const noexcept { return recentTrend(last_Nm, previou
 std::vector<PatientOverview> patientOverview(Database& db, PatientFilter filter) {
   // The patient's columns first (readPatientRow reads them from column 0), then the figures.
   constexpr int first = kPatientColumnCount;
-  Statement q(db, std::string(kOverviewCte) + "SELECT " + kPatientColumns +
+  Statement q(db, overviewCte() + "SELECT " + kPatientColumns +
                       ", last_session_at, coalesce(sessions_completed, 0), rte0_last, rte0_previous, rte1_last, "
                       "rte1_previous, rte2_last, rte2_previous, mcv0_last, mcv0_previous, mcv1_last, mcv1_previous, "
                       "mcv2_last, mcv2_previous FROM patients "

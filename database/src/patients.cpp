@@ -174,14 +174,14 @@ void PatientRepository::validate(const PatientData& d) {
   if (d.birth_date && !validDate(*d.birth_date)) {
     throw ValidationError(
         "patient.birth_date.invalid", {{"value", *d.birth_date}},
-        "patient birth_date must be a date YYYY-MM-DD from 1900-01-01 on, got '" + *d.birth_date + "'");
+        "patient birth date must be a date YYYY-MM-DD from 1900-01-01 on, got '" + *d.birth_date + "'");
   }
   if (d.birth_date && *d.birth_date > todayUtc()) {
     throw ValidationError("patient.birth_date.future", {{"value", *d.birth_date}, {"today", todayUtc()}},
-                          "patient birth_date " + *d.birth_date + " is in the future (today is " + todayUtc() + ")");
+                          "patient birth date " + *d.birth_date + " is in the future (today is " + todayUtc() + ")");
   }
-  checkPositive(d.height_m, "height_m", 3.0, "(0, 3] m", "patient.height.out_of_range", "m");
-  checkPositive(d.mass_kg, "mass_kg", 500.0, "(0, 500] kg", "patient.mass.out_of_range", "kg");
+  checkPositive(d.height_m, "height", 3.0, "(0, 3] m", "patient.height.out_of_range", "m");
+  checkPositive(d.mass_kg, "mass", 500.0, "(0, 500] kg", "patient.mass.out_of_range", "kg");
   for (std::size_t j = 0; j < kJoints; ++j) {
     const auto& r = d.prescribed_range[j];
     if (!r) continue;

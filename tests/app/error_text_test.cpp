@@ -1,6 +1,7 @@
-// Coded errors in the user's language: every code the lower layers throw has a template with a
-// finished French translation; the front end renders angles in degrees, numbers in the locale's
-// format and joints by their translated names; the CLI prints the French text under a French LANG.
+// Coded errors in the user's language: every code the lower layers throw has a finished French
+// translation keyed on the code (the English text is the error's what(), written once); the front end renders angles in
+// degrees, numbers in the locale's format and joints by their translated names; the CLI prints the French text under a
+// French LANG.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -48,14 +49,15 @@ QSet<QString> finishedSources(const QString& path, const QString& context) {
   return found;
 }
 
-TEST(ErrorText, EveryCodeHasOneTemplateWithAFinishedFrenchTranslation) {
+TEST(ErrorText, EveryCodeHasOneFinishedFrenchTranslationKeyedOnTheCode) {
   const QSet<QString> french =
       finishedSources(QStringLiteral(ULEL_TRANSLATIONS_DIR) + QStringLiteral("/ulel_fr.ts"), QStringLiteral("error"));
   QSet<QString> codes;
-  for (const auto& t : app::errorTemplates()) {
-    EXPECT_FALSE(codes.contains(QString::fromLatin1(t.code))) << t.code << " twice";
-    codes.insert(QString::fromLatin1(t.code));
-    EXPECT_TRUE(french.contains(QString::fromUtf8(t.source))) << t.code << ": no finished French translation";
+  for (const char* code : app::errorCodes()) {
+    EXPECT_FALSE(codes.contains(QString::fromLatin1(code))) << code << " twice";
+    codes.insert(QString::fromLatin1(code));
+    // The translation keys on the code: the English text is the error's own what(), written once.
+    EXPECT_TRUE(french.contains(QString::fromLatin1(code))) << code << ": no finished French translation";
   }
   // The codes the tests of the lower layers pin down are all there.
   for (const char* code : {"protocol.refused", "protocol.range.below_device_limit", "protocol.speed.above_clinical_cap",

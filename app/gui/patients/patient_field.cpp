@@ -1,8 +1,6 @@
 #include "gui/patients/patient_field.hpp"
 
-#include <array>
 #include <string_view>
-#include <utility>
 #include <variant>
 
 #include "ulel/joints.hpp"
@@ -14,9 +12,7 @@ bool startsWith(std::string_view s, std::string_view prefix) { return s.substr(0
 
 }  // namespace
 
-PatientField rangeField(int joint) noexcept {
-  return joint == 0 ? PatientField::ShoulderRange : joint == 1 ? PatientField::ElbowRange : PatientField::WristRange;
-}
+PatientField rangeField(int joint) noexcept { return database::rangeField(static_cast<std::size_t>(joint)); }
 
 std::optional<PatientField> fieldOfError(const CodedError& error) {
   const std::string& code = error.code();
@@ -35,25 +31,7 @@ std::optional<PatientField> fieldOfError(const CodedError& error) {
   return std::nullopt;
 }
 
-std::optional<PatientField> fieldOfChangeName(const std::string& name) {
-  static constexpr std::array<std::pair<std::string_view, PatientField>, 12> kNames{{
-      {"identifier", PatientField::Identifier},
-      {"name", PatientField::Name},
-      {"birth_date", PatientField::BirthDate},
-      {"sex", PatientField::Sex},
-      {"height_m", PatientField::Height},
-      {"mass_kg", PatientField::Mass},
-      {"affected_side", PatientField::AffectedSide},
-      {"shoulder_range", PatientField::ShoulderRange},
-      {"elbow_range", PatientField::ElbowRange},
-      {"wrist_range", PatientField::WristRange},
-      {"notes", PatientField::Notes},
-      {"spasm_sensitivity", PatientField::SpasmSensitivity},
-  }};
-  for (const auto& [n, f] : kNames)
-    if (n == name) return f;
-  return std::nullopt;
-}
+std::optional<PatientField> fieldOfChangeName(const std::string& name) { return database::parsePatientField(name); }
 
 void copyField(PatientField field, const database::PatientData& from, database::PatientData& to) {
   switch (field) {

@@ -11,20 +11,7 @@
 
 namespace ulel::app {
 
-enum class PatientField {
-  Identifier,
-  Name,
-  BirthDate,
-  Sex,
-  Height,
-  Mass,
-  AffectedSide,
-  ShoulderRange,
-  ElbowRange,
-  WristRange,
-  Notes,
-  SpasmSensitivity,
-};
+using PatientField = database::PatientField;  ///< the fields and their names: database/patients.hpp
 
 /// The range field of joint j (0 shoulder, 1 elbow, 2 wrist).
 [[nodiscard]] PatientField rangeField(int joint) noexcept;

@@ -6,11 +6,7 @@
 namespace ulel::app {
 
 SessionDetail loadSessionDetail(const QString& database_path, std::int64_t session_id) {
-  database::DatabaseOptions options;
-  options.create_if_missing = false;
-  options.read_only = true;
-  options.mark_running_sessions_interrupted = false;
-  database::Database db(database_path.toStdString(), options);
+  database::Database db(database_path.toStdString(), database::DatabaseOptions::reader());
   const database::SessionRepository sessions(db);
   SessionDetail d;
   d.record = sessions.get(session_id);

@@ -44,6 +44,16 @@ struct DatabaseOptions {
   /// Mark sessions left 'running' by an owner that is gone as 'interrupted'. Safe with
   /// live sessions (their leases are held); a recorder's own connection may skip it.
   bool mark_running_sessions_interrupted = true;
+
+  /// A reader's connection to an existing file (a report, a worker's read): read-only, created never,
+  /// no session marked.
+  [[nodiscard]] static DatabaseOptions reader() {
+    DatabaseOptions o;
+    o.create_if_missing = false;
+    o.read_only = true;
+    o.mark_running_sessions_interrupted = false;
+    return o;
+  }
 };
 
 class Database {

@@ -20,6 +20,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ulel/database/patient_identifier.hpp"
@@ -32,6 +33,63 @@ class Database;
 
 enum class Sex { Female, Male, Other, Unspecified };
 enum class AffectedSide { Left, Right, Both, None };
+
+/// The fields of a patient record, in PatientData's order, and their stable names: the audit
+/// trail's "changed: …" (changedPatientFields()), the CLI's JSON keys and the GUI's form fields.
+enum class PatientField {
+  Identifier,
+  Name,
+  BirthDate,
+  Sex,
+  Height,
+  Mass,
+  AffectedSide,
+  ShoulderRange,
+  ElbowRange,
+  WristRange,
+  Notes,
+  SpasmSensitivity,
+};
+
+struct PatientFieldName {
+  PatientField field;
+  std::string_view name;  ///< stable, NUL-terminated
+};
+
+inline constexpr std::array<PatientFieldName, 12> kPatientFields{{
+    {PatientField::Identifier, "identifier"},
+    {PatientField::Name, "name"},
+    {PatientField::BirthDate, "birth_date"},
+    {PatientField::Sex, "sex"},
+    {PatientField::Height, "height_m"},
+    {PatientField::Mass, "mass_kg"},
+    {PatientField::AffectedSide, "affected_side"},
+    {PatientField::ShoulderRange, "shoulder_range"},
+    {PatientField::ElbowRange, "elbow_range"},
+    {PatientField::WristRange, "wrist_range"},
+    {PatientField::Notes, "notes"},
+    {PatientField::SpasmSensitivity, "spasm_sensitivity"},
+}};
+
+[[nodiscard]] constexpr std::string_view toString(PatientField field) noexcept {
+  for (const auto& f : kPatientFields) {
+    if (f.field == field) return f.name;
+  }
+  return "unknown";
+}
+
+/// nullopt for a name not in the table.
+[[nodiscard]] constexpr std::optional<PatientField> parsePatientField(std::string_view name) noexcept {
+  for (const auto& f : kPatientFields) {
+    if (f.name == name) return f.field;
+  }
+  return std::nullopt;
+}
+
+/// The range field of joint j (0 shoulder, 1 elbow, 2 wrist).
+[[nodiscard]] constexpr PatientField rangeField(std::size_t joint) noexcept {
+  return joint == 0 ? PatientField::ShoulderRange : joint == 1 ? PatientField::ElbowRange : PatientField::WristRange;
+}
 
 /// Prescribed range of motion of one joint (rad); min < max.
 struct JointRange {
