@@ -62,7 +62,7 @@ int run(const QStringList& args) {
   const std::string backend = p.value("backend").toStdString();
   if (!session::parseBackend(backend))
     throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "unknown backend '%1' (valid: %2)"),
-                     {p.value("backend"), QString::fromStdString(session::backendNames())});
+                     {p.value("backend"), QString::fromStdString(session::backendNameList())});
 
   SessionRequest request;
   request.patient_identifier = p.value("patient").toStdString();

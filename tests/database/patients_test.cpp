@@ -98,13 +98,13 @@ TEST(Patients, InvalidValuesRefusedNamingTheFieldAndNothingWritten) {
     void (*mutate)(PatientData&);
   };
   const Case cases[] = {
-      {"height_m", [](PatientData& p) { p.height_m = -1.70; }},
-      {"height_m", [](PatientData& p) { p.height_m = std::numeric_limits<double>::infinity(); }},
-      {"mass_kg", [](PatientData& p) { p.mass_kg = std::numeric_limits<double>::quiet_NaN(); }},
-      {"mass_kg", [](PatientData& p) { p.mass_kg = 0.0; }},
+      {"patient height", [](PatientData& p) { p.height_m = -1.70; }},
+      {"patient height", [](PatientData& p) { p.height_m = std::numeric_limits<double>::infinity(); }},
+      {"patient mass", [](PatientData& p) { p.mass_kg = std::numeric_limits<double>::quiet_NaN(); }},
+      {"patient mass", [](PatientData& p) { p.mass_kg = 0.0; }},
       {"identifier", [](PatientData& p) { p.identifier.clear(); }},
       {"name", [](PatientData& p) { p.name.clear(); }},
-      {"birth_date", [](PatientData& p) { p.birth_date = "1961-02-30"; }},
+      {"patient birth date", [](PatientData& p) { p.birth_date = "1961-02-30"; }},
       {"elbow prescribed range min",
        [](PatientData& p) {
          p.prescribed_range[1] = JointRange{1.5, 0.5};

@@ -6,43 +6,27 @@
 #include <string>
 #include <string_view>
 
+#include "ulel/name_table.hpp"
+
 namespace ulel::control {
 
 enum class ControllerKind { Aitsmc, Adaptive, AdaptiveNoEstimator, Pd };
 
-struct ControllerInfo {
-  ControllerKind kind;
-  std::string_view name;         ///< stable, NUL-terminated
-  std::string_view description;  ///< English, for help texts
-};
-
-inline constexpr std::array<ControllerInfo, 4> kControllers{{
+inline constexpr std::array<NamedKind<ControllerKind>, 4> kControllers{{
     {ControllerKind::Aitsmc, "aitsmc", "adaptive integral terminal sliding-mode control (thesis ch. 4)"},
     {ControllerKind::Adaptive, "adaptive", "adaptive control with the online parameter estimator (ch. 3)"},
     {ControllerKind::AdaptiveNoEstimator, "adaptive-noest", "adaptive control without the estimator (ch. 3)"},
     {ControllerKind::Pd, "pd", "PD with gravity compensation"},
 }};
 
-[[nodiscard]] constexpr std::string_view toString(ControllerKind kind) noexcept {
-  for (const auto& c : kControllers) {
-    if (c.kind == kind) return c.name;
-  }
-  return "unknown";
-}
+[[nodiscard]] constexpr std::string_view toString(ControllerKind kind) noexcept { return nameIn(kControllers, kind); }
 
 /// nullopt for a name not in the table.
 [[nodiscard]] constexpr std::optional<ControllerKind> parseController(std::string_view name) noexcept {
-  for (const auto& c : kControllers) {
-    if (c.name == name) return c.kind;
-  }
-  return std::nullopt;
+  return kindIn(kControllers, name);
 }
 
 /// "aitsmc, adaptive, adaptive-noest, pd": the valid names for a message.
-[[nodiscard]] inline std::string controllerNameList() {
-  std::string out;
-  for (const auto& c : kControllers) out.append(out.empty() ? "" : ", ").append(c.name);
-  return out;
-}
+[[nodiscard]] inline std::string controllerNameList() { return nameListOf(kControllers); }
 
 }  // namespace ulel::control

@@ -8,17 +8,13 @@
 #include <string>
 #include <string_view>
 
+#include "ulel/name_table.hpp"
+
 namespace ulel::observe {
 
 enum class ObserverKind { SmMomentum, EkfSmMomentum, Smo, Ekf, Momentum, None };
 
-struct ObserverInfo {
-  ObserverKind kind;
-  std::string_view name;         ///< stable, NUL-terminated
-  std::string_view description;  ///< English, for help texts
-};
-
-inline constexpr std::array<ObserverInfo, 6> kObservers{{
+inline constexpr std::array<NamedKind<ObserverKind>, 6> kObservers{{
     {ObserverKind::SmMomentum, "sm-momentum", "third-order sliding-mode observer on the generalized momentum"},
     {ObserverKind::EkfSmMomentum, "ekf-sm-momentum",
      "sm-momentum on the velocity of a positions-only EKF (noisy encoders)"},
@@ -28,30 +24,17 @@ inline constexpr std::array<ObserverInfo, 6> kObservers{{
     {ObserverKind::None, "none", "no observer"},
 }};
 
-[[nodiscard]] constexpr std::string_view toString(ObserverKind kind) noexcept {
-  for (const auto& o : kObservers) {
-    if (o.kind == kind) return o.name;
-  }
-  return "unknown";
-}
+[[nodiscard]] constexpr std::string_view toString(ObserverKind kind) noexcept { return nameIn(kObservers, kind); }
 
 /// nullopt for a name not in the table.
 [[nodiscard]] constexpr std::optional<ObserverKind> parseObserver(std::string_view name) noexcept {
-  for (const auto& o : kObservers) {
-    if (o.name == name) return o.kind;
-  }
-  return std::nullopt;
+  return kindIn(kObservers, name);
 }
 
 /// "sm-momentum, ekf-sm-momentum, smo, ekf, momentum, none": the valid names for a message;
 /// without "none" when include_none is false (a device's default observer must be one).
 [[nodiscard]] inline std::string observerNameList(bool include_none = true) {
-  std::string out;
-  for (const auto& o : kObservers) {
-    if (o.kind == ObserverKind::None && !include_none) continue;
-    out.append(out.empty() ? "" : ", ").append(o.name);
-  }
-  return out;
+  return nameListOf(kObservers, [&](ObserverKind k) { return include_none || k != ObserverKind::None; });
 }
 
 }  // namespace ulel::observe

@@ -7,44 +7,25 @@
 #include <string>
 #include <string_view>
 
+#include "ulel/name_table.hpp"
+
 namespace ulel::session {
 
 enum class BackendKind { Sim, Canopen };
 
-struct BackendInfo {
-  BackendKind kind;
-  std::string_view name;         ///< stable, NUL-terminated
-  std::string_view description;  ///< English, for help texts
-};
-
-inline constexpr std::array<BackendInfo, 2> kBackends{{
+inline constexpr std::array<NamedKind<BackendKind>, 2> kBackends{{
     {BackendKind::Sim, "sim", "the simulated robot (the core plant)"},
     {BackendKind::Canopen, "canopen", "Maxon EPOS4 drives, CANopen CiA 402 over SocketCAN"},
 }};
 
-[[nodiscard]] constexpr std::string_view toString(BackendKind kind) noexcept {
-  for (const auto& b : kBackends) {
-    if (b.kind == kind) return b.name;
-  }
-  return "unknown";
-}
+[[nodiscard]] constexpr std::string_view toString(BackendKind kind) noexcept { return nameIn(kBackends, kind); }
 
-/// The names, in the table's order, joined by `separator` ("sim, canopen"): for help and error texts.
-[[nodiscard]] inline std::string backendNames(std::string_view separator = ", ") {
-  std::string names;
-  for (const auto& b : kBackends) {
-    if (!names.empty()) names += separator;
-    names += b.name;
-  }
-  return names;
-}
+/// "sim, canopen": the valid names for a message.
+[[nodiscard]] inline std::string backendNameList() { return nameListOf(kBackends); }
 
 /// nullopt for a name not in the table.
 [[nodiscard]] constexpr std::optional<BackendKind> parseBackend(std::string_view name) noexcept {
-  for (const auto& b : kBackends) {
-    if (b.name == name) return b.kind;
-  }
-  return std::nullopt;
+  return kindIn(kBackends, name);
 }
 
 }  // namespace ulel::session

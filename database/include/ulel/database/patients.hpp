@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "ulel/database/patient_identifier.hpp"
+#include "ulel/name_table.hpp"
 #include "ulel/session/spasm_detector.hpp"
 #include "ulel/types.hpp"
 
@@ -51,12 +52,7 @@ enum class PatientField {
   SpasmSensitivity,
 };
 
-struct PatientFieldName {
-  PatientField field;
-  std::string_view name;  ///< stable, NUL-terminated
-};
-
-inline constexpr std::array<PatientFieldName, 12> kPatientFields{{
+inline constexpr std::array<NamedKind<PatientField>, 12> kPatientFields{{
     {PatientField::Identifier, "identifier"},
     {PatientField::Name, "name"},
     {PatientField::BirthDate, "birth_date"},
@@ -71,19 +67,11 @@ inline constexpr std::array<PatientFieldName, 12> kPatientFields{{
     {PatientField::SpasmSensitivity, "spasm_sensitivity"},
 }};
 
-[[nodiscard]] constexpr std::string_view toString(PatientField field) noexcept {
-  for (const auto& f : kPatientFields) {
-    if (f.field == field) return f.name;
-  }
-  return "unknown";
-}
+[[nodiscard]] constexpr std::string_view toString(PatientField field) noexcept { return nameIn(kPatientFields, field); }
 
 /// nullopt for a name not in the table.
 [[nodiscard]] constexpr std::optional<PatientField> parsePatientField(std::string_view name) noexcept {
-  for (const auto& f : kPatientFields) {
-    if (f.name == name) return f.field;
-  }
-  return std::nullopt;
+  return kindIn(kPatientFields, name);
 }
 
 /// The range field of joint j (0 shoulder, 1 elbow, 2 wrist).
