@@ -82,7 +82,7 @@ TEST_F(CliPatientEdit, BadInputIsRefusedInTheWordsOfAddAndChangesNothing) {
       {{"--range-elbow", "10,400"}, "elbow prescribed range must be finite and within +-2 pi rad"},  // past any device
       {{"--range-elbow", "90,20"}, "elbow prescribed range min"},
       {{"--range-wrist", "10"}, "--range-wrist expects MIN,MAX in degrees"},
-      {{"--height", "-1.7"}, "height_m"},
+      {{"--height", "-1.7"}, "patient height must be a finite value"},
       {{"--mass", "heavy"}, "mass"},
       {{"--birth-date", "2999-01-01"}, "is in the future"},
       {{"--sex", "robot"}, "--sex expects one of female, male, other, unspecified"},

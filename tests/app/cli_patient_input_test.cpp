@@ -55,7 +55,7 @@ TEST_F(CliPatientInput, ABirthDateInTheFutureOrBefore1900IsRefused) {
   for (const char* date : {"2999-01-01", "1899-12-31"}) {
     const auto r = ulel({"patient", "add", "--id", "B-1", "--name", "Born", "--birth-date", date});
     EXPECT_EQ(r.exit_code, 2) << date;
-    EXPECT_THAT(r.err, HasSubstr("birth_date")) << date;
+    EXPECT_THAT(r.err, HasSubstr("patient birth date")) << date;
   }
   EXPECT_EQ(ulel({"patient", "add", "--id", "B-1", "--name", "Born", "--birth-date", "1930-06-01"}).exit_code, 0);
 }
