@@ -270,6 +270,7 @@ std::size_t SessionService::drainTelemetry(std::vector<session::TelemetrySample>
 
 std::size_t SessionService::drainEvents(std::vector<session::SessionEvent>& out) { return display_->drainEvents(out); }
 
+std::uint64_t SessionService::displayStride() const noexcept { return display_->cycleStride(); }
 std::uint64_t SessionService::droppedDisplaySamples() const noexcept { return display_->droppedSamples(); }
 std::uint64_t SessionService::droppedDisplayEvents() const noexcept { return display_->droppedEvents(); }
 
@@ -284,6 +285,7 @@ bool SessionService::waitUntilEnded(std::chrono::milliseconds timeout) const {
 
 session::SessionSummary SessionService::endSession() {
   const session::SessionSummary summary = engine_->join();  // the worker ends; the backend deactivates
+  backend_stopped_.store(true, std::memory_order_release);
   end_stored_ = true;
   try {
     recorder_->finish(summary);  // the recorder's thread stops; everything left is stored, then the end

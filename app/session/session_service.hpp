@@ -162,6 +162,12 @@ class SessionService {
   /// Appends the session's events queued since the last call (transitions, commands, alarms,
   /// safety trips, storage faults), in order. Same threading as drainTelemetry().
   std::size_t drainEvents(std::vector<session::SessionEvent>& out);
+  /// The display decimation: drainTelemetry() gives the samples of every displayStride()-th cycle
+  /// (kDisplayRate_Hz of session time at the backend's period; 1 at 10 ms).
+  [[nodiscard]] std::uint64_t displayStride() const noexcept;
+  /// The engine has been joined and the backend deactivated (brakes on, drives disabled): what is left
+  /// of finish() is storage.
+  [[nodiscard]] bool backendStopped() const noexcept { return backend_stopped_.load(std::memory_order_acquire); }
   /// Display samples / events dropped because nobody drained them in time.
   [[nodiscard]] std::uint64_t droppedDisplaySamples() const noexcept;
   [[nodiscard]] std::uint64_t droppedDisplayEvents() const noexcept;
@@ -219,6 +225,7 @@ class SessionService {
   bool end_stored_ = false;       ///< the recorder's finish() was attempted (guarded by finish_mutex_)
   std::exception_ptr end_error_;  ///< what it threw, if it did (guarded by finish_mutex_)
   std::atomic<bool> finished_{false};
+  std::atomic<bool> backend_stopped_{false};
   std::optional<SessionOutcome> outcome_;
 };
 

@@ -92,6 +92,7 @@ class FullFlow : public PatientsTest {
     ASSERT_TRUE(waitFor([&] { return !page->databaseCheckRunning() && start->isEnabled(); }))
         << "pre-check: " << page->preCheck().range.text.toStdString();
     QTest::mouseClick(start, Qt::LeftButton);
+    ASSERT_TRUE(waitFor([page] { return !page->robotStarting(); }));  // the service is made on a worker
     ASSERT_NE(page->service(), nullptr) << find<QLabel>(QStringLiteral("sessionMessage"))->text().toStdString();
   }
   bool waitForOutcome(SessionPage* page) {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "gui/protocols/protocol_templates.hpp"
-#include "ulel/database/protocols_store.hpp"
+#include "protocols/protocol_service.hpp"
 
 namespace ulel::app {
 

@@ -12,6 +12,10 @@
 // an automatic log-off discards it and records that in the audit trail (gui.draft-discard). Every action goes through
 // ProtocolService (access control, the CLI's validation and store, audit rows with the actor). The file dialogs are
 // non-blocking (QFileDialog::open) and the import/export buttons are disabled while a session runs.
+//
+// The page's code, by part: protocols_page.cpp (layout, texts), protocols_draft.cpp (what the editor holds:
+// selection, new protocol, validation, save, discard, status), protocols_files.cpp (import, export),
+// protocols_assignment.cpp (the current patient's protocols), protocols_page_tour.cpp (the screenshot tour).
 #include <QPointer>
 #include <memory>
 #include <optional>

@@ -41,8 +41,8 @@ std::optional<AlarmPriority> alarmPriority(const session::SessionEvent& e) noexc
   }
 }
 
-database::StoredEvent toStoredEvent(const session::SessionEvent& e) {
-  database::StoredEvent s;
+StoredEvent toStoredEvent(const session::SessionEvent& e) {
+  StoredEvent s;
   s.t_s = e.t_s;
   s.kind = e.kind;
   s.joint = e.joint;

@@ -15,7 +15,7 @@
 #include <optional>
 #include <vector>
 
-#include "ulel/database/sessions.hpp"
+#include "session/session_records.hpp"
 #include "ulel/session/telemetry.hpp"
 
 namespace ulel::app {
@@ -27,7 +27,7 @@ enum class AlarmPriority : std::uint8_t { SafetyTrip, Spasm, StorageFault, Timin
 /// commands, information such as a spasm that subsided).
 [[nodiscard]] std::optional<AlarmPriority> alarmPriority(const session::SessionEvent& e) noexcept;
 /// The event as the database stores it (stable keys), for eventText().
-[[nodiscard]] database::StoredEvent toStoredEvent(const session::SessionEvent& e);
+[[nodiscard]] StoredEvent toStoredEvent(const session::SessionEvent& e);
 
 class SessionAlarmModel : public QAbstractListModel {
   Q_OBJECT
@@ -62,8 +62,8 @@ class SessionAlarmModel : public QAbstractListModel {
   struct Alarm {
     AlarmPriority priority;
     double t_s;
-    database::StoredEvent event;  ///< text re-made at each data() call: follows a language switch
-    QString gui_text;             ///< alarms the GUI raises (no event)
+    StoredEvent event;  ///< text re-made at each data() call: follows a language switch
+    QString gui_text;   ///< alarms the GUI raises (no event)
     bool acknowledged = false;
   };
   void insert(Alarm a);

@@ -9,11 +9,19 @@
 // therapist writes the note on the session once it has ended (session/session_notes.hpp; the
 // review and the PDF report show it).
 //
-// Threads. The session runs in the SessionService's engine and recorder threads; this page only
-// commands it (never waits) and, every kFrame_ms on the GUI thread, drains its display telemetry
-// and events (try_lock, never blocking the engine) into the plots and the alarm list. Once the
-// service reports Ended the page calls finish(), which only stores the end, and shows the outcome.
-// No modal dialog ever opens here: errors and refusals show inline.
+// The page's code, by part: session_page.cpp (layout, texts), session_setup_form.cpp (the form and
+// the request it makes), session_robot_panel.cpp (the station's robot and its check),
+// session_precheck_panel.cpp, session_run_controls.cpp (start, commands, display frames, finish),
+// session_outcome_view.cpp (outcome, note), session_page_tour.cpp (the screenshot tour only: its
+// own simulated drives; no production path builds them).
+//
+// Threads. The SessionController (session/session_controller.hpp) owns the service and runs its
+// construction and finish() (joining the engine, the brake handshake and deactivate, the storage
+// drain) on a worker: this page never waits. It commands the service directly and, every kFrame_ms
+// on the GUI thread, drains its display telemetry and events (try_lock, never blocking the engine)
+// into the plots and the alarm list; once the service reports Ended the controller finishes it while
+// the page shows "Stopping the robot…", then "Saving the session…", with the emergency stop live until
+// the drives are disabled. No modal dialog ever opens here: errors and refusals show inline.
 //
 // The station's active session is set from the service's construction to its finish(), so the
 // header's emergency stop and F12 reach it from every screen.
@@ -32,7 +40,10 @@
 #include "gui/station.hpp"
 #include "gui/station_page.hpp"
 #include "session/robot_check.hpp"
+#include "session/session_controller.hpp"
+#include "session/session_request_error.hpp"
 #include "session/session_service.hpp"
+#include "ulel/session/backend_kind.hpp"
 #include "ulel/session/telemetry.hpp"
 
 class QCheckBox;
@@ -85,10 +96,14 @@ class SessionPage : public StationPage {
   [[nodiscard]] bool robotCheckRunning() const noexcept { return robot_check_running_; }
   [[nodiscard]] const std::optional<RobotCheckReport>& robotReport() const noexcept { return robot_report_; }
   /// The running (or ended, not yet finished) service; nullptr otherwise.
-  [[nodiscard]] SessionService* service() const noexcept { return service_.get(); }
-  /// Start was pressed for the station's robot and its drives are being started up (NMT, SDO configuration,
-  /// referencing, switch-on: seconds on a real bus) on a worker thread; the page answers meanwhile.
-  [[nodiscard]] bool robotStarting() const noexcept { return robot_starting_; }
+  [[nodiscard]] SessionService* service() const noexcept { return controller_->service(); }
+  /// Start was pressed and the service is being made on the worker (for the station's robot: its drives
+  /// started up, NMT, SDO configuration, referencing, switch-on, seconds on a real bus), or a session made
+  /// for a therapist who logged off meanwhile is being ended there; the page answers meanwhile.
+  [[nodiscard]] bool robotStarting() const noexcept { return starting_ || discarding_; }
+  /// The session has ended and the worker finishes it (stops the robot, stores the end).
+  [[nodiscard]] bool finishing() const noexcept;
+  [[nodiscard]] SessionController& controller() const noexcept { return *controller_; }
   /// The last finished session's outcome.
   [[nodiscard]] const std::optional<SessionOutcome>& outcome() const noexcept { return outcome_; }
   [[nodiscard]] const PreCheck& preCheck() const noexcept { return precheck_; }
@@ -104,6 +119,11 @@ class SessionPage : public StationPage {
   void sessionFinished();
 
  private:
+  /// The backend combo box's data: the backend table's names ("sim", "canopen").
+  [[nodiscard]] static QString backendKey(session::BackendKind kind) {
+    const std::string_view name = session::toString(kind);
+    return QString::fromLatin1(name.data(), static_cast<qsizetype>(name.size()));
+  }
   void reloadChoices();
   void reloadBackends();
   void showBackendRows();
@@ -114,8 +134,11 @@ class SessionPage : public StationPage {
   void startDatabaseCheck();
   void showPreCheck();
   void startSession();
-  /// The rest of Start once a service exists (from the GUI thread, or the robot's start-up worker).
-  void sessionPrepared(std::unique_ptr<SessionService> service, std::unique_ptr<database::Database> db);
+  /// The rest of Start once the controller has made the service.
+  void sessionPrepared();
+  /// The controller's finish() has ended: the outcome, or why its end could not be stored.
+  void sessionEnded(const std::optional<SessionOutcome>& outcome, const QString& error);
+  void showFinishStage(SessionController::Stage stage);
   /// What the service's construction threw, as the pre-check and the message show it.
   void showPrepareError(const std::exception_ptr& error);
   void command(session::SessionCommand c);
@@ -126,13 +149,14 @@ class SessionPage : public StationPage {
   void showOutcome();
   void saveNote();
   void setFormEnabled(bool enabled);
+  /// Marks the form's widget for the field a SessionRequestError names (none: clears the marks).
+  void markField(SessionField field);
 
   session::ClockMode clock_ = session::ClockMode::WallClock;
-  // Declared before service_, so destroyed after it: the connection a robot session's service was made on (the
-  // worker's, see robotStarting(); empty for a session made on the station's own connection).
-  std::unique_ptr<database::Database> service_db_;
-  std::unique_ptr<SessionService> service_;
-  bool robot_starting_ = false;
+  std::unique_ptr<SessionController> controller_;
+  bool starting_ = false;    ///< the controller prepares the service
+  bool discarding_ = false;  ///< it ends one prepared for a therapist who logged off meanwhile
+  std::optional<std::int64_t> started_by_;
   std::unique_ptr<SessionProgressTracker> progress_;
   std::optional<SessionOutcome> outcome_;
   std::vector<session::TelemetrySample> samples_;  // reused each frame
@@ -184,6 +208,7 @@ class SessionPage : public StationPage {
   QLabel* set_rep_ = nullptr;
   QLabel* time_left_ = nullptr;
   QLabel* message_label_ = nullptr;
+  QProgressBar* busy_ = nullptr;  ///< the worker prepares or finishes the session
   QGroupBox* alarm_box_ = nullptr;
   QListView* alarm_list_ = nullptr;
   QLabel* alarm_count_ = nullptr;

@@ -4,17 +4,11 @@
 #include <QLocale>
 #include <cmath>
 
-#include "cli/cli_support.hpp"
-#include "patients/patient_identifier.hpp"
-#include "session/device_document.hpp"
 #include "session/session_recording.hpp"
+#include "session/session_service.hpp"
 #include "session/session_setup.hpp"
 #include "text/error_text.hpp"
-#include "ulel/database/database.hpp"
-#include "ulel/database/error.hpp"
-#include "ulel/database/protocols_store.hpp"
 #include "ulel/protocols/protocol_error.hpp"
-#include "ulel/protocols/protocol_file.hpp"
 #include "ulel/protocols/validation.hpp"
 #include "ulel/session/backend_kind.hpp"
 
@@ -40,10 +34,7 @@ PreCheck checkSessionRequest(database::Database& db, const std::optional<Actor>&
     c.access = failed(QCoreApplication::translate("ulel::app::SessionPreCheck", "Nobody is logged in"));
   } else {
     try {
-      AccessControl(db).require(*actor, Permission::RunSessions);
-      // A device configuration other than the default (the station robot's device file): as the service, allowed
-      // for everyone who may run sessions once an administrator approved the file.
-      if (request.device) AccessControl(db).requireDeviceConfig(*actor, deviceDocumentOf(request));
+      requireMayRunSession(db, *actor, request);
       c.access = passed(QCoreApplication::translate("ulel::app::SessionPreCheck", "%1 may run sessions")
                             .arg(QString::fromStdString(actor->name())));
     } catch (const AccessError& e) {
@@ -52,16 +43,19 @@ PreCheck checkSessionRequest(database::Database& db, const std::optional<Actor>&
   }
   // 2. What: the same build the service does, nothing stored.
   std::optional<SessionSetup> setup;
-  database::Patient patient;
+  if (request.patient_identifier.empty() || request.protocol_id.empty()) {
+    c.range = failed(request.patient_identifier.empty()
+                         ? QCoreApplication::translate("ulel::app::SessionPreCheck", "Choose a patient")
+                         : QCoreApplication::translate("ulel::app::SessionPreCheck", "Choose a protocol"));
+    c.duration = failed(not_checked);
+    c.backend = failed(not_checked);
+    return c;
+  }
+  Patient patient;
   try {
-    if (request.patient_identifier.empty())
-      throw UsageError(UiText(QCoreApplication::translate("ulel::app::SessionPreCheck", "Choose a patient")));
-    if (request.protocol_id.empty())
-      throw UsageError(UiText(QCoreApplication::translate("ulel::app::SessionPreCheck", "Choose a protocol")));
-    patient = patientRepository(db).getByIdentifier(
-        normalizePatientIdentifier(QString::fromStdString(request.patient_identifier)));
-    const auto prescription =
-        protocols::parseProtocol(database::ProtocolStore(db).get(request.protocol_id).document_json);
+    SessionInputs in = loadSessionInputs(db, request);
+    patient = std::move(in.patient);
+    const protocols::Prescription& prescription = in.prescription;
     const model::DeviceConfig device = request.device.value_or(model::defaultDeviceConfig());
     // The range issues in the user's language (the shared error codes), then the rest of the build.
     protocols::PatientRange range;
@@ -88,12 +82,8 @@ PreCheck checkSessionRequest(database::Database& db, const std::optional<Actor>&
                                                    "Within the device's range and the range prescribed for %1")
                            .arg(QString::fromStdString(patient.data.identifier)));
     }
-  } catch (const UsageError& e) {
-    c.range = failed(e.cause() ? errorText(*e.cause()) : QString::fromStdString(e.what()));
-  } catch (const CodedError& e) {
-    c.range = failed(errorText(e));
-  } catch (const std::exception& e) {  // an unknown patient or protocol, a document that does not parse
-    c.range = failed(QString::fromStdString(e.what()));
+  } catch (const std::exception&) {  // an unknown patient or protocol, a document that does not parse, a bad arm
+    c.range = failed(sessionErrorText(std::current_exception()));
   }
   if (!setup) {
     c.duration = failed(not_checked);
@@ -110,22 +100,22 @@ PreCheck checkSessionRequest(database::Database& db, const std::optional<Actor>&
                  .arg(QLocale().toString(*c.duration_s - setup->trajectory->exerciseEnd_s(), 'f', 0)));
   // 3. The robot: built (above) and free (this station's lock, taken and released at once).
   if (const auto* can = std::get_if<CanRobotBackend>(&request.backend)) {
+    if (request.clock == session::ClockMode::Lockstep && !can->drives_on_sync_clock) {
+      c.backend = failed(QCoreApplication::translate(
+          "ulel::cli",
+          "the real robot runs at the wall clock: a lockstep session over CAN needs drives that step "
+          "per SYNC (`ulel drives simulate --sync-clock`)"));
+      return c;
+    }
     try {
-      if (request.clock == session::ClockMode::Lockstep && !can->drives_on_sync_clock)
-        throw UsageError(QT_TRANSLATE_NOOP(
-            "ulel::cli",
-            "the real robot runs at the wall clock: a lockstep session over CAN needs drives that step "
-            "per SYNC (`ulel drives simulate --sync-clock`)"));
       (void)SessionRecording::lockDevice(db, std::string(session::toString(session::BackendKind::Canopen)),
                                          can->can.interface, "pre-check");
       // Free: the robot check's answer (the page's worker thread) decides this row.
       c.backend = {PreCheckItem::Status::Pending,
                    QCoreApplication::translate("ulel::app::SessionPreCheck", "Checking the robot on %1…")
                        .arg(QString::fromStdString(can->can.interface))};
-    } catch (const UsageError& e) {
-      c.backend = failed(e.text());
-    } catch (const std::exception& e) {
-      c.backend = failed(QString::fromStdString(e.what()));
+    } catch (const std::exception&) {
+      c.backend = failed(sessionErrorText(std::current_exception()));
     }
     return c;
   }
@@ -144,19 +134,24 @@ PreCheck checkSessionRequest(database::Database& db, const std::optional<Actor>&
   return c;
 }
 
-std::optional<std::string> databaseProblem(const std::string& db_path) {
+QString sessionErrorText(const std::exception_ptr& error, SessionField* field) {
+  if (field != nullptr) *field = SessionField::None;
   try {
-    database::DatabaseOptions o;
-    o.create_if_missing = false;
-    o.read_only = true;
-    database::Database db(db_path, o);
-    if (auto problem = db.quickCheck()) return "quick_check: " + *problem;
-    database::Database writer(
-        db_path, database::DatabaseOptions{.create_if_missing = false, .mark_running_sessions_interrupted = false});
-    if (writer.readOnly()) return "the database file is read-only";
-    return std::nullopt;
+    std::rethrow_exception(error);
+  } catch (const SessionRequestError& e) {
+    if (field != nullptr) *field = e.field();
+    return e.text();
+  } catch (const AccessError& e) {
+    return e.text();
+  } catch (const SessionBackendError& e) {
+    return e.text();
+  } catch (const CodedError& e) {
+    return errorText(e);
   } catch (const std::exception& e) {
-    return std::string(e.what());
+    // Until the session layer throws SessionRequestError everywhere: its English text.
+    return QString::fromStdString(e.what());
+  } catch (...) {
+    return QCoreApplication::translate("ulel::app::SessionPage", "unknown error");
   }
 }
 

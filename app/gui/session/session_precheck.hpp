@@ -18,8 +18,12 @@
 #include <string>
 #include <vector>
 
+#include <exception>
+
 #include "access/access_control.hpp"
+#include "session/session_choices.hpp"
 #include "session/session_request.hpp"
+#include "session/session_request_error.hpp"
 
 namespace ulel::database {
 class Database;
@@ -43,8 +47,7 @@ struct PreCheckRow {
 struct PreCheck {
   PreCheckItem access, range, duration, backend, database;
   /// The real robot's drives (robot_precheck.hpp), after the backend row; empty for the simulated arm.
-  /// REFERENCING (h19-homing): the per-joint "position referenced" row goes right after these, gating
-  /// ready() like them once the backends report it (DriveReport::referenced, session/robot_check.hpp).
+  /// The page adds the "Referencing" row after them (robot_precheck.hpp referenceItem).
   std::vector<PreCheckRow> drives;
   std::optional<double> duration_s;  ///< planned session length (s), when the range check passed
   [[nodiscard]] bool ready() const noexcept {
@@ -59,9 +62,10 @@ struct PreCheck {
 /// patient and the protocol; writes nothing.
 [[nodiscard]] PreCheck checkSessionRequest(database::Database& db, const std::optional<Actor>& actor,
                                            const SessionRequest& request);
-/// The database check, for a worker thread: nullopt if the file at db_path is writable and sound,
-/// otherwise why not (English; the page shows it as the database row). Opens its own connection.
-[[nodiscard]] std::optional<std::string> databaseProblem(const std::string& db_path);
+/// What a session-layer exception says to the user: SessionRequestError, AccessError, SessionBackendError
+/// and coded errors in the user's language, anything else its what(). *field: the request's field it names
+/// (SessionField::None otherwise). The database check: databaseProblem() (session/session_choices.hpp).
+[[nodiscard]] QString sessionErrorText(const std::exception_ptr& error, SessionField* field = nullptr);
 /// The text of the database row for databaseProblem()'s answer.
 [[nodiscard]] PreCheckItem databaseItem(const std::optional<std::string>& problem);
 
