@@ -157,6 +157,8 @@ void BM_GuiRealTimeSessionMemory(benchmark::State& state) {
       start->click();
       cur_tap = cur_events = 0;
       cur_timing = 0;
+      // The page's session controller makes the service on its worker.
+      (void)runUntil([&] { return !page->robotStarting(); }, 60000);
       return page->service() != nullptr;
     };
     const auto poll = [&] {

@@ -1,6 +1,7 @@
 #include "gui/protocols/protocols_page.hpp"
 
 #include <QLabel>
+#include <QListWidget>
 #include <QPushButton>
 #include <QStyle>
 #include <QTableView>

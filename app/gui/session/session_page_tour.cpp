@@ -2,13 +2,21 @@
 
 // The screenshot tour only (`ulel gui --tour DIR`, the tests' tours): a lockstep session on the simulated arm,
 // then the station's robot as three simulated drives on a socketpair. No production path comes here.
+#include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QLineEdit>
 #include <QListView>
+#include <QListWidget>
 #include <QPlainTextEdit>
+#include <QProgressBar>
 #include <QPushButton>
+#include <QTableWidget>
 #include <QThread>
 
 #include <sys/socket.h>

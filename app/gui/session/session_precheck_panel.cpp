@@ -1,9 +1,20 @@
 #include "gui/session/session_page.hpp"
 
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
 #include <QFutureWatcher>
+#include <QGroupBox>
+#include <QLabel>
 #include <QLineEdit>
+#include <QListView>
 #include <QListWidget>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QStyle>
+#include <QTableWidget>
 #include <QtConcurrent>
 
 #include "gui/session/robot_precheck.hpp"

@@ -2,11 +2,18 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListView>
+#include <QListWidget>
 #include <QLocale>
+#include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QTableWidget>
 #include <cmath>
 
 #include "gui/session/live_plot.hpp"
@@ -260,8 +267,8 @@ void SessionPage::sessionEnded(const std::optional<SessionOutcome>& outcome, con
 void SessionPage::refreshButtons() {
   SessionService* const svc = service();
   const bool stopping = controller_->stage() == SessionController::Stage::StoppingRobot;
-  const bool live =
-      svc != nullptr && !finishing() && (svc->state() == ServiceState::Ready || svc->state() == ServiceState::Running);
+  const bool live = svc != nullptr && !finishing() && !discarding_ &&
+                    (svc->state() == ServiceState::Ready || svc->state() == ServiceState::Running);
   const bool busy = svc != nullptr || robotStarting() || controller_->busy();
   start_->setEnabled(!busy && precheck_.ready());
   start_->setToolTip(start_->isEnabled() || busy ? QString() : tr("The pre-check has not passed"));
