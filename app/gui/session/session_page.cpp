@@ -341,7 +341,10 @@ SessionPage::~SessionPage() {
   progress_.reset();
   // The window closes during a session: emergency stop, and its end is stored (the service's
   // destructor does both, after the controller's worker, if one runs; the station forgets it first).
-  if (service() != nullptr) station().setActiveSession(nullptr);
+  if (service() != nullptr) {
+    const QSignalBlocker quiet(&station());  // the window around the page is going too
+    station().setActiveSession(nullptr);
+  }
   controller_->disconnect(this);
   controller_.reset();
 }
