@@ -1,6 +1,7 @@
 #include "session/session_controller.hpp"
 
 #include <QThread>
+#include <algorithm>
 #include <utility>
 
 #include "ulel/database/database.hpp"
@@ -17,6 +18,10 @@ SessionController::SessionController(QObject* parent) : QObject(parent) {
 
 SessionController::~SessionController() {
   stage_poll_.stop();
+  for (QThread* t : releasing_) {
+    t->wait();
+    delete t;
+  }
   if (worker_ != nullptr) {
     worker_->wait();  // the window closes while the worker runs: let it end
     delete worker_;
@@ -41,6 +46,22 @@ void SessionController::runWorker(std::function<void()> work, std::function<void
     done();
   });
   worker_->start();
+}
+
+void SessionController::release(std::unique_ptr<SessionService> service, std::unique_ptr<database::Database> db) {
+  // A finished service's destructor closes the bus and the recorder's connection (tens of ms): off this thread too.
+  auto holder = std::make_shared<std::pair<std::unique_ptr<SessionService>, std::unique_ptr<database::Database>>>(
+      std::move(service), std::move(db));
+  QThread* t = QThread::create([holder] {
+    holder->first.reset();
+    holder->second.reset();
+  });
+  releasing_.push_back(t);
+  connect(t, &QThread::finished, this, [this, t] {
+    releasing_.erase(std::remove(releasing_.begin(), releasing_.end(), t), releasing_.end());
+    t->deleteLater();
+  });
+  t->start();
 }
 
 bool SessionController::prepare(std::string db_path, Actor actor, SessionRequest request) {
@@ -115,8 +136,7 @@ void SessionController::finish() {
         outcome_.reset();
         setStage(Stage::Idle);
         Q_EMIT finished(outcome, finish_error_);
-        service.reset();
-        db.reset();
+        release(std::move(service), std::move(db));
       });
 }
 

@@ -22,6 +22,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "access/access_control.hpp"
 #include "session/session_request.hpp"
@@ -77,12 +78,14 @@ class SessionController : public QObject {
  private:
   void setStage(Stage s);
   void runWorker(std::function<void()> work, std::function<void()> done);
+  void release(std::unique_ptr<SessionService> service, std::unique_ptr<database::Database> db);
 
   std::unique_ptr<database::Database> db_;  // declared before service_: destroyed after it
   std::unique_ptr<SessionService> service_;
   Stage stage_ = Stage::Idle;
   QThread* worker_ = nullptr;
-  QTimer stage_poll_;  // StoppingRobot -> Saving once the service reports the backend stopped
+  std::vector<QThread*> releasing_;  // threads destroying finished services
+  QTimer stage_poll_;                // StoppingRobot -> Saving once the service reports the backend stopped
   // Written by the finishing worker, read once it has ended (QThread::finished orders them).
   std::optional<SessionOutcome> outcome_;
   QString finish_error_;
