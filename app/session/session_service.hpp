@@ -44,8 +44,9 @@
 // engine or the recorder (commands take a short service-side lock that serialises
 // the command producers of the engine's mailbox, and nothing else takes it). The
 // constructor and finish() use `db`, the caller's connection: call them from the
-// thread that owns it. finish() blocks until the session has ended; a GUI calls it
-// once state() says Ended (it then only stores the end), or from a worker.
+// thread that owns it. finish() blocks until the session has ended, then joins the engine,
+// engages the brakes, deactivates the backend and stores the end (seconds on the real robot,
+// up to a minute of storage retries): a GUI calls it from a worker (session_controller.hpp).
 //
 // Lifecycle: Ready --start()--> Running --(the engine's state machine,
 // session_engine.hpp, ends Completed, Stopped or Faulted)--> Ended --finish()-->
@@ -156,7 +157,7 @@ class SessionService {
   // ---- Observation (any thread, lock-free except the drains' try_lock) ----
   [[nodiscard]] session::Phase phase() const noexcept;
   [[nodiscard]] ServiceState state() const noexcept;
-  /// Appends the display samples queued since the last call (every 10th cycle, cycles increasing).
+  /// Appends the display samples queued since the last call (every displayStride()-th cycle, cycles increasing).
   /// Any thread, one at a time: a concurrent second call returns 0 instead of waiting.
   std::size_t drainTelemetry(std::vector<session::TelemetrySample>& out);
   /// Appends the session's events queued since the last call (transitions, commands, alarms,
