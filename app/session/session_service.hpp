@@ -45,8 +45,9 @@
 // engine or the recorder (commands take a short service-side lock that serialises
 // the command producers of the engine's mailbox, and nothing else takes it). The
 // constructor and finish() use `db`, the caller's connection: call them from the
-// thread that owns it. finish() blocks until the session has ended; a GUI calls it
-// once state() says Ended (it then only stores the end), or from a worker.
+// thread that owns it. finish() blocks until the session has ended, then joins the engine,
+// engages the brakes, deactivates the backend and stores the end (seconds on the real robot,
+// up to a minute of storage retries): a GUI calls it from a worker (session_controller.hpp).
 //
 // Lifecycle: Ready --start()--> Running --(the engine's state machine,
 // session_engine.hpp, ends Completed, Stopped or Faulted)--> Ended --finish()-->
@@ -157,12 +158,18 @@ class SessionService {
   // ---- Observation (any thread, lock-free except the drains' try_lock) ----
   [[nodiscard]] session::Phase phase() const noexcept;
   [[nodiscard]] ServiceState state() const noexcept;
-  /// Appends the display samples queued since the last call (every 10th cycle, cycles increasing).
+  /// Appends the display samples queued since the last call (every displayStride()-th cycle, cycles increasing).
   /// Any thread, one at a time: a concurrent second call returns 0 instead of waiting.
   std::size_t drainTelemetry(std::vector<session::TelemetrySample>& out);
   /// Appends the session's events queued since the last call (transitions, commands, alarms,
   /// safety trips, storage faults), in order. Same threading as drainTelemetry().
   std::size_t drainEvents(std::vector<session::SessionEvent>& out);
+  /// The display decimation: drainTelemetry() gives the samples of every displayStride()-th cycle
+  /// (kDisplayRate_Hz of session time at the backend's period; 1 at 10 ms).
+  [[nodiscard]] std::uint64_t displayStride() const noexcept;
+  /// The engine has been joined and the backend deactivated (brakes on, drives disabled): what is left
+  /// of finish() is storage.
+  [[nodiscard]] bool backendStopped() const noexcept { return backend_stopped_.load(std::memory_order_acquire); }
   /// Display samples / events dropped because nobody drained them in time.
   [[nodiscard]] std::uint64_t droppedDisplaySamples() const noexcept;
   [[nodiscard]] std::uint64_t droppedDisplayEvents() const noexcept;
@@ -220,6 +227,7 @@ class SessionService {
   bool end_stored_ = false;       ///< the recorder's finish() was attempted (guarded by finish_mutex_)
   std::exception_ptr end_error_;  ///< what it threw, if it did (guarded by finish_mutex_)
   std::atomic<bool> finished_{false};
+  std::atomic<bool> backend_stopped_{false};
   std::optional<SessionOutcome> outcome_;
 };
 
