@@ -6,7 +6,7 @@ file(GLOB_RECURSE app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/acce
                   ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/patients/*.cpp
                   ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/protocols/*.cpp
                   ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
-                  ${CMAKE_CURRENT_SOURCE_DIR}/session/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/text/*.cpp)
+                  ${CMAKE_CURRENT_SOURCE_DIR}/session/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/text/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/accounts/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/audit/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/devices/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/storage/*.cpp)
 file(GLOB_RECURSE app_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
 add_library(ulel_app STATIC ${app_sources} ${app_headers})
 # The GUI's QObjects (gui/) need moc.

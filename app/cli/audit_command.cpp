@@ -13,8 +13,6 @@
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
 #include "text/enum_text.hpp"
-#include "ulel/database/audit.hpp"
-#include "ulel/database/error.hpp"
 
 namespace ulel::app {
 namespace {
@@ -41,17 +39,17 @@ QString csvField(const QString& s) {
   return QStringLiteral("\"%1\"").arg(q);
 }
 
-database::AuditFilter filterOf(const QCommandLineParser& p) {
-  database::AuditFilter f;
+AuditFilter filterOf(const QCommandLineParser& p) {
+  AuditFilter f;
   if (p.isSet("since")) f.since = p.value("since").toStdString();
   if (p.isSet("actor")) f.actor = p.value("actor").toStdString();
   return f;
 }
 
-std::vector<database::AuditEntry> entries(database::Database& db, const database::AuditFilter& f) {
+std::vector<AuditEntry> entries(AuditService& audit, const Actor& by, const AuditFilter& f) {
   try {
-    return database::AuditLog(db).list(f);
-  } catch (const database::ValidationError& e) {
+    return audit.list(by, f);
+  } catch (const ValidationError& e) {
     throw UsageError(e);
   }
 }
@@ -64,9 +62,8 @@ int list(const QStringList& args) {
   p.addOption(
       {"json", Cli::tr("Print JSON: a list of objects with \"id\", \"at\", \"actor\", \"action\", \"subject\", ...")});
   parseArguments(p, QStringList{"ulel audit list"} + args);
-  auto db = openDatabase(p, DatabaseAccess::Read);
-  (void)authorize(p, *db, Permission::ViewAudit);
-  const auto rows = entries(*db, filterOf(p));
+  auto services = openServices(p, DatabaseAccess::Read);
+  const auto rows = entries(services->audit(), authenticate(p, *services), filterOf(p));
   if (p.isSet("json")) {
     QJsonArray a;
     for (const auto& e : rows) a.append(toJson(e));
@@ -95,9 +92,9 @@ int exportCsv(const QStringList& args) {
   p.addOption({"actor", Cli::tr("Only entries by this account."), "NAME"});
   parseArguments(p, QStringList{"ulel audit export"} + args);
   if (!p.isSet("out")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--out FILE is required"));
-  auto db = openDatabase(p, DatabaseAccess::Read);
-  const Actor by = authorize(p, *db, Permission::ViewAudit);
-  const auto rows = entries(*db, filterOf(p));
+  auto services = openServices(p, DatabaseAccess::Read);
+  const Actor by = authenticate(p, *services);
+  const auto rows = entries(services->audit(), by, filterOf(p));
   QString csv = QStringLiteral("id,at,actor,therapist_id,action,subject,details,prev_hash,hash\r\n");
   for (const auto& e : rows)
     csv += QStringList{QString::number(e.id),
@@ -114,11 +111,8 @@ int exportCsv(const QStringList& args) {
   QSaveFile out(p.value("out"));
   if (!out.open(QIODevice::WriteOnly) || out.write(csv.toUtf8()) < 0 || !out.commit())
     throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "cannot write '%1': %2"), {p.value("out"), out.errorString()});
-  // A read-only file is opened only while it has no accounts (setup mode: nobody to attribute it to).
-  if (!db->readOnly())
-    database::AuditLog(*db).record(by.therapistId(), database::audit_action::kAuditExport, "audit",
-                                   std::to_string(rows.size()) + " entries to " + p.value("out").toStdString());
-  const auto v = database::AuditLog(*db).verify();
+  services->audit().recordExport(by, rows.size(), p.value("out").toStdString());
+  const auto v = services->audit().verify(by);
   printOut(Cli::tr("exported %n entries to %1; chain head %2 (%3 entries)\n", nullptr, static_cast<int>(rows.size()))
                .arg(p.value("out"), QString::fromStdString(v.head_hash), QLocale().toString(v.entries)));
   return 0;
@@ -130,9 +124,8 @@ int verify(const QStringList& args) {
       p, Cli::tr("Recompute the audit trail's hash chain (admins only). Exit 0 if intact; 3 if rows were edited,\n"
                  "inserted or deleted, each listed."));
   parseArguments(p, QStringList{"ulel audit verify"} + args);
-  auto db = openDatabase(p, DatabaseAccess::Read);
-  (void)authorize(p, *db, Permission::ViewAudit);
-  const auto v = database::AuditLog(*db).verify();
+  auto services = openServices(p, DatabaseAccess::Read);
+  const auto v = services->audit().verify(authenticate(p, *services));
   if (v.intact()) {
     printOut(Cli::tr("audit trail intact: %n entries, chain head %1\n", nullptr, static_cast<int>(v.entries))
                  .arg(QString::fromStdString(v.head_hash)));

@@ -10,12 +10,11 @@
 #include "cli/login_option.hpp"
 #include "cli/terminal_text.hpp"
 #include "report/clinic_identity.hpp"
-#include "ulel/database/error.hpp"
 
 namespace ulel::app {
 namespace {
 
-void printClinic(const std::optional<database::StoredClinicIdentity>& c) {
+void printClinic(const std::optional<StoredClinicIdentity>& c) {
   if (!c) {
     printOut(
         Cli::tr("no clinic set: reports are headed \"ULEL therapy station\" (an admin sets it with 'ulel clinic "
@@ -30,10 +29,8 @@ int show(const QStringList& args) {
   QCommandLineParser p;
   addClinicalCommandOptions(p, Cli::tr("Show the clinic's name and contact line, as the reports' header shows them."));
   parseArguments(p, QStringList{"ulel clinic show"} + args);
-  auto db = openDatabase(p, DatabaseAccess::Read);
-  const Actor by = authenticate(p, *db);
-  AccessControl(*db).require(by, Permission::ViewReports);
-  printClinic(clinicIdentity(*db));
+  auto services = openServices(p, DatabaseAccess::Read);
+  printClinic(services->reports().clinic(authenticate(p, *services)));
   return 0;
 }
 
@@ -47,20 +44,19 @@ int set(const QStringList& args) {
   parseArguments(p, QStringList{"ulel clinic set"} + args);
   if (!p.isSet("name") && !p.isSet("contact"))
     throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--name or --contact is required"));
-  auto db = openDatabase(p, DatabaseAccess::Write);
-  const Actor by = authenticate(p, *db);
-  AccessControl access(*db);
-  access.require(by, Permission::ManageClinic);  // before anything else is said about the clinic
-  database::ClinicIdentity identity;
-  if (const auto stored = clinicIdentity(*db)) identity = stored->identity;
-  if (p.isSet("name")) identity.name = p.value("name").toStdString();
-  if (p.isSet("contact")) identity.contact = p.value("contact").toStdString();
+  auto services = openServices(p, DatabaseAccess::Write);
+  const Actor by = authenticate(p, *services);
+  ReportService& reports = services->reports();
   try {
-    setClinicIdentity(access, *db, by, identity);
-  } catch (const database::ValidationError& e) {
+    // ManageClinic is checked before anything else is said about the clinic.
+    reports.setClinic(by, [&](ClinicIdentity& identity) {
+      if (p.isSet("name")) identity.name = p.value("name").toStdString();
+      if (p.isSet("contact")) identity.contact = p.value("contact").toStdString();
+    });
+  } catch (const ValidationError& e) {
     throw UsageError(e);
   }
-  printClinic(clinicIdentity(*db));
+  printClinic(reports.clinic(by));
   return 0;
 }
 

@@ -15,11 +15,7 @@
 #include "cli/commands.hpp"
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
-#include "patients/patient_identifier.hpp"
 #include "cli/session_run.hpp"
-#include "ulel/database/error.hpp"
-#include "ulel/database/patients.hpp"
-#include "ulel/database/protocols_store.hpp"
 #include "ulel/session/backend_kind.hpp"
 
 namespace ulel::app {
@@ -39,25 +35,25 @@ int runDemoCommand(const QStringList& args) {
 
   bool have_patient = false, have_protocol = false;
   {
-    auto handle = openDatabase(p, DatabaseAccess::Write);
-    AccessControl access(*handle);
-    if (access.loginRequired()) {
-      (void)authorize(p, *handle, Permission::RunSessions);  // the commands below check their own permission
-    } else {
+    auto services = openServices(p, DatabaseAccess::Write);
+    AccountService& accounts = services->accounts();
+    if (!accounts.loginRequired()) {
       if (p.isSet("user"))
         throw UsageError(QT_TRANSLATE_NOOP(
             "ulel::cli", "this database has no accounts yet: the demo runs as 'demo' without --user"));
-      setProcessActor(access.systemActor("demo", "Demo therapist (system account, no login)"));
+      setProcessActor(accounts.systemActor("demo", "Demo therapist (system account, no login)"));
     }
+    // The log-in (once for every command below); each service checks its own permission.
+    const Actor actor = authenticate(p, *services);
     try {
-      (void)patientRepository(*handle).getByIdentifier("DEMO-1");
+      (void)services->patients().byIdentifier(actor, QStringLiteral("DEMO-1"));
       have_patient = true;
-    } catch (const database::NotFoundError&) {
+    } catch (const NotFoundError&) {
     }
     try {
-      (void)database::ProtocolStore(*handle).get("demo-elbow");
+      (void)services->protocols().get(actor, "demo-elbow");
       have_protocol = true;
-    } catch (const database::NotFoundError&) {
+    } catch (const NotFoundError&) {
     }
   }
   if (!have_patient)

@@ -13,13 +13,11 @@
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/database_option.hpp"
-#include "patients/patient_identifier.hpp"
 #include "gui/main_window.hpp"
 #include "gui/shell/demo_clinic.hpp"
 #include "gui/shell/station_tour.hpp"
 #include "gui/station.hpp"
 #include "gui/station_window.hpp"
-#include "ulel/database/patients.hpp"
 
 namespace ulel::app {
 
@@ -53,14 +51,19 @@ int runGuiCommand(const QStringList& args) {
   if (p.isSet("tour")) {
     if (p.isSet("db"))
       throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--tour uses a scratch database of its own: leave out --db"));
-    return runStationTour(p.value("tour"));
+    try {
+      return runStationTour(p.value("tour"), [](const QString& line) { printOut(line); });
+    } catch (const StationTourError& e) {
+      throw UsageError(e.message());
+    }
   }
   Station station(openDatabase(p, DatabaseAccess::Write));
   station.applyLanguage();
-  if (p.isSet("demo-clinic") && !station.access().loginRequired() &&
-      patientRepository(station.database()).list(database::PatientFilter::All).empty()) {
-    const DemoClinicSummary seeded = seedDemoClinic(
-        station.database(), station.access().systemActor("demo", "Demo therapist (system account, no login)"));
+  StationServices& services = station.services();
+  if (p.isSet("demo-clinic") && !services.accounts().loginRequired() &&
+      services.patients().list(Actor::setupMode(), PatientFilter::All).empty()) {
+    const DemoClinicSummary seeded =
+        seedDemoClinic(services, services.accounts().systemActor("demo", "Demo therapist (system account, no login)"));
     printErr(Cli::tr("ulel gui: added the demo clinic (%1 patients, %2 protocols, %3 sessions)")
                  .arg(seeded.patients_added)
                  .arg(seeded.protocols_added)

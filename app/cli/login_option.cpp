@@ -1,7 +1,5 @@
 #include "cli/login_option.hpp"
 
-#include "cli/database_option.hpp"
-
 #include <termios.h>
 #include <unistd.h>
 
@@ -11,7 +9,7 @@
 #include <optional>
 
 #include "cli/cli_support.hpp"
-#include "ulel/database/database.hpp"
+#include "cli/database_option.hpp"
 
 namespace ulel::app {
 namespace {
@@ -61,6 +59,22 @@ std::string loginPassword(const QCommandLineParser& p, const QString& user) {
   return *line;
 }
 
+Actor authenticateWith(const QCommandLineParser& p, AccessControl& access) {
+  if (!processActor()) {
+    const bool required = access.loginRequired();
+    if (!required && p.isSet("user")) {
+      throw AccessError(QT_TRANSLATE_NOOP("AccessControl",
+                                          "this database has no accounts yet: create the first admin with 'ulel "
+                                          "therapist add --username NAME --role admin'"));
+    }
+    if (required && !p.isSet("user"))
+      throw AccessError(QT_TRANSLATE_NOOP("AccessControl", "this database has accounts: --user NAME is required"));
+    processActor() =
+        required ? access.login(p.value("user").toStdString(), loginPassword(p, p.value("user"))) : Actor::setupMode();
+  }
+  return *processActor();
+}
+
 }  // namespace
 
 void addLoginOptions(QCommandLineParser& parser) {
@@ -78,20 +92,12 @@ void addClinicalCommandOptions(QCommandLineParser& parser, const QString& descri
 void setProcessActor(const Actor& actor) { processActor() = actor; }
 
 Actor authenticate(const QCommandLineParser& p, database::Database& db) {
-  if (!processActor()) {
-    AccessControl access(db);
-    const bool required = access.loginRequired();
-    if (!required && p.isSet("user")) {
-      throw AccessError(QT_TRANSLATE_NOOP("AccessControl",
-                                          "this database has no accounts yet: create the first admin with 'ulel "
-                                          "therapist add --username NAME --role admin'"));
-    }
-    if (required && !p.isSet("user"))
-      throw AccessError(QT_TRANSLATE_NOOP("AccessControl", "this database has accounts: --user NAME is required"));
-    processActor() =
-        required ? access.login(p.value("user").toStdString(), loginPassword(p, p.value("user"))) : Actor::setupMode();
-  }
-  return *processActor();
+  AccessControl access(db);
+  return authenticateWith(p, access);
+}
+
+Actor authenticate(const QCommandLineParser& p, StationServices& services) {
+  return authenticateWith(p, services.access());
 }
 
 Actor authorize(const QCommandLineParser& p, database::Database& db, Permission permission) {

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "access/access_control.hpp"
+#include "storage/station_services.hpp"
 
 namespace ulel::database {
 class Database;
@@ -29,6 +30,10 @@ void addClinicalCommandOptions(QCommandLineParser& parser, const QString& descri
 /// The actor of this command on db (setup mode, or the account logged in with --user), without
 /// a permission check; throws like authorize().
 [[nodiscard]] Actor authenticate(const QCommandLineParser& parser, database::Database& db);
+
+/// The actor of this command on the services' database (setup mode, or the account logged in
+/// with --user), without a permission check: each service checks its own. Throws like authorize().
+[[nodiscard]] Actor authenticate(const QCommandLineParser& parser, StationServices& services);
 
 /// The actor of this command on db, authorized for p. Setup mode (no login account) needs no
 /// --user; otherwise --user and a password. Throws AccessError (exit 2): AuthenticationFailed with

@@ -7,20 +7,18 @@
 #include "cli/cli_support.hpp"
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
-#include "patients/patient_identifier.hpp"
 #include "cli/patient_options.hpp"
 #include "cli/terminal_text.hpp"
-#include "ulel/database/error.hpp"
-#include "ulel/database/patients.hpp"
+#include "patients/patient_identifier.hpp"
 
 namespace ulel::app {
 namespace {
 
 /// The patient --patient names. Throws UsageError (exit 2) if it is missing or unknown.
-database::Patient namedPatient(const QCommandLineParser& p, const database::PatientRepository& repo) {
+PatientRecord namedPatient(const QCommandLineParser& p, PatientService& patients, const Actor& actor) {
   try {
-    return repo.getByIdentifier(normalizePatientIdentifier(p.value("patient")));
-  } catch (const database::NotFoundError& e) {
+    return patients.byIdentifier(actor, p.value("patient"));
+  } catch (const NotFoundError& e) {
     throw UsageError(e);
   }
 }
@@ -42,16 +40,13 @@ int setArchived(const QStringList& args, bool archive) {
   p.addOption({"patient", Cli::tr("Patient identifier."), "ID"});
   parseArguments(p, QStringList{archive ? "ulel patient archive" : "ulel patient restore"} + args);
   if (!p.isSet("patient")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--patient is required"));
-  auto db = openDatabase(p, DatabaseAccess::Write);
-  const Actor actor = authorize(p, *db, Permission::ManagePatients);
-  database::PatientRepository repo = patientRepository(*db);
-  const database::Patient patient = namedPatient(p, repo);
+  auto services = openServices(p, DatabaseAccess::Write);
+  const Actor actor = authenticate(p, *services);
+  PatientService& patients = services->patients();
+  const PatientRecord patient = namedPatient(p, patients, actor);
   try {
-    if (archive)
-      repo.archive(patient.id, actor.therapistId());
-    else
-      repo.restore(patient.id, actor.therapistId());
-  } catch (const database::ConstraintError& e) {  // already archived / not archived: nothing changed
+    patients.setArchived(actor, patient.id, archive);
+  } catch (const ConstraintError& e) {  // already archived / not archived: nothing changed
     throw UsageError(e);
   }
   const QString id = escapeForTerminal(patient.data.identifier);
@@ -75,22 +70,21 @@ int runPatientEdit(const QStringList& args) {
   if (!anyPatientFieldOption(p))
     throw UsageError(QT_TRANSLATE_NOOP(
         "ulel::cli", "nothing to change: give at least one field option (see 'ulel patient edit --help')"));
-  database::PatientData scratch;
+  PatientData scratch;
   applyPatientFieldOptions(p, scratch);  // malformed values are refused before the database is opened
 
-  auto db = openDatabase(p, DatabaseAccess::Write);
-  const Actor actor = authorize(p, *db, Permission::ManagePatients);
-  database::PatientRepository repo = patientRepository(*db);
-  const database::Patient patient = namedPatient(p, repo);
+  auto services = openServices(p, DatabaseAccess::Write);
+  const Actor actor = authenticate(p, *services);
+  PatientService& patients = services->patients();
+  const PatientRecord patient = namedPatient(p, patients, actor);
   std::vector<std::string> changed;
   try {
-    changed = repo.modify(
-        patient.id, [&](database::PatientData& d) { applyPatientFieldOptions(p, d); }, actor.therapistId());
-  } catch (const database::ValidationError& e) {  // the add rules; nothing was written
+    changed = patients.modify(actor, patient.id, [&](PatientData& d) { applyPatientFieldOptions(p, d); });
+  } catch (const ValidationError& e) {  // the add rules; nothing was written
     throw UsageError(e);
-  } catch (const database::ConstraintError& e) {  // identifier taken; nothing was written
+  } catch (const ConstraintError& e) {  // identifier taken; nothing was written
     throw UsageError(e);
-  } catch (const database::NotFoundError& e) {  // removed by another process meanwhile
+  } catch (const NotFoundError& e) {  // removed by another process meanwhile
     throw UsageError(e);
   }
   const QString id =

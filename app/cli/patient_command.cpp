@@ -11,7 +11,6 @@
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
 #include "cli/patient_changes_command.hpp"
-#include "patients/patient_identifier.hpp"
 #include "cli/patient_json.hpp"
 #include "cli/patient_options.hpp"
 #include "cli/terminal_text.hpp"
@@ -19,14 +18,11 @@
 #include "text/joint_text.hpp"
 #include "text/local_format.hpp"
 #include "ulel/angles.hpp"
-#include "ulel/database/error.hpp"
-#include "ulel/database/patient_overview.hpp"
-#include "ulel/database/patients.hpp"
 
 namespace ulel::app {
 namespace {
 
-QString describe(const database::Patient& p) {
+QString describe(const PatientRecord& p) {
   const auto& d = p.data;
   const QLocale locale;
   QString t = QStringLiteral("%1  %2\n").arg(escapeForTerminal(d.identifier), escapeForTerminal(d.name));
@@ -64,15 +60,14 @@ int add(const QStringList& args) {
   if (!p.isSet("id")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--id is required"));
   if (!p.isSet("name")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--name is required"));
 
-  database::PatientData d;
+  PatientData d;
   applyPatientFieldOptions(p, d);
 
-  auto db = openDatabase(p, DatabaseAccess::Write);
-  const Actor actor = authorize(p, *db, Permission::ManagePatients);
-  database::PatientRepository repo = patientRepository(*db);
+  auto services = openServices(p, DatabaseAccess::Write);
+  const Actor actor = authenticate(p, *services);
   try {
-    repo.add(d, actor.therapistId());
-  } catch (const database::DatabaseError& e) {  // validation, duplicate id: nothing was written
+    services->patients().add(actor, d);
+  } catch (const DatabaseError& e) {  // validation, duplicate id: nothing was written
     throw UsageError(e);
   }
   printOut(Cli::tr("added patient %1\n").arg(escapeForTerminal(d.identifier)));
@@ -80,21 +75,21 @@ int add(const QStringList& args) {
 }
 
 /// The arrow of a trend: the direction the RTE went.
-QString arrow(database::RteTrend t) {
+QString arrow(RteTrend t) {
   switch (t) {
-    case database::RteTrend::Down:
+    case RteTrend::Down:
       return QStringLiteral("↓");
-    case database::RteTrend::Up:
+    case RteTrend::Up:
       return QStringLiteral("↑");
-    case database::RteTrend::Steady:
+    case RteTrend::Steady:
       return QStringLiteral("→");
-    case database::RteTrend::Unknown:
+    case RteTrend::Unknown:
       break;
   }
   return QStringLiteral("–");
 }
 
-QString listLine(const database::PatientOverview& o) {
+QString listLine(const PatientOverview& o) {
   QString trend;
   for (int j = 0; j < kJoints; ++j)
     trend += QStringLiteral(" %1 %2").arg(jointKey(j), arrow(o.rte[static_cast<size_t>(j)].trend()));
@@ -125,20 +120,18 @@ int list(const QStringList& args) {
   parseArguments(p, QStringList{"ulel patient list"} + args);
   if (p.isSet("archived") && p.isSet("all"))
     throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--archived and --all exclude each other"));
-  const database::PatientFilter filter = p.isSet("all")        ? database::PatientFilter::All
-                                         : p.isSet("archived") ? database::PatientFilter::Archived
-                                                               : database::PatientFilter::Active;
-  auto db = openDatabase(p, DatabaseAccess::Read);
-  (void)authorize(p, *db, Permission::ViewPatients);
-  const auto patients = database::patientOverview(*db, filter);
+  const PatientFilter filter = p.isSet("all")        ? PatientFilter::All
+                               : p.isSet("archived") ? PatientFilter::Archived
+                                                     : PatientFilter::Active;
+  auto services = openServices(p, DatabaseAccess::Read);
+  const auto patients = services->patients().overview(authenticate(p, *services), filter);
   if (p.isSet("json")) {
     QJsonArray a;
     for (const auto& o : patients) a.append(toJson(o));
     printOut(QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Indented)));
   } else {
     if (patients.empty())
-      printOut(filter == database::PatientFilter::Archived ? Cli::tr("no archived patients\n")
-                                                           : Cli::tr("no patients\n"));
+      printOut(filter == PatientFilter::Archived ? Cli::tr("no archived patients\n") : Cli::tr("no patients\n"));
     for (const auto& o : patients) printOut(listLine(o));
   }
   return 0;
@@ -154,12 +147,12 @@ int show(const QStringList& args) {
   addLoginOptions(p);
   parseArguments(p, QStringList{"ulel patient show"} + args);
   if (!p.isSet("id")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--id is required"));
-  auto db = openDatabase(p, DatabaseAccess::Read);
-  (void)authorize(p, *db, Permission::ViewPatients);
-  database::Patient pt;
+  auto services = openServices(p, DatabaseAccess::Read);
+  const Actor actor = authenticate(p, *services);
+  PatientRecord pt;
   try {
-    pt = patientRepository(*db).getByIdentifier(normalizePatientIdentifier(p.value("id")));
-  } catch (const database::NotFoundError& e) {
+    pt = services->patients().byIdentifier(actor, p.value("id"));
+  } catch (const NotFoundError& e) {
     throw UsageError(e);
   }
   printOut(p.isSet("json") ? QString::fromUtf8(QJsonDocument(toJson(pt)).toJson(QJsonDocument::Indented))

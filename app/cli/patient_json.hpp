@@ -3,8 +3,7 @@
 // and of the patient list's overview.
 #include <QJsonObject>
 
-#include "ulel/database/patient_overview.hpp"
-#include "ulel/database/patients.hpp"
+#include "patients/patient_service.hpp"
 
 namespace ulel::app {
 

@@ -6,7 +6,7 @@
 // stored value), and there --id gives the patient a new identifier.
 #include <QCommandLineParser>
 
-#include "ulel/database/patients.hpp"
+#include "patients/patient_service.hpp"
 
 namespace ulel::app {
 

@@ -16,9 +16,6 @@
 #include "protocols/protocol_service.hpp"
 #include "text/joint_text.hpp"
 #include "ulel/angles.hpp"
-#include "ulel/database/audit.hpp"
-#include "ulel/database/error.hpp"
-#include "ulel/database/protocols_store.hpp"
 #include "ulel/model/device_config.hpp"
 #include "ulel/protocols/protocol_error.hpp"
 #include "ulel/protocols/protocol_file.hpp"
@@ -27,14 +24,14 @@
 namespace ulel::app {
 namespace {
 
-/// Validates against the default device and stores (the GUI's rule too); nothing is written on error.
-void store(database::Database& db, const protocols::Prescription& pr, const Actor& actor,
-           database::ProtocolOrigin origin) {
+/// Validates against the default device and stores (the GUI's rule too, ProtocolService::add, after
+/// ManageProtocols); nothing is written on error.
+void store(StationServices& services, const protocols::Prescription& pr, const Actor& actor, ProtocolOrigin origin) {
   try {
-    storeProtocol(db, pr, actor.therapistId(), origin);
+    services.protocols().add(actor, pr, origin);
   } catch (const protocols::ProtocolError& e) {
     throw UsageError(e);
-  } catch (const database::DatabaseError& e) {
+  } catch (const DatabaseError& e) {
     throw UsageError(e);
   }
 }
@@ -61,10 +58,10 @@ QString summary(const protocols::Prescription& pr) {
   return t;
 }
 
-protocols::Prescription loadStored(database::Database& db, const QString& id) {
+protocols::Prescription loadStored(StationServices& services, const Actor& actor, const QString& id) {
   try {
-    return protocols::parseProtocol(database::ProtocolStore(db).get(id.toStdString()).document_json);
-  } catch (const database::NotFoundError& e) {
+    return services.protocols().get(actor, id.toStdString());
+  } catch (const NotFoundError& e) {
     throw UsageError(e);
   }
 }
@@ -132,9 +129,8 @@ int add(const QStringList& args) {
   pr.controller = p.value("controller").toStdString();
   pr.observer = p.value("observer").toStdString();
   pr.rest_pose_rad = parseVec3(p.value("rest-pose"), "rest-pose") * kRadPerDeg;
-  auto db = openDatabase(p, DatabaseAccess::Write);
-  const Actor actor = authorize(p, *db, Permission::ManageProtocols);
-  store(*db, pr, actor, database::ProtocolOrigin::Created);
+  auto services = openServices(p, DatabaseAccess::Write);
+  store(*services, pr, authenticate(p, *services), ProtocolOrigin::Created);
   printOut(Cli::tr("added protocol %1\n").arg(escapeForTerminal(pr.id)));
   return 0;
 }
@@ -153,9 +149,8 @@ int import(const QStringList& args) {
   } catch (const protocols::ProtocolError& e) {
     throw UsageError(e);
   }
-  auto db = openDatabase(p, DatabaseAccess::Write);
-  const Actor actor = authorize(p, *db, Permission::ManageProtocols);
-  store(*db, pr, actor, database::ProtocolOrigin::Imported);
+  auto services = openServices(p, DatabaseAccess::Write);
+  store(*services, pr, authenticate(p, *services), ProtocolOrigin::Imported);
   printOut(Cli::tr("imported protocol %1\n").arg(escapeForTerminal(pr.id)));
   return 0;
 }
@@ -165,9 +160,8 @@ int list(const QStringList& args) {
   addClinicalCommandOptions(p, Cli::tr("List the stored protocols."));
   p.addOption({"json", Cli::tr("Print JSON: a list of objects with \"id\", \"name\", \"created_at\".")});
   parseArguments(p, QStringList{"ulel protocol list"} + args);
-  auto db = openDatabase(p, DatabaseAccess::Read);
-  (void)authorize(p, *db, Permission::ViewProtocols);
-  const auto stored = database::ProtocolStore(*db).list();
+  auto services = openServices(p, DatabaseAccess::Read);
+  const auto stored = services->protocols().list(authenticate(p, *services));
   if (p.isSet("json")) {
     QJsonArray a;
     for (const auto& s : stored)
@@ -189,9 +183,8 @@ int show(const QStringList& args) {
   p.addOption({"id", Cli::tr("Protocol identifier."), "ID"});
   parseArguments(p, QStringList{"ulel protocol show"} + args);
   if (!p.isSet("id")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--id is required"));
-  auto db = openDatabase(p, DatabaseAccess::Read);
-  (void)authorize(p, *db, Permission::ViewProtocols);
-  printOut(summary(loadStored(*db, p.value("id"))));
+  auto services = openServices(p, DatabaseAccess::Read);
+  printOut(summary(loadStored(*services, authenticate(p, *services), p.value("id"))));
   return 0;
 }
 
@@ -202,9 +195,9 @@ int exportProtocol(const QStringList& args) {
   p.addOption({"out", Cli::tr("Write to this file instead of standard output."), "FILE"});
   parseArguments(p, QStringList{"ulel protocol export"} + args);
   if (!p.isSet("id")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--id is required"));
-  auto db = openDatabase(p, DatabaseAccess::Read);
-  const Actor actor = authorize(p, *db, Permission::ViewProtocols);
-  const protocols::Prescription pr = loadStored(*db, p.value("id"));
+  auto services = openServices(p, DatabaseAccess::Read);
+  const Actor actor = authenticate(p, *services);
+  const protocols::Prescription pr = loadStored(*services, actor, p.value("id"));
   if (p.isSet("out")) {
     try {
       protocols::saveProtocol(pr, p.value("out").toStdString());
@@ -214,10 +207,9 @@ int exportProtocol(const QStringList& args) {
   } else {
     printOut(QString::fromStdString(protocols::serializeProtocol(pr)));
   }
-  // A read-only file is opened only while it has no accounts (setup mode: nobody to attribute it to).
-  if (!db->readOnly())
-    database::AuditLog(*db).record(actor.therapistId(), database::audit_action::kProtocolExport, "protocol:" + pr.id,
-                                   p.isSet("out") ? "to " + p.value("out").toStdString() : "to standard output");
+  // Not on a read-only file: one is opened only while it has no accounts (setup mode: nobody to attribute it to).
+  services->audit().record(actor, audit_action::kProtocolExport, "protocol:" + pr.id,
+                           p.isSet("out") ? "to " + p.value("out").toStdString() : "to standard output");
   return 0;
 }
 }  // namespace

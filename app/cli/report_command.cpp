@@ -11,7 +11,6 @@
 #include "cli/commands.hpp"
 #include "cli/database_option.hpp"
 #include "cli/login_option.hpp"
-#include "patients/patient_identifier.hpp"
 #include "cli/patient_json.hpp"
 #include "cli/report_pdf.hpp"
 #include "cli/terminal_text.hpp"
@@ -19,10 +18,6 @@
 #include "text/event_text.hpp"
 #include "text/joint_text.hpp"
 #include "text/local_format.hpp"
-#include "ulel/database/audit.hpp"
-#include "ulel/database/error.hpp"
-#include "ulel/database/progress_report.hpp"
-#include "ulel/database/sessions.hpp"
 
 namespace ulel::app {
 namespace {
@@ -30,18 +25,7 @@ namespace {
 QJsonValue orNull(const std::optional<double>& v) { return v ? QJsonValue(*v) : QJsonValue(); }
 
 /// What a report lists of a session's stored events: safety trips (spasms included) and alarms.
-using SafetyEvents = std::map<std::int64_t, std::vector<database::StoredEvent>>;
-
-SafetyEvents safetyEvents(database::Database& db, const database::ProgressReport& r) {
-  SafetyEvents out;
-  const database::SessionRepository sessions(db);
-  for (const auto& s : r.sessions) {
-    auto& list = out[s.session_id];
-    for (auto& e : sessions.events(s.session_id))
-      if (e.kind == session::EventKind::SafetyTrip || e.kind == session::EventKind::Alarm) list.push_back(std::move(e));
-  }
-  return out;
-}
+using SafetyEvents = std::map<std::int64_t, std::vector<StoredEvent>>;
 
 QJsonArray toJson(const std::vector<database::StoredEvent>& events) {
   QJsonArray a;
@@ -199,26 +183,24 @@ int runReportCommand(const QStringList& args) {
   if (!p.isSet("patient"))
     throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--%1 is required"), {QStringLiteral("patient")});
   if (p.isSet("pdf")) checkReportPdfTarget(p.value("pdf"));
-  auto db = openDatabase(p, DatabaseAccess::Read);
-  const Actor actor = authorize(p, *db, Permission::ViewReports);
-  database::ProgressReport report;
+  auto services = openServices(p, DatabaseAccess::Read);
+  const Actor actor = authenticate(p, *services);
+  ReportService& reports = services->reports();
+  report::ReportData data;
   try {
-    const auto patient = patientRepository(*db).getByIdentifier(normalizePatientIdentifier(p.value("patient")));
-    report = database::buildProgressReport(*db, patient.id);
-  } catch (const database::NotFoundError& e) {
+    data = reports.reportData(actor, reports.patientByIdentifier(actor, p.value("patient")).id);
+  } catch (const NotFoundError& e) {
     throw UsageError(e);
   }
-  if (p.isSet("pdf")) writeReportPdfFor(*db, report.patient.id, actor, p.value("pdf"));
-  // A read-only file is opened only while it has no accounts (setup mode: nobody to attribute it to).
-  if (!db->readOnly())
-    database::AuditLog(*db).record(actor.therapistId(), database::audit_action::kReportExport,
-                                   "patient:" + report.patient.data.identifier,
-                                   std::string(p.isSet("pdf")    ? "PDF"
-                                               : p.isSet("json") ? "JSON"
-                                                                 : "text") +
-                                       ", " + std::to_string(report.sessions.size()) + " session(s)");
+  const ProgressReport& report = data.progress;
+  if (p.isSet("pdf")) writeReportPdf(data, actor, p.value("pdf"));
+  reports.recordExport(actor, "patient:" + report.patient.data.identifier,
+                       std::string(p.isSet("pdf")    ? "PDF"
+                                   : p.isSet("json") ? "JSON"
+                                                     : "text") +
+                           ", " + std::to_string(report.sessions.size()) + " session(s)");
   if (p.isSet("pdf")) return reportPdfWritten(report, p.value("pdf"));
-  const SafetyEvents events = safetyEvents(*db, report);
+  const SafetyEvents& events = data.safety_events;
   printOut(p.isSet("json") ? QString::fromUtf8(QJsonDocument(toJson(report, events)).toJson(QJsonDocument::Indented))
                            : toText(report, events));
   return 0;

@@ -18,8 +18,7 @@ void checkReportPdfTarget(const QString& path) {
   }
 }
 
-void writeReportPdfFor(database::Database& db, std::int64_t patient_id, const Actor& actor, const QString& path) {
-  const report::ReportData data = report::loadReportData(db, patient_id);
+void writeReportPdf(const report::ReportData& data, const Actor& actor, const QString& path) {
   const QString author = actor.account() ? QString::fromStdString(actor.account()->display_name)
                                          : QCoreApplication::translate("ReportPdf", "setup mode");
   try {
@@ -29,7 +28,7 @@ void writeReportPdfFor(database::Database& db, std::int64_t patient_id, const Ac
   }
 }
 
-int reportPdfWritten(const database::ProgressReport& report, const QString& path) {
+int reportPdfWritten(const ProgressReport& report, const QString& path) {
   printOut(QCoreApplication::translate("ReportPdf", "wrote the progress report of %1 (%2 session(s)) to %3")
                .arg(escapeForTerminal(QString::fromStdString(report.patient.data.identifier)))
                .arg(report.sessions.size())

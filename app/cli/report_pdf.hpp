@@ -7,19 +7,15 @@
 #include <cstdint>
 
 #include "access/access_control.hpp"
-#include "ulel/database/progress_report.hpp"
-
-namespace ulel::database {
-class Database;
-}
+#include "report/report_service.hpp"
 
 namespace ulel::app {
 
 /// UsageError unless `path` may be written (report/export_file.hpp). Writes nothing.
 void checkReportPdfTarget(const QString& path);
-/// Builds the PDF of the patient's report and writes it to `path`; UsageError if it cannot.
-void writeReportPdfFor(database::Database& db, std::int64_t patient_id, const Actor& actor, const QString& path);
+/// Builds the PDF of the report `data` (ReportService::reportData) and writes it to `path`; UsageError if it cannot.
+void writeReportPdf(const report::ReportData& data, const Actor& actor, const QString& path);
 /// Prints where the PDF went and returns the exit code (0).
-int reportPdfWritten(const database::ProgressReport& report, const QString& path);
+int reportPdfWritten(const ProgressReport& report, const QString& path);
 
 }  // namespace ulel::app

@@ -13,7 +13,6 @@
 #include "cli/login_option.hpp"
 #include "text/enum_text.hpp"
 #include "text/local_format.hpp"
-#include "ulel/database/error.hpp"
 
 namespace ulel::app {
 namespace {
@@ -65,18 +64,17 @@ int add(const QStringList& args) {
   p.addOption({"role", Cli::tr("therapist or admin."), "ROLE", "therapist"});
   parseArguments(p, QStringList{"ulel therapist add"} + args);
   const QString username = requiredValue(p, "username");
-  const auto role = database::roleFromText(p.value("role").toStdString());
+  const auto role = roleFromText(p.value("role").toStdString());
   if (!role)
     throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--role expects therapist or admin, got '%1'"), {p.value("role")});
-  auto db = openDatabase(p, DatabaseAccess::Write);
-  AccessControl access(*db);
-  const Actor by = authenticate(p, *db);
-  access.requireMayAddAccount(by, username.toStdString(), *role);  // before asking for a password
+  auto services = openServices(p, DatabaseAccess::Write);
+  AccountService& accounts = services->accounts();
+  const Actor by = authenticate(p, *services);
+  accounts.requireMayAdd(by, username.toStdString(), *role);  // before asking for a password
   NewAccount a{username.toStdString(), (p.isSet("name") ? p.value("name") : username).toStdString(),
                readNewPassword(p, Cli::tr("New password for %1: ").arg(username)), *role};
-  asUsage([&] { access.addAccount(by, a); });
-  printOut(
-      (*role == database::Role::Admin ? Cli::tr("added admin %1\n") : Cli::tr("added therapist %1\n")).arg(username));
+  asUsage([&] { accounts.add(by, a); });
+  printOut((*role == Role::Admin ? Cli::tr("added admin %1\n") : Cli::tr("added therapist %1\n")).arg(username));
   return 0;
 }
 
@@ -85,9 +83,9 @@ int list(const QStringList& args) {
   addClinicalCommandOptions(p, Cli::tr("List the accounts (admins only)."));
   p.addOption({"json", Cli::tr("Print JSON: a list of objects with \"username\", \"role\", \"status\", ...")});
   parseArguments(p, QStringList{"ulel therapist list"} + args);
-  auto db = openDatabase(p, DatabaseAccess::Read);
-  const Actor by = authenticate(p, *db);
-  const auto accounts = AccessControl(*db).listAccounts(by);
+  auto services = openServices(p, DatabaseAccess::Read);
+  const Actor by = authenticate(p, *services);
+  const auto accounts = services->accounts().list(by);
   if (p.isSet("json")) {
     QJsonArray a;
     for (const auto& t : accounts)
@@ -120,9 +118,9 @@ int setActive(const QStringList& args, bool active) {
   p.addOption({"username", Cli::tr("The account."), "NAME"});
   parseArguments(p, QStringList{active ? "ulel therapist enable" : "ulel therapist disable"} + args);
   const QString username = requiredValue(p, "username");
-  auto db = openDatabase(p, DatabaseAccess::Write);
-  const Actor by = authenticate(p, *db);
-  asUsage([&] { AccessControl(*db).setAccountActive(by, username.toStdString(), active); });
+  auto services = openServices(p, DatabaseAccess::Write);
+  const Actor by = authenticate(p, *services);
+  asUsage([&] { services->accounts().setActive(by, username.toStdString(), active); });
   printOut((active ? Cli::tr("enabled %1\n") : Cli::tr("disabled %1\n")).arg(username));
   return 0;
 }
@@ -134,14 +132,14 @@ int passwd(const QStringList& args) {
                  "is read like for 'therapist add'."));
   p.addOption({"username", Cli::tr("The account (default: --user)."), "NAME"});
   parseArguments(p, QStringList{"ulel therapist passwd"} + args);
-  auto db = openDatabase(p, DatabaseAccess::Write);
-  AccessControl access(*db);
-  if (!access.loginRequired()) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "this database has no accounts yet"));
-  const Actor by = authenticate(p, *db);
+  auto services = openServices(p, DatabaseAccess::Write);
+  AccountService& accounts = services->accounts();
+  if (!accounts.loginRequired()) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "this database has no accounts yet"));
+  const Actor by = authenticate(p, *services);
   const QString username = p.isSet("username") ? p.value("username") : p.value("user");
-  if (username.toStdString() != by.name()) access.require(by, Permission::ManageAccounts);
+  accounts.requireMaySetPassword(by, username.toStdString());  // before asking for it
   const std::string password = readNewPassword(p, Cli::tr("New password for %1: ").arg(username));
-  asUsage([&] { access.setPassword(by, username.toStdString(), password); });
+  asUsage([&] { accounts.setPassword(by, username.toStdString(), password); });
   printOut(Cli::tr("password of %1 changed\n").arg(username));
   return 0;
 }
@@ -153,17 +151,16 @@ int policy(const QStringList& args) {
   p.addOption({"max-failures", Cli::tr("Wrong passwords in a row that lock the account (1..100)."), "N"});
   p.addOption({"lockout-minutes", Cli::tr("How long the lock lasts (1..1440)."), "M"});
   parseArguments(p, QStringList{"ulel therapist policy"} + args);
-  auto db = openDatabase(p, DatabaseAccess::Write);
-  const Actor by = authenticate(p, *db);
-  AccessControl access(*db);
-  access.require(by, Permission::ManageAccounts);
-  database::AccountPolicy pol = access.policy();
+  auto services = openServices(p, DatabaseAccess::Write);
+  const Actor by = authenticate(p, *services);
+  AccountService& accounts = services->accounts();
+  AccountPolicy pol = accounts.policy(by);
   if (p.isSet("max-failures") || p.isSet("lockout-minutes")) {
     if (p.isSet("max-failures"))
       pol.max_failed_logins = static_cast<int>(parseInteger(p.value("max-failures"), "max-failures"));
     if (p.isSet("lockout-minutes"))
       pol.lockout = std::chrono::minutes(parseInteger(p.value("lockout-minutes"), "lockout-minutes"));
-    asUsage([&] { access.setPolicy(by, pol); });
+    asUsage([&] { accounts.setPolicy(by, pol); });
   }
   printOut(Cli::tr("lock after %n wrong passwords for %1 min\n", nullptr, pol.max_failed_logins)
                .arg(QLocale().toString(static_cast<double>(pol.lockout.count()) / 60.0)));

@@ -7,13 +7,11 @@
 
 #include "gui/station_page.hpp"
 #include "session/session_service.hpp"
-#include "ulel/database/audit.hpp"
-#include "ulel/database/error.hpp"
 
 namespace ulel::app {
 
-Station::Station(std::unique_ptr<database::Database> db, QObject* parent) : QObject(parent), db_(std::move(db)) {
-  access_ = std::make_unique<AccessControl>(*db_);
+Station::Station(std::unique_ptr<Database> db, QObject* parent)
+    : QObject(parent), services_(std::make_unique<StationServices>(std::move(db))) {
   loadSettings();
 }
 
@@ -102,8 +100,8 @@ void Station::recordDraftDiscard(LogOffReason reason, const std::string& subject
   const std::string details =
       std::string(reason == LogOffReason::Inactivity ? "automatic log-off" : "log-off") + ": " + what + " discarded";
   try {
-    database::AuditLog(database()).record(actor_->therapistId(), kDraftDiscardAction, subject, details);
-  } catch (const database::DatabaseError& e) {
+    services_->audit().record(*actor_, kDraftDiscardAction, subject, details);
+  } catch (const DatabaseError& e) {
     qWarning("ulel gui: %s (%s; audit row not written: %s)", details.c_str(), subject.c_str(), e.what());
   }
   qInfo("ulel gui: %s (%s)", details.c_str(), subject.c_str());

@@ -1,8 +1,9 @@
 #pragma once
-// The station: what every screen of the GUI shares. It owns the database connection of the
-// GUI thread, access control, the logged-in actor, the user's settings, the language, and the
-// session that is running (if any). Screens hold no business rule: they call the app's services
-// (AccessControl, the repositories, SessionService) through this object and show their answers.
+// The station: what every screen of the GUI shares. It owns the services of the GUI thread's
+// database connection (storage/station_services.hpp), the logged-in actor, the user's settings,
+// the language, and the session that is running (if any). Screens hold no business rule: they
+// call the services (patients, accounts, reports, audit, devices, protocols, SessionService)
+// through this object and show their answers.
 //
 // Threads: GUI thread only. The running SessionService is itself thread-safe; the station only
 // keeps a pointer to it so that the always-visible emergency stop reaches it from any screen.
@@ -14,7 +15,7 @@
 #include <string>
 
 #include "access/access_control.hpp"
-#include "ulel/database/database.hpp"
+#include "storage/station_services.hpp"
 
 namespace ulel::app {
 
@@ -45,14 +46,17 @@ struct StationSettings {
 class Station : public QObject {
   Q_OBJECT
  public:
-  /// Takes the GUI thread's connection (opened by the caller, e.g. with the CLI's openDatabase()
-  /// rules: a foreign, newer or damaged file is refused before the station exists).
-  explicit Station(std::unique_ptr<database::Database> db, QObject* parent = nullptr);
+  /// Takes the GUI thread's connection (opened by the caller with openStationDatabase(): a
+  /// foreign, newer or damaged file is refused before the station exists).
+  explicit Station(std::unique_ptr<Database> db, QObject* parent = nullptr);
   ~Station() override;
 
-  [[nodiscard]] database::Database& database() noexcept { return *db_; }
-  [[nodiscard]] AccessControl& access() noexcept { return *access_; }
-  [[nodiscard]] QString databasePath() const { return QString::fromStdString(db_->path()); }
+  /// The services of the GUI thread's connection.
+  [[nodiscard]] StationServices& services() noexcept { return *services_; }
+  /// The connection itself, for the session service (which records on it).
+  [[nodiscard]] Database& database() noexcept { return services_->database(); }
+  [[nodiscard]] AccessControl& access() noexcept { return services_->access(); }
+  [[nodiscard]] QString databasePath() const { return QString::fromStdString(services_->database().path()); }
 
   /// The logged-in actor (setup mode counts as logged in only while no login account exists).
   [[nodiscard]] const std::optional<Actor>& actor() const noexcept { return actor_; }
@@ -93,8 +97,7 @@ class Station : public QObject {
   void loadSettings();
   void saveSettings() const;
 
-  std::unique_ptr<database::Database> db_;
-  std::unique_ptr<AccessControl> access_;
+  std::unique_ptr<StationServices> services_;
   std::optional<Actor> actor_;
   StationSettings settings_;
   QTranslator translator_;

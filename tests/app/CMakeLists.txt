@@ -3,7 +3,11 @@
 # access_control tests, no process started).
 find_package(SQLite3 REQUIRED)
 find_package(Qt6 REQUIRED COMPONENTS Core)
-set(app_unit_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/access_control_test.cpp)
+set(app_unit_test_sources
+    ${CMAKE_CURRENT_SOURCE_DIR}/access_control_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/account_service_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/audit_service_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/device_approval_service_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/patient_service_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/report_service_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/storage_service_test.cpp)
 file(GLOB app_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM app_test_sources ${app_unit_test_sources})
 
@@ -17,3 +21,4 @@ target_sources(app_tests PRIVATE run_ulel.cpp)
 add_dependencies(app_tests ulel)
 
 ulel_add_test_suite(app_unit_tests LABEL unit SOURCES ${app_unit_test_sources} LIBS ulel::app)
+target_compile_definitions(app_unit_tests PRIVATE ULEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

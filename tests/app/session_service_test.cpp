@@ -16,8 +16,8 @@
 
 #include "access/access_control.hpp"
 #include "cli/cli_support.hpp"
-#include "patients/patient_identifier.hpp"
 #include "cli_fixture.hpp"
+#include "patients/patient_identifier.hpp"
 #include "session/display_tap.hpp"
 #include "session/session_setup.hpp"
 #include "ulel/database/audit.hpp"

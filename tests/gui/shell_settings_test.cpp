@@ -1,13 +1,25 @@
 // The settings page: a live language switch (the main window's and a page's visible texts change
 // at once, no restart), the auto-logoff minutes and the recording rate kept in the settings, and
-// the units shown as fixed degrees.
+// the units shown as fixed degrees; saving the station's robot reads its device file and writes
+// the approval off the GUI thread.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <QComboBox>
+#include <QFile>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
 #include <QTest>
+#include <QTimer>
+#include <cerrno>
+#include <chrono>
+#include <future>
+#include <thread>
 
 #include "gui/shell/settings_page.hpp"
 #include "gui_fixture.hpp"
@@ -82,6 +94,63 @@ TEST_F(ShellSettingsTest, AutoLogoffAndRecordingRateAreKept) {
   openStation();  // a new station reads them back
   EXPECT_EQ(station_->settings().auto_logoff_min, 1);
   EXPECT_EQ(station_->settings().recording_rate_hz, 1000);
+}
+
+TEST_F(ShellSettingsTest, SavingTheRobotRunsOffTheGuiThreadAndShowsItsResultAfterwards) {
+  ASSERT_TRUE(window_->showPage(page()));
+  auto* kind = find<QComboBox>(QStringLiteral("robotBackendCombo"));
+  auto* interface = find<QLineEdit>(QStringLiteral("robotInterfaceEdit"));
+  auto* file = find<QLineEdit>(QStringLiteral("robotDeviceConfigEdit"));
+  auto* save = find<QPushButton>(QStringLiteral("robotSaveButton"));
+  auto* status = find<QLabel>(QStringLiteral("robotStatus"));
+  ASSERT_TRUE(kind && interface && file && save && status);
+  kind->setCurrentIndex(kind->findData(QStringLiteral("can")));
+  interface->setText(QStringLiteral("can1"));
+  // The device file is a FIFO: reading it waits until this test writes it, so the save stays in
+  // progress exactly as long as the test wants (a slow disk, a network share).
+  const QString fifo = dir_.filePath(QStringLiteral("robot-device.json"));
+  ASSERT_EQ(::mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+  file->setText(fifo);
+  QFile example(QStringLiteral(ULEL_SOURCE_DIR "/hardware/examples/device-config.json"));
+  ASSERT_TRUE(example.open(QIODevice::ReadOnly));
+  const QByteArray device = example.readAll();
+  std::promise<void> release;
+  std::thread writer([&fifo, &device, released = release.get_future()] {
+    int fd = -1;
+    for (int i = 0; i < 1000 && fd < 0; ++i) {  // until the save opens the FIFO for reading (at most 10 s)
+      fd = ::open(QFile::encodeName(fifo).constData(), O_WRONLY | O_NONBLOCK);
+      if (fd < 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (fd < 0) return;
+    // Released by the test; a save on the GUI thread never lets it, so it gives up after 3 s.
+    (void)released.wait_for(std::chrono::seconds(3));
+    ::fcntl(fd, F_SETFL, 0);
+    (void)!::write(fd, device.constData(), static_cast<std::size_t>(device.size()));
+    ::close(fd);
+  });
+
+  QTest::mouseClick(save, Qt::LeftButton);
+  // In progress: the page says so, the robot's controls are disabled, and the event loop runs.
+  EXPECT_FALSE(save->isEnabled());
+  EXPECT_FALSE(kind->isEnabled());
+  EXPECT_TRUE(status->text().startsWith(QStringLiteral("Checking the device file"))) << status->text().toStdString();
+  int ticks = 0;
+  QTimer timer;
+  timer.setInterval(10);
+  QObject::connect(&timer, &QTimer::timeout, [&ticks] { ++ticks; });
+  timer.start();
+  EXPECT_TRUE(waitFor([&ticks] { return ticks >= 10; }, 5000));
+  EXPECT_FALSE(save->isEnabled()) << "the save ended before the device file was written";
+  EXPECT_FALSE(station_->settings().robot.can);  // nothing kept yet
+
+  release.set_value();
+  EXPECT_TRUE(waitFor([save] { return save->isEnabled(); }, 10000));
+  writer.join();
+  EXPECT_TRUE(status->text().startsWith(QStringLiteral("Saved: "))) << status->text().toStdString();
+  EXPECT_TRUE(status->text().contains(QStringLiteral("approved"))) << status->text().toStdString();
+  EXPECT_TRUE(station_->settings().robot.can);
+  EXPECT_EQ(station_->settings().robot.device_config, fifo);
+  EXPECT_EQ(station_->services().devices().approvals(*station_->actor()).size(), 1U);
 }
 
 }  // namespace

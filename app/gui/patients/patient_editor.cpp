@@ -17,13 +17,12 @@
 #include <functional>
 
 #include "access/access_control.hpp"
-#include "patients/patient_identifier.hpp"
 #include "gui/patients/field_message.hpp"
 #include "gui/station.hpp"
+#include "patients/patient_identifier.hpp"
 #include "text/error_text.hpp"
 #include "text/joint_text.hpp"
 #include "ulel/angles.hpp"
-#include "ulel/database/error.hpp"
 #include "ulel/session/spasm_detector.hpp"
 
 namespace ulel::app {
@@ -287,7 +286,7 @@ void PatientEditor::startNew() {
   mode_ = Mode::New;
   id_.reset();
   archived_at_.reset();
-  loaded_ = database::PatientData{};
+  loaded_ = PatientData{};
   fill(loaded_);
   clearMessages();
   status_->clear();
@@ -301,13 +300,19 @@ void PatientEditor::showPatient(std::int64_t id) {
   clearMessages();
   status_->clear();
   try {
-    const database::Patient p = patientRepository(station_.database()).get(id);
+    const auto& actor = station_.actor();
+    if (!actor) return;
+    const PatientRecord p = station_.services().patients().get(*actor, id);
     mode_ = Mode::Edit;
     id_ = id;
     loaded_ = p.data;
     archived_at_ = p.archived_at;
     fill(loaded_);
-  } catch (const database::DatabaseError& e) {
+  } catch (const AccessError& e) {
+    showNone();
+    hint_->setText(e.text());
+    return;
+  } catch (const DatabaseError& e) {
     showNone();
     hint_->setText(errorText(e));
     return;
@@ -317,7 +322,7 @@ void PatientEditor::showPatient(std::int64_t id) {
   form_->setVisible(true);
 }
 
-void PatientEditor::fill(const database::PatientData& d) {
+void PatientEditor::fill(const PatientData& d) {
   loaded_text_.clear();
   const auto setNumber = [this](QLineEdit* e, std::optional<double> v) {
     e->setText(v ? numberText(*v) : QString());
@@ -361,8 +366,8 @@ QString PatientEditor::shownIdentifier() const {
 
 bool PatientEditor::hasUnsavedChanges() const { return mode_ != Mode::None && formSnapshot() != loaded_snapshot_; }
 
-std::optional<database::PatientData> PatientEditor::readForm() {
-  database::PatientData d = loaded_;
+std::optional<PatientData> PatientEditor::readForm() {
+  PatientData d = loaded_;
   bool ok = true;
   // A number field: empty is "not given"; untouched keeps the stored value exactly.
   const auto number = [&](QLineEdit* e, PatientField field, std::optional<double> stored) -> std::optional<double> {
@@ -411,7 +416,7 @@ std::optional<database::PatientData> PatientEditor::readForm() {
       ok = false;
       continue;
     }
-    d.prescribed_range[static_cast<std::size_t>(j)] = database::JointRange{degToRad(*lo), degToRad(*hi)};
+    d.prescribed_range[static_cast<std::size_t>(j)] = JointRange{degToRad(*lo), degToRad(*hi)};
   }
   d.spasm_sensitivity = selectedData<session::SpasmSensitivity>(spasm_);
   d.notes = notes_->toPlainText().toStdString();
@@ -443,35 +448,31 @@ bool PatientEditor::save() {
   status_->clear();
   const auto& actor = station_.actor();
   if (!actor) return false;
-  const std::optional<database::PatientData> form = readForm();
+  const std::optional<PatientData> form = readForm();
   if (!form) return false;
   QString done;
   try {
-    station_.access().require(*actor, Permission::ManagePatients);
-    database::PatientRepository repo = patientRepository(station_.database());
+    PatientService& patients = station_.services().patients();
     if (mode_ == Mode::New) {
-      const std::int64_t id = repo.add(*form, actor->therapistId());
+      const std::int64_t id = patients.add(*actor, *form);
       mode_ = Mode::Edit;
       id_ = id;
       done = tr("Patient %1 created.").arg(QString::fromStdString(form->identifier));
     } else {
       // Only what the therapist changed, applied to the record as it is stored now.
       std::vector<PatientField> changed_here;
-      for (const std::string& name : database::changedPatientFields(loaded_, *form))
+      for (const std::string& name : changedPatientFields(loaded_, *form))
         if (const auto f = fieldOfChangeName(name)) changed_here.push_back(*f);
-      const auto changed = repo.modify(
-          *id_,
-          [&](database::PatientData& d) {
-            for (const PatientField f : changed_here) copyField(f, *form, d);
-          },
-          actor->therapistId());
+      const auto changed = patients.modify(*actor, *id_, [&](PatientData& d) {
+        for (const PatientField f : changed_here) copyField(f, *form, d);
+      });
       done = changed.empty() ? tr("Nothing changed.")
                              : tr("Saved (%n field(s) changed).", nullptr, static_cast<int>(changed.size()));
     }
   } catch (const AccessError& e) {
     form_message_->setMessage(QString::fromUtf8(e.what()));
     return false;
-  } catch (const database::DatabaseError& e) {  // validation, duplicate identifier, storage: nothing was written
+  } catch (const DatabaseError& e) {  // validation, duplicate identifier, storage: nothing was written
     showError(e);
     return false;
   }
@@ -497,16 +498,11 @@ void PatientEditor::setArchived(bool archive) {
   if (!actor) return;
   clearMessages();
   try {
-    station_.access().require(*actor, Permission::ManagePatients);
-    database::PatientRepository repo = patientRepository(station_.database());
-    if (archive)
-      repo.archive(*id_, actor->therapistId());
-    else
-      repo.restore(*id_, actor->therapistId());
+    station_.services().patients().setArchived(*actor, *id_, archive);
   } catch (const AccessError& e) {
     form_message_->setMessage(QString::fromUtf8(e.what()));
     return;
-  } catch (const database::DatabaseError& e) {  // already archived / restored elsewhere
+  } catch (const DatabaseError& e) {  // already archived / restored elsewhere
     form_message_->setMessage(errorText(e));
     return;
   }

@@ -1,14 +1,14 @@
 #pragma once
-// The inline patient form (no dialog): every field of the record (database::PatientData):
+// The inline patient form (no dialog): every field of the record (PatientData):
 // identifier, name, birth date, sex, height, mass, affected side, the prescribed range per joint
 // in degrees (rad inside), the spasm sensitivity and the notes. Save creates or edits the
-// patient through database::PatientRepository with the logged-in actor (audit rows), after
-// AccessControl::require(ManagePatients). The repository validates: its error appears under the
+// patient through PatientService with the logged-in actor (audit rows; the service checks
+// ManagePatients first). The repository validates: its error appears under the
 // field it names, in the words the CLI prints (errorText of the same coded error); nothing is
 // written then. Archive and restore replace deletion.
 //
 // An edit applies only the fields the therapist changed to the record as stored at the time of
-// the save (PatientRepository::modify), so it never undoes another station's edit of others.
+// the save (PatientService::modify), so it never undoes another station's edit of others.
 // A number the therapist did not touch keeps its stored value exactly (no degree round trip).
 #include <QString>
 #include <QWidget>
@@ -18,7 +18,7 @@
 #include <optional>
 
 #include "gui/patients/patient_field.hpp"
-#include "ulel/database/patients.hpp"
+#include "patients/patient_service.hpp"
 #include "ulel/types.hpp"
 
 class QComboBox;
@@ -74,9 +74,9 @@ class PatientEditor : public QWidget {
   };
 
   void buildForm();
-  void fill(const database::PatientData& d);
+  void fill(const PatientData& d);
   /// The record the form describes, or nullopt if a value is not even a number (shown inline).
-  [[nodiscard]] std::optional<database::PatientData> readForm();
+  [[nodiscard]] std::optional<PatientData> readForm();
   void clearMessages();
   void showError(const CodedError& error);
   void setArchiveButtons();
@@ -88,7 +88,7 @@ class PatientEditor : public QWidget {
   Station& station_;
   Mode mode_ = Mode::None;
   std::optional<std::int64_t> id_;
-  database::PatientData loaded_;
+  PatientData loaded_;
   std::optional<std::string> archived_at_;
   QString loaded_snapshot_;
   std::map<QLineEdit*, QString> loaded_text_;  // numbers as filled in: untouched ones keep their value

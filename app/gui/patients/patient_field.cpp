@@ -55,7 +55,7 @@ std::optional<PatientField> fieldOfChangeName(const std::string& name) {
   return std::nullopt;
 }
 
-void copyField(PatientField field, const database::PatientData& from, database::PatientData& to) {
+void copyField(PatientField field, const PatientData& from, PatientData& to) {
   switch (field) {
     case PatientField::Identifier:
       to.identifier = from.identifier;

@@ -2,11 +2,11 @@
 // The fields of a patient record as the editor shows them, and which field an error of the
 // repository is about (by its stable code and its "joint" parameter), so that the editor shows
 // the repository's own message next to that field. The rules themselves stay in
-// database::PatientRepository::validate(): this only places the message.
+// the patient repository's validation: this only places the message.
 #include <optional>
 #include <string>
 
-#include "ulel/database/patients.hpp"
+#include "patients/patient_service.hpp"
 #include "ulel/error.hpp"
 
 namespace ulel::app {
@@ -35,6 +35,6 @@ enum class PatientField {
 
 /// Sets field `field` of `to` to its value in `from` (the editor applies only the fields the
 /// therapist changed to the record as stored now, so an edit never undoes another's edit of others).
-void copyField(PatientField field, const database::PatientData& from, database::PatientData& to);
+void copyField(PatientField field, const PatientData& from, PatientData& to);
 
 }  // namespace ulel::app

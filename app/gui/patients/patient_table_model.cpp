@@ -23,21 +23,21 @@ QString lastSessionText(const std::optional<std::string>& iso) {
 }
 
 /// Lower RTE first: improving patients come first when sorted ascending.
-int trendOrder(database::RteTrend t) {
+int trendOrder(RteTrend t) {
   switch (t) {
-    case database::RteTrend::Down:
+    case RteTrend::Down:
       return 0;
-    case database::RteTrend::Steady:
+    case RteTrend::Steady:
       return 1;
-    case database::RteTrend::Up:
+    case RteTrend::Up:
       return 2;
-    case database::RteTrend::Unknown:
+    case RteTrend::Unknown:
       break;
   }
   return 3;
 }
 
-QString trendTooltip(const database::RecentRte& r, int joint) {
+QString trendTooltip(const RecentRte& r, int joint) {
   if (!r.last_percent || !r.previous_percent)
     return PatientTableModel::tr("%1: fewer than two completed sessions with an RTE").arg(jointLabel(joint));
   return PatientTableModel::tr("%1 RTE: %2 % in the last completed session, %3 % in the one before")
@@ -45,7 +45,7 @@ QString trendTooltip(const database::RecentRte& r, int joint) {
            QLocale().toString(*r.previous_percent, 'f', 1));
 }
 
-QString mcvTooltip(const database::RecentMcv& m, int joint) {
+QString mcvTooltip(const RecentMcv& m, int joint) {
   if (!m.last_Nm || !m.previous_Nm)
     return PatientTableModel::tr("%1: fewer than two completed sessions with an MCV").arg(jointLabel(joint));
   return PatientTableModel::tr("%1 MCV: %2 N·m in the last completed session, %3 N·m in the one before")
@@ -53,7 +53,7 @@ QString mcvTooltip(const database::RecentMcv& m, int joint) {
 }
 
 /// An arrow pointing down, up or right, or a dash, in `colour`, drawn at 1x and 2x.
-QIcon drawTrendIcon(database::RteTrend trend, const QColor& colour) {
+QIcon drawTrendIcon(RteTrend trend, const QColor& colour) {
   QIcon icon;
   for (const int scale : {1, 2}) {
     constexpr int kSide = 16;
@@ -64,7 +64,7 @@ QIcon drawTrendIcon(database::RteTrend trend, const QColor& colour) {
     p.setRenderHint(QPainter::Antialiasing);
     p.setPen(Qt::NoPen);
     p.setBrush(colour);
-    if (trend == database::RteTrend::Unknown) {
+    if (trend == RteTrend::Unknown) {
       p.drawRoundedRect(QRectF(3, 7, 10, 2.5), 1, 1);
     } else {
       // An arrow pointing right (shaft and head), turned for down and up.
@@ -75,8 +75,8 @@ QIcon drawTrendIcon(database::RteTrend trend, const QColor& colour) {
       arrow.lineTo(0, 5.5);
       arrow.closeSubpath();
       p.translate(kSide / 2.0, kSide / 2.0);
-      if (trend == database::RteTrend::Down) p.rotate(90);
-      if (trend == database::RteTrend::Up) p.rotate(-90);
+      if (trend == RteTrend::Down) p.rotate(90);
+      if (trend == RteTrend::Up) p.rotate(-90);
       p.drawPath(arrow.simplified());
     }
     p.end();
@@ -85,11 +85,11 @@ QIcon drawTrendIcon(database::RteTrend trend, const QColor& colour) {
   return icon;
 }
 
-QColor trendColour(database::RteTrend t) {
+QColor trendColour(RteTrend t) {
   switch (t) {
-    case database::RteTrend::Down:
+    case RteTrend::Down:
       return {0x2e, 0x7d, 0x32};
-    case database::RteTrend::Up:
+    case RteTrend::Up:
       return {0xb2, 0x3c, 0x17};
     default:
       break;
@@ -99,28 +99,28 @@ QColor trendColour(database::RteTrend t) {
 
 }  // namespace
 
-QString trendText(database::RteTrend trend) {
+QString trendText(RteTrend trend) {
   switch (trend) {
-    case database::RteTrend::Down:
+    case RteTrend::Down:
       return PatientTableModel::tr("better");
-    case database::RteTrend::Up:
+    case RteTrend::Up:
       return PatientTableModel::tr("worse");
-    case database::RteTrend::Steady:
+    case RteTrend::Steady:
       return PatientTableModel::tr("steady");
-    case database::RteTrend::Unknown:
+    case RteTrend::Unknown:
       break;
   }
   return PatientTableModel::tr("n/a", "no trend: fewer than two completed sessions with the value");
 }
 
-QIcon trendIcon(database::RteTrend trend) { return drawTrendIcon(trend, trendColour(trend)); }
+QIcon trendIcon(RteTrend trend) { return drawTrendIcon(trend, trendColour(trend)); }
 
 PatientTableModel::PatientTableModel(QObject* parent)
     : QAbstractTableModel(parent),
-      icons_{trendIcon(database::RteTrend::Unknown), trendIcon(database::RteTrend::Down),
-             trendIcon(database::RteTrend::Steady), trendIcon(database::RteTrend::Up)} {}
+      icons_{trendIcon(RteTrend::Unknown), trendIcon(RteTrend::Down), trendIcon(RteTrend::Steady),
+             trendIcon(RteTrend::Up)} {}
 
-void PatientTableModel::setPatients(std::vector<database::PatientOverview> patients) {
+void PatientTableModel::setPatients(std::vector<PatientOverview> patients) {
   beginResetModel();
   rows_ = std::move(patients);
   endResetModel();
@@ -137,8 +137,8 @@ int PatientTableModel::jointOfColumn(int column) noexcept {
   return -1;
 }
 
-database::RteTrend PatientTableModel::trend(int row, int joint, TrendMetric metric) const {
-  const database::PatientOverview& o = rows_.at(static_cast<std::size_t>(row));
+RteTrend PatientTableModel::trend(int row, int joint, TrendMetric metric) const {
+  const PatientOverview& o = rows_.at(static_cast<std::size_t>(row));
   const auto j = static_cast<std::size_t>(joint);
   return metric == TrendMetric::Rte ? o.rte.at(j).trend() : o.mcv.at(j).trend();
 }
@@ -151,14 +151,14 @@ int PatientTableModel::columnCount(const QModelIndex& parent) const { return par
 
 QVariant PatientTableModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() < 0 || index.row() >= rowCount()) return {};
-  const database::PatientOverview& o = rows_[static_cast<std::size_t>(index.row())];
+  const PatientOverview& o = rows_[static_cast<std::size_t>(index.row())];
   const int joint = jointOfColumn(index.column());
   if (role == kPatientIdRole) return QVariant::fromValue<qlonglong>(o.patient.id);
   if (role == kArchivedRole) return o.patient.archived();
   if (joint >= 0) {
     const auto j = static_cast<std::size_t>(joint);
-    const database::RteTrend rte = o.rte[j].trend();
-    const database::RteTrend mcv = o.mcv[j].trend();
+    const RteTrend rte = o.rte[j].trend();
+    const RteTrend mcv = o.mcv[j].trend();
     switch (role) {
       case Qt::DisplayRole:
         return tr("RTE %1").arg(trendText(rte)) + QLatin1Char('\n') + tr("MCV %1").arg(trendText(mcv));
@@ -167,14 +167,14 @@ QVariant PatientTableModel::data(const QModelIndex& index, int role) const {
       case kTrendLinesRole: {
         QVariantList lines;
         for (const TrendMetric m : kTrendMetrics) {
-          const database::RteTrend t = m == TrendMetric::Rte ? rte : mcv;
+          const RteTrend t = m == TrendMetric::Rte ? rte : mcv;
           TrendLine line;
           line.icon = icons_[static_cast<std::size_t>(t)];
           line.text = m == TrendMetric::Rte ? tr("RTE %1").arg(trendText(t)) : tr("MCV %1").arg(trendText(t));
           // Repeats the icon and the word; never the only sign. Archived rows are grey.
           if (o.patient.archived())
             line.colour = QColor(0x75, 0x75, 0x75);
-          else if (t == database::RteTrend::Down || t == database::RteTrend::Up)
+          else if (t == RteTrend::Down || t == RteTrend::Up)
             line.colour = trendColour(t);
           lines.push_back(QVariant::fromValue(line));
         }

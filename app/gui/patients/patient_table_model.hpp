@@ -1,5 +1,5 @@
 #pragma once
-// The patient list as a table: one row per database::PatientOverview (one query for all, see
+// The patient list as a table: one row per PatientOverview (one query for all, see
 // ulel/database/patient_overview.hpp). Columns: identifier, name, last session (the date in the
 // locale's short format), sessions completed, and one column per joint with two trends over the
 // last two completed sessions: the RTE's, then the MCV's (the maximal control value max|u|).
@@ -17,7 +17,7 @@
 #include <optional>
 #include <vector>
 
-#include "ulel/database/patient_overview.hpp"
+#include "patients/patient_service.hpp"
 
 namespace ulel::app {
 
@@ -49,14 +49,14 @@ class PatientTableModel : public QAbstractTableModel {
   explicit PatientTableModel(QObject* parent = nullptr);
 
   /// Replaces the rows (a reset: views keep no stale row).
-  void setPatients(std::vector<database::PatientOverview> patients);
-  [[nodiscard]] const std::vector<database::PatientOverview>& patients() const noexcept { return rows_; }
+  void setPatients(std::vector<PatientOverview> patients);
+  [[nodiscard]] const std::vector<PatientOverview>& patients() const noexcept { return rows_; }
   /// The row of patient `id`, or nullopt.
   [[nodiscard]] std::optional<int> rowOf(std::int64_t id) const;
   /// The joint (0 shoulder, 1 elbow, 2 wrist) of a trend column, or -1 for another column.
   [[nodiscard]] static int jointOfColumn(int column) noexcept;
   /// The trend of `metric` of `joint` in row `row`.
-  [[nodiscard]] database::RteTrend trend(int row, int joint, TrendMetric metric) const;
+  [[nodiscard]] RteTrend trend(int row, int joint, TrendMetric metric) const;
 
   [[nodiscard]] int rowCount(const QModelIndex& parent = {}) const override;
   [[nodiscard]] int columnCount(const QModelIndex& parent = {}) const override;
@@ -68,7 +68,7 @@ class PatientTableModel : public QAbstractTableModel {
   void retranslate();
 
  private:
-  std::vector<database::PatientOverview> rows_;
+  std::vector<PatientOverview> rows_;
   std::array<QIcon, 4> icons_;  ///< trendIcon() of each RteTrend, in enum order
 };
 
@@ -80,10 +80,10 @@ struct TrendLine {
 };
 
 /// "better", "worse", "steady", "n/a" (no trend) in the user's language (for RTE and MCV lower is better).
-[[nodiscard]] QString trendText(database::RteTrend trend);
+[[nodiscard]] QString trendText(RteTrend trend);
 /// The way the value went as an arrow icon (down, up, right; a dash if unknown), drawn for
 /// high-DPI screens; the same for every metric.
-[[nodiscard]] QIcon trendIcon(database::RteTrend trend);
+[[nodiscard]] QIcon trendIcon(RteTrend trend);
 
 }  // namespace ulel::app
 

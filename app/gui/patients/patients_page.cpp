@@ -26,8 +26,6 @@
 #include "gui/station.hpp"
 #include "gui/unsaved_banner.hpp"
 #include "text/error_text.hpp"
-#include "ulel/database/audit.hpp"
-#include "ulel/database/error.hpp"
 
 namespace ulel::app {
 
@@ -184,14 +182,12 @@ void PatientsPage::refresh() {
     return;
   }
   try {
-    station().access().require(*actor, Permission::ViewPatients);
-    model_->setPatients(database::patientOverview(station().database(), show_archived_->isChecked()
-                                                                            ? database::PatientFilter::All
-                                                                            : database::PatientFilter::Active));
+    model_->setPatients(station().services().patients().overview(
+        *actor, show_archived_->isChecked() ? PatientFilter::All : PatientFilter::Active));
   } catch (const AccessError& e) {
     model_->setPatients({});
     list_message_->setMessage(QString::fromUtf8(e.what()));
-  } catch (const database::DatabaseError& e) {
+  } catch (const DatabaseError& e) {
     model_->setPatients({});
     list_message_->setMessage(errorText(e));
   }

@@ -8,7 +8,7 @@
 // Unsaved edits are never dropped silently: choosing another patient, "New patient", another
 // screen or log off first ask inline (UnsavedBanner: Save / Discard / Keep editing, no dialog);
 // an automatic log-off discards them and records that in the audit trail (gui.draft-discard).
-// The list is one query (database::patientOverview) on the GUI thread: a clinic's few hundred
+// The list is one query (PatientService::overview) on the GUI thread: a clinic's few hundred
 // patients take milliseconds.
 #include "gui/station.hpp"
 #include "gui/station_page.hpp"

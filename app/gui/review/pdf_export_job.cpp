@@ -10,13 +10,8 @@
 
 namespace ulel::app {
 
-PdfExportJob::PdfExportJob(QString database_path, std::int64_t patient_id, QString path, QString author,
-                           QObject* parent)
-    : QObject(parent),
-      database_path_(std::move(database_path)),
-      patient_id_(patient_id),
-      path_(std::move(path)),
-      author_(std::move(author)) {}
+PdfExportJob::PdfExportJob(std::function<report::ReportData()> load, QString path, QString author, QObject* parent)
+    : QObject(parent), read_(std::move(load)), path_(std::move(path)), author_(std::move(author)) {}
 
 PdfExportJob::~PdfExportJob() {
   load_.waitForFinished();
@@ -49,8 +44,7 @@ void PdfExportJob::start() {
     Q_EMIT progress(1, totalSteps());
     QTimer::singleShot(0, this, [this] { paintStep(); });
   });
-  load_.setFuture(
-      QtConcurrent::run([db = database_path_, id = patient_id_] { return report::loadReportData(db, id); }));
+  load_.setFuture(QtConcurrent::run(read_));
 }
 
 void PdfExportJob::paintStep() {

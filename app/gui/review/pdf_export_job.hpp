@@ -19,7 +19,8 @@ namespace ulel::app {
 class PdfExportJob : public QObject {
   Q_OBJECT
  public:
-  PdfExportJob(QString database_path, std::int64_t patient_id, QString path, QString author, QObject* parent = nullptr);
+  /// load: the report's reading job (ReportService::reportLoader: the permission already checked), run on a worker.
+  PdfExportJob(std::function<report::ReportData()> load, QString path, QString author, QObject* parent = nullptr);
   ~PdfExportJob() override;
 
   /// Starts the work (returns at once).
@@ -36,8 +37,7 @@ class PdfExportJob : public QObject {
   void paintStep();
   void fail(const QString& message);
 
-  QString database_path_;
-  std::int64_t patient_id_;
+  std::function<report::ReportData()> read_;
   QString path_;
   QString author_;
   std::unique_ptr<report::ProgressPdfBuilder> builder_;

@@ -28,8 +28,6 @@
 #include "report/export_file.hpp"
 #include "report/report_text.hpp"
 #include "text/error_text.hpp"
-#include "ulel/database/audit.hpp"
-#include "ulel/database/patients.hpp"
 #include "ulel/error.hpp"
 
 namespace ulel::app {
@@ -273,7 +271,7 @@ bool ReviewPage::mayViewReports(QString* why) const {
     return false;
   }
   try {
-    station().access().require(*actor, Permission::ViewReports);
+    station().services().reports().requireMayView(*actor);
     return true;
   } catch (const AccessError& e) {
     *why = QString::fromUtf8(e.what());
@@ -284,9 +282,9 @@ bool ReviewPage::mayViewReports(QString* why) const {
 void ReviewPage::refreshPatients() {
   const QSignalBlocker block(patients_);
   patients_->clear();
-  std::vector<database::Patient> list;
+  std::vector<PatientRecord> list;
   try {
-    list = database::PatientRepository(station().database()).list(database::PatientFilter::All);
+    if (const auto& actor = station().actor()) list = station().services().reports().patients(*actor);
   } catch (const std::exception& e) {
     showStatus(tr("The patients could not be read: %1").arg(QString::fromUtf8(e.what())), true);
   }
@@ -309,8 +307,8 @@ void ReviewPage::showPatient(std::int64_t patient_id) {
   loading_ = true;
   ++generation_;
   setBusy(true, tr("Reading the report…"));
-  report_load_.setFuture(QtConcurrent::run(
-      [db = station().databasePath(), patient_id] { return report::loadReportData(db, patient_id); }));
+  report_load_.setFuture(
+      QtConcurrent::run(station().services().reports().reportLoader(*station().actor(), patient_id)));
   const int index = patients_->findData(QVariant::fromValue<qlonglong>(patient_id));
   if (index >= 0) patients_->setCurrentIndex(index);
   updateActions();
@@ -324,7 +322,7 @@ void ReviewPage::openSession(std::int64_t session_id) {
   }
   setBusy(true, tr("Reading the session's series…"));
   detail_load_.setFuture(
-      QtConcurrent::run([db = station().databasePath(), session_id] { return loadSessionDetail(db, session_id); }));
+      QtConcurrent::run(station().services().reports().sessionDetailLoader(*station().actor(), session_id)));
 }
 
 void ReviewPage::askForFile(const QString& object_name, const QString& caption, const QString& filter,
@@ -355,7 +353,8 @@ void ReviewPage::exportPdf(const QString& path) {
   exporting_ = true;
   const auto& actor = *station().actor();
   const QString author = actor.account() ? QString::fromStdString(actor.account()->display_name) : tr("setup mode");
-  auto* job = new PdfExportJob(station().databasePath(), shown_->progress.patient.id, path, author, this);
+  auto* job = new PdfExportJob(station().services().reports().reportLoader(actor, shown_->progress.patient.id), path,
+                               author, this);
   progress_->setRange(0, PdfExportJob::totalSteps());
   progress_->setValue(0);
   progress_->setVisible(true);
@@ -449,11 +448,9 @@ void ReviewPage::exportDone(bool ok, const QString& path_or_message) {
 
 void ReviewPage::audit(const QString& subject, const QString& details) {
   try {
-    if (station().database().readOnly()) return;
     const auto& actor = station().actor();
-    database::AuditLog(station().database())
-        .record(actor ? actor->therapistId() : std::nullopt, database::audit_action::kReportExport,
-                subject.toStdString(), details.toStdString());
+    if (!actor) return;
+    station().services().reports().recordExport(*actor, subject.toStdString(), details.toStdString());
   } catch (const std::exception& e) {
     showStatus(tr("The export was not recorded in the audit trail: %1").arg(QString::fromUtf8(e.what())), true);
   }

@@ -5,7 +5,7 @@
 // session's detail (zoomable series, events, timing), the therapist's notes (the patient record's
 // and each session's), and the exports: the PDF report (the
 // same builder as `ulel report --pdf`), the sessions table as CSV, a session's series as CSV.
-// The numbers are database::buildProgressReport()'s, the ones `ulel report` prints.
+// The numbers are ReportService's (database::buildProgressReport()), the ones `ulel report` prints.
 //
 // Every query runs on a worker thread on its own read-only connection, the PDF's charts and
 // pages are painted one step per event-loop turn, with a progress bar. No modal dialog while

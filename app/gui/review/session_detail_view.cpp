@@ -29,7 +29,7 @@ namespace {
 constexpr std::array<QRgb, kJoints> kJointColours{0xff0072b2, 0xffd55e00, 0xff009e73};
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-double sampleValue(const database::RecordedSample& s, SessionDetailView::Plot plot, int series) {
+double sampleValue(const RecordedSample& s, SessionDetailView::Plot plot, int series) {
   const auto j = static_cast<std::size_t>(series % kJoints);
   switch (plot) {
     case SessionDetailView::Angle:
@@ -201,9 +201,9 @@ void SessionDetailView::refill(double t_min_s, double t_max_s) {
   if (!detail_) return;
   const auto& samples = detail_->samples;
   const auto first = std::lower_bound(samples.begin(), samples.end(), t_min_s,
-                                      [](const database::RecordedSample& s, double t) { return s.t_s < t; });
-  const auto last = std::upper_bound(first, samples.end(), t_max_s,
-                                     [](double t, const database::RecordedSample& s) { return t < s.t_s; });
+                                      [](const RecordedSample& s, double t) { return s.t_s < t; });
+  const auto last =
+      std::upper_bound(first, samples.end(), t_max_s, [](double t, const RecordedSample& s) { return t < s.t_s; });
   // One sample either side, so the curves reach the window's edges.
   const auto begin = first == samples.begin() ? first : first - 1;
   const auto end = last == samples.end() ? last : last + 1;

@@ -10,7 +10,7 @@ namespace ulel::app {
 using report::kTrendMetrics;
 using report::TrendMetric;
 
-void SessionsTableModel::setReport(const database::ProgressReport& report) {
+void SessionsTableModel::setReport(const ProgressReport& report) {
   beginResetModel();
   report_ = report;
   endResetModel();

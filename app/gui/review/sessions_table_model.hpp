@@ -1,13 +1,13 @@
 #pragma once
 // The review page's sessions table: one row per session of the patient's progress report
-// (database::buildProgressReport, oldest first, the rows `ulel report` prints), columns date,
+// (ReportService::progress, oldest first, the rows `ulel report` prints), columns date,
 // protocol, therapist, status, duration, samples, then each trend metric per joint. Display
 // text in the locale's format ("—" for a null value); Qt::UserRole holds the raw value (the
 // session id in column 0, a double or an invalid QVariant for the metric columns).
 #include <QAbstractTableModel>
 
+#include "report/report_service.hpp"
 #include "report/report_text.hpp"
-#include "ulel/database/progress_report.hpp"
 
 namespace ulel::app {
 
@@ -18,8 +18,8 @@ class SessionsTableModel : public QAbstractTableModel {
 
   explicit SessionsTableModel(QObject* parent = nullptr) : QAbstractTableModel(parent) {}
 
-  void setReport(const database::ProgressReport& report);
-  [[nodiscard]] const database::ProgressReport& report() const noexcept { return report_; }
+  void setReport(const ProgressReport& report);
+  [[nodiscard]] const ProgressReport& report() const noexcept { return report_; }
   /// The column of `metric` of `joint`.
   [[nodiscard]] static int metricColumn(report::TrendMetric metric, int joint) noexcept;
 
@@ -31,7 +31,7 @@ class SessionsTableModel : public QAbstractTableModel {
   void retranslate();
 
  private:
-  database::ProgressReport report_;
+  ProgressReport report_;
 };
 
 }  // namespace ulel::app

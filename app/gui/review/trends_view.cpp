@@ -21,7 +21,7 @@ TrendsView::TrendsView(QWidget* parent) : QWidget(parent) {
   }
 }
 
-void TrendsView::setReport(const database::ProgressReport& report) {
+void TrendsView::setReport(const ProgressReport& report) {
   for (std::size_t i = 0; i < report::kTrendMetrics.size(); ++i) {
     QChart* old = views_[i]->chart();
     views_[i]->setChart(report::buildTrendChart(report, report::kTrendMetrics[i]));

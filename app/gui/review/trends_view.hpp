@@ -6,8 +6,8 @@
 #include <QWidget>
 #include <array>
 
+#include "report/report_service.hpp"
 #include "report/report_text.hpp"
-#include "ulel/database/progress_report.hpp"
 
 QT_BEGIN_NAMESPACE
 class QChartView;
@@ -21,7 +21,7 @@ class TrendsView : public QWidget {
   explicit TrendsView(QWidget* parent = nullptr);
 
   /// Replaces every chart with the trends of `report` (GUI thread).
-  void setReport(const database::ProgressReport& report);
+  void setReport(const ProgressReport& report);
   [[nodiscard]] QChartView* chartView(report::TrendMetric m) const { return views_[static_cast<std::size_t>(m)]; }
 
  private:

@@ -37,7 +37,7 @@ QVariant AccountsModel::data(const QModelIndex& index, int role) const {
     case Name:
       return QString::fromStdString(t->display_name);
     case Role:
-      return t->role == database::Role::Admin ? tr("administrator") : tr("therapist");
+      return t->role == Role::Admin ? tr("administrator") : tr("therapist");
     case Status:
       if (!t->can_login) return tr("system account (no log-in)");
       if (!t->active) return tr("disabled");

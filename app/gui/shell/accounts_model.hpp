@@ -4,7 +4,7 @@
 #include <QAbstractTableModel>
 #include <vector>
 
-#include "ulel/database/therapists.hpp"
+#include "accounts/account_service.hpp"
 
 namespace ulel::app {
 

@@ -41,7 +41,7 @@ QPushButton* button(QWidget* parent, const char* name) {
 AccountsPage::AccountsPage(Station& station, QWidget* parent) : StationPage(station, parent) {
   setObjectName(QStringLiteral("accounts"));
   model_ = new AccountsModel(this);
-  worker_ = new StationWorker(station.databasePath(), database::PasswordCost::Interactive, this);
+  worker_ = new StationWorker(station.databasePath(), PasswordCost::Interactive, this);
   auto* layout = new QVBoxLayout(this);
   heading_ = makePageHeading(this);
   table_ = makeRecordTable(this, QStringLiteral("accountsTable"), model_);
@@ -63,8 +63,8 @@ AccountsPage::AccountsPage(Station& station, QWidget* parent) : StationPage(stat
   name_ = field(add_box_, "newAccountName", false);
   role_ = new QComboBox(add_box_);
   role_->setObjectName(QStringLiteral("newAccountRole"));
-  role_->addItem(QString(), static_cast<int>(database::Role::Therapist));
-  role_->addItem(QString(), static_cast<int>(database::Role::Admin));
+  role_->addItem(QString(), static_cast<int>(Role::Therapist));
+  role_->addItem(QString(), static_cast<int>(Role::Admin));
   password_ = field(add_box_, "newAccountPassword", true);
   repeat_ = field(add_box_, "newAccountRepeat", true);
   create_ = button(add_box_, "createAccountButton");
@@ -162,7 +162,7 @@ void AccountsPage::refresh() {
   if (!actor) return;
   const QString selected = selectedUser();
   try {
-    model_->setAccounts(station().access().listAccounts(*actor));
+    model_->setAccounts(station().services().accounts().list(*actor));
     table_->resizeColumnsToContents();
     for (int r = 0; r < model_->rowCount(); ++r)  // the same account stays selected
       if (QString::fromStdString(model_->account(r)->username) == selected) table_->selectRow(r);
@@ -190,12 +190,12 @@ void AccountsPage::createAccount() {
   const QString user = user_->text().trimmed();
   const NewAccount account{user.toStdString(),
                            (name_->text().trimmed().isEmpty() ? user : name_->text().trimmed()).toStdString(),
-                           password_->text().toStdString(), static_cast<database::Role>(role_->currentData().toInt())};
+                           password_->text().toStdString(), static_cast<Role>(role_->currentData().toInt())};
   password_->clear();
   repeat_->clear();
   showMessage(QString(), false);
   const Actor by = *actor;
-  worker_->run([by, account](database::Database&, AccessControl& access) { (void)access.addAccount(by, account); },
+  worker_->run([by, account](StationServices& services) { (void)services.accounts().add(by, account); },
                [this, user](std::exception_ptr error) {
                  if (error) {
                    showMessage(ShellText::errorMessage(error), true);
@@ -216,7 +216,7 @@ void AccountsPage::setSelectedActive(bool active) {
     return;
   }
   try {
-    station().access().setAccountActive(*actor, user.toStdString(), active);  // no hashing: on this thread
+    station().services().accounts().setActive(*actor, user.toStdString(), active);  // no hashing: on this thread
     showMessage(active ? tr("Account %1 enabled.").arg(user) : tr("Account %1 disabled.").arg(user), false);
   } catch (...) {
     showMessage(ShellText::errorMessage(std::current_exception()), true);
@@ -243,8 +243,8 @@ void AccountsPage::resetPassword() {
   new_repeat_->clear();
   showMessage(QString(), false);
   const Actor by = *actor;
-  worker_->run([by, user, password](database::Database&,
-                                    AccessControl& access) { access.setPassword(by, user.toStdString(), password); },
+  worker_->run([by, user, password](
+                   StationServices& services) { services.accounts().setPassword(by, user.toStdString(), password); },
                [this, user](std::exception_ptr error) {
                  showMessage(error ? ShellText::errorMessage(error) : tr("New password set for %1.").arg(user),
                              error != nullptr);

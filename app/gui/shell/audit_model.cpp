@@ -2,7 +2,7 @@
 
 namespace ulel::app {
 
-void AuditModel::setEntries(std::vector<database::AuditEntry> entries) {
+void AuditModel::setEntries(std::vector<AuditEntry> entries) {
   beginResetModel();
   entries_ = std::move(entries);
   endResetModel();

@@ -4,7 +4,7 @@
 #include <QAbstractTableModel>
 #include <vector>
 
-#include "ulel/database/audit.hpp"
+#include "audit/audit_service.hpp"
 
 namespace ulel::app {
 
@@ -14,8 +14,8 @@ class AuditModel : public QAbstractTableModel {
   enum Column { Id, At, Actor, Action, Subject, Details, kColumns };
   using QAbstractTableModel::QAbstractTableModel;
 
-  void setEntries(std::vector<database::AuditEntry> entries);
-  [[nodiscard]] const std::vector<database::AuditEntry>& entries() const noexcept { return entries_; }
+  void setEntries(std::vector<AuditEntry> entries);
+  [[nodiscard]] const std::vector<AuditEntry>& entries() const noexcept { return entries_; }
 
   [[nodiscard]] int rowCount(const QModelIndex& parent = {}) const override;
   [[nodiscard]] int columnCount(const QModelIndex& parent = {}) const override;
@@ -24,7 +24,7 @@ class AuditModel : public QAbstractTableModel {
   void retranslate();
 
  private:
-  std::vector<database::AuditEntry> entries_;
+  std::vector<AuditEntry> entries_;
 };
 
 }  // namespace ulel::app

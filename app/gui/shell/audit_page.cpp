@@ -18,14 +18,13 @@
 #include "gui/shell/station_worker.hpp"
 #include "gui/station.hpp"
 #include "text/enum_text.hpp"
-#include "ulel/database/audit.hpp"
 
 namespace ulel::app {
 
 AuditPage::AuditPage(Station& station, QWidget* parent) : StationPage(station, parent) {
   setObjectName(QStringLiteral("audit"));
   model_ = new AuditModel(this);
-  worker_ = new StationWorker(station.databasePath(), database::PasswordCost::Interactive, this);
+  worker_ = new StationWorker(station.databasePath(), PasswordCost::Interactive, this);
   auto* layout = new QVBoxLayout(this);
   heading_ = makePageHeading(this);
   table_ = makeRecordTable(this, QStringLiteral("auditTable"), model_, /*multi_select=*/true);
@@ -94,38 +93,31 @@ void AuditPage::reload() {
     return;
   }
   const Actor by = *actor;
-  auto rows = std::make_shared<std::vector<database::AuditEntry>>();
-  worker_->run(
-      [by, rows](database::Database& db, AccessControl& access) {
-        access.require(by, Permission::ViewAudit);
-        *rows = database::AuditLog(db).list();
-      },
-      [this, rows](std::exception_ptr error) {
-        if (error) {
-          model_->setEntries({});
-          verdict_->setText(ShellText::errorMessage(error));
-        } else {
-          model_->setEntries(std::move(*rows));
-          table_->resizeColumnsToContents();
-          table_->scrollToBottom();  // the newest rows
-        }
-        if (reload_pending_) {
-          reload_pending_ = false;
-          reload();
-        }
-      });
+  auto rows = std::make_shared<std::vector<AuditEntry>>();
+  worker_->run([by, rows](StationServices& services) { *rows = services.audit().list(by); },
+               [this, rows](std::exception_ptr error) {
+                 if (error) {
+                   model_->setEntries({});
+                   verdict_->setText(ShellText::errorMessage(error));
+                 } else {
+                   model_->setEntries(std::move(*rows));
+                   table_->resizeColumnsToContents();
+                   table_->scrollToBottom();  // the newest rows
+                 }
+                 if (reload_pending_) {
+                   reload_pending_ = false;
+                   reload();
+                 }
+               });
 }
 
 void AuditPage::verify() {
   const auto& actor = station().actor();
   if (!actor || worker_->busy()) return;
   const Actor by = *actor;
-  auto result = std::make_shared<database::AuditVerification>();
+  auto result = std::make_shared<AuditVerification>();
   worker_->run(
-      [by, result](database::Database& db, AccessControl& access) {
-        access.require(by, Permission::ViewAudit);
-        *result = database::AuditLog(db).verify();
-      },
+      [by, result](StationServices& services) { *result = services.audit().verify(by); },
       [this, result](std::exception_ptr error) {
         const bool intact = !error && result->intact();
         QString text;

@@ -6,17 +6,9 @@
 #include <chrono>
 #include <optional>
 
-#include "patients/patient_identifier.hpp"
 #include "session/session_service.hpp"
 #include "ulel/angles.hpp"
-#include "ulel/database/database.hpp"
-#include "ulel/database/error.hpp"
-#include "ulel/database/patients.hpp"
-#include "ulel/database/protocols_store.hpp"
-#include "ulel/database/sessions.hpp"
-#include "ulel/model/device_config.hpp"
 #include "ulel/protocols/protocol_file.hpp"
-#include "ulel/protocols/validation.hpp"
 
 // Resources of a static library: registered by hand before the first use.
 static void initProtocolExamples() { Q_INIT_RESOURCE(protocol_examples); }
@@ -67,16 +59,14 @@ struct DemoPatient {
 };
 
 std::vector<DemoPatient> demoPatients() {
-  using database::AffectedSide;
-  using database::Sex;
   return {
       {"P-1042",
        "Louise Bernard",
        "1954-03-12",
-       Sex::Female,
+       database::Sex::Female,
        1.62,
        61.0,
-       AffectedSide::Right,
+       database::AffectedSide::Right,
        {std::array<double, 2>{5, 80}, std::array<double, 2>{20, 105}, std::nullopt},
        "Ischaemic stroke (left MCA), 7 weeks ago. Right elbow flexor spasticity, MAS 1+.",
        session::SpasmSensitivity::High,
@@ -92,10 +82,10 @@ std::vector<DemoPatient> demoPatients() {
       {"P-1057",
        "Marc Lefèvre",
        "1961-07-30",
-       Sex::Male,
+       database::Sex::Male,
        1.78,
        82.0,
-       AffectedSide::Left,
+       database::AffectedSide::Left,
        {std::array<double, 2>{0, 85}, std::array<double, 2>{20, 110}, std::array<double, 2>{-30, 30}},
        "Traumatic brain injury, 4 months ago. Cooperative; tires after 20 minutes.",
        session::SpasmSensitivity::Medium,
@@ -104,10 +94,10 @@ std::vector<DemoPatient> demoPatients() {
       {"P-1063",
        "Amina Diallo",
        "1979-11-02",
-       Sex::Female,
+       database::Sex::Female,
        1.68,
        64.0,
-       AffectedSide::Right,
+       database::AffectedSide::Right,
        {std::nullopt, std::array<double, 2>{25, 100}, std::array<double, 2>{-25, 25}},
        "Post-operative elbow stiffness (radial head fracture). No spasticity.",
        session::SpasmSensitivity::Low,
@@ -115,10 +105,10 @@ std::vector<DemoPatient> demoPatients() {
       {"P-1071",
        "Thomas Nguyen",
        "1988-05-21",
-       Sex::Male,
+       database::Sex::Male,
        1.74,
        70.0,
-       AffectedSide::Both,
+       database::AffectedSide::Both,
        {std::nullopt, std::array<double, 2>{20, 100}, std::nullopt},
        "Incomplete cervical spinal cord injury (C6).",
        session::SpasmSensitivity::Medium,
@@ -127,8 +117,8 @@ std::vector<DemoPatient> demoPatients() {
   };
 }
 
-database::PatientData patientData(const DemoPatient& p) {
-  database::PatientData d;
+PatientData patientData(const DemoPatient& p) {
+  PatientData d;
   d.identifier = p.identifier;
   d.name = p.name;
   d.birth_date = p.birth_date;
@@ -138,23 +128,18 @@ database::PatientData patientData(const DemoPatient& p) {
   d.affected_side = p.side;
   for (int j = 0; j < kJoints; ++j)
     if (const auto& r = p.range_deg[static_cast<std::size_t>(j)])
-      d.prescribed_range[static_cast<std::size_t>(j)] = database::JointRange{degToRad((*r)[0]), degToRad((*r)[1])};
+      d.prescribed_range[static_cast<std::size_t>(j)] = JointRange{degToRad((*r)[0]), degToRad((*r)[1])};
   d.notes = p.notes;
   d.spasm_sensitivity = p.sensitivity;
   return d;
 }
 
 /// Validated against the default device, then stored (as `ulel protocol import` does).
-bool addProtocol(database::Database& db, const std::string& json, const Actor& actor) {
+bool addProtocol(ProtocolService& protocols, const std::string& json, const Actor& actor) {
   const protocols::Prescription pr = protocols::parseProtocol(json);
-  try {
-    (void)database::ProtocolStore(db).get(pr.id);
-    return false;
-  } catch (const database::NotFoundError&) {
-  }
-  protocols::validateOrThrow(pr, model::defaultDeviceConfig());
-  database::ProtocolStore(db).add(pr.id, pr.name, protocols::serializeProtocol(pr), actor.therapistId(),
-                                  database::ProtocolOrigin::Imported);
+  for (const auto& stored : protocols.list(actor))
+    if (stored.id == pr.id) return false;
+  protocols.add(actor, pr, ProtocolOrigin::Imported);
   return true;
 }
 
@@ -179,31 +164,27 @@ std::optional<double> demoNextSpasticity(const std::string& patient_identifier) 
   return std::nullopt;
 }
 
-DemoClinicSummary seedDemoClinic(database::Database& db, const Actor& actor) {
-  {
-    AccessControl access(db, database::PasswordCost::Minimum);  // no log-in here: the cost is not used
-    access.require(actor, Permission::ManagePatients);
-    access.require(actor, Permission::ManageProtocols);
-    access.require(actor, Permission::RunSessions);
-  }
+DemoClinicSummary seedDemoClinic(StationServices& services, const Actor& actor) {
+  // Each service checks the actor's permission before its first write: an actor who may not
+  // manage protocols, patients or run sessions is refused before anything is stored.
   DemoClinicSummary summary;
   for (const QString& file : exampleProtocolResources()) {
     QFile f(file);
     if (!f.open(QIODevice::ReadOnly)) continue;
-    if (addProtocol(db, f.readAll().toStdString(), actor)) ++summary.protocols_added;
+    if (addProtocol(services.protocols(), f.readAll().toStdString(), actor)) ++summary.protocols_added;
   }
-  if (addProtocol(db, kDemoProtocolJson, actor)) ++summary.protocols_added;
+  if (addProtocol(services.protocols(), kDemoProtocolJson, actor)) ++summary.protocols_added;
 
-  auto patients = patientRepository(db);
+  PatientService& patients = services.patients();
   for (const DemoPatient& p : demoPatients()) {
     std::int64_t id = 0;
     try {
-      id = patients.getByIdentifier(p.identifier).id;
-    } catch (const database::NotFoundError&) {
-      id = patients.add(patientData(p), actor.therapistId());
+      id = patients.byIdentifier(actor, QString::fromStdString(p.identifier)).id;
+    } catch (const NotFoundError&) {
+      id = patients.add(actor, patientData(p));
       ++summary.patients_added;
     }
-    if (!database::SessionRepository(db).listByPatient(id).empty()) continue;
+    if (!services.reports().sessions(actor, id).empty()) continue;
     // Each past session runs now, in full (lockstep, the real engine and recorder), and is stored
     // with the date it had: its record clock runs from that day's start time.
     using std::chrono::system_clock;
@@ -225,7 +206,7 @@ DemoClinicSummary seedDemoClinic(database::Database& db, const Actor& actor) {
         return started +
                std::chrono::duration_cast<system_clock::duration>(std::chrono::steady_clock::now() - run_from);
       };
-      SessionService service(db, actor, request);
+      SessionService service(services.database(), actor, request);
       (void)service.start();
       (void)service.finish();
       ++summary.sessions_run;

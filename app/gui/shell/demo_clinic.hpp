@@ -23,10 +23,7 @@
 #include <string>
 
 #include "access/access_control.hpp"
-
-namespace ulel::database {
-class Database;
-}
+#include "storage/station_services.hpp"
 
 namespace ulel::app {
 
@@ -49,6 +46,6 @@ inline constexpr const char* kDemoSessionProtocol = "demo-elbow-short";
 
 /// Seeds `db` as described above. Throws AccessDenied if `actor` may not, UsageError /
 /// database errors if a step is refused (what was stored before stays).
-DemoClinicSummary seedDemoClinic(database::Database& db, const Actor& actor);
+DemoClinicSummary seedDemoClinic(StationServices& services, const Actor& actor);
 
 }  // namespace ulel::app

@@ -5,12 +5,11 @@
 #include "text/error_text.hpp"
 #include "text/joint_text.hpp"
 #include "ulel/angles.hpp"
-#include "ulel/database/statement.hpp"
 #include "ulel/hardware/device_config_file.hpp"
 
 namespace ulel::app {
 
-std::vector<DeviceConfigUse> listDeviceConfigUses(database::Database& db) {
+std::vector<DeviceConfigUse> deviceConfigUses(const std::vector<DeviceConfigSessions>& rows) {
   const std::string default_json = hardware::serializeDeviceConfig(model::defaultDeviceConfig());
   std::vector<DeviceConfigUse> uses;
   DeviceConfigUse builtin;
@@ -18,15 +17,12 @@ std::vector<DeviceConfigUse> listDeviceConfigUses(database::Database& db) {
   builtin.config = model::defaultDeviceConfig();
   builtin.json = default_json;
   uses.push_back(builtin);
-  database::Statement q(db,
-                        "SELECT device_config_json, COUNT(*), MIN(started_at), MAX(started_at) FROM sessions "
-                        "GROUP BY device_config_json ORDER BY MIN(started_at)");
-  while (q.step()) {
+  for (const DeviceConfigSessions& row : rows) {
     DeviceConfigUse u;
-    u.json = q.columnText(0);
-    u.sessions = q.columnInt64(1);
-    u.first_used = QString::fromStdString(q.columnText(2));
-    u.last_used = QString::fromStdString(q.columnText(3));
+    u.json = row.json;
+    u.sessions = row.sessions;
+    u.first_used = row.first_used;
+    u.last_used = row.last_used;
     try {
       u.config = hardware::parseDeviceConfig(u.json);
     } catch (const hardware::DeviceConfigError& e) {

@@ -11,11 +11,8 @@
 #include <optional>
 #include <vector>
 
+#include "devices/device_approval_service.hpp"
 #include "ulel/model/device_config.hpp"
-
-namespace ulel::database {
-class Database;
-}
 
 namespace ulel::app {
 
@@ -28,8 +25,9 @@ struct DeviceConfigUse {
   QString first_used, last_used;  ///< ISO-8601 UTC; empty if no session used it
 };
 
-/// The distinct configurations of `db`'s sessions, the built-in default first. Reads the sessions table.
-[[nodiscard]] std::vector<DeviceConfigUse> listDeviceConfigUses(database::Database& db);
+/// The distinct configurations of the sessions (DeviceApprovalService::sessionsByConfig), the built-in
+/// default first (with the sessions that ran on it written out in full).
+[[nodiscard]] std::vector<DeviceConfigUse> deviceConfigUses(const std::vector<DeviceConfigSessions>& rows);
 
 class DeviceConfigsModel : public QAbstractTableModel {
   Q_OBJECT

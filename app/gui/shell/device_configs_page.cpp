@@ -66,8 +66,7 @@ void DeviceConfigsPage::reload() {
   const auto& actor = station().actor();
   if (!actor) return;
   try {
-    station().access().require(*actor, Permission::ManageDeviceConfig);
-    model_->setUses(listDeviceConfigUses(station().database()));
+    model_->setUses(deviceConfigUses(station().services().devices().sessionsByConfig(*actor)));
     message_->setVisible(false);
     list_->resizeColumnsToContents();
     list_->selectRow(0);

@@ -17,7 +17,6 @@
 #include "gui/shell/shell_text.hpp"
 #include "gui/shell/station_worker.hpp"
 #include "gui/station.hpp"
-#include "ulel/database/database.hpp"
 
 namespace ulel::app {
 
@@ -44,7 +43,7 @@ QLabel* title(QWidget* parent) {
 
 LoginScreen::LoginScreen(Station& station, QWidget* parent) : QWidget(parent), station_(station) {
   setObjectName(QStringLiteral("loginScreen"));
-  worker_ = new StationWorker(station_.databasePath(), database::PasswordCost::Interactive, this);
+  worker_ = new StationWorker(station_.databasePath(), PasswordCost::Interactive, this);
 
   auto* card = new QWidget(this);
   card->setMaximumWidth(560);
@@ -184,7 +183,7 @@ void LoginScreen::retranslate() {
 }
 
 void LoginScreen::refresh() {
-  const bool first_admin = !station_.access().loginRequired();
+  const bool first_admin = !station_.services().accounts().loginRequired();
   setup_form_->setVisible(first_admin);
   login_form_->setVisible(!first_admin);
   password_->clear();
@@ -214,7 +213,7 @@ void LoginScreen::logIn() {
   password_->clear();
   busy_text_->setText(tr("Checking the password…"));
   worker_->run(
-      [actor, user, password](database::Database&, AccessControl& access) { *actor = access.login(user, password); },
+      [actor, user, password](StationServices& services) { *actor = services.accounts().login(user, password); },
       [this, actor](std::exception_ptr error) {
         if (error || !*actor) {
           showError(error ? ShellText::errorMessage(error) : ShellText::loginFailed());
@@ -238,17 +237,18 @@ void LoginScreen::createFirstAdmin() {
   const QString user = admin_user_->text().trimmed();
   NewAccount account{user.toStdString(),
                      (admin_name_->text().trimmed().isEmpty() ? user : admin_name_->text().trimmed()).toStdString(),
-                     admin_password_->text().toStdString(), database::Role::Admin};
+                     admin_password_->text().toStdString(), Role::Admin};
   admin_password_->clear();
   admin_repeat_->clear();
   const bool demo = demo_clinic_->isChecked();
   busy_text_->setText(demo ? tr("Creating the administrator and the demo clinic…") : tr("Checking the password…"));
   auto actor = std::make_shared<std::optional<Actor>>();
   worker_->run(
-      [actor, account, demo](database::Database& db, AccessControl& access) {
-        (void)access.addAccount(Actor::setupMode(), account);  // refused once any login account exists
-        *actor = access.login(account.username, account.password);
-        if (demo) (void)seedDemoClinic(db, **actor);  // on the worker's connection, as the new admin
+      [actor, account, demo](StationServices& services) {
+        // refused once any login account exists
+        (void)services.accounts().add(Actor::setupMode(), account);
+        *actor = services.accounts().login(account.username, account.password);
+        if (demo) (void)seedDemoClinic(services, **actor);  // on the worker's connection, as the new admin
       },
       [this, actor](std::exception_ptr error) {
         // The admin exists and logs in even if the demo clinic stopped part-way (what it stored stays).
@@ -258,7 +258,7 @@ void LoginScreen::createFirstAdmin() {
         }
         if (error) {
           showError(ShellText::errorMessage(error));
-          if (station_.access().loginRequired()) {  // someone else was first: log in instead
+          if (station_.services().accounts().loginRequired()) {  // someone else was first: log in instead
             setup_form_->setVisible(false);
             login_form_->setVisible(true);
           }

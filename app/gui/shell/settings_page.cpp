@@ -11,14 +11,12 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
-#include "cli/cli_support.hpp"
 #include "gui/page_widgets.hpp"
 #include "gui/session/robot_precheck.hpp"
+#include "gui/shell/station_worker.hpp"
 #include "gui/station.hpp"
-#include "report/clinic_identity.hpp"
-#include "session/device_document.hpp"
+#include "session/session_request_error.hpp"
 #include "text/error_text.hpp"
-#include "ulel/database/error.hpp"
 
 namespace ulel::app {
 
@@ -73,11 +71,11 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   clinic_name_ = new QLineEdit(clinic_box_);
   clinic_name_->setObjectName(QStringLiteral("clinicNameEdit"));
   clinic_name_->setMinimumHeight(kControlHeight_px);
-  clinic_name_->setMaxLength(static_cast<int>(database::kMaxClinicNameCharacters) + 20);  // the rule says too long
+  clinic_name_->setMaxLength(static_cast<int>(kMaxClinicNameCharacters) + 20);  // the rule says too long
   clinic_contact_ = new QLineEdit(clinic_box_);
   clinic_contact_->setObjectName(QStringLiteral("clinicContactEdit"));
   clinic_contact_->setMinimumHeight(kControlHeight_px);
-  clinic_contact_->setMaxLength(static_cast<int>(database::kMaxClinicContactCharacters) + 20);
+  clinic_contact_->setMaxLength(static_cast<int>(kMaxClinicContactCharacters) + 20);
   clinic_save_ = new QPushButton(clinic_box_);
   clinic_save_->setObjectName(QStringLiteral("clinicSaveButton"));
   clinic_save_->setMinimumHeight(kControlHeight_px);
@@ -116,6 +114,7 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   robot_save_ = new QPushButton(robot_box_);
   robot_save_->setObjectName(QStringLiteral("robotSaveButton"));
   robot_save_->setMinimumHeight(kControlHeight_px);
+  robot_worker_ = new StationWorker(station.databasePath(), PasswordCost::Interactive, this);
   robot_status_ = new QLabel(robot_box_);
   robot_status_->setObjectName(QStringLiteral("robotStatus"));
   robot_status_->setWordWrap(true);
@@ -231,7 +230,7 @@ void SettingsPage::loadRobot() {
 }
 
 void SettingsPage::showRobotFields() {
-  const bool editable = mayEditRobot();
+  const bool editable = mayEditRobot() && !robot_worker_->busy();
   const bool can = robot_kind_->currentIndex() == 1;
   robot_kind_->setEnabled(editable);
   for (QLineEdit* e : {robot_interface_, robot_device_}) e->setReadOnly(!editable);
@@ -242,36 +241,61 @@ void SettingsPage::showRobotFields() {
 }
 
 void SettingsPage::saveRobot() {
-  if (!mayEditRobot()) return;
+  if (!mayEditRobot() || robot_worker_->busy()) return;
   StationRobot r;
   r.can = robot_kind_->currentIndex() == 1;
-  if (r.can) {
-    r.interface = robot_interface_->text().trimmed();
-    r.device_config = robot_device_->text().trimmed();
-    r.period_ms = robot_period_->currentData().toInt();
-    // As a session will use it: the device file loads (the failing field named), the period is one of 1, 2, 5, 10 ms.
-    // Saved by an administrator, the file is approved: every account that may run sessions may run them on it
-    // (AccessControl::approveDeviceConfig; an edit of the file needs saving here again).
-    try {
-      SessionRequest probe;
-      applyCanBackendChoice(robotChoice(r), probe);
-      const std::string document = deviceDocumentOf(probe);
-      if (!document.empty()) station().access().approveDeviceConfig(*station().actor(), document);
-    } catch (const UsageError& e) {
-      robot_status_error_ = true;
-      robot_status_->setText(tr("Not saved: %1").arg(e.cause() ? errorText(*e.cause()) : e.text()));
-      return;
-    } catch (const std::exception& e) {  // the approval could not be stored (AccessDenied, database)
-      robot_status_error_ = true;
-      robot_status_->setText(tr("Not saved: %1").arg(QString::fromStdString(e.what())));
-      return;
-    }
+  if (!r.can) {
+    robotSaved(r);
+    return;
   }
+  r.interface = robot_interface_->text().trimmed();
+  r.device_config = robot_device_->text().trimmed();
+  r.period_ms = robot_period_->currentData().toInt();
+  // As a session will use it: the device file loads (the failing field named), the period is one of 1, 2, 5, 10 ms.
+  // Saved by an administrator, the file is approved: every account that may run sessions may run them on it
+  // (DeviceApprovalService::approveStationRobot; an edit of the file needs saving here again). The file is read
+  // and the approval written on the worker (its own connection): the page answers meanwhile, its controls disabled.
+  const Actor by = *station().actor();
+  const CanBackendChoice choice = robotChoice(r);
+  robot_status_error_ = false;
+  robot_status_->setText(tr("Checking the device file and saving…"));
+  robot_worker_->run(
+      [by, choice](StationServices& services) { (void)services.devices().approveStationRobot(by, choice); },
+      [this, r](std::exception_ptr error) {
+        if (error) {
+          showRobotFields();
+          robot_status_error_ = true;
+          robot_status_->setText(tr("Not saved: %1").arg(robotSaveError(error)));
+          return;
+        }
+        robotSaved(r);
+      });
+  showRobotFields();
+}
+
+QString SettingsPage::robotSaveError(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const SessionRequestError& e) {  // the device file does not load, the period is not allowed
+    return e.text();
+  } catch (const AccessError& e) {  // no longer an administrator
+    return e.text();
+  } catch (const CodedError& e) {  // the approval could not be stored
+    return errorText(e);
+  } catch (const std::exception& e) {
+    return QString::fromStdString(e.what());
+  } catch (...) {
+    return tr("unexpected error");
+  }
+}
+
+void SettingsPage::robotSaved(const StationRobot& r) {
   StationSettings s = station().settings();
   s.robot = r;
   station().setSettings(s);
   robot_status_error_ = false;
   retranslate();
+  showRobotFields();
   if (r.can && !r.device_config.isEmpty()) {
     robot_status_->setText(tr("Saved: %1. The device file is approved: therapists may run sessions on it. After any "
                               "change to the file, save it here again.")
@@ -289,7 +313,14 @@ bool SettingsPage::mayEditClinic() const {
 }
 
 void SettingsPage::loadClinic() {
-  const auto stored = station().actor() ? clinicIdentity(station().database()) : std::nullopt;
+  std::optional<StoredClinicIdentity> stored;
+  if (const auto& actor = station().actor()) {
+    try {
+      stored = station().services().reports().clinic(*actor);
+    } catch (const std::exception& e) {  // not readable: the fields stay empty
+      qWarning("ulel gui: the clinic's identity could not be read: %s", e.what());
+    }
+  }
   clinic_name_->setText(stored ? QString::fromStdString(stored->identity.name) : QString());
   clinic_contact_->setText(stored ? QString::fromStdString(stored->identity.contact) : QString());
   const bool editable = mayEditClinic();
@@ -303,16 +334,16 @@ void SettingsPage::loadClinic() {
 void SettingsPage::saveClinic() {
   const auto& actor = station().actor();
   if (!actor || !mayEditClinic()) return;
-  database::ClinicIdentity identity{clinic_name_->text().toStdString(), clinic_contact_->text().toStdString()};
+  const ClinicIdentity identity{clinic_name_->text().toStdString(), clinic_contact_->text().toStdString()};
   try {
-    setClinicIdentity(station().access(), station().database(), *actor, identity);
+    station().services().reports().setClinic(*actor, [&](ClinicIdentity& c) { c = identity; });
     clinic_status_error_ = false;
     retranslate();
     clinic_status_->setText(tr("Saved: the reports are headed “%1”.").arg(clinic_name_->text()));
   } catch (const AccessError& e) {
     clinic_status_error_ = true;
     clinic_status_->setText(e.text());
-  } catch (const database::DatabaseError& e) {
+  } catch (const DatabaseError& e) {
     clinic_status_error_ = true;
     clinic_status_->setText(errorText(e));
   }

@@ -8,8 +8,12 @@
 // edits and saves it (a refusal or a bad line is said inline, in the CLI's words).
 // The station's robot (StationRobot: the simulated arm only, or CANopen drives on a CAN interface
 // with a device configuration file and a control period) is an admin's too: checked as a session
-// would use it (applyCanBackendChoice: the device file loads, the period fits) before it is kept;
+// would use it (applyCanBackendChoice: the device file loads, the period fits) before it is kept,
+// on a worker thread (the page shows that it is saving, the robot's controls disabled);
 // everyone else sees it read-only. The Run-session screen offers it and checks the drives.
+#include <QString>
+#include <exception>
+
 #include "gui/station_page.hpp"
 
 class QComboBox;
@@ -19,6 +23,11 @@ class QLabel;
 class QLineEdit;
 class QPushButton;
 class QSpinBox;
+
+namespace ulel::app {
+class StationWorker;
+struct StationRobot;
+}  // namespace ulel::app
 
 namespace ulel::app {
 
@@ -46,7 +55,11 @@ class SettingsPage : public StationPage {
   [[nodiscard]] bool mayEditClinic() const;
   /// The station's robot from the settings; editable for an admin only, never during a session.
   void loadRobot();
+  /// Reads the device file and writes its approval on robot_worker_; the controls are disabled meanwhile.
   void saveRobot();
+  /// Keeps `robot` in the station's settings and says so.
+  void robotSaved(const StationRobot& robot);
+  [[nodiscard]] static QString robotSaveError(const std::exception_ptr& error);
   void showRobotFields();
   [[nodiscard]] bool mayEditRobot() const;
 
@@ -81,6 +94,7 @@ class SettingsPage : public StationPage {
   QLabel* robot_status_ = nullptr;
   QFormLayout* robot_form_ = nullptr;
   bool robot_status_error_ = false;
+  StationWorker* robot_worker_ = nullptr;
 };
 
 }  // namespace ulel::app

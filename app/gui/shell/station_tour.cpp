@@ -11,15 +11,12 @@
 #include <QThread>
 #include <memory>
 
-#include "cli/cli_support.hpp"
 #include "gui/main_window.hpp"
 #include "gui/shell/demo_clinic.hpp"
 #include "gui/shell/login_screen.hpp"
 #include "gui/station.hpp"
 #include "gui/station_page.hpp"
 #include "gui/station_window.hpp"
-#include "report/clinic_identity.hpp"
-#include "ulel/database/database.hpp"
 
 namespace ulel::app {
 
@@ -46,7 +43,8 @@ QString randomPassword() {
 
 class WindowCamera : public TourCamera {
  public:
-  WindowCamera(QWidget& window, QString dir) : window_(window), dir_(std::move(dir)) {}
+  WindowCamera(QWidget& window, QString dir, TourLog log)
+      : window_(window), dir_(std::move(dir)), log_(std::move(log)) {}
   void shoot(const QString& name) override {
     QString file = name.toLower();
     file.replace(QRegularExpression(QStringLiteral("[^a-z0-9]+")), QStringLiteral("-"));
@@ -54,9 +52,9 @@ class WindowCamera : public TourCamera {
     QCoreApplication::processEvents();
     const QString path = QDir(dir_).filePath(file + QStringLiteral(".png"));
     if (!window_.grab().save(path, "PNG"))
-      throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "cannot write '%1'"), {path});
+      throw StationTourError(QT_TRANSLATE_NOOP("StationTour", "cannot write '%1'"), {path});
     ++shots_;
-    printOut(QStringLiteral("tour: %1\n").arg(path));
+    log_(QStringLiteral("tour: %1\n").arg(path));
   }
   [[nodiscard]] QString outputDirectory() const override { return dir_; }
   [[nodiscard]] int shots() const noexcept { return shots_; }
@@ -64,6 +62,7 @@ class WindowCamera : public TourCamera {
  private:
   QWidget& window_;
   QString dir_;
+  TourLog log_;
   int shots_ = 0;
 };
 
@@ -76,19 +75,19 @@ void click(QWidget& window, const char* name) {
 
 }  // namespace
 
-int runStationTour(const QString& dir) {
-  if (!QDir().mkpath(dir)) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "cannot create '%1'"), {dir});
+int runStationTour(const QString& dir, const TourLog& log) {
+  if (!QDir().mkpath(dir)) throw StationTourError(QT_TRANSLATE_NOOP("StationTour", "cannot create '%1'"), {dir});
   const QString out = QDir(dir).absolutePath();
   QTemporaryDir scratch;
   if (!scratch.isValid())
-    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "no temporary directory for the tour's database"));
-  Station station(std::make_unique<database::Database>(scratch.filePath(QStringLiteral("tour.db")).toStdString()));
+    throw StationTourError(QT_TRANSLATE_NOOP("StationTour", "no temporary directory for the tour's database"));
+  Station station(openStationDatabase(scratch.filePath(QStringLiteral("tour.db")), DatabaseAccess::Write));
   station.applyLanguage();
   auto window = buildStationWindow(station);
   window->resize(1280, 800);
   window->show();
   QCoreApplication::processEvents();
-  WindowCamera camera(*window, out);
+  WindowCamera camera(*window, out, log);
   auto* login = window->findChild<LoginScreen*>();
 
   // 1. The empty database offers to create the first admin.
@@ -98,22 +97,21 @@ int runStationTour(const QString& dir) {
 
   // 2. The tour's accounts (random passwords, never shown) and the demo clinic.
   const QString admin_password = randomPassword();
-  AccessControl& access = station.access();
-  (void)access.addAccount(Actor::setupMode(),
-                          {"h.roux", "Hélène Roux", admin_password.toStdString(), database::Role::Admin});
-  const Actor admin = access.login("h.roux", admin_password.toStdString());
+  AccountService& accounts = station.services().accounts();
+  (void)accounts.add(Actor::setupMode(), {"h.roux", "Hélène Roux", admin_password.toStdString(), Role::Admin});
+  const Actor admin = accounts.login("h.roux", admin_password.toStdString());
   const QString therapist_password = randomPassword();
-  (void)access.addAccount(admin,
-                          {"c.martin", "Claire Martin", therapist_password.toStdString(), database::Role::Therapist});
-  const Actor therapist = access.login("c.martin", therapist_password.toStdString());  // she runs the sessions
-  const DemoClinicSummary seeded = seedDemoClinic(station.database(), therapist);
+  (void)accounts.add(admin, {"c.martin", "Claire Martin", therapist_password.toStdString(), Role::Therapist});
+  const Actor therapist = accounts.login("c.martin", therapist_password.toStdString());  // she runs the sessions
+  const DemoClinicSummary seeded = seedDemoClinic(station.services(), therapist);
   // The reports' header (an admin's to set): said to be demonstration data.
-  setClinicIdentity(access, station.database(), admin,
-                    {"Demo Rehabilitation Centre", "Demonstration data, not a real clinic · ULEL therapy station"});
-  printOut(QStringLiteral("tour: demo clinic with %1 patients, %2 protocols, %3 sessions\n")
-               .arg(seeded.patients_added)
-               .arg(seeded.protocols_added)
-               .arg(seeded.sessions_run));
+  station.services().reports().setClinic(admin, [](ClinicIdentity& c) {
+    c = {"Demo Rehabilitation Centre", "Demonstration data, not a real clinic · ULEL therapy station"};
+  });
+  log(QStringLiteral("tour: demo clinic with %1 patients, %2 protocols, %3 sessions\n")
+          .arg(seeded.patients_added)
+          .arg(seeded.protocols_added)
+          .arg(seeded.sessions_run));
 
   // 3. The log-in screen, a refused attempt, then the admin logs in through it.
   (void)station.logOff();  // the screen looks again: accounts exist now
@@ -127,7 +125,7 @@ int runStationTour(const QString& dir) {
   setText(*window, "loginPassword", admin_password);
   click(*window, "loginButton");
   if (!settle([&] { return station.actor().has_value(); }))
-    throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "the tour could not log in through the log-in screen"));
+    throw StationTourError(QT_TRANSLATE_NOOP("StationTour", "the tour could not log in through the log-in screen"));
 
   // 4. Every page, in navigation order.
   for (StationPage* page : window->pages()) {
@@ -135,7 +133,7 @@ int runStationTour(const QString& dir) {
     QCoreApplication::processEvents();
     page->tour(camera);
   }
-  printOut(QStringLiteral("tour: %1 screenshots in %2\n").arg(camera.shots()).arg(out));
+  log(QStringLiteral("tour: %1 screenshots in %2\n").arg(camera.shots()).arg(out));
   window.reset();
   return 0;
 }

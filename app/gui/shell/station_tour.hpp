@@ -11,11 +11,31 @@
 //      their own states; the review page also writes the PDF report into DIR).
 // The screenshots are DIR/<name>.png of the whole 1280×800 window, in the station's language.
 #include <QString>
+#include <functional>
+#include <initializer_list>
+#include <stdexcept>
+
+#include "text/ui_text.hpp"
 
 namespace ulel::app {
 
+/// The tour cannot write its screenshots or make its scratch database (context "StationTour").
+class StationTourError : public std::runtime_error {
+ public:
+  explicit StationTourError(const char* source, std::initializer_list<UiText> args = {})
+      : std::runtime_error(UiText("StationTour", source, args).english().toStdString()),
+        message_("StationTour", source, args) {}
+  [[nodiscard]] const UiText& message() const noexcept { return message_; }
+
+ private:
+  UiText message_;
+};
+
+/// Where the tour reports each file it writes (the CLI prints it).
+using TourLog = std::function<void(const QString& line)>;
+
 /// Runs the tour into `dir` (created if missing). Returns the exit code (0: every screen written);
-/// throws UsageError if DIR cannot be written, and what the services throw.
-int runStationTour(const QString& dir);
+/// throws StationTourError if DIR cannot be written, and what the services throw.
+int runStationTour(const QString& dir, const TourLog& log);
 
 }  // namespace ulel::app

@@ -3,11 +3,9 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <utility>
 
-#include "ulel/database/database.hpp"
-
 namespace ulel::app {
 
-StationWorker::StationWorker(QString database_path, database::PasswordCost cost, QObject* parent)
+StationWorker::StationWorker(QString database_path, PasswordCost cost, QObject* parent)
     : QObject(parent), path_(std::move(database_path)), cost_(cost) {
   pool_.setMaxThreadCount(1);
   pool_.setExpiryTimeout(-1);  // keep the one thread: the connection stays with it
@@ -24,8 +22,7 @@ StationWorker::StationWorker(QString database_path, database::PasswordCost cost,
 StationWorker::~StationWorker() {
   watcher_.disconnect(this);
   pool_.waitForDone();
-  access_.reset();
-  db_.reset();
+  services_.reset();
 }
 
 bool StationWorker::run(Work work, Done done) {
@@ -35,16 +32,8 @@ bool StationWorker::run(Work work, Done done) {
   Q_EMIT busyChanged(true);
   watcher_.setFuture(QtConcurrent::run(&pool_, [this, work = std::move(work)]() -> std::exception_ptr {
     try {
-      if (!db_) {
-        database::DatabaseOptions o;
-        o.create_if_missing = false;
-        o.mark_running_sessions_interrupted = false;  // the station's own connection did that
-        auto db = std::make_unique<database::Database>(path_.toStdString(), o);
-        auto access = std::make_unique<AccessControl>(*db, cost_);
-        db_ = std::move(db);
-        access_ = std::move(access);
-      }
-      work(*db_, *access_);
+      if (!services_) services_ = std::make_unique<StationServices>(openWorkerConnection(path_.toStdString()), cost_);
+      work(*services_);
       return nullptr;
     } catch (...) {
       return std::current_exception();
