@@ -100,12 +100,6 @@ Actor authenticate(const QCommandLineParser& p, StationServices& services) {
   return authenticateWith(p, services.access());
 }
 
-Actor authorize(const QCommandLineParser& p, database::Database& db, Permission permission) {
-  const Actor actor = authenticate(p, db);
-  AccessControl(db).require(actor, permission);
-  return actor;
-}
-
 std::string readNewPassword(const QCommandLineParser& p, const QString& prompt) {
   if (p.isSet("password-stdin")) {
     auto line = stdinLine();

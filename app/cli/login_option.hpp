@@ -28,19 +28,15 @@ void addLoginOptions(QCommandLineParser& parser);
 void addClinicalCommandOptions(QCommandLineParser& parser, const QString& description);
 
 /// The actor of this command on db (setup mode, or the account logged in with --user), without
-/// a permission check; throws like authorize().
+/// a permission check. Throws AccessError (exit 2): AuthenticationFailed with the one
+/// login-failed message, or "--user is required".
 [[nodiscard]] Actor authenticate(const QCommandLineParser& parser, database::Database& db);
 
 /// The actor of this command on the services' database (setup mode, or the account logged in
-/// with --user), without a permission check: each service checks its own. Throws like authorize().
+/// with --user), without a permission check: each service checks its own. Throws like the one above.
 [[nodiscard]] Actor authenticate(const QCommandLineParser& parser, StationServices& services);
 
-/// The actor of this command on db, authorized for p. Setup mode (no login account) needs no
-/// --user; otherwise --user and a password. Throws AccessError (exit 2): AuthenticationFailed with
-/// the one login-failed message, AccessDenied, or "--user is required".
-[[nodiscard]] Actor authorize(const QCommandLineParser& parser, database::Database& db, Permission p);
-
-/// Makes the following authorize() calls of this process act as `actor` (without asking again).
+/// Makes the following authenticate() calls of this process act as `actor` (without asking again).
 void setProcessActor(const Actor& actor);
 
 /// A new password as described above. Throws AccessError if none can be read.

@@ -293,6 +293,7 @@ TEST_F(SessionRobotTest, TheRobotSettingIsAnAdminsCheckedAndKept) {
   file->setText(dir_.filePath(QStringLiteral("missing.json")));
   period->setCurrentIndex(period->findData(2));
   QTest::mouseClick(save, Qt::LeftButton);
+  ASSERT_TRUE(waitFor([save] { return save->isEnabled(); }));  // read and approved on a worker
   EXPECT_TRUE(status->text().startsWith(QStringLiteral("Not saved: "))) << status->text().toStdString();
   EXPECT_TRUE(status->text().contains(QStringLiteral("missing.json"))) << status->text().toStdString();
   EXPECT_FALSE(station_->settings().robot.can);
@@ -301,6 +302,7 @@ TEST_F(SessionRobotTest, TheRobotSettingIsAnAdminsCheckedAndKept) {
   const QString device = QStringLiteral(ULEL_SOURCE_DIR "/hardware/examples/device-config.json");
   file->setText(device);
   QTest::mouseClick(save, Qt::LeftButton);
+  ASSERT_TRUE(waitFor([save] { return save->isEnabled(); }));
   EXPECT_TRUE(status->text().startsWith(QStringLiteral("Saved: CANopen drives on can1")))
       << status->text().toStdString();
   EXPECT_TRUE(status->text().contains(QStringLiteral("therapists may run sessions on it")))

@@ -21,7 +21,7 @@ using ShellDemoHistoryTest = GuiTest;
 
 TEST_F(ShellDemoHistoryTest, TheHistoryShowsTheSpasticityEasingWithNoSafetyTrip) {
   database::Database& db = station_->database();
-  (void)seedDemoClinic(db, Actor::setupMode());
+  (void)seedDemoClinic(station_->services(), Actor::setupMode());
   database::SessionRepository sessions(db);
   int histories = 0;
   for (const auto& p : database::PatientRepository(db).list()) {

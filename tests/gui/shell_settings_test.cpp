@@ -115,15 +115,24 @@ TEST_F(ShellSettingsTest, SavingTheRobotRunsOffTheGuiThreadAndShowsItsResultAfte
   ASSERT_TRUE(example.open(QIODevice::ReadOnly));
   const QByteArray device = example.readAll();
   std::promise<void> release;
+  // The writer: waits for the save to open the FIFO, and to be released; writes the device file,
+  // puts a regular copy in the FIFO's place (for the pages that read the station's robot later),
+  // and closes: the save reads one copy, to its end.
   std::thread writer([&fifo, &device, released = release.get_future()] {
     int fd = -1;
-    for (int i = 0; i < 1000 && fd < 0; ++i) {  // until the save opens the FIFO for reading (at most 10 s)
+    for (int i = 0; i < 2000 && fd < 0; ++i) {  // until the save opens it for reading (at most 10 s)
       fd = ::open(QFile::encodeName(fifo).constData(), O_WRONLY | O_NONBLOCK);
-      if (fd < 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (fd < 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    if (fd < 0) return;
     // Released by the test; a save on the GUI thread never lets it, so it gives up after 3 s.
     (void)released.wait_for(std::chrono::seconds(3));
+    QFile copy(fifo + QStringLiteral(".copy"));
+    if (copy.open(QIODevice::WriteOnly)) {
+      copy.write(device);
+      copy.close();
+      (void)::rename(QFile::encodeName(copy.fileName()).constData(), QFile::encodeName(fifo).constData());
+    }
+    if (fd < 0) return;
     ::fcntl(fd, F_SETFL, 0);
     (void)!::write(fd, device.constData(), static_cast<std::size_t>(device.size()));
     ::close(fd);
@@ -145,12 +154,12 @@ TEST_F(ShellSettingsTest, SavingTheRobotRunsOffTheGuiThreadAndShowsItsResultAfte
 
   release.set_value();
   EXPECT_TRUE(waitFor([save] { return save->isEnabled(); }, 10000));
-  writer.join();
   EXPECT_TRUE(status->text().startsWith(QStringLiteral("Saved: "))) << status->text().toStdString();
   EXPECT_TRUE(status->text().contains(QStringLiteral("approved"))) << status->text().toStdString();
   EXPECT_TRUE(station_->settings().robot.can);
   EXPECT_EQ(station_->settings().robot.device_config, fifo);
   EXPECT_EQ(station_->services().devices().approvals(*station_->actor()).size(), 1U);
+  writer.join();
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ TEST_F(ShellTourTest, TheExampleProtocolsAreEmbedded) {
 
 TEST_F(ShellTourTest, TheDemoClinicHasPatientsProtocolsAndCompletedSessionsAndNoAccount) {
   database::Database& db = station_->database();
-  const DemoClinicSummary s = seedDemoClinic(db, Actor::setupMode());
+  const DemoClinicSummary s = seedDemoClinic(station_->services(), Actor::setupMode());
   EXPECT_EQ(s.patients_added, 4);
   EXPECT_EQ(s.protocols_added, static_cast<int>(exampleProtocolResources().size()) + 1);
   EXPECT_GE(s.sessions_run, 5);
@@ -81,7 +81,7 @@ TEST_F(ShellTourTest, TheDemoClinicHasPatientsProtocolsAndCompletedSessionsAndNo
   for (const QString& r : exampleProtocolResources())
     EXPECT_NO_THROW((void)database::ProtocolStore(db).get(QFileInfo(r).baseName().toStdString()));
 
-  const DemoClinicSummary again = seedDemoClinic(db, Actor::setupMode());  // idempotent
+  const DemoClinicSummary again = seedDemoClinic(station_->services(), Actor::setupMode());  // idempotent
   EXPECT_EQ(again.patients_added + again.protocols_added + again.sessions_run, 0);
 }
 
@@ -90,7 +90,7 @@ TEST_F(ShellTourTest, SeedingNeedsAnActorWhoMay) {
     AccessControl access(station_->database(), database::PasswordCost::Minimum);
     (void)access.addAccount(Actor::setupMode(), {"admin", "Admin", "correct horse battery", database::Role::Admin});
   }
-  EXPECT_THROW((void)seedDemoClinic(station_->database(), Actor::setupMode()), AccessDenied);
+  EXPECT_THROW((void)seedDemoClinic(station_->services(), Actor::setupMode()), AccessDenied);
   EXPECT_TRUE(database::PatientRepository(station_->database()).list().empty());
 }
 
