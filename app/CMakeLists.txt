@@ -1,6 +1,6 @@
 # The app layer, in four targets whose links are the layering (README, Layout):
 #   ulel_services  the domain services every front end calls: access, session, protocols, patients,
-#                  report (data, text, CSV), text, and the storage services (accounts, audit, storage).
+#                  report (data, text, CSV), text, and the storage services (accounts, audit, devices, storage).
 #                  Qt Core and Gui only: no Widgets, no CLI, no GUI.
 #   ulel_charts    the charts drawn with Qt Charts (a QGraphicsView, hence Qt Widgets): the report's PDF
 #                  and trend charts (report/progress_pdf, report/trend_chart) and the experiments' PNG plots
@@ -13,7 +13,7 @@
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Charts Concurrent)
 
 # Each service folder explicitly (a new one is added here, and to the architecture test).
-set(ulel_service_dirs access accounts audit patients protocols report session storage text)
+set(ulel_service_dirs access accounts audit devices patients protocols report session storage text)
 set(services_sources)
 set(services_headers)
 foreach(dir IN LISTS ulel_service_dirs)
@@ -59,9 +59,6 @@ add_library(ulel::gui ALIAS ulel_gui)
 set_target_properties(ulel_gui PROPERTIES AUTOMOC ON)
 target_link_libraries(ulel_gui PUBLIC ulel::services ulel::charts Qt6::Widgets Qt6::Charts Qt6::Concurrent
                                PRIVATE ulel::project_options)
-# TEMP until the GUI helpers' merge: gui/ still includes cli/cli_support.hpp (the architecture test's rule
-# "gui/ includes no cli/" is what removes it; then this line goes).
-target_link_libraries(ulel_gui PUBLIC ulel::cli)
 # The shipped example protocols embedded at :/protocols/examples (gui/shell/protocol_examples.qrc):
 # the protocols screen's templates and the demo clinic read them there (Q_INIT_RESOURCE in demo_clinic.cpp).
 qt_add_resources(protocol_example_rcc ${CMAKE_CURRENT_SOURCE_DIR}/gui/shell/protocol_examples.qrc)

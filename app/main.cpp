@@ -17,11 +17,11 @@
 #include "gui/shell/station_tour.hpp"
 #include "gui/station.hpp"
 #include "gui/station_window.hpp"
-#include "patients/patient_identifier.hpp"
+#include "patients/patient_service.hpp"
 #include "session/session_request_error.hpp"
 #include "session/session_service.hpp"
 #include "text/error_text.hpp"
-#include "ulel/database/patients.hpp"
+#include "storage/station_services.hpp"
 
 namespace {
 
@@ -71,14 +71,15 @@ constexpr std::array kSubcommands{
 };
 
 // `ulel gui` without --tour: the station's window (the CLI parsed the options and opened the database).
-int openStation(std::unique_ptr<ulel::database::Database> db, bool add_demo_clinic) {
+int openStation(std::unique_ptr<ulel::app::Database> db, bool add_demo_clinic) {
   using namespace ulel::app;
   Station station(std::move(db));
   station.applyLanguage();
-  if (add_demo_clinic && !station.access().loginRequired() &&
-      patientRepository(station.database()).list(ulel::database::PatientFilter::All).empty()) {
-    const DemoClinicSummary seeded = seedDemoClinic(
-        station.database(), station.access().systemActor("demo", "Demo therapist (system account, no login)"));
+  StationServices& services = station.services();
+  if (add_demo_clinic && !services.accounts().loginRequired() &&
+      services.patients().list(Actor::setupMode(), PatientFilter::All).empty()) {
+    const DemoClinicSummary seeded =
+        seedDemoClinic(services, services.accounts().systemActor("demo", "Demo therapist (system account, no login)"));
     printErr(Cli::tr("ulel gui: added the demo clinic (%1 patients, %2 protocols, %3 sessions)")
                  .arg(seeded.patients_added)
                  .arg(seeded.protocols_added)
@@ -88,6 +89,16 @@ int openStation(std::unique_ptr<ulel::database::Database> db, bool add_demo_clin
   auto window = buildStationWindow(station);
   window->show();
   return QApplication::exec();
+}
+
+// `ulel gui --tour DIR`: the screenshot tour, its progress printed to stdout.
+int runTour(const QString& dir) {
+  using namespace ulel::app;
+  try {
+    return runStationTour(dir, [](const QString& line) { printOut(line); });
+  } catch (const StationTourError& e) {
+    throw UsageError(e.message());
+  }
 }
 
 QString usage() {
@@ -148,7 +159,7 @@ int main(int argc, char** argv) {
     return args.isEmpty() ? 2 : 0;
   }
   const QString name = args.takeFirst();
-  ulel::app::setGuiEntry({&openStation, &ulel::app::runStationTour});
+  ulel::app::setGuiEntry({&openStation, &runTour});
   for (const auto& c : kSubcommands) {
     if (name != QLatin1String(c.name)) continue;
     try {

@@ -4,14 +4,14 @@
 #include <QString>
 #include <memory>
 
-#include "ulel/database/database.hpp"
+#include "storage/station_database.hpp"
 
 namespace ulel::app {
 
 struct GuiEntry {
   /// Opens the station's window on `db` and runs the event loop; with add_demo_clinic, on a new
   /// database (no patients, no login accounts), first adds the demo clinic. Returns the exit code.
-  int (*open_station)(std::unique_ptr<database::Database> db, bool add_demo_clinic) = nullptr;
+  int (*open_station)(std::unique_ptr<Database> db, bool add_demo_clinic) = nullptr;
   /// `ulel gui --tour DIR` (gui/shell/station_tour.hpp).
   int (*run_tour)(const QString& dir) = nullptr;
 };

@@ -3,8 +3,12 @@
 # access_control tests and the include rules of the app's layers, no process started).
 find_package(SQLite3 REQUIRED)
 find_package(Qt6 REQUIRED COMPONENTS Core)
-set(app_unit_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/access_control_test.cpp
-                          ${CMAKE_CURRENT_SOURCE_DIR}/architecture_test.cpp)
+set(app_unit_test_sources
+    ${CMAKE_CURRENT_SOURCE_DIR}/access_control_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/architecture_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/account_service_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/audit_service_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/device_approval_service_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/patient_service_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/report_service_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/storage_service_test.cpp)
 file(GLOB app_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM app_test_sources ${app_unit_test_sources})
 

@@ -33,7 +33,7 @@ std::optional<PatientField> fieldOfError(const CodedError& error) {
 
 std::optional<PatientField> fieldOfChangeName(const std::string& name) { return database::parsePatientField(name); }
 
-void copyField(PatientField field, const database::PatientData& from, database::PatientData& to) {
+void copyField(PatientField field, const PatientData& from, PatientData& to) {
   switch (field) {
     case PatientField::Identifier:
       to.identifier = from.identifier;
