@@ -20,8 +20,8 @@
 #include "patients/patient_service.hpp"
 #include "session/session_request_error.hpp"
 #include "session/session_service.hpp"
-#include "text/error_text.hpp"
 #include "storage/station_services.hpp"
+#include "text/error_text.hpp"
 
 namespace {
 

@@ -13,8 +13,8 @@
 #include "cli/session_field_flags.hpp"
 #include "cli/session_run.hpp"
 #include "session/session_notes.hpp"
+#include "storage/station_database.hpp"
 #include "ulel/angles.hpp"
-#include "ulel/database/error.hpp"
 #include "ulel/hardware/device_config_file.hpp"
 #include "ulel/session/backend_kind.hpp"
 
@@ -129,9 +129,9 @@ int note(const QStringList& args) {
   std::int64_t note_id = 0;
   try {
     note_id = writeSessionNote(access, *db, actor, id, text.toStdString());
-  } catch (const database::ValidationError& e) {
+  } catch (const ValidationError& e) {
     throw UsageError(e);
-  } catch (const database::NotFoundError& e) {
+  } catch (const NotFoundError& e) {
     throw UsageError(e);
   }
   printOut(Cli::tr("session %1: note %2 written\n").arg(id).arg(note_id));

@@ -9,7 +9,6 @@
 namespace ulel::app {
 namespace {
 
-
 SessionDetail readDetail(database::Database& db, std::int64_t session_id) {
   const database::SessionRepository sessions(db);
   SessionDetail d;

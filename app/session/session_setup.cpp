@@ -154,6 +154,11 @@ void buildControl(SessionSetup& s, const database::Patient& patient, const model
   // Safety: device ROM, the patient's own range, and an interaction limit above the
   // expected weight of the patient's arm (the observer sees that weight too).
   s.safety = session::SafetyConfig::fromDevice(device);
+  // The reference never leaves the range (the plan is validated inside it, and a stop decelerates
+  // inside it); the measured arm lags or leads the reference by a fraction of a degree (tracking at a
+  // turning point, the sag as the brakes release), so the range-of-motion rule trips only once the
+  // measured arm is kRomTrackingTolerance_rad past the edge (SAFETY.md, Range of motion).
+  s.safety.rom_tolerance_rad = kRomTrackingTolerance_rad;
   const Vec3 arm_load = s.expected_arm_chi ? peakArmGravity(device, *s.expected_arm_chi) : Vec3::Zero();
   for (size_t j = 0; j < kJoints; ++j) {
     auto& lim = s.safety.joints[j];

@@ -29,6 +29,10 @@
 
 namespace ulel::app {
 
+/// How far the measured arm may pass the range of motion before the range rule trips (1°, in rad):
+/// the sessions' SafetyConfig::rom_tolerance_rad. The reference itself gets none.
+inline constexpr double kRomTrackingTolerance_rad = 0.017453292519943295;
+
 struct SessionOptions {
   model::DeviceConfig device = model::defaultDeviceConfig();
   /// The simulated arm. nullopt: use the patient's height and mass if both are known.

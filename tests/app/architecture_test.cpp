@@ -37,8 +37,8 @@ std::ostream& operator<<(std::ostream& os, const Violation& v) {
 }
 
 // The services library (ulel_services): every folder it globs, present or to come.
-const std::vector<std::string> kServiceDirs{"access", "accounts", "audit",   "patients", "protocols",
-                                            "report", "session",  "storage", "text"};
+const std::vector<std::string> kServiceDirs{"access",    "accounts", "audit",   "devices", "patients",
+                                            "protocols", "report",   "session", "storage", "text"};
 
 std::vector<std::string> with(std::vector<std::string> dirs, const std::vector<std::string>& more) {
   dirs.insert(dirs.end(), more.begin(), more.end());
@@ -126,13 +126,11 @@ TEST(Architecture, TheServicesIncludeNeitherTheCommandLineNorTheGuiAndTheCommand
 }
 
 TEST(Architecture, TheGuiDoesNotIncludeTheCommandLine) {
-  GTEST_SKIP() << "enabled after the GUI helpers' merge";
   const auto violations = findViolations(kAppDir, kGuiRules);
   EXPECT_TRUE(violations.empty()) << "gui/ includes cli/ (README, Layout):" << listed(violations);
 }
 
 TEST(Architecture, TheFrontEndsReachStorageOnlyThroughTheServices) {
-  GTEST_SKIP() << "enabled after the storage-services merge";
   const auto violations = findViolations(kAppDir, kStorageRules);
   EXPECT_TRUE(violations.empty()) << "gui/ or cli/ includes the database (use a service):" << listed(violations);
 }

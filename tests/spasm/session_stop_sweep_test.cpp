@@ -19,12 +19,11 @@ using namespace ulel;
 using namespace ulel::spasm_testing;
 
 constexpr int kSteps = 20;
-/// How far the measured arm may pass the range's edge (SafetyConfig::rom_tolerance_rad; the reference
-/// gets none; the app leaves it at 0 today). The reference reaches the edge at each turning point, and
-/// the simulated arm tracks it within a fraction of a degree: at 0.3° the sequential protocol trips
-/// before any Stop (the shoulder sags as its brake releases); at 0.5° the elbow, held on its edge while
-/// the shoulder decelerates to a stop, is pushed past it by the coupling.
-constexpr double kMeasuredRomTolerance_rad = degToRad(0.75);
+// The session's own safety configuration (app::buildSimulatedSession): the measured arm may pass the
+// range's edge by app::kRomTrackingTolerance_rad (1°); the reference gets none. The reference reaches the
+// edge at each turning point, and the simulated arm tracks it within a fraction of a degree (at 0.3°
+// the sequential protocol tripped before any Stop, at 0.5° during the stop).
+static_assert(app::kRomTrackingTolerance_rad >= degToRad(0.75));
 
 /// The patient's range on each moving joint: the protocol's turning points. Where the rest pose
 /// (the session's start and end) lies on or beyond a turning point, that side leaves it 1° of room
@@ -85,7 +84,6 @@ struct StopRun {
 /// The session, stopped once its reference time reaches stop_ref_s.
 StopRun runAndStop(const protocols::Prescription& prescription, const database::Patient& patient, double stop_ref_s) {
   app::SessionSetup setup = app::buildSimulatedSession(patient, prescription, app::SessionOptions{});
-  setup.safety.rom_tolerance_rad = kMeasuredRomTolerance_rad;
   session::EngineConfig ec;
   session::SessionEngine engine(*setup.robot, *setup.controller, setup.observer.get(), setup.plan, setup.safety, ec);
   Sink sink;
