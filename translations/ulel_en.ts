@@ -54,22 +54,22 @@
         <translation>&apos;%1&apos; is a login account</translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="53"/>
+        <location filename="../app/cli/login_option.cpp" line="51"/>
         <source>--password-stdin: no password on standard input</source>
         <translation>--password-stdin: no password on standard input</translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="59"/>
+        <location filename="../app/cli/login_option.cpp" line="57"/>
         <source>no password: run in a terminal, or give --password-stdin or ULEL_PASSWORD</source>
         <translation>no password: run in a terminal, or give --password-stdin or ULEL_PASSWORD</translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="85"/>
+        <location filename="../app/cli/login_option.cpp" line="66"/>
         <source>this database has no accounts yet: create the first admin with &apos;ulel therapist add --username NAME --role admin&apos;</source>
         <translation>this database has no accounts yet: create the first admin with &apos;ulel therapist add --username NAME --role admin&apos;</translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="90"/>
+        <location filename="../app/cli/login_option.cpp" line="71"/>
         <source>this database has accounts: --user NAME is required</source>
         <translation>this database has accounts: --user NAME is required</translation>
     </message>
@@ -140,203 +140,203 @@
 <context>
     <name>ProgressPdf</name>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="36"/>
+        <location filename="../app/report/progress_pdf.cpp" line="35"/>
         <source>female</source>
         <translation>female</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="38"/>
+        <location filename="../app/report/progress_pdf.cpp" line="37"/>
         <source>male</source>
         <translation>male</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="40"/>
+        <location filename="../app/report/progress_pdf.cpp" line="39"/>
         <source>other</source>
         <translation>other</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="50"/>
+        <location filename="../app/report/progress_pdf.cpp" line="49"/>
         <source>left</source>
         <translation>left</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="52"/>
+        <location filename="../app/report/progress_pdf.cpp" line="51"/>
         <source>right</source>
         <translation>right</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="54"/>
+        <location filename="../app/report/progress_pdf.cpp" line="53"/>
         <source>both</source>
         <translation>both</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="64"/>
+        <location filename="../app/report/progress_pdf.cpp" line="63"/>
         <source>low</source>
         <translation>low</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="66"/>
+        <location filename="../app/report/progress_pdf.cpp" line="65"/>
         <source>medium</source>
         <translation>medium</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="68"/>
+        <location filename="../app/report/progress_pdf.cpp" line="67"/>
         <source>high</source>
         <translation>high</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="79"/>
+        <location filename="../app/report/progress_pdf.cpp" line="76"/>
         <source>ULEL therapy station</source>
         <translation>ULEL therapy station</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="149"/>
+        <location filename="../app/report/progress_pdf.cpp" line="146"/>
         <source>Progress report</source>
         <translation>Progress report</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="151"/>
+        <location filename="../app/report/progress_pdf.cpp" line="148"/>
         <source>%1 · %2</source>
         <translation>%1 · %2</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="153"/>
+        <location filename="../app/report/progress_pdf.cpp" line="150"/>
         <source>Database: %1 · generated %2 by %3</source>
         <translation>Database: %1 · generated %2 by %3</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="158"/>
+        <location filename="../app/report/progress_pdf.cpp" line="155"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="160"/>
+        <location filename="../app/report/progress_pdf.cpp" line="157"/>
         <source>Name</source>
         <translation>Name</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="161"/>
+        <location filename="../app/report/progress_pdf.cpp" line="158"/>
         <source>Identifier</source>
         <translation>Identifier</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="167"/>
+        <location filename="../app/report/progress_pdf.cpp" line="164"/>
         <source>Birth date</source>
         <translation>Birth date</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="168"/>
+        <location filename="../app/report/progress_pdf.cpp" line="165"/>
         <source>Sex</source>
         <translation>Sex</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="169"/>
+        <location filename="../app/report/progress_pdf.cpp" line="166"/>
         <source>Affected side</source>
         <translation>Affected side</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="170"/>
+        <location filename="../app/report/progress_pdf.cpp" line="167"/>
         <source>Height / mass</source>
         <translation>Height / mass</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="175"/>
+        <location filename="../app/report/progress_pdf.cpp" line="172"/>
         <source>%1 %2° to %3°</source>
         <translation>%1 %2° to %3°</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="177"/>
+        <location filename="../app/report/progress_pdf.cpp" line="174"/>
         <source>%1 not prescribed</source>
         <translation>%1 not prescribed</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="179"/>
+        <location filename="../app/report/progress_pdf.cpp" line="176"/>
         <source>Prescribed range</source>
         <translation>Prescribed range</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="181"/>
+        <location filename="../app/report/progress_pdf.cpp" line="178"/>
         <source>Spasm sensitivity</source>
         <translation>Spasm sensitivity</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="183"/>
+        <location filename="../app/report/progress_pdf.cpp" line="180"/>
         <source>Archived</source>
         <translation>Archived</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="190"/>
+        <location filename="../app/report/progress_pdf.cpp" line="187"/>
         <source>Sessions (%1)</source>
         <translation>Sessions (%1)</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="192"/>
+        <location filename="../app/report/progress_pdf.cpp" line="189"/>
         <source>No session yet.</source>
         <translation>No session yet.</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="197"/>
-        <location filename="../app/report/progress_pdf.cpp" line="269"/>
+        <location filename="../app/report/progress_pdf.cpp" line="194"/>
+        <location filename="../app/report/progress_pdf.cpp" line="266"/>
         <source>Joint</source>
         <translation>Joint</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="206"/>
+        <location filename="../app/report/progress_pdf.cpp" line="203"/>
         <source>therapist: %1</source>
         <translation>therapist: %1</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="210"/>
+        <location filename="../app/report/progress_pdf.cpp" line="207"/>
         <source>duration %1</source>
         <translation>duration %1</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="223"/>
+        <location filename="../app/report/progress_pdf.cpp" line="220"/>
         <source>Note by %1, %2:</source>
         <translation>Note by %1, %2:</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="232"/>
+        <location filename="../app/report/progress_pdf.cpp" line="229"/>
         <source>RTE: relative tracking error; MCV: maximal control value |u|; τh: estimated interaction torque; k, b: identified passive stiffness and viscosity. “—”: not computed or withheld.</source>
         <translation>RTE: relative tracking error; MCV: maximal control value |u|; τh: estimated interaction torque; k, b: identified passive stiffness and viscosity. “—”: not computed or withheld.</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="308"/>
+        <location filename="../app/report/progress_pdf.cpp" line="305"/>
         <source>Therapist&apos;s notes (patient record)</source>
         <translation>Therapist&apos;s notes (patient record)</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="246"/>
+        <location filename="../app/report/progress_pdf.cpp" line="243"/>
         <source>%1: k and b withheld (%2)</source>
         <translation>%1: k and b withheld (%2)</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="253"/>
+        <location filename="../app/report/progress_pdf.cpp" line="250"/>
         <source>t = %1 s: %2</source>
         <translation>t = %1 s: %2</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="263"/>
+        <location filename="../app/report/progress_pdf.cpp" line="260"/>
         <source>Safety events and withheld fits</source>
         <translation>Safety events and withheld fits</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="267"/>
+        <location filename="../app/report/progress_pdf.cpp" line="264"/>
         <source>Trend across sessions</source>
         <translation>Trend across sessions</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="277"/>
+        <location filename="../app/report/progress_pdf.cpp" line="274"/>
         <source>first → last (slope per session)</source>
         <translation>first → last (slope per session)</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="295"/>
+        <location filename="../app/report/progress_pdf.cpp" line="292"/>
         <source>Trend charts</source>
         <translation>Trend charts</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="329"/>
+        <location filename="../app/report/progress_pdf.cpp" line="326"/>
         <source>Progress report — %1</source>
         <translation>Progress report — %1</translation>
     </message>
@@ -402,12 +402,12 @@
 <context>
     <name>ReportPdf</name>
     <message>
-        <location filename="../app/cli/report_pdf.cpp" line="24"/>
+        <location filename="../app/cli/report_pdf.cpp" line="23"/>
         <source>setup mode</source>
         <translation>setup mode</translation>
     </message>
     <message>
-        <location filename="../app/cli/report_pdf.cpp" line="33"/>
+        <location filename="../app/cli/report_pdf.cpp" line="32"/>
         <source>wrote the progress report of %1 (%2 session(s)) to %3</source>
         <translation>wrote the progress report of %1 (%2 session(s)) to %3</translation>
     </message>
@@ -524,618 +524,645 @@
     </message>
 </context>
 <context>
-    <name>error</name>
+    <name>StationTour</name>
     <message>
-        <location filename="../app/text/error_text.cpp" line="22"/>
-        <source>protocol &quot;{protocol}&quot; refused: </source>
-        <translation>protocol &quot;{protocol}&quot; refused: </translation>
+        <location filename="../app/gui/shell/station_tour.cpp" line="55"/>
+        <source>cannot write &apos;%1&apos;</source>
+        <translation>cannot write &apos;%1&apos;</translation>
     </message>
     <message>
+        <location filename="../app/gui/shell/station_tour.cpp" line="79"/>
+        <source>cannot create &apos;%1&apos;</source>
+        <translation>cannot create &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/shell/station_tour.cpp" line="83"/>
+        <source>no temporary directory for the tour&apos;s database</source>
+        <translation>no temporary directory for the tour&apos;s database</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/shell/station_tour.cpp" line="128"/>
+        <source>the tour could not log in through the log-in screen</source>
+        <translation>the tour could not log in through the log-in screen</translation>
+    </message>
+</context>
+<context>
+    <name>error</name>
+    <message>
         <location filename="../app/text/error_text.cpp" line="24"/>
-        <source>{joint}: {quantity} {value_deg}° is below the device limit {limit_deg}° ({device_limit_deg}° + {margin_deg}° margin)</source>
-        <translation>{joint}: {quantity} {value_deg}° is below the device limit {limit_deg}° ({device_limit_deg}° + {margin_deg}° margin)</translation>
+        <source>protocol.refused</source>
+        <translation>protocol.refused</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="25"/>
+        <source>protocol.range.below_device_limit</source>
+        <translation>protocol.range.below_device_limit</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="26"/>
+        <source>protocol.range.above_device_limit</source>
+        <translation>protocol.range.above_device_limit</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="27"/>
+        <source>protocol.range.below_patient_minimum</source>
+        <translation>protocol.range.below_patient_minimum</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="28"/>
-        <source>{joint}: {quantity} {value_deg}° is above the device limit {limit_deg}° ({device_limit_deg}° - {margin_deg}° margin)</source>
-        <translation>{joint}: {quantity} {value_deg}° is above the device limit {limit_deg}° ({device_limit_deg}° - {margin_deg}° margin)</translation>
+        <source>protocol.range.above_patient_maximum</source>
+        <translation>protocol.range.above_patient_maximum</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="29"/>
+        <source>protocol.range.none_admissible</source>
+        <translation>protocol.range.none_admissible</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="30"/>
+        <source>protocol.patient_range.invalid</source>
+        <translation>protocol.patient_range.invalid</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="31"/>
+        <source>protocol.limits.margin_invalid</source>
+        <translation>protocol.limits.margin_invalid</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="32"/>
+        <source>protocol.limits.speed_cap_invalid</source>
+        <translation>protocol.limits.speed_cap_invalid</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="33"/>
-        <source>{joint}: {quantity} {value_deg}° is below the patient&apos;s prescribed minimum {limit_deg}°</source>
-        <translation>{joint}: {quantity} {value_deg}° is below the patient&apos;s prescribed minimum {limit_deg}°</translation>
+        <source>protocol.speed.above_clinical_cap</source>
+        <translation>protocol.speed.above_clinical_cap</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="34"/>
+        <source>protocol.speed.above_device_nominal</source>
+        <translation>protocol.speed.above_device_nominal</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="35"/>
+        <source>protocol.motion.not_finite</source>
+        <translation>protocol.motion.not_finite</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="36"/>
+        <source>protocol.motion.zero_amplitude</source>
+        <translation>protocol.motion.zero_amplitude</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="37"/>
-        <source>{joint}: {quantity} {value_deg}° is above the patient&apos;s prescribed maximum {limit_deg}°</source>
-        <translation>{joint}: {quantity} {value_deg}° is above the patient&apos;s prescribed maximum {limit_deg}°</translation>
+        <source>protocol.motion.max_below_min</source>
+        <translation>protocol.motion.max_below_min</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="38"/>
+        <source>protocol.pace.exactly_one</source>
+        <translation>protocol.pace.exactly_one</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="39"/>
+        <source>protocol.pace.period_invalid</source>
+        <translation>protocol.pace.period_invalid</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="40"/>
-        <source>{joint}: no admissible range is left (device range minus margin, intersected with the patient&apos;s range)</source>
-        <translation>{joint}: no admissible range is left (device range minus margin, intersected with the patient&apos;s range)</translation>
+        <source>protocol.pace.peak_speed_invalid</source>
+        <translation>protocol.pace.peak_speed_invalid</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="41"/>
+        <source>protocol.pace.period_too_long</source>
+        <translation>protocol.pace.period_too_long</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="42"/>
+        <source>protocol.pace.peak_speed_too_slow</source>
+        <translation>protocol.pace.peak_speed_too_slow</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="43"/>
+        <source>protocol.ramp.min_duration_invalid</source>
+        <translation>protocol.ramp.min_duration_invalid</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="44"/>
+        <source>protocol.ramp.min_duration_too_long</source>
+        <translation>protocol.ramp.min_duration_too_long</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="45"/>
-        <source>{joint}: the patient&apos;s range must have finite bounds with minimum below maximum</source>
-        <translation>{joint}: the patient&apos;s range must have finite bounds with minimum below maximum</translation>
+        <source>protocol.ramp.accel_invalid</source>
+        <translation>protocol.ramp.accel_invalid</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="46"/>
+        <source>protocol.ramp.accel_too_low</source>
+        <translation>protocol.ramp.accel_too_low</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="47"/>
-        <source>the range margin must be a finite, non-negative angle</source>
-        <translation>the range margin must be a finite, non-negative angle</translation>
+        <source>protocol.ramp.speed_invalid</source>
+        <translation>protocol.ramp.speed_invalid</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="48"/>
+        <source>protocol.ramp.speed_too_low</source>
+        <translation>protocol.ramp.speed_too_low</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="49"/>
-        <source>the clinical speed cap must be a finite, positive speed</source>
-        <translation>the clinical speed cap must be a finite, positive speed</translation>
+        <source>protocol.session.too_long</source>
+        <translation>protocol.session.too_long</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="50"/>
+        <source>protocol.order.unknown_joint</source>
+        <translation>protocol.order.unknown_joint</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="51"/>
+        <source>protocol.order.not_moving</source>
+        <translation>protocol.order.not_moving</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="52"/>
-        <source>{joint}: {quantity} {value_degps}°/s exceeds the clinical cap {limit_degps}°/s</source>
-        <translation>{joint}: {quantity} {value_degps}°/s exceeds the clinical cap {limit_degps}°/s</translation>
+        <source>protocol.order.twice</source>
+        <translation>protocol.order.twice</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="53"/>
+        <source>protocol.order.missing</source>
+        <translation>protocol.order.missing</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="54"/>
+        <source>protocol.progressive.fraction_invalid</source>
+        <translation>protocol.progressive.fraction_invalid</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="55"/>
-        <source>{joint}: {quantity} {value_degps}°/s exceeds the device nominal speed {limit_degps}°/s</source>
-        <translation>{joint}: {quantity} {value_degps}°/s exceeds the device nominal speed {limit_degps}°/s</translation>
+        <source>protocol.progressive.cycles_out_of_range</source>
+        <translation>protocol.progressive.cycles_out_of_range</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="56"/>
+        <source>protocol.rest_pose.not_finite</source>
+        <translation>protocol.rest_pose.not_finite</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="57"/>
+        <source>protocol.id.empty</source>
+        <translation>protocol.id.empty</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="58"/>
-        <source>{joint}: minimum and maximum must be finite numbers</source>
-        <translation>{joint}: minimum and maximum must be finite numbers</translation>
+        <source>protocol.controller.unknown</source>
+        <translation>protocol.controller.unknown</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="59"/>
+        <source>protocol.observer.unknown</source>
+        <translation>protocol.observer.unknown</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="60"/>
+        <source>protocol.repetitions.out_of_range</source>
+        <translation>protocol.repetitions.out_of_range</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="61"/>
-        <source>{joint}: amplitude is 0 (minimum = maximum = {value_deg}°) on a moving joint</source>
-        <translation>{joint}: amplitude is 0 (minimum = maximum = {value_deg}°) on a moving joint</translation>
+        <source>protocol.sets.out_of_range</source>
+        <translation>protocol.sets.out_of_range</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="62"/>
+        <source>protocol.rest.invalid</source>
+        <translation>protocol.rest.invalid</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="63"/>
-        <source>{joint}: maximum {max_deg}° is below minimum {min_deg}°</source>
-        <translation>{joint}: maximum {max_deg}° is below minimum {min_deg}°</translation>
+        <source>protocol.rest.too_long</source>
+        <translation>protocol.rest.too_long</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="64"/>
+        <source>protocol.joints.none_moves</source>
+        <translation>protocol.joints.none_moves</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="65"/>
-        <source>{joint}: give exactly one of period_s and peak_speed_radps</source>
-        <translation>{joint}: give exactly one of period_s and peak_speed_radps</translation>
+        <source>protocol.start_pose.not_finite</source>
+        <translation>protocol.start_pose.not_finite</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="67"/>
-        <source>{joint}: period must be a finite, positive duration (got {value_s} s)</source>
-        <translation>{joint}: period must be a finite, positive duration (got {value_s} s)</translation>
+        <location filename="../app/text/error_text.cpp" line="66"/>
+        <source>protocol.start_pose.outside_device_range</source>
+        <translation>protocol.start_pose.outside_device_range</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="68"/>
+        <source>protocol.file.malformed_json</source>
+        <translation>protocol.file.malformed_json</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="69"/>
-        <source>{joint}: peak speed must be finite and positive</source>
-        <translation>{joint}: peak speed must be finite and positive</translation>
+        <source>protocol.file.not_an_object</source>
+        <translation>protocol.file.not_an_object</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="70"/>
+        <source>protocol.file.field_missing</source>
+        <translation>protocol.file.field_missing</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="71"/>
+        <source>protocol.file.field_type</source>
+        <translation>protocol.file.field_type</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="72"/>
-        <source>{joint}: period {value_s} s is longer than the limit of {limit_s} s per cycle</source>
-        <translation>{joint}: period {value_s} s is longer than the limit of {limit_s} s per cycle</translation>
+        <source>protocol.file.field_out_of_range</source>
+        <translation>protocol.file.field_out_of_range</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="73"/>
+        <source>protocol.file.unknown_field</source>
+        <translation>protocol.file.unknown_field</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="74"/>
-        <source>{joint}: peak speed {value_degps}°/s is too slow: one cycle would last {period_s} s, longer than the limit of {limit_s} s</source>
-        <translation>{joint}: peak speed {value_degps}°/s is too slow: one cycle would last {period_s} s, longer than the limit of {limit_s} s</translation>
+        <source>protocol.file.field_conflict</source>
+        <translation>protocol.file.field_conflict</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="75"/>
+        <source>protocol.file.range_exclusive</source>
+        <translation>protocol.file.range_exclusive</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="76"/>
+        <source>protocol.file.one_pace</source>
+        <translation>protocol.file.one_pace</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="77"/>
+        <source>protocol.file.pose_size</source>
+        <translation>protocol.file.pose_size</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="78"/>
-        <source>{ramp}: minimum duration must be finite and non-negative</source>
-        <translation>{ramp}: minimum duration must be finite and non-negative</translation>
+        <source>protocol.file.format</source>
+        <translation>protocol.file.format</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="79"/>
+        <source>protocol.file.version</source>
+        <translation>protocol.file.version</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="80"/>
+        <source>protocol.file.mode</source>
+        <translation>protocol.file.mode</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="81"/>
-        <source>{ramp}: minimum duration {value_s} s is longer than the limit of {limit_s} s</source>
-        <translation>{ramp}: minimum duration {value_s} s is longer than the limit of {limit_s} s</translation>
+        <source>protocol.file.order_joint</source>
+        <translation>protocol.file.order_joint</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="82"/>
+        <source>protocol.file.cannot_open</source>
+        <translation>protocol.file.cannot_open</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="83"/>
-        <source>{ramp}: acceleration limit must be finite and positive</source>
-        <translation>{ramp}: acceleration limit must be finite and positive</translation>
+        <source>protocol.file.cannot_read</source>
+        <translation>protocol.file.cannot_read</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="84"/>
+        <source>protocol.file.cannot_write</source>
+        <translation>protocol.file.cannot_write</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="85"/>
+        <source>protocol.file.not_regular</source>
+        <translation>protocol.file.not_regular</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="86"/>
-        <source>{ramp}: acceleration limit {value_degps2}°/s² is below the slowest allowed {limit_degps2}°/s²</source>
-        <translation>{ramp}: acceleration limit {value_degps2}°/s² is below the slowest allowed {limit_degps2}°/s²</translation>
+        <source>protocol.file.too_large</source>
+        <translation>protocol.file.too_large</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="89"/>
-        <source>{ramp}: speed limit must be finite and positive</source>
-        <translation>{ramp}: speed limit must be finite and positive</translation>
+        <location filename="../app/text/error_text.cpp" line="87"/>
+        <source>protocol.file.read_only</source>
+        <translation>protocol.file.read_only</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="88"/>
+        <source>protocol.file.not_a_file_name</source>
+        <translation>protocol.file.not_a_file_name</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="90"/>
+        <source>device_config.malformed_json</source>
+        <translation>device_config.malformed_json</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="91"/>
-        <source>{ramp}: speed limit {value_degps}°/s is below the slowest allowed {limit_degps}°/s</source>
-        <translation>{ramp}: speed limit {value_degps}°/s is below the slowest allowed {limit_degps}°/s</translation>
+        <source>device_config.not_an_object</source>
+        <translation>device_config.not_an_object</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="92"/>
+        <source>device_config.unknown_field</source>
+        <translation>device_config.unknown_field</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="93"/>
+        <source>device_config.field_type</source>
+        <translation>device_config.field_type</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="94"/>
+        <source>device_config.format</source>
+        <translation>device_config.format</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="95"/>
-        <source>the session would last at least {value_s} s, longer than the device&apos;s maximum session length of {limit_s} s (fewer repetitions or sets, shorter periods or rests)</source>
-        <translation>the session would last at least {value_s} s, longer than the device&apos;s maximum session length of {limit_s} s (fewer repetitions or sets, shorter periods or rests)</translation>
+        <source>device_config.version</source>
+        <translation>device_config.version</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="96"/>
+        <source>device_config.invalid</source>
+        <translation>device_config.invalid</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="97"/>
+        <source>device_config.cannot_read</source>
+        <translation>device_config.cannot_read</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="98"/>
-        <source>order names an unknown joint</source>
-        <translation>order names an unknown joint</translation>
+        <source>device_config.cannot_write</source>
+        <translation>device_config.cannot_write</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="100"/>
-        <source>{joint}: listed in order but does not move</source>
-        <translation>{joint}: listed in order but does not move</translation>
+        <source>database.not_found.patient</source>
+        <translation>database.not_found.patient</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="101"/>
-        <source>{joint}: listed twice in order</source>
-        <translation>{joint}: listed twice in order</translation>
+        <source>database.not_found.patient_identifier</source>
+        <translation>database.not_found.patient_identifier</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="102"/>
-        <source>{joint}: moves but is missing from order</source>
-        <translation>{joint}: moves but is missing from order</translation>
+        <source>database.not_found.protocol</source>
+        <translation>database.not_found.protocol</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="103"/>
+        <source>database.not_found.session</source>
+        <translation>database.not_found.session</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="104"/>
-        <source>progressive range: start fraction must be in (0, 1]</source>
-        <translation>progressive range: start fraction must be in (0, 1]</translation>
+        <source>database.not_found.therapist</source>
+        <translation>database.not_found.therapist</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="105"/>
+        <source>database.not_found.username</source>
+        <translation>database.not_found.username</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="106"/>
-        <source>progressive range: cycles must be between 1 and {max} (got {value})</source>
-        <translation>progressive range: cycles must be between 1 and {max} (got {value})</translation>
+        <source>database.schema.newer</source>
+        <translation>database.schema.newer</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="107"/>
+        <source>database.schema.negative</source>
+        <translation>database.schema.negative</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="108"/>
-        <source>{joint}: rest pose must be a finite angle</source>
-        <translation>{joint}: rest pose must be a finite angle</translation>
+        <source>database.foreign.application_id</source>
+        <translation>database.foreign.application_id</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="109"/>
-        <source>id must not be empty</source>
-        <translation>id must not be empty</translation>
+        <source>database.foreign.tables</source>
+        <translation>database.foreign.tables</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="110"/>
+        <source>database.migration.failed</source>
+        <translation>database.migration.failed</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="111"/>
-        <source>unknown controller &quot;{name}&quot; (known: {valid})</source>
-        <translation>unknown controller &quot;{name}&quot; (known: {valid})</translation>
+        <source>database.failure</source>
+        <translation>database.failure</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="113"/>
-        <source>unknown observer &quot;{name}&quot; (known: {valid})</source>
-        <translation>unknown observer &quot;{name}&quot; (known: {valid})</translation>
+        <location filename="../app/text/error_text.cpp" line="112"/>
+        <source>database.sqlite</source>
+        <translation>database.sqlite</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="114"/>
+        <source>clinic.name.invalid</source>
+        <translation>clinic.name.invalid</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="115"/>
-        <source>repetitions must be between 1 and {max} (got {value})</source>
-        <translation>repetitions must be between 1 and {max} (got {value})</translation>
+        <source>clinic.contact.invalid</source>
+        <translation>clinic.contact.invalid</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="116"/>
+        <source>device_config.document.invalid</source>
+        <translation>device_config.document.invalid</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="117"/>
-        <source>sets must be between 1 and {max} (got {value})</source>
-        <translation>sets must be between 1 and {max} (got {value})</translation>
+        <source>session.note.invalid</source>
+        <translation>session.note.invalid</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="119"/>
-        <source>rest between sets must be a finite, non-negative duration</source>
-        <translation>rest between sets must be a finite, non-negative duration</translation>
+        <location filename="../app/text/error_text.cpp" line="118"/>
+        <source>session.note.running</source>
+        <translation>session.note.running</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="120"/>
+        <source>patient.identifier.invalid</source>
+        <translation>patient.identifier.invalid</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="121"/>
-        <source>rest between sets {value_s} s is longer than the limit of {limit_s} s</source>
-        <translation>rest between sets {value_s} s is longer than the limit of {limit_s} s</translation>
+        <source>patient.identifier.duplicate</source>
+        <translation>patient.identifier.duplicate</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="122"/>
+        <source>patient.name.empty</source>
+        <translation>patient.name.empty</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="123"/>
-        <source>no joint moves: prescribe at least one of shoulder, elbow, wrist</source>
-        <translation>no joint moves: prescribe at least one of shoulder, elbow, wrist</translation>
+        <source>patient.name.not_utf8</source>
+        <translation>patient.name.not_utf8</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="124"/>
+        <source>patient.birth_date.invalid</source>
+        <translation>patient.birth_date.invalid</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="125"/>
-        <source>{joint}: the arm&apos;s start pose is not finite</source>
-        <translation>{joint}: the arm&apos;s start pose is not finite</translation>
+        <source>patient.birth_date.future</source>
+        <translation>patient.birth_date.future</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="126"/>
+        <source>patient.height.out_of_range</source>
+        <translation>patient.height.out_of_range</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="127"/>
+        <source>patient.mass.out_of_range</source>
+        <translation>patient.mass.out_of_range</translation>
     </message>
     <message>
         <location filename="../app/text/error_text.cpp" line="128"/>
-        <source>{joint}: the arm&apos;s start pose {value_deg}° is outside the device range {min_deg}° to {max_deg}°</source>
-        <translation>{joint}: the arm&apos;s start pose {value_deg}° is outside the device range {min_deg}° to {max_deg}°</translation>
+        <source>patient.range.out_of_bounds</source>
+        <translation>patient.range.out_of_bounds</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="132"/>
-        <source>malformed JSON: {detail}</source>
-        <translation>malformed JSON: {detail}</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="133"/>
-        <source>a protocol file must be a JSON object</source>
-        <translation>a protocol file must be a JSON object</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="134"/>
-        <source>field &apos;{field}&apos; is missing</source>
-        <translation>field &apos;{field}&apos; is missing</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="135"/>
-        <source>field &apos;{field}&apos; must be {expected}</source>
-        <translation>field &apos;{field}&apos; must be {expected}</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="136"/>
-        <source>field &apos;{field}&apos; is out of range</source>
-        <translation>field &apos;{field}&apos; is out of range</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="137"/>
-        <source>unknown field &apos;{field}&apos;</source>
-        <translation>unknown field &apos;{field}&apos;</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="139"/>
-        <source>field &apos;{field}&apos; conflicts with &apos;{other}&apos;: give it once</source>
-        <translation>field &apos;{field}&apos; conflicts with &apos;{other}&apos;: give it once</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="141"/>
-        <source>field &apos;{field}&apos;: give either min/max or centre/amplitude, not both</source>
-        <translation>field &apos;{field}&apos;: give either min/max or centre/amplitude, not both</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="143"/>
-        <source>field &apos;{field}&apos;: give exactly one of period_s and peak_speed_radps/peak_speed_degps</source>
-        <translation>field &apos;{field}&apos;: give exactly one of period_s and peak_speed_radps/peak_speed_degps</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="146"/>
-        <source>field &apos;{field}&apos; must hold 3 angles (shoulder, elbow, wrist)</source>
-        <translation>field &apos;{field}&apos; must hold 3 angles (shoulder, elbow, wrist)</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="149"/>
-        <source>field &apos;{field}&apos; must be &quot;{expected}&quot; (this is not a ULEL protocol file)</source>
-        <translation>field &apos;{field}&apos; must be &quot;{expected}&quot; (this is not a ULEL protocol file)</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="152"/>
-        <source>field &apos;{field}&apos; is {version}: unsupported (this build reads version {supported})</source>
-        <translation>field &apos;{field}&apos; is {version}: unsupported (this build reads version {supported})</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="155"/>
-        <source>field &apos;{field}&apos; must be &quot;sequential&quot; or &quot;simultaneous&quot; (got &quot;{value}&quot;)</source>
-        <translation>field &apos;{field}&apos; must be &quot;sequential&quot; or &quot;simultaneous&quot; (got &quot;{value}&quot;)</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="158"/>
-        <source>field &apos;{field}&apos; must list joint names &quot;shoulder&quot;, &quot;elbow&quot;, &quot;wrist&quot; (got {value})</source>
-        <translation>field &apos;{field}&apos; must list joint names &quot;shoulder&quot;, &quot;elbow&quot;, &quot;wrist&quot; (got {value})</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="160"/>
-        <source>cannot open &apos;{path}&apos;: {reason}</source>
-        <translation>cannot open &apos;{path}&apos;: {reason}</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="161"/>
-        <source>cannot read &apos;{path}&apos;: {reason}</source>
-        <translation>cannot read &apos;{path}&apos;: {reason}</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="162"/>
-        <source>cannot write &apos;{path}&apos;: {reason}</source>
-        <translation>cannot write &apos;{path}&apos;: {reason}</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="164"/>
-        <source>&apos;{path}&apos; is not a regular file ({kind}); refused</source>
-        <translation>&apos;{path}&apos; is not a regular file ({kind}); refused</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="166"/>
-        <source>&apos;{path}&apos; is larger than the limit of {limit_bytes} bytes; refused</source>
-        <translation>&apos;{path}&apos; is larger than the limit of {limit_bytes} bytes; refused</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="169"/>
-        <source>&apos;{path}&apos; is read-only; not replaced (make it writable first to overwrite it)</source>
-        <translation>&apos;{path}&apos; is read-only; not replaced (make it writable first to overwrite it)</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="170"/>
-        <source>&apos;{path}&apos; does not name a file</source>
-        <translation>&apos;{path}&apos; does not name a file</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="173"/>
-        <source>device configuration: malformed JSON: {detail}</source>
-        <translation>device configuration: malformed JSON: {detail}</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="175"/>
-        <source>the device configuration must be a JSON object</source>
-        <translation>the device configuration must be a JSON object</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="177"/>
-        <source>device configuration: unknown field &apos;{field}&apos;</source>
-        <translation>device configuration: unknown field &apos;{field}&apos;</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="179"/>
-        <source>device configuration: field &apos;{field}&apos; must be {expected}</source>
-        <translation>device configuration: field &apos;{field}&apos; must be {expected}</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="181"/>
-        <source>device configuration: field &apos;format&apos; must be &quot;{expected}&quot;</source>
-        <translation>device configuration: field &apos;format&apos; must be &quot;{expected}&quot;</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="184"/>
-        <source>unsupported device configuration version {version} (this build reads version {supported})</source>
-        <translation>unsupported device configuration version {version} (this build reads version {supported})</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="186"/>
-        <source>invalid device configuration: {problem}</source>
-        <translation>invalid device configuration: {problem}</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="187"/>
-        <source>cannot read device configuration &apos;{path}&apos;</source>
-        <translation>cannot read device configuration &apos;{path}&apos;</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="189"/>
-        <source>cannot write device configuration &apos;{path}&apos;</source>
-        <translation>cannot write device configuration &apos;{path}&apos;</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="191"/>
-        <source>no patient with id {id}</source>
-        <translation>no patient with id {id}</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="193"/>
-        <source>no patient with identifier &apos;{identifier}&apos;</source>
-        <translation>no patient with identifier &apos;{identifier}&apos;</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="194"/>
-        <source>no protocol with id &apos;{id}&apos;</source>
-        <translation>no protocol with id &apos;{id}&apos;</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="195"/>
-        <source>no session with id {id}</source>
-        <translation>no session with id {id}</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="196"/>
-        <source>no therapist with id {id}</source>
-        <translation>no therapist with id {id}</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="197"/>
-        <source>no therapist with username &apos;{username}&apos;</source>
-        <translation>no therapist with username &apos;{username}&apos;</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="199"/>
-        <source>database &apos;{path}&apos; has schema version {version}, newer than version {supported} supported by this build; it was not modified (update the application)</source>
-        <translation>database &apos;{path}&apos; has schema version {version}, newer than version {supported} supported by this build; it was not modified (update the application)</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="203"/>
-        <source>database &apos;{path}&apos; has an invalid negative schema version</source>
-        <translation>database &apos;{path}&apos; has an invalid negative schema version</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="205"/>
-        <source>database &apos;{path}&apos; is not a ULEL database (its application_id is {application_id}); it was not modified</source>
-        <translation>database &apos;{path}&apos; is not a ULEL database (its application_id is {application_id}); it was not modified</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="209"/>
-        <source>database &apos;{path}&apos; is not a ULEL database (it holds tables of another application); it was not modified</source>
-        <translation>database &apos;{path}&apos; is not a ULEL database (it holds tables of another application); it was not modified</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="213"/>
-        <source>schema migration {version} ({description}) failed: {message}</source>
-        <translation>schema migration {version} ({description}) failed: {message}</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="214"/>
-        <location filename="../app/text/error_text.cpp" line="215"/>
-        <source>database error: {message}</source>
-        <translation>database error: {message}</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="218"/>
-        <source>the clinic&apos;s name {problem} (one line of 1 to 120 characters)</source>
-        <translation>the clinic&apos;s name {problem} (one line of 1 to 120 characters)</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="221"/>
-        <source>the clinic&apos;s address and phone line {problem} (one line of up to 200 characters)</source>
-        <translation>the clinic&apos;s address and phone line {problem} (one line of up to 200 characters)</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="223"/>
-        <source>the device configuration to approve {problem} (up to 1 MiB of JSON)</source>
-        <translation>the device configuration to approve {problem} (up to 1 MiB of JSON)</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="225"/>
-        <source>the session note {problem} (1 to 4000 characters of text)</source>
-        <translation>the session note {problem} (1 to 4000 characters of text)</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="227"/>
-        <source>session {id} has not ended: write its note once it has</source>
-        <translation>session {id} has not ended: write its note once it has</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="230"/>
-        <source>patient identifier {problem} (an identifier is 1 to {max_characters} characters, without control or invisible characters or white space at either end)</source>
-        <translation>patient identifier {problem} (an identifier is 1 to {max_characters} characters, without control or invisible characters or white space at either end)</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="234"/>
-        <source>a patient with identifier &apos;{existing}&apos; already exists</source>
-        <translation>a patient with identifier &apos;{existing}&apos; already exists</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="235"/>
-        <source>patient name must not be empty</source>
-        <translation>patient name must not be empty</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="236"/>
-        <source>patient name is not valid UTF-8 text</source>
-        <translation>patient name is not valid UTF-8 text</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="239"/>
-        <source>patient birth date must be a date YYYY-MM-DD from 1900-01-01 on, got &apos;{value}&apos;</source>
-        <translation>patient birth date must be a date YYYY-MM-DD from 1900-01-01 on, got &apos;{value}&apos;</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="241"/>
-        <source>patient birth date {value} is in the future (today is {today})</source>
-        <translation>patient birth date {value} is in the future (today is {today})</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="243"/>
-        <source>patient height must be a finite value in (0, {max_m}] m, got {value_m}</source>
-        <translation>patient height must be a finite value in (0, {max_m}] m, got {value_m}</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="246"/>
-        <source>patient mass must be a finite value in (0, {max_kg}] kg, got {value_kg}</source>
-        <translation>patient mass must be a finite value in (0, {max_kg}] kg, got {value_kg}</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="248"/>
-        <source>patient {joint} prescribed range must be finite and within ±{bound_deg}°, got [{min_deg}°, {max_deg}°]</source>
-        <translation>patient {joint} prescribed range must be finite and within ±{bound_deg}°, got [{min_deg}°, {max_deg}°]</translation>
-    </message>
-    <message>
-        <location filename="../app/text/error_text.cpp" line="253"/>
-        <source>patient {joint} prescribed range: minimum {min_deg}° must be below maximum {max_deg}°</source>
-        <translation>patient {joint} prescribed range: minimum {min_deg}° must be below maximum {max_deg}°</translation>
+        <location filename="../app/text/error_text.cpp" line="129"/>
+        <source>patient.range.min_not_below_max</source>
+        <translation>patient.range.min_not_below_max</translation>
     </message>
 </context>
 <context>
     <name>error-word</name>
     <message>
-        <location filename="../app/text/error_text.cpp" line="264"/>
+        <location filename="../app/text/error_text.cpp" line="139"/>
         <source>minimum</source>
         <translation>minimum</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="265"/>
+        <location filename="../app/text/error_text.cpp" line="140"/>
         <source>maximum</source>
         <translation>maximum</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="266"/>
+        <location filename="../app/text/error_text.cpp" line="141"/>
         <source>rest pose</source>
         <translation>rest pose</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="267"/>
+        <location filename="../app/text/error_text.cpp" line="142"/>
         <source>peak speed</source>
         <translation>peak speed</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="268"/>
+        <location filename="../app/text/error_text.cpp" line="143"/>
         <source>ramp-in speed limit</source>
         <translation>ramp-in speed limit</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="269"/>
+        <location filename="../app/text/error_text.cpp" line="144"/>
         <source>ramp-out speed limit</source>
         <translation>ramp-out speed limit</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="270"/>
+        <location filename="../app/text/error_text.cpp" line="145"/>
         <source>ramp-in</source>
         <translation>ramp-in</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="271"/>
+        <location filename="../app/text/error_text.cpp" line="146"/>
         <source>ramp-out</source>
         <translation>ramp-out</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="272"/>
+        <location filename="../app/text/error_text.cpp" line="147"/>
         <source>a number</source>
         <translation>a number</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="273"/>
+        <location filename="../app/text/error_text.cpp" line="148"/>
         <source>numbers</source>
         <translation>numbers</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="274"/>
+        <location filename="../app/text/error_text.cpp" line="149"/>
         <source>an integer</source>
         <translation>an integer</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="275"/>
+        <location filename="../app/text/error_text.cpp" line="150"/>
         <source>a string</source>
         <translation>a string</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="276"/>
+        <location filename="../app/text/error_text.cpp" line="151"/>
         <source>an object</source>
         <translation>an object</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="277"/>
+        <location filename="../app/text/error_text.cpp" line="152"/>
         <source>an array</source>
         <translation>an array</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="278"/>
+        <location filename="../app/text/error_text.cpp" line="153"/>
         <source>true or false</source>
         <translation>true or false</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="280"/>
+        <location filename="../app/text/error_text.cpp" line="155"/>
         <source>an array of exactly 3 objects (shoulder, elbow, wrist)</source>
         <translation>an array of exactly 3 objects (shoulder, elbow, wrist)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="281"/>
+        <location filename="../app/text/error_text.cpp" line="156"/>
         <source>a string naming an observer</source>
         <translation>a string naming an observer</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="283"/>
+        <location filename="../app/text/error_text.cpp" line="158"/>
         <source>is empty</source>
         <translation>is empty</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="284"/>
+        <location filename="../app/text/error_text.cpp" line="159"/>
         <source>is not valid UTF-8 text</source>
         <translation>is not valid UTF-8 text</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="285"/>
+        <location filename="../app/text/error_text.cpp" line="160"/>
         <source>is too long</source>
         <translation>is too long</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="287"/>
+        <location filename="../app/text/error_text.cpp" line="162"/>
         <source>contains a control character (a line break, a tab, ...)</source>
         <translation>contains a control character (a line break, a tab, ...)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="288"/>
+        <location filename="../app/text/error_text.cpp" line="163"/>
         <source>begins or ends with white space</source>
         <translation>begins or ends with white space</translation>
     </message>
@@ -1143,22 +1170,22 @@
 <context>
     <name>joint</name>
     <message>
-        <location filename="../app/text/joint_text.cpp" line="12"/>
+        <location filename="../app/text/joint_text.cpp" line="13"/>
         <source>shoulder</source>
         <translation>shoulder</translation>
     </message>
     <message>
-        <location filename="../app/text/joint_text.cpp" line="12"/>
+        <location filename="../app/text/joint_text.cpp" line="13"/>
         <source>elbow</source>
         <translation>elbow</translation>
     </message>
     <message>
-        <location filename="../app/text/joint_text.cpp" line="12"/>
+        <location filename="../app/text/joint_text.cpp" line="13"/>
         <source>wrist</source>
         <translation>wrist</translation>
     </message>
     <message>
-        <location filename="../app/text/joint_text.cpp" line="18"/>
+        <location filename="../app/text/joint_text.cpp" line="19"/>
         <source>unknown joint</source>
         <translation>unknown joint</translation>
     </message>
@@ -1166,102 +1193,102 @@
 <context>
     <name>ulel</name>
     <message>
-        <location filename="../app/main.cpp" line="26"/>
+        <location filename="../app/main.cpp" line="35"/>
         <source>The therapist&apos;s station (Qt Widgets window).</source>
         <translation>The therapist&apos;s station (Qt Widgets window).</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="28"/>
+        <location filename="../app/main.cpp" line="37"/>
         <source>Evaluate the dynamic model (tau, M, C, G) at one state, as JSON.</source>
         <translation>Evaluate the dynamic model (tau, M, C, G) at one state, as JSON.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="31"/>
+        <location filename="../app/main.cpp" line="40"/>
         <source>Run the simulated plant closed-loop in lockstep and print tracking figures.</source>
         <translation>Run the simulated plant closed-loop in lockstep and print tracking figures.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="35"/>
+        <location filename="../app/main.cpp" line="44"/>
         <source>Reproduce the thesis&apos;s experiments in simulation, beside the thesis&apos;s numbers.</source>
         <translation>Reproduce the thesis&apos;s experiments in simulation, beside the thesis&apos;s numbers.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="39"/>
+        <location filename="../app/main.cpp" line="48"/>
         <source>Identify the dynamic parameters on the simulated plant (online or least squares).</source>
         <translation>Identify the dynamic parameters on the simulated plant (online or least squares).</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="41"/>
+        <location filename="../app/main.cpp" line="50"/>
         <source>Add, edit, archive, restore, list and show patients.</source>
         <translation>Add, edit, archive, restore, list and show patients.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="43"/>
+        <location filename="../app/main.cpp" line="52"/>
         <source>Prescribe, import, export, list and show exercise protocols.</source>
         <translation>Prescribe, import, export, list and show exercise protocols.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="45"/>
+        <location filename="../app/main.cpp" line="54"/>
         <source>Run a therapy session and record it.</source>
         <translation>Run a therapy session and record it.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="47"/>
+        <location filename="../app/main.cpp" line="56"/>
         <source>Print a patient&apos;s progress report.</source>
         <translation>Print a patient&apos;s progress report.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="48"/>
+        <location filename="../app/main.cpp" line="57"/>
         <source>Simulate three CANopen EPOS4 drives on a CAN interface.</source>
         <translation>Simulate three CANopen EPOS4 drives on a CAN interface.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="50"/>
+        <location filename="../app/main.cpp" line="59"/>
         <source>Check the CANopen drives on a CAN interface, or reference them.</source>
         <translation>Check the CANopen drives on a CAN interface, or reference them.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="53"/>
+        <location filename="../app/main.cpp" line="62"/>
         <source>Demo patient and protocol, one real-time simulated session, and the report.</source>
         <translation>Demo patient and protocol, one real-time simulated session, and the report.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="55"/>
+        <location filename="../app/main.cpp" line="64"/>
         <source>Accounts: add, list, disable, enable, passwd, policy.</source>
         <translation>Accounts: add, list, disable, enable, passwd, policy.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="57"/>
+        <location filename="../app/main.cpp" line="66"/>
         <source>The audit trail: list, export (CSV), verify (admins).</source>
         <translation>The audit trail: list, export (CSV), verify (admins).</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="60"/>
+        <location filename="../app/main.cpp" line="69"/>
         <source>The clinic&apos;s name and contact line on the reports: show, set (admins).</source>
         <translation>The clinic&apos;s name and contact line on the reports: show, set (admins).</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="65"/>
+        <location filename="../app/main.cpp" line="105"/>
         <source>Usage: ulel &lt;command&gt; [options]</source>
         <translation>Usage: ulel &lt;command&gt; [options]</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="66"/>
+        <location filename="../app/main.cpp" line="106"/>
         <source>The ULEL upper-limb exoskeleton therapy station.</source>
         <translation>The ULEL upper-limb exoskeleton therapy station.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="67"/>
+        <location filename="../app/main.cpp" line="107"/>
         <source>Commands:</source>
         <translation>Commands:</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="73"/>
+        <location filename="../app/main.cpp" line="113"/>
         <source>Run &apos;ulel &lt;command&gt; --help&apos; for a command&apos;s options.</source>
         <translation>Run &apos;ulel &lt;command&gt; --help&apos; for a command&apos;s options.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="151"/>
+        <location filename="../app/main.cpp" line="195"/>
         <source>ulel: unknown command &apos;%1&apos;</source>
         <translation>ulel: unknown command &apos;%1&apos;</translation>
     </message>
@@ -1466,38 +1493,38 @@
 <context>
     <name>ulel::app::AuditPage</name>
     <message>
-        <location filename="../app/gui/shell/audit_page.cpp" line="77"/>
-        <location filename="../app/gui/shell/audit_page.cpp" line="82"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="76"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="81"/>
         <source>Audit trail</source>
         <translation>Audit trail</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_page.cpp" line="83"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="82"/>
         <source>Refresh</source>
         <translation>Refresh</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_page.cpp" line="84"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="83"/>
         <source>Verify the hash chain</source>
         <translation>Verify the hash chain</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_page.cpp" line="85"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="84"/>
         <source>Recomputes every row&apos;s hash, as `ulel audit verify` does.</source>
         <translation>Recomputes every row&apos;s hash, as `ulel audit verify` does.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_page.cpp" line="135"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="127"/>
         <source>audit trail intact: %1 entries, chain head %2</source>
         <translation>audit trail intact: %1 entries, chain head %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_page.cpp" line="140"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="132"/>
         <source>audit trail TAMPERED: %1 problem(s) in %2 entries</source>
         <translation>audit trail TAMPERED: %1 problem(s) in %2 entries</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_page.cpp" line="142"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="134"/>
         <source>%1 at row %2: %3</source>
         <translation>%1 at row %2: %3</translation>
     </message>
@@ -1505,37 +1532,37 @@
 <context>
     <name>ulel::app::DeviceConfigsModel</name>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="68"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="64"/>
         <source>Built-in default (model card)</source>
         <translation>Built-in default (model card)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="69"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="65"/>
         <source>Unreadable configuration: %1</source>
         <translation>Unreadable configuration: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="70"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="66"/>
         <source>Custom configuration %1</source>
         <translation>Custom configuration %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="86"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="82"/>
         <source>Configuration</source>
         <translation>Configuration</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="88"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="84"/>
         <source>Sessions</source>
         <translation>Sessions</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="90"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="86"/>
         <source>First used (UTC)</source>
         <translation>First used (UTC)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="92"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="88"/>
         <source>Last used (UTC)</source>
         <translation>Last used (UTC)</translation>
     </message>
@@ -1554,17 +1581,17 @@
         <translation>Read-only. Sessions run with the built-in default configuration (the model card&apos;s values) unless an administrator runs one from a file (ulel session run --config FILE; hardware/examples/device-config.json is the default written out). Each session keeps the configuration it ran with; the list shows each one and how many sessions used it.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_page.cpp" line="91"/>
+        <location filename="../app/gui/shell/device_configs_page.cpp" line="90"/>
         <source>Links: l1 %1 m, l2 %2 m, l3 %3 m, l4 %4 m, r3 %5 m. Gravity %6 m/s². Longest session %7 min. Default observer: %8. Reflected motor inertia in the nominal model: %9.</source>
         <translation>Links: l1 %1 m, l2 %2 m, l3 %3 m, l4 %4 m, r3 %5 m. Gravity %6 m/s². Longest session %7 min. Default observer: %8. Reflected motor inertia in the nominal model: %9.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_page.cpp" line="97"/>
+        <location filename="../app/gui/shell/device_configs_page.cpp" line="96"/>
         <source>yes</source>
         <translation>yes</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_page.cpp" line="97"/>
+        <location filename="../app/gui/shell/device_configs_page.cpp" line="96"/>
         <source>no</source>
         <translation>no</translation>
     </message>
@@ -1572,37 +1599,37 @@
 <context>
     <name>ulel::app::DeviceJointsModel</name>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="143"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="139"/>
         <source>Joint</source>
         <translation>Joint</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="145"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="141"/>
         <source>Limit low (°)</source>
         <translation>Limit low (°)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="147"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="143"/>
         <source>Limit high (°)</source>
         <translation>Limit high (°)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="149"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="145"/>
         <source>Nominal speed (°/s)</source>
         <translation>Nominal speed (°/s)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="151"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="147"/>
         <source>Nominal torque (N·m)</source>
         <translation>Nominal torque (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="153"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="149"/>
         <source>Peak torque (N·m)</source>
         <translation>Peak torque (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="155"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="151"/>
         <source>Transmission ratio</source>
         <translation>Transmission ratio</translation>
     </message>
@@ -1654,70 +1681,70 @@
 <context>
     <name>ulel::app::LoginScreen</name>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="168"/>
-        <location filename="../app/gui/shell/login_screen.cpp" line="171"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="167"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="170"/>
         <source>Log in</source>
         <translation>Log in</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="169"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="168"/>
         <source>User name</source>
         <translation>User name</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="170"/>
-        <location filename="../app/gui/shell/login_screen.cpp" line="179"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="169"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="178"/>
         <source>Password</source>
         <translation>Password</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="172"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="171"/>
         <source>Welcome: create the first administrator</source>
         <translation>Welcome: create the first administrator</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="174"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="173"/>
         <source>This database has no account yet. The first account is an administrator: it creates the therapists&apos; accounts and sees the audit trail. The password needs at least 10 characters and must not be the user name.</source>
         <translation>This database has no account yet. The first account is an administrator: it creates the therapists&apos; accounts and sees the audit trail. The password needs at least 10 characters and must not be the user name.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="177"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="176"/>
         <source>User name (a-z 0-9 . _ -)</source>
         <translation>User name (a-z 0-9 . _ -)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="178"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="177"/>
         <source>Full name</source>
         <translation>Full name</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="180"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="179"/>
         <source>Password again</source>
         <translation>Password again</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="181"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="180"/>
         <source>Also add the demo clinic (sample patients, example protocols, simulated sessions)</source>
         <translation>Also add the demo clinic (sample patients, example protocols, simulated sessions)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="182"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="181"/>
         <source>For a first look at the station; not for a clinic&apos;s real database.</source>
         <translation>For a first look at the station; not for a clinic&apos;s real database.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="183"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="182"/>
         <source>Create the administrator and log in</source>
         <translation>Create the administrator and log in</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="215"/>
-        <location filename="../app/gui/shell/login_screen.cpp" line="245"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="214"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="244"/>
         <source>Checking the password…</source>
         <translation>Checking the password…</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="245"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="244"/>
         <source>Creating the administrator and the demo clinic…</source>
         <translation>Creating the administrator and the demo clinic…</translation>
     </message>
@@ -1769,229 +1796,229 @@
 <context>
     <name>ulel::app::PatientEditor</name>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="223"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="222"/>
         <source>Select a patient in the list, or press &quot;New patient&quot;.</source>
         <translation>Select a patient in the list, or press &quot;New patient&quot;.</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="224"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="223"/>
         <source>&amp;ID</source>
         <translation>&amp;ID</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="225"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="224"/>
         <source>e.g. hospital number; unique, not case-sensitive</source>
         <translation>e.g. hospital number; unique, not case-sensitive</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="226"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="225"/>
         <source>&amp;Name</source>
         <translation>&amp;Name</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="227"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="226"/>
         <source>&amp;Birth date</source>
         <translation>&amp;Birth date</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="228"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="227"/>
         <source>YYYY-MM-DD (optional)</source>
         <translation>YYYY-MM-DD (optional)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="229"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="228"/>
         <source>Se&amp;x</source>
         <translation>Se&amp;x</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="230"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="229"/>
         <source>unspecified</source>
         <translation>unspecified</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="230"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="229"/>
         <source>female</source>
         <translation>female</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="230"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="229"/>
         <source>male</source>
         <translation>male</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="230"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="229"/>
         <source>other</source>
         <translation>other</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="232"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="231"/>
         <source>&amp;Height (m)</source>
         <translation>&amp;Height (m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="233"/>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="235"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="232"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="234"/>
         <source>optional, e.g. %1</source>
         <translation>optional, e.g. %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="234"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="233"/>
         <source>&amp;Mass (kg)</source>
         <translation>&amp;Mass (kg)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="236"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="235"/>
         <source>Affected si&amp;de</source>
         <translation>Affected si&amp;de</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="237"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="236"/>
         <source>none</source>
         <translation>none</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="237"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="236"/>
         <source>left</source>
         <translation>left</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="237"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="236"/>
         <source>right</source>
         <translation>right</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="237"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="236"/>
         <source>both</source>
         <translation>both</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="240"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="239"/>
         <source>Prescribed range of motion, degrees (flexion positive; leave both empty for no prescription)</source>
         <translation>Prescribed range of motion, degrees (flexion positive; leave both empty for no prescription)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="245"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="244"/>
         <source>%1 (°)</source>
         <translation>%1 (°)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="246"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="245"/>
         <source>to</source>
         <translation>to</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="247"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="246"/>
         <source>minimum</source>
         <translation>minimum</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="248"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="247"/>
         <source>maximum</source>
         <translation>maximum</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="249"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="248"/>
         <source>%1 minimum, degrees</source>
         <translation>%1 minimum, degrees</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="250"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="249"/>
         <source>%1 maximum, degrees</source>
         <translation>%1 maximum, degrees</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="252"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="251"/>
         <source>&amp;Spasm sensitivity</source>
         <translation>&amp;Spasm sensitivity</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="253"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="252"/>
         <source>low</source>
         <translation>low</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="253"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="252"/>
         <source>medium</source>
         <translation>medium</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="253"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="252"/>
         <source>high</source>
         <translation>high</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="256"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="255"/>
         <source>N&amp;otes</source>
         <translation>N&amp;otes</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="257"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="256"/>
         <source>Save</source>
         <translation>Save</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="258"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="257"/>
         <source>Discard changes</source>
         <translation>Discard changes</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="259"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="258"/>
         <source>Archive</source>
         <translation>Archive</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="261"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="260"/>
         <source>Hide the patient from the list and refuse new sessions; every recorded session stays in the reports. Nothing is deleted; Restore undoes it.</source>
         <translation>Hide the patient from the list and refuse new sessions; every recorded session stays in the reports. Nothing is deleted; Restore undoes it.</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="263"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="262"/>
         <source>Restore</source>
         <translation>Restore</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="264"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="263"/>
         <source>Make the archived patient active again</source>
         <translation>Make the archived patient active again</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="265"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="264"/>
         <source>New patient</source>
         <translation>New patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="266"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="265"/>
         <source>Patient %1</source>
         <translation>Patient %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="273"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="272"/>
         <source>A session pauses on a spasm above %1 / %2 / %3 N·m (shoulder / elbow / wrist).</source>
         <translation>A session pauses on a spasm above %1 / %2 / %3 N·m (shoulder / elbow / wrist).</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="374"/>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="410"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="379"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="415"/>
         <source>&apos;%1&apos; is not a number</source>
         <translation>&apos;%1&apos; is not a number</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="403"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="408"/>
         <source>give both the minimum and the maximum, or leave both empty</source>
         <translation>give both the minimum and the maximum, or leave both empty</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="456"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="460"/>
         <source>Patient %1 created.</source>
         <translation>Patient %1 created.</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="468"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="469"/>
         <source>Nothing changed.</source>
         <translation>Nothing changed.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/patients/patient_editor.cpp" line="469"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="470"/>
         <source>Saved (%n field(s) changed).</source>
         <translation>
             <numerusform>Saved (%n field changed).</numerusform>
@@ -1999,17 +2026,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="515"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="511"/>
         <source>Patient archived: no new session can be started; its sessions stay in the reports.</source>
         <translation>Patient archived: no new session can be started; its sessions stay in the reports.</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="516"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="512"/>
         <source>Patient restored.</source>
         <translation>Patient restored.</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="527"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="523"/>
         <source>Archived since %1: no new session can be started; its sessions stay in the reports.</source>
         <translation>Archived since %1: no new session can be started; its sessions stay in the reports.</translation>
     </message>
@@ -2148,53 +2175,53 @@ done</translation>
 <context>
     <name>ulel::app::PatientsPage</name>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="161"/>
-        <location filename="../app/gui/patients/patients_page.cpp" line="164"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="159"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="162"/>
         <source>Patients</source>
         <translation>Patients</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="166"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="164"/>
         <source>Search by ID or name</source>
         <translation>Search by ID or name</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="167"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="165"/>
         <source>Search patients by ID or name</source>
         <translation>Search patients by ID or name</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="168"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="166"/>
         <source>Show archived</source>
         <translation>Show archived</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="169"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="167"/>
         <source>Also list archived patients (marked &quot;archived&quot;)</source>
         <translation>Also list archived patients (marked &quot;archived&quot;)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="170"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="168"/>
         <source>New patient</source>
         <translation>New patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="263"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="259"/>
         <source>the new patient</source>
         <translation>the new patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="263"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="259"/>
         <source>the new patient %1</source>
         <translation>the new patient %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="264"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="260"/>
         <source>the edits of patient %1</source>
         <translation>the edits of patient %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/patients/patients_page.cpp" line="279"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="275"/>
         <source>%n patient(s)</source>
         <translation>
             <numerusform>%n patient</numerusform>
@@ -2202,12 +2229,12 @@ done</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="280"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="276"/>
         <source>Matching the search: %1 of %2</source>
         <translation>Matching the search: %1 of %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="298"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="294"/>
         <source>Example patient</source>
         <translation>Example patient</translation>
     </message>
@@ -2515,199 +2542,199 @@ done</translation>
 <context>
     <name>ulel::app::ProtocolsPage</name>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="239"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="233"/>
         <source>Protocols</source>
         <translation>Protocols</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="242"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="236"/>
         <source>New from template</source>
         <translation>New from template</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="243"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="237"/>
         <source>A new protocol that starts as the selected template</source>
         <translation>A new protocol that starts as the selected template</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="244"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="238"/>
         <source>Duplicate</source>
         <translation>Duplicate</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="245"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="239"/>
         <source>A new protocol that starts as the one shown (stored protocols are never changed)</source>
         <translation>A new protocol that starts as the one shown (stored protocols are never changed)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="246"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="240"/>
         <source>Import JSON…</source>
         <translation>Import JSON…</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="247"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="241"/>
         <source>Export JSON…</source>
         <translation>Export JSON…</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="248"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="242"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="249"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="243"/>
         <source>Assign to patient</source>
         <translation>Assign to patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="250"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="244"/>
         <source>Unassign</source>
         <translation>Unassign</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="251"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="245"/>
         <source>Save protocol</source>
         <translation>Save protocol</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="259"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="253"/>
         <source>Choose a template or a stored protocol.</source>
         <translation>Choose a template or a stored protocol.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="262"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="256"/>
         <source>Template %1 (read-only): “New from template” makes a protocol of it.</source>
         <translation>Template %1 (read-only): “New from template” makes a protocol of it.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="265"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="259"/>
         <source>Stored protocol %1 (read-only): “Duplicate” makes a changed copy.</source>
         <translation>Stored protocol %1 (read-only): “Duplicate” makes a changed copy.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="268"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="262"/>
         <source>New protocol, not saved yet.</source>
         <translation>New protocol, not saved yet.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="369"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="119"/>
         <source>%1 (copy)</source>
         <translation>%1 (copy)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="376"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="126"/>
         <source>Started from %1.</source>
         <translation>Started from %1.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="394"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="144"/>
         <source>a protocol with id &apos;%1&apos; already exists</source>
         <translation>a protocol with id &apos;%1&apos; already exists</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="397"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="147"/>
         <source>the name must not be empty</source>
         <translation>the name must not be empty</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="409"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="159"/>
         <source>Not saved: %1</source>
         <translation>Not saved: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="415"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="165"/>
         <source>Saved protocol %1.</source>
         <translation>Saved protocol %1.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="430"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="180"/>
         <source>the new protocol %1</source>
         <translation>the new protocol %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="439"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="189"/>
         <source>The new protocol was discarded.</source>
         <translation>The new protocol was discarded.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="453"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="12"/>
         <source>Import a protocol (JSON)</source>
         <translation>Import a protocol (JSON)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="459"/>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="473"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="18"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="32"/>
         <source>Protocol files (*.json)</source>
         <translation>Protocol files (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="459"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="18"/>
         <source>All files (*)</source>
         <translation>All files (*)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="467"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="26"/>
         <source>Export the protocol (JSON)</source>
         <translation>Export the protocol (JSON)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="490"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="49"/>
         <source>Imported protocol %1 from %2.</source>
         <translation>Imported protocol %1 from %2.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="492"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="51"/>
         <source>Not imported: %1</source>
         <translation>Not imported: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="500"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="59"/>
         <source>Exported protocol %1 to %2.</source>
         <translation>Exported protocol %1 to %2.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="502"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="61"/>
         <source>Not exported: %1</source>
         <translation>Not exported: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="511"/>
+        <location filename="../app/gui/protocols/protocols_assignment.cpp" line="17"/>
         <source>Assigned %1 to patient %2.</source>
         <translation>Assigned %1 to patient %2.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="514"/>
+        <location filename="../app/gui/protocols/protocols_assignment.cpp" line="20"/>
         <source>Not assigned: %1</source>
         <translation>Not assigned: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="525"/>
+        <location filename="../app/gui/protocols/protocols_assignment.cpp" line="31"/>
         <source>Protocol %1 is no longer assigned.</source>
         <translation>Protocol %1 is no longer assigned.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="538"/>
+        <location filename="../app/gui/protocols/protocols_assignment.cpp" line="44"/>
         <source>No patient chosen (patients screen): protocols are checked against the device only.</source>
         <translation>No patient chosen (patients screen): protocols are checked against the device only.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="547"/>
+        <location filename="../app/gui/protocols/protocols_assignment.cpp" line="53"/>
         <source>%1 %2° to %3°</source>
         <translation>%1 %2° to %3°</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="550"/>
+        <location filename="../app/gui/protocols/protocols_assignment.cpp" line="56"/>
         <source>%1 (%2). Prescribed range: %3.</source>
         <translation>%1 (%2). Prescribed range: %3.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="553"/>
+        <location filename="../app/gui/protocols/protocols_assignment.cpp" line="59"/>
         <source>none (device limits)</source>
         <translation>none (device limits)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="577"/>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="578"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="209"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="210"/>
         <source>Not while a session runs</source>
         <translation>Not while a session runs</translation>
     </message>
@@ -2715,171 +2742,171 @@ done</translation>
 <context>
     <name>ulel::app::ReviewPage</name>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="178"/>
+        <location filename="../app/gui/review/review_page.cpp" line="176"/>
         <source>Export the progress report as PDF</source>
         <translation>Export the progress report as PDF</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="179"/>
+        <location filename="../app/gui/review/review_page.cpp" line="177"/>
         <source>PDF documents (*.pdf)</source>
         <translation>PDF documents (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="185"/>
+        <location filename="../app/gui/review/review_page.cpp" line="183"/>
         <source>Export the sessions table as CSV</source>
         <translation>Export the sessions table as CSV</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="185"/>
-        <location filename="../app/gui/review/review_page.cpp" line="191"/>
+        <location filename="../app/gui/review/review_page.cpp" line="183"/>
+        <location filename="../app/gui/review/review_page.cpp" line="189"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV files (*.csv)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="190"/>
+        <location filename="../app/gui/review/review_page.cpp" line="188"/>
         <source>Export the session&apos;s series as CSV</source>
         <translation>Export the session&apos;s series as CSV</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="209"/>
+        <location filename="../app/gui/review/review_page.cpp" line="207"/>
         <source>The report could not be read: %1</source>
         <translation>The report could not be read: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="223"/>
+        <location filename="../app/gui/review/review_page.cpp" line="221"/>
         <source>The session could not be read: %1</source>
         <translation>The session could not be read: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="238"/>
+        <location filename="../app/gui/review/review_page.cpp" line="236"/>
         <source>&amp;Patient:</source>
         <translation>&amp;Patient:</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="239"/>
+        <location filename="../app/gui/review/review_page.cpp" line="237"/>
         <source>The patient whose progress is shown (also the station&apos;s current patient).</source>
         <translation>The patient whose progress is shown (also the station&apos;s current patient).</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="240"/>
+        <location filename="../app/gui/review/review_page.cpp" line="238"/>
         <source>Export PDF report…</source>
         <translation>Export PDF report…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="241"/>
+        <location filename="../app/gui/review/review_page.cpp" line="239"/>
         <source>Export sessions CSV…</source>
         <translation>Export sessions CSV…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="242"/>
+        <location filename="../app/gui/review/review_page.cpp" line="240"/>
         <source>Open session detail</source>
         <translation>Open session detail</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="243"/>
+        <location filename="../app/gui/review/review_page.cpp" line="241"/>
         <source>Trends</source>
         <translation>Trends</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="244"/>
+        <location filename="../app/gui/review/review_page.cpp" line="242"/>
         <source>Sessions</source>
         <translation>Sessions</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="245"/>
+        <location filename="../app/gui/review/review_page.cpp" line="243"/>
         <source>Session detail</source>
         <translation>Session detail</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="246"/>
+        <location filename="../app/gui/review/review_page.cpp" line="244"/>
         <source>Therapist&apos;s notes</source>
         <translation>Therapist&apos;s notes</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="253"/>
+        <location filename="../app/gui/review/review_page.cpp" line="251"/>
         <source>No patient chosen.</source>
         <translation>No patient chosen.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="272"/>
+        <location filename="../app/gui/review/review_page.cpp" line="270"/>
         <source>Log in to see progress reports.</source>
         <translation>Log in to see progress reports.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="291"/>
+        <location filename="../app/gui/review/review_page.cpp" line="289"/>
         <source>The patients could not be read: %1</source>
         <translation>The patients could not be read: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="296"/>
+        <location filename="../app/gui/review/review_page.cpp" line="294"/>
         <source>(archived)</source>
         <translation>(archived)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="311"/>
+        <location filename="../app/gui/review/review_page.cpp" line="309"/>
         <source>Reading the report…</source>
         <translation>Reading the report…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="325"/>
+        <location filename="../app/gui/review/review_page.cpp" line="323"/>
         <source>Reading the session&apos;s series…</source>
         <translation>Reading the session&apos;s series…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="357"/>
+        <location filename="../app/gui/review/review_page.cpp" line="355"/>
         <source>setup mode</source>
         <translation>setup mode</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="362"/>
+        <location filename="../app/gui/review/review_page.cpp" line="361"/>
         <source>Writing the PDF report…</source>
         <translation>Writing the PDF report…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="399"/>
-        <location filename="../app/gui/review/review_page.cpp" line="422"/>
+        <location filename="../app/gui/review/review_page.cpp" line="398"/>
+        <location filename="../app/gui/review/review_page.cpp" line="421"/>
         <source>Writing the CSV file…</source>
         <translation>Writing the CSV file…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="443"/>
+        <location filename="../app/gui/review/review_page.cpp" line="442"/>
         <source>Written: %1</source>
         <translation>Written: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="444"/>
+        <location filename="../app/gui/review/review_page.cpp" line="443"/>
         <source>Not exported: %1</source>
         <translation>Not exported: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="458"/>
+        <location filename="../app/gui/review/review_page.cpp" line="455"/>
         <source>The export was not recorded in the audit trail: %1</source>
         <translation>The export was not recorded in the audit trail: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="489"/>
+        <location filename="../app/gui/review/review_page.cpp" line="486"/>
         <source>%1 — %2 (%3):
 %4</source>
         <translation>%1 — %2 (%3):
 %4</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="495"/>
+        <location filename="../app/gui/review/review_page.cpp" line="492"/>
         <source>Session notes</source>
         <translation>Session notes</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="505"/>
+        <location filename="../app/gui/review/review_page.cpp" line="502"/>
         <source>no session yet</source>
         <translation>no session yet</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="506"/>
+        <location filename="../app/gui/review/review_page.cpp" line="503"/>
         <source>last on %1</source>
         <translation>last on %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/review/review_page.cpp" line="508"/>
+        <location filename="../app/gui/review/review_page.cpp" line="505"/>
         <source>%1 (%2): %n session(s), %3</source>
         <translation>
             <numerusform>%1 (%2): %n session, %3</numerusform>
@@ -2887,17 +2914,17 @@ done</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="517"/>
+        <location filename="../app/gui/review/review_page.cpp" line="514"/>
         <source>Exports wait until the running session has ended.</source>
         <translation>Exports wait until the running session has ended.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="519"/>
+        <location filename="../app/gui/review/review_page.cpp" line="516"/>
         <source>The clinic&apos;s progress report: patient, sessions, trends, notes.</source>
         <translation>The clinic&apos;s progress report: patient, sessions, trends, notes.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="520"/>
+        <location filename="../app/gui/review/review_page.cpp" line="517"/>
         <source>One row per session, machine-readable.</source>
         <translation>One row per session, machine-readable.</translation>
     </message>
@@ -2910,259 +2937,259 @@ done</translation>
 <context>
     <name>ulel::app::RobotPreCheck</name>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="25"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="24"/>
         <source>not ready to switch on</source>
         <translation>not ready to switch on</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="27"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="26"/>
         <source>switch on disabled</source>
         <translation>switch on disabled</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="29"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="28"/>
         <source>ready to switch on</source>
         <translation>ready to switch on</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="31"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="30"/>
         <source>switched on</source>
         <translation>switched on</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="33"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="32"/>
         <source>operation enabled</source>
         <translation>operation enabled</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="35"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="34"/>
         <source>quick stop active</source>
         <translation>quick stop active</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="37"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="36"/>
         <source>fault reaction active</source>
         <translation>fault reaction active</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="39"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="38"/>
         <source>fault</source>
         <translation>fault</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="43"/>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="60"/>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="64"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="42"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="59"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="63"/>
         <source>unknown</source>
         <translation>unknown</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="48"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="47"/>
         <source>unknown (heartbeat off)</source>
         <translation>unknown (heartbeat off)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="49"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="48"/>
         <source>unknown (no heartbeat)</source>
         <translation>unknown (no heartbeat)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="52"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="51"/>
         <source>boot-up</source>
         <translation>boot-up</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="54"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="53"/>
         <source>stopped</source>
         <translation>stopped</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="56"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="55"/>
         <source>operational</source>
         <translation>operational</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="58"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="57"/>
         <source>pre-operational</source>
         <translation>pre-operational</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="65"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="64"/>
         <source>PRESSED</source>
         <translation>PRESSED</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="66"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="65"/>
         <source>released</source>
         <translation>released</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="72"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="71"/>
         <source>node %1 does not answer (%2)</source>
         <translation>node %1 does not answer (%2)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="76"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="75"/>
         <source>not a CiA 402 drive (device type %1)</source>
         <translation>not a CiA 402 drive (device type %1)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="79"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="78"/>
         <source>its CiA 402 state cannot be read</source>
         <translation>its CiA 402 state cannot be read</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="81"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="80"/>
         <source>the drive is in %1</source>
         <translation>the drive is in %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="84"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="83"/>
         <source>fault %1 %2</source>
         <translation>fault %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="87"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="86"/>
         <source>a limit switch is pressed: move the joint off it</source>
         <translation>a limit switch is pressed: move the joint off it</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="94"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="93"/>
         <source>Drive %1</source>
         <translation>Drive %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="109"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="108"/>
         <source>No real robot on this station: sessions run on the simulated arm.</source>
         <translation>No real robot on this station: sessions run on the simulated arm.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="113"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="112"/>
         <source>CANopen drives on the device file&apos;s CAN interface</source>
         <translation>CANopen drives on the device file&apos;s CAN interface</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="115"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="114"/>
         <source>CANopen drives on %1</source>
         <translation>CANopen drives on %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="118"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="117"/>
         <source>built-in device configuration</source>
         <translation>built-in device configuration</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="119"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="118"/>
         <source>device file %1</source>
         <translation>device file %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="122"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="121"/>
         <source>the device file&apos;s period</source>
         <translation>the device file&apos;s period</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="123"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="122"/>
         <source>%1 ms period</source>
         <translation>%1 ms period</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="131"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="130"/>
         <source>The CAN bus %1 does not open: %2. Check the interface (ip link) and the settings, then check again.</source>
         <translation>The CAN bus %1 does not open: %2. Check the interface (ip link) and the settings, then check again.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="137"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="136"/>
         <source>The bus cannot carry the session: %1</source>
         <translation>The bus cannot carry the session: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="145"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="144"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="147"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="146"/>
         <source>bus load %1 % at %2 ms</source>
         <translation>bus load %1 % at %2 ms</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="152"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="151"/>
         <source>The robot is not ready (%1 of 3 drives found on %2): %3. Check the drives&apos; power, cabling and faults, then check again.</source>
         <translation>The robot is not ready (%1 of 3 drives found on %2): %3. Check the drives&apos; power, cabling and faults, then check again.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="158"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="157"/>
         <source>3 drives ready on %1, %2</source>
         <translation>3 drives ready on %1, %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="171"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="170"/>
         <source>node %1, %2</source>
         <translation>node %1, %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="174"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="173"/>
         <source>no device name</source>
         <translation>no device name</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="175"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="174"/>
         <source>identity: vendor %1, product %2, firmware %3, serial %4</source>
         <translation>identity: vendor %1, product %2, firmware %3, serial %4</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="178"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="177"/>
         <source>NMT %1; CiA 402: %2 (statusword %3)</source>
         <translation>NMT %1; CiA 402: %2 (statusword %3)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="181"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="180"/>
         <source>limit switches: negative %1, positive %2; %3</source>
         <translation>limit switches: negative %1, positive %2; %3</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="184"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="183"/>
         <source>no fault</source>
         <translation>no fault</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="188"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="187"/>
         <source>position referenced</source>
         <translation>position referenced</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="189"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="188"/>
         <source>position not referenced</source>
         <translation>position not referenced</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="190"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="189"/>
         <source>position referenced at the session&apos;s start (incremental encoder)</source>
         <translation>position referenced at the session&apos;s start (incremental encoder)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="210"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="209"/>
         <source>every drive is referenced since its power-on</source>
         <translation>every drive is referenced since its power-on</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="213"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="210"/>
         <source>shoulder %1°, elbow %2°, wrist %3°</source>
         <translation>shoulder %1°, elbow %2°, wrist %3°</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="218"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="216"/>
         <source>%1 not referenced: referenced at Start at the confirmed reference pose (%2)</source>
         <translation>%1 not referenced: referenced at Start at the confirmed reference pose (%2)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="222"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="220"/>
         <source>%1 not referenced (incremental encoders): place the exoskeleton at its reference pose (%2) and confirm it above</source>
         <translation>%1 not referenced (incremental encoders): place the exoskeleton at its reference pose (%2) and confirm it above</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="233"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="231"/>
         <source>Reading the drive…</source>
         <translation>Reading the drive…</translation>
     </message>
@@ -3203,142 +3230,142 @@ done</translation>
 <context>
     <name>ulel::app::SessionDetailView</name>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="242"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="241"/>
         <source>Safety trip</source>
         <translation>Safety trip</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="246"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="245"/>
         <source>Alarm</source>
         <translation>Alarm</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="250"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="249"/>
         <source>Command</source>
         <translation>Command</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="253"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="252"/>
         <source>Phase</source>
         <translation>Phase</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="256"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="255"/>
         <source>Information</source>
         <translation>Information</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="274"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="273"/>
         <source>No timing statistics were stored for this session.</source>
         <translation>No timing statistics were stored for this session.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="280"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="279"/>
         <source>yes</source>
         <translation>yes</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="280"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="279"/>
         <source>no</source>
         <translation>no</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="282"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="281"/>
         <source>Cycle latency p50 / p99 / p99.9 / max: %1 / %2 / %3 / %4 µs</source>
         <translation>Cycle latency p50 / p99 / p99.9 / max: %1 / %2 / %3 / %4 µs</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="285"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="284"/>
         <source>Compute time p50 / p99 / max: %1 / %2 / %3 µs</source>
         <translation>Compute time p50 / p99 / max: %1 / %2 / %3 µs</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="288"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="287"/>
         <source>Cycles: %1; overruns: %2</source>
         <translation>Cycles: %1; overruns: %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="290"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="289"/>
         <source>Dropped telemetry samples: %1; dropped events: %2</source>
         <translation>Dropped telemetry samples: %1; dropped events: %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="293"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="292"/>
         <source>Real-time scheduling: %1; memory locked: %2</source>
         <translation>Real-time scheduling: %1; memory locked: %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="297"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="296"/>
         <source>Reset zoom</source>
         <translation>Reset zoom</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="298"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="297"/>
         <source>Export series CSV…</source>
         <translation>Export series CSV…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="299"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="298"/>
         <source>Drag a rectangle on a chart to zoom in; the time axis of the three charts follows.</source>
         <translation>Drag a rectangle on a chart to zoom in; the time axis of the three charts follows.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="300"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="299"/>
         <source>Events</source>
         <translation>Events</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="301"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="300"/>
         <source>Timing</source>
         <translation>Timing</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="302"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="301"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="302"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="301"/>
         <source>Kind</source>
         <translation>Kind</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="302"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="301"/>
         <source>Event</source>
         <translation>Event</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="303"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="302"/>
         <source>Joint angle q (solid) and reference q_d (dashed), degrees</source>
         <translation>Joint angle q (solid) and reference q_d (dashed), degrees</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="304"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="303"/>
         <source>Torque command u (N·m)</source>
         <translation>Torque command u (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="304"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="303"/>
         <source>Estimated interaction torque τh (N·m)</source>
         <translation>Estimated interaction torque τh (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="309"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="308"/>
         <source>session time (s)</source>
         <translation>session time (s)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="312"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="311"/>
         <source>%1 reference</source>
         <translation>%1 reference</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="316"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="315"/>
         <source>No session chosen: double-click a session in the sessions table.</source>
         <translation>No session chosen: double-click a session in the sessions table.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="321"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="320"/>
         <source>Session %1 — %2 — %3 — %4, %5 — %6 stored samples</source>
         <translation>Session %1 — %2 — %3 — %4, %5 — %6 stored samples</translation>
     </message>
@@ -3346,341 +3373,345 @@ done</translation>
 <context>
     <name>ulel::app::SessionPage</name>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="381"/>
+        <location filename="../app/gui/session/session_page.cpp" line="353"/>
         <source>Session</source>
         <translation>Session</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="382"/>
+        <location filename="../app/gui/session/session_page.cpp" line="354"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="383"/>
+        <location filename="../app/gui/session/session_page.cpp" line="355"/>
         <source>Protocol</source>
         <translation>Protocol</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="384"/>
-        <location filename="../app/gui/session/session_page.cpp" line="650"/>
+        <location filename="../app/gui/session/session_page.cpp" line="356"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="109"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="385"/>
+        <location filename="../app/gui/session/session_page.cpp" line="357"/>
         <source>Simulated arm (training, demonstration)</source>
         <translation>Simulated arm (training, demonstration)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="387"/>
-        <location filename="../app/gui/session/session_page.cpp" line="467"/>
+        <location filename="../app/gui/session/session_page.cpp" line="359"/>
+        <location filename="../app/gui/session/session_robot_panel.cpp" line="40"/>
         <source>The station&apos;s robot (CANopen drives)</source>
         <translation>The station&apos;s robot (CANopen drives)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="388"/>
+        <location filename="../app/gui/session/session_page.cpp" line="360"/>
         <source>An administrator sets the station&apos;s real robot in the settings.</source>
         <translation>An administrator sets the station&apos;s real robot in the settings.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="389"/>
+        <location filename="../app/gui/session/session_page.cpp" line="361"/>
         <source>Real robot</source>
         <translation>Real robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="391"/>
+        <location filename="../app/gui/session/session_page.cpp" line="363"/>
         <source>Set by an administrator in the settings.</source>
         <translation>Set by an administrator in the settings.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="392"/>
+        <location filename="../app/gui/session/session_page.cpp" line="364"/>
         <source>Check the robot</source>
         <translation>Check the robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="394"/>
+        <location filename="../app/gui/session/session_page.cpp" line="366"/>
         <source>Reads every drive (identity, NMT and CiA 402 state, limit switches, faults) without moving anything</source>
         <translation>Reads every drive (identity, NMT and CiA 402 state, limit switches, faults) without moving anything</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="395"/>
+        <location filename="../app/gui/session/session_page.cpp" line="367"/>
         <source>Checking the robot</source>
         <translation>Checking the robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="396"/>
+        <location filename="../app/gui/session/session_page.cpp" line="368"/>
         <source>At the reference pose</source>
         <translation>At the reference pose</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="398"/>
+        <location filename="../app/gui/session/session_page.cpp" line="370"/>
         <source>Tick when the exoskeleton stands at its reference pose: drives not yet referenced since their power-on are referenced there at Start (this session only)</source>
         <translation>Tick when the exoskeleton stands at its reference pose: drives not yet referenced since their power-on are referenced there at Start (this session only)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="400"/>
+        <location filename="../app/gui/session/session_page.cpp" line="372"/>
         <source>Simulated arm</source>
         <translation>Simulated arm</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="401"/>
+        <location filename="../app/gui/session/session_page.cpp" line="373"/>
         <source>The patient&apos;s height and mass</source>
         <translation>The patient&apos;s height and mass</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="402"/>
+        <location filename="../app/gui/session/session_page.cpp" line="374"/>
         <source>A</source>
         <translation>A</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="403"/>
+        <location filename="../app/gui/session/session_page.cpp" line="375"/>
         <source>B</source>
         <translation>B</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="404"/>
+        <location filename="../app/gui/session/session_page.cpp" line="376"/>
         <source>No arm</source>
         <translation>No arm</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="406"/>
+        <location filename="../app/gui/session/session_page.cpp" line="378"/>
         <source>A or B (the thesis&apos;s subjects), the patient&apos;s height and mass, no arm, or height,mass such as 1.75,70</source>
         <translation>A or B (the thesis&apos;s subjects), the patient&apos;s height and mass, no arm, or height,mass such as 1.75,70</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="408"/>
+        <location filename="../app/gui/session/session_page.cpp" line="380"/>
         <source>Spasticity (N·m·s/rad)</source>
         <translation>Spasticity (N·m·s/rad)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="409"/>
+        <location filename="../app/gui/session/session_page.cpp" line="381"/>
         <source>Stretch-reflex gain of the simulated arm above 0.3 rad/s; 0: none</source>
         <translation>Stretch-reflex gain of the simulated arm above 0.3 rad/s; 0: none</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="410"/>
+        <location filename="../app/gui/session/session_page.cpp" line="382"/>
         <source>Simulated spasms</source>
         <translation>Simulated spasms</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="411"/>
+        <location filename="../app/gui/session/session_page.cpp" line="383"/>
         <source>e.g. 12:elbow:4 (s:joint:N·m[:s])</source>
         <translation>e.g. 12:elbow:4 (s:joint:N·m[:s])</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="413"/>
+        <location filename="../app/gui/session/session_page.cpp" line="385"/>
         <source>Spasms the simulated arm makes, separated by spaces: time s, joint, torque N·m, optionally duration s</source>
         <translation>Spasms the simulated arm makes, separated by spaces: time s, joint, torque N·m, optionally duration s</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="415"/>
+        <location filename="../app/gui/session/session_page.cpp" line="387"/>
         <source>Pre-check</source>
         <translation>Pre-check</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="416"/>
+        <location filename="../app/gui/session/session_page.cpp" line="388"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="417"/>
+        <location filename="../app/gui/session/session_page.cpp" line="389"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="418"/>
+        <location filename="../app/gui/session/session_page.cpp" line="390"/>
         <source>Resume</source>
         <translation>Resume</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="419"/>
+        <location filename="../app/gui/session/session_page.cpp" line="391"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="420"/>
+        <location filename="../app/gui/session/session_page.cpp" line="392"/>
         <source>Controlled stop: the arm returns to the rest pose, then the brakes engage</source>
         <translation>Controlled stop: the arm returns to the rest pose, then the brakes engage</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="421"/>
+        <location filename="../app/gui/session/session_page.cpp" line="393"/>
         <source>EMERGENCY STOP (F12)</source>
         <translation>EMERGENCY STOP (F12)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="422"/>
+        <location filename="../app/gui/session/session_page.cpp" line="394"/>
         <source>Zero torque and brakes at once, then the session stops. Shortcut: F12.</source>
         <translation>Zero torque and brakes at once, then the session stops. Shortcut: F12.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="423"/>
+        <location filename="../app/gui/session/session_page.cpp" line="395"/>
         <source>Emergency stop</source>
         <translation>Emergency stop</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="424"/>
+        <location filename="../app/gui/session/session_page.cpp" line="396"/>
         <source>Alarms</source>
         <translation>Alarms</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="425"/>
+        <location filename="../app/gui/session/session_page.cpp" line="397"/>
         <source>Acknowledge</source>
         <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="426"/>
+        <location filename="../app/gui/session/session_page.cpp" line="398"/>
         <source>Acknowledge all</source>
         <translation>Acknowledge all</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="427"/>
+        <location filename="../app/gui/session/session_page.cpp" line="399"/>
         <source>Timing</source>
         <translation>Timing</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="428"/>
+        <location filename="../app/gui/session/session_page.cpp" line="400"/>
         <source>Outcome</source>
         <translation>Outcome</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="429"/>
+        <location filename="../app/gui/session/session_page.cpp" line="401"/>
         <source>Therapist&apos;s &amp;note on this session (in the progress report):</source>
         <translation>Therapist&apos;s &amp;note on this session (in the progress report):</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="430"/>
+        <location filename="../app/gui/session/session_page.cpp" line="402"/>
         <source>How the patient tolerated the exercise, pain, fatigue, what to change next time…</source>
         <translation>How the patient tolerated the exercise, pain, fatigue, what to change next time…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="431"/>
+        <location filename="../app/gui/session/session_page.cpp" line="403"/>
         <source>Save note</source>
         <translation>Save note</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="432"/>
+        <location filename="../app/gui/session/session_page.cpp" line="404"/>
         <source>RTE (%)</source>
         <translation>RTE (%)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="432"/>
+        <location filename="../app/gui/session/session_page.cpp" line="404"/>
         <source>MCV (N·m)</source>
         <translation>MCV (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="432"/>
+        <location filename="../app/gui/session/session_page.cpp" line="404"/>
         <source>τh RMS (N·m)</source>
         <translation>τh RMS (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="432"/>
+        <location filename="../app/gui/session/session_page.cpp" line="404"/>
         <source>τh peak (N·m)</source>
         <translation>τh peak (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="537"/>
+        <location filename="../app/gui/session/session_setup_form.cpp" line="37"/>
         <source>The patients and protocols could not be read: %1</source>
         <translation>The patients and protocols could not be read: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="590"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="49"/>
         <source>The station&apos;s robot settings: %1</source>
         <translation>The station&apos;s robot settings: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="596"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="55"/>
         <source>Referencing</source>
         <translation>Referencing</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="609"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="68"/>
         <source>Simulated spasms: %1</source>
         <translation>Simulated spasms: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="614"/>
-        <location filename="../app/gui/session/session_page.cpp" line="627"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="73"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="86"/>
         <source>Checking the database…</source>
         <translation>Checking the database…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="647"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="106"/>
         <source>Access</source>
         <translation>Access</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="648"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="107"/>
         <source>Range</source>
         <translation>Range</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="649"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="108"/>
         <source>Duration</source>
         <translation>Duration</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="654"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="112"/>
         <source>Database</source>
         <translation>Database</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="656"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="114"/>
         <source>OK</source>
         <translation>OK</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="657"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="115"/>
         <source>NOT READY</source>
         <translation>NOT READY</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="658"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="116"/>
         <source>checking</source>
         <translation>checking</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="660"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="118"/>
         <source>%1 — %2: %3</source>
         <translation>%1 — %2: %3</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="660"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="118"/>
         <source>…</source>
         <translation>…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="679"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="62"/>
         <source>The pre-check has not passed: the session cannot start.</source>
         <translation>The pre-check has not passed: the session cannot start.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="693"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="78"/>
         <source>Starting the robot: the drives are switched on with their brakes on; nothing moves yet.</source>
         <translation>Starting the robot: the drives are switched on with their brakes on; nothing moves yet.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="714"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="79"/>
+        <source>Preparing the session…</source>
+        <translation>Preparing the session…</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="116"/>
         <source>The session was not started: the therapist logged off while the robot started up.</source>
         <translation>The session was not started: the therapist logged off while the robot started up.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="766"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="96"/>
         <source>The robot is not ready: %1</source>
         <translation>The robot is not ready: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="768"/>
-        <location filename="../app/gui/session/session_page.cpp" line="770"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="106"/>
         <source>The session could not be prepared: %1</source>
         <translation>The session could not be prepared: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="770"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="150"/>
         <source>unknown error</source>
         <translation>unknown error</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/session/session_page.cpp" line="863"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="216"/>
         <source>The display missed %n telemetry samples</source>
         <translation>
             <numerusform>The display missed %n telemetry samples</numerusform>
@@ -3688,92 +3719,102 @@ done</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="879"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="237"/>
+        <source>Stopping the robot…</source>
+        <translation>Stopping the robot…</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="238"/>
+        <source>Saving the session…</source>
+        <translation>Saving the session…</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="256"/>
         <source>The end of the session could not be stored: %1. The next start of the station marks it interrupted.</source>
         <translation>The end of the session could not be stored: %1. The next start of the station marks it interrupted.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="901"/>
+        <location filename="../app/gui/session/session_outcome_view.cpp" line="32"/>
         <source>Completed</source>
         <translation>Completed</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="904"/>
+        <location filename="../app/gui/session/session_outcome_view.cpp" line="35"/>
         <source>Stopped</source>
         <translation>Stopped</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="907"/>
+        <location filename="../app/gui/session/session_outcome_view.cpp" line="38"/>
         <source>Faulted</source>
         <translation>Faulted</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="925"/>
+        <location filename="../app/gui/session/session_outcome_view.cpp" line="56"/>
         <source>Session %1: %2 after %3 s.</source>
         <translation>Session %1: %2 after %3 s.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="926"/>
+        <location filename="../app/gui/session/session_outcome_view.cpp" line="57"/>
         <source>Reason: %1</source>
         <translation>Reason: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="954"/>
+        <location filename="../app/gui/session/session_outcome_view.cpp" line="85"/>
         <source>Saved at %1.</source>
         <translation>Saved at %1.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="967"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="274"/>
         <source>The pre-check has not passed</source>
         <translation>The pre-check has not passed</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="986"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="296"/>
         <source>Phase: %1</source>
         <translation>Phase: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="990"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="300"/>
         <source>Set %1 of %2, repetition %3 of %4 (%5)</source>
         <translation>Set %1 of %2, repetition %3 of %4 (%5)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="996"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="306"/>
         <source>Set %1 of %2, repetition %3 of %4</source>
         <translation>Set %1 of %2, repetition %3 of %4</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="998"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="308"/>
         <source>Set %1 of %2: rest</source>
         <translation>Set %1 of %2: rest</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1000"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="310"/>
         <source>Sets: %1, repetitions: %2</source>
         <translation>Sets: %1, repetitions: %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1002"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="312"/>
         <source>Time left: about %1 (min:s)</source>
         <translation>Time left: about %1 (min:s)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1004"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="314"/>
         <source>Phase: session over</source>
         <translation>Phase: session over</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1004"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="314"/>
         <source>Phase: no session</source>
         <translation>Phase: no session</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1006"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="316"/>
         <source>Planned: %1 (min:s)</source>
         <translation>Planned: %1 (min:s)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/session/session_page.cpp" line="1011"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="321"/>
         <source>%n alarm(s) waiting for acknowledgement</source>
         <translation>
             <numerusform>%n alarm waiting for acknowledgement</numerusform>
@@ -3781,42 +3822,42 @@ done</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1012"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="322"/>
         <source>No alarm waiting</source>
         <translation>No alarm waiting</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1018"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="328"/>
         <source>Display: %1 samples shown, %2 missed; events dropped: %3. Clock: %4.</source>
         <translation>Display: %1 samples shown, %2 missed; events dropped: %3. Clock: %4.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1022"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="332"/>
         <source>real time (1 kHz)</source>
         <translation>real time (1 kHz)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1023"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="332"/>
         <source>lockstep (test)</source>
         <translation>lockstep (test)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1026"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="335"/>
         <source>%1 cycles, %2 overruns; wake-up latency p99 %3 µs, max %4 µs; compute p50 %5 µs, max %6 µs; telemetry samples dropped: %7, events dropped: %8; display samples shown: %9.</source>
         <translation>%1 cycles, %2 overruns; wake-up latency p99 %3 µs, max %4 µs; compute p50 %5 µs, max %6 µs; telemetry samples dropped: %7, events dropped: %8; display samples shown: %9.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1036"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="345"/>
         <source>No session yet.</source>
         <translation>No session yet.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1096"/>
+        <location filename="../app/gui/session/session_page_tour.cpp" line="88"/>
         <source>Tolerated the exercise well; no pain reported. Slight fatigue in the last set.</source>
         <translation>Tolerated the exercise well; no pain reported. Slight fatigue in the last set.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.hpp" line="67"/>
+        <location filename="../app/gui/session/session_page.hpp" line="78"/>
         <source>Run session</source>
         <translation>Run session</translation>
     </message>
@@ -3824,62 +3865,62 @@ done</translation>
 <context>
     <name>ulel::app::SessionPreCheck</name>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="37"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="31"/>
         <source>Not checked: see above</source>
         <translation>Not checked: see above</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="40"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="34"/>
         <source>Nobody is logged in</source>
         <translation>Nobody is logged in</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="47"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="38"/>
         <source>%1 may run sessions</source>
         <translation>%1 may run sessions</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="58"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="48"/>
         <source>Choose a patient</source>
         <translation>Choose a patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="60"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="49"/>
         <source>Choose a protocol</source>
         <translation>Choose a protocol</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="87"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="77"/>
         <source>Within the device&apos;s range and the range prescribed for %1</source>
         <translation>Within the device&apos;s range and the range prescribed for %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="105"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="91"/>
         <source>About %1 (min:s): ramp-in %2 s, exercise %3 s, ramp-out %4 s</source>
         <translation>About %1 (min:s): ramp-in %2 s, exercise %3 s, ramp-out %4 s</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="123"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="111"/>
         <source>Checking the robot on %1…</source>
         <translation>Checking the robot on %1…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="137"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="123"/>
         <source>Simulated arm ready (%1 m, %2 kg)</source>
         <translation>Simulated arm ready (%1 m, %2 kg)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="140"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="126"/>
         <source>Simulated robot ready (no arm)</source>
         <translation>Simulated robot ready (no arm)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="164"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="155"/>
         <source>Database sound and writable</source>
         <translation>Database sound and writable</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="165"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="156"/>
         <source>Database not usable: %1</source>
         <translation>Database not usable: %1</translation>
     </message>
@@ -3932,194 +3973,203 @@ done</translation>
 <context>
     <name>ulel::app::SettingsPage</name>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="155"/>
-        <location filename="../app/gui/shell/settings_page.cpp" line="158"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="156"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="159"/>
         <source>Settings</source>
         <translation>Settings</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="159"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="160"/>
         <source>Language</source>
         <translation>Language</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="160"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="161"/>
         <source>Automatic log-off after inactivity</source>
         <translation>Automatic log-off after inactivity</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="161"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="162"/>
         <source> min</source>
         <translation> min</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="162"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="163"/>
         <source>Recording rate of the stored series</source>
         <translation>Recording rate of the stored series</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="163"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="164"/>
         <source>100 Hz (every 10th control cycle)</source>
         <translation>100 Hz (every 10th control cycle)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="164"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="165"/>
         <source>1000 Hz (every control cycle, lossless)</source>
         <translation>1000 Hz (every control cycle, lossless)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="165"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="166"/>
         <source>Units</source>
         <translation>Units</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="167"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="168"/>
         <source>Angles in degrees (°), speeds in degrees per second (°/s), torques in N·m. Fixed: the station computes in SI units and always shows degrees.</source>
         <translation>Angles in degrees (°), speeds in degrees per second (°/s), torques in N·m. Fixed: the station computes in SI units and always shows degrees.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="170"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="171"/>
         <source>Changes apply at once and are kept for your user account on this computer. The log-off never happens while a session runs.</source>
         <translation>Changes apply at once and are kept for your user account on this computer. The log-off never happens while a session runs.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="172"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="173"/>
         <source>Clinic (the header of every progress report)</source>
         <translation>Clinic (the header of every progress report)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="173"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="174"/>
         <source>Clinic name</source>
         <translation>Clinic name</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="174"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="175"/>
         <source>Address and phone</source>
         <translation>Address and phone</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="175"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="176"/>
         <source>e.g. Rehabilitation Centre Saint-Jacques</source>
         <translation>e.g. Rehabilitation Centre Saint-Jacques</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="176"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="177"/>
         <source>one line, e.g. 12 rue des Lilas, Lyon · 04 72 00 00 00</source>
         <translation>one line, e.g. 12 rue des Lilas, Lyon · 04 72 00 00 00</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="177"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="178"/>
         <source>Save clinic</source>
         <translation>Save clinic</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="179"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="180"/>
         <source>Kept in the station&apos;s database: the PDF reports of every user, and of &apos;ulel report --pdf&apos;, show it.</source>
         <translation>Kept in the station&apos;s database: the PDF reports of every user, and of &apos;ulel report --pdf&apos;, show it.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="181"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="182"/>
         <source>Only an administrator can change the clinic.</source>
         <translation>Only an administrator can change the clinic.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="182"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="183"/>
         <source>Robot of this station</source>
         <translation>Robot of this station</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="183"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="184"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="184"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="185"/>
         <source>Simulated arm only (no real robot)</source>
         <translation>Simulated arm only (no real robot)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="185"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="186"/>
         <source>CANopen drives on a CAN interface</source>
         <translation>CANopen drives on a CAN interface</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="186"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="187"/>
         <source>CAN interface</source>
         <translation>CAN interface</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="187"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="188"/>
         <source>e.g. can0 (empty: the device file&apos;s, else can0)</source>
         <translation>e.g. can0 (empty: the device file&apos;s, else can0)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="188"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="189"/>
         <source>Device configuration file</source>
         <translation>Device configuration file</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="189"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="190"/>
         <source>e.g. /etc/ulel/device-config.json (empty: the built-in default)</source>
         <translation>e.g. /etc/ulel/device-config.json (empty: the built-in default)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="190"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="191"/>
         <source>Control period</source>
         <translation>Control period</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="191"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="192"/>
         <source>The device file&apos;s (else 1 ms)</source>
         <translation>The device file&apos;s (else 1 ms)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="193"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="194"/>
         <source>%1 ms</source>
         <translation>%1 ms</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="194"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="195"/>
         <source>Save robot</source>
         <translation>Save robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="196"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="197"/>
         <source>Not while a session runs.</source>
         <translation>Not while a session runs.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="198"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="199"/>
         <source>Checked as a session uses it, then kept on this computer. The Run-session screen offers it and checks the drives before every session.</source>
         <translation>Checked as a session uses it, then kept on this computer. The Run-session screen offers it and checks the drives before every session.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="200"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="201"/>
         <source>Only an administrator can change the station&apos;s robot.</source>
         <translation>Only an administrator can change the station&apos;s robot.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="262"/>
-        <location filename="../app/gui/shell/settings_page.cpp" line="266"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="263"/>
+        <source>Checking the device file and saving…</source>
+        <translation>Checking the device file and saving…</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/shell/settings_page.cpp" line="270"/>
         <source>Not saved: %1</source>
         <translation>Not saved: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="276"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="290"/>
+        <source>unexpected error</source>
+        <translation>unexpected error</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/shell/settings_page.cpp" line="302"/>
         <source>Saved: %1. The device file is approved: therapists may run sessions on it. After any change to the file, save it here again.</source>
         <translation>Saved: %1. The device file is approved: therapists may run sessions on it. After any change to the file, save it here again.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="280"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="306"/>
         <source>Saved: %1.</source>
         <translation>Saved: %1.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="281"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="307"/>
         <source>Saved: sessions on this station run on the simulated arm only.</source>
         <translation>Saved: sessions on this station run on the simulated arm only.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="311"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="344"/>
         <source>Saved: the reports are headed “%1”.</source>
         <translation>Saved: the reports are headed “%1”.</translation>
     </message>
@@ -4150,69 +4200,69 @@ done</translation>
 <context>
     <name>ulel::cli</name>
     <message>
-        <location filename="../app/main.cpp" line="137"/>
-        <location filename="../app/main.cpp" line="141"/>
-        <location filename="../app/main.cpp" line="146"/>
+        <location filename="../app/main.cpp" line="181"/>
+        <location filename="../app/main.cpp" line="185"/>
+        <location filename="../app/main.cpp" line="190"/>
         <source>ulel %1: error: %2</source>
         <translation>ulel %1: error: %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="61"/>
+        <location filename="../app/cli/audit_command.cpp" line="59"/>
         <source>List the audit trail, oldest first (admins only).</source>
         <translation>List the audit trail, oldest first (admins only).</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="62"/>
+        <location filename="../app/cli/audit_command.cpp" line="60"/>
         <source>Only entries at or after this UTC date or time (YYYY-MM-DD[THH:MM...]).</source>
         <translation>Only entries at or after this UTC date or time (YYYY-MM-DD[THH:MM...]).</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="63"/>
-        <location filename="../app/cli/audit_command.cpp" line="95"/>
+        <location filename="../app/cli/audit_command.cpp" line="61"/>
+        <location filename="../app/cli/audit_command.cpp" line="92"/>
         <source>Only entries by this account.</source>
         <translation>Only entries by this account.</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="65"/>
+        <location filename="../app/cli/audit_command.cpp" line="63"/>
         <source>Print JSON: a list of objects with &quot;id&quot;, &quot;at&quot;, &quot;actor&quot;, &quot;action&quot;, &quot;subject&quot;, ...</source>
         <translation>Print JSON: a list of objects with &quot;id&quot;, &quot;at&quot;, &quot;actor&quot;, &quot;action&quot;, &quot;subject&quot;, ...</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="76"/>
+        <location filename="../app/cli/audit_command.cpp" line="73"/>
         <source>no audit entries
 </source>
         <translation>no audit entries
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="91"/>
+        <location filename="../app/cli/audit_command.cpp" line="88"/>
         <source>Export the audit trail as CSV (admins only): id, at, actor, therapist_id, action, subject, details,
 prev_hash, hash. Prints the chain&apos;s head hash: keep it to check the trail later.</source>
         <translation>Export the audit trail as CSV (admins only): id, at, actor, therapist_id, action, subject, details,
 prev_hash, hash. Prints the chain&apos;s head hash: keep it to check the trail later.</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="93"/>
+        <location filename="../app/cli/audit_command.cpp" line="90"/>
         <source>The CSV file to write.</source>
         <translation>The CSV file to write.</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="94"/>
+        <location filename="../app/cli/audit_command.cpp" line="91"/>
         <source>Only entries at or after this UTC date or time.</source>
         <translation>Only entries at or after this UTC date or time.</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="97"/>
+        <location filename="../app/cli/audit_command.cpp" line="94"/>
         <source>--out FILE is required</source>
         <translation>--out FILE is required</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="116"/>
+        <location filename="../app/cli/audit_command.cpp" line="113"/>
         <source>cannot write &apos;%1&apos;: %2</source>
         <translation>cannot write &apos;%1&apos;: %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/cli/audit_command.cpp" line="122"/>
+        <location filename="../app/cli/audit_command.cpp" line="116"/>
         <source>exported %n entries to %1; chain head %2 (%3 entries)
 </source>
         <translation>
@@ -4223,14 +4273,14 @@ prev_hash, hash. Prints the chain&apos;s head hash: keep it to check the trail l
         </translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="130"/>
+        <location filename="../app/cli/audit_command.cpp" line="124"/>
         <source>Recompute the audit trail&apos;s hash chain (admins only). Exit 0 if intact; 3 if rows were edited,
 inserted or deleted, each listed.</source>
         <translation>Recompute the audit trail&apos;s hash chain (admins only). Exit 0 if intact; 3 if rows were edited,
 inserted or deleted, each listed.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/cli/audit_command.cpp" line="137"/>
+        <location filename="../app/cli/audit_command.cpp" line="130"/>
         <source>audit trail intact: %n entries, chain head %1
 </source>
         <translation>
@@ -4241,7 +4291,7 @@ inserted or deleted, each listed.</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/cli/audit_command.cpp" line="141"/>
+        <location filename="../app/cli/audit_command.cpp" line="134"/>
         <source>audit trail TAMPERED: %n problem(s) in %1 entries
 </source>
         <translation>
@@ -4252,14 +4302,14 @@ inserted or deleted, each listed.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="144"/>
+        <location filename="../app/cli/audit_command.cpp" line="137"/>
         <source>  %1 at row %2: %3
 </source>
         <translation>  %1 at row %2: %3
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="154"/>
+        <location filename="../app/cli/audit_command.cpp" line="147"/>
         <source>usage: ulel audit list|export|verify [options]</source>
         <translation>usage: ulel audit list|export|verify [options]</translation>
     </message>
@@ -4289,123 +4339,36 @@ inserted or deleted, each listed.</translation>
         <translation>--%1 expects three comma-separated numbers (shoulder,elbow,wrist), got &apos;%2&apos;</translation>
     </message>
     <message>
-        <location filename="../app/cli/controller_factory.cpp" line="32"/>
-        <location filename="../app/cli/controller_factory.cpp" line="48"/>
-        <source>unknown controller &apos;%1&apos; (valid: %2)</source>
-        <translation>unknown controller &apos;%1&apos; (valid: %2)</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/controller_factory.cpp" line="58"/>
-        <source>unknown observer &apos;%1&apos; (valid: %2)</source>
-        <translation>unknown observer &apos;%1&apos; (valid: %2)</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="38"/>
-        <source>&apos;%1&apos; is not a ULEL database (it is not a database file at all); it was not modified</source>
-        <translation>&apos;%1&apos; is not a ULEL database (it is not a database file at all); it was not modified</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="42"/>
-        <source>database &apos;%1&apos; is damaged; restore it from a backup</source>
-        <translation>database &apos;%1&apos; is damaged; restore it from a backup</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="44"/>
-        <source>database &apos;%1&apos; is read-only; this command writes to it</source>
-        <translation>database &apos;%1&apos; is read-only; this command writes to it</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="47"/>
-        <source>cannot open database &apos;%1&apos; (check the path and its permissions)</source>
-        <translation>cannot open database &apos;%1&apos; (check the path and its permissions)</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="49"/>
-        <source>database &apos;%1&apos; is locked by another process; try again</source>
-        <translation>database &apos;%1&apos; is locked by another process; try again</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="51"/>
-        <source>database &apos;%1&apos;: the disk is full</source>
-        <translation>database &apos;%1&apos;: the disk is full</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="53"/>
-        <source>database &apos;%1&apos;: input/output error</source>
-        <translation>database &apos;%1&apos;: input/output error</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="55"/>
-        <source>database &apos;%1&apos; cannot be used: %2</source>
-        <translation>database &apos;%1&apos; cannot be used: %2</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="79"/>
+        <location filename="../app/cli/database_option.cpp" line="31"/>
         <source>ulel: session %1 was cut short and is now marked interrupted
 </source>
         <translation>ulel: session %1 was cut short and is now marked interrupted
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/database_option.cpp" line="86"/>
+        <location filename="../app/cli/database_option.cpp" line="13"/>
         <source>Database file (default: %1).</source>
         <translation>Database file (default: %1).</translation>
     </message>
     <message>
-        <location filename="../app/cli/database_option.cpp" line="99"/>
-        <source>&apos;%1&apos; is not a database file (it is not a regular file)</source>
-        <translation>&apos;%1&apos; is not a database file (it is not a regular file)</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="104"/>
+        <location filename="../app/cli/database_option.cpp" line="23"/>
         <source>there is no database at &apos;%1&apos; (it is created by a command that adds data: %2)</source>
         <translation>there is no database at &apos;%1&apos; (it is created by a command that adds data: %2)</translation>
     </message>
     <message>
-        <location filename="../app/cli/database_option.cpp" line="120"/>
-        <source>database &apos;%1&apos; has schema version %2, older than version %3 of this build, and is read-only: it cannot be upgraded</source>
-        <translation>database &apos;%1&apos; has schema version %2, older than version %3 of this build, and is read-only: it cannot be upgraded</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="125"/>
-        <source>database &apos;%1&apos; is read-only, but it has accounts and every access to its clinical data is recorded in its audit trail; use a writable copy</source>
-        <translation>database &apos;%1&apos; is read-only, but it has accounts and every access to its clinical data is recorded in its audit trail; use a writable copy</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="133"/>
-        <location filename="../app/cli/database_option.cpp" line="140"/>
-        <source>database &apos;%1&apos; is read-only; this command writes to it (nothing was changed)</source>
-        <translation>database &apos;%1&apos; is read-only; this command writes to it (nothing was changed)</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="136"/>
-        <source>cannot create the directory of the database &apos;%1&apos;</source>
-        <translation>cannot create the directory of the database &apos;%1&apos;</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="151"/>
-        <source>database &apos;%1&apos; is damaged (integrity check: %2); no session is started on it. Restore it from a backup</source>
-        <translation>database &apos;%1&apos; is damaged (integrity check: %2); no session is started on it. Restore it from a backup</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="157"/>
-        <source>database &apos;%1&apos; is damaged (%2); no session is started on it. Restore it from a backup</source>
-        <translation>database &apos;%1&apos; is damaged (%2); no session is started on it. Restore it from a backup</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/demo_command.cpp" line="30"/>
+        <location filename="../app/cli/demo_command.cpp" line="26"/>
         <source>Demo: create the patient DEMO-1 and the protocol demo-elbow if missing, run one simulated session
 (real-time paced unless --lockstep) and print the progress report.</source>
         <translation>Demo: create the patient DEMO-1 and the protocol demo-elbow if missing, run one simulated session
 (real-time paced unless --lockstep) and print the progress report.</translation>
     </message>
     <message>
-        <location filename="../app/cli/demo_command.cpp" line="34"/>
+        <location filename="../app/cli/demo_command.cpp" line="30"/>
         <source>Run the session as fast as possible instead of in real time.</source>
         <translation>Run the session as fast as possible instead of in real time.</translation>
     </message>
     <message>
-        <location filename="../app/cli/demo_command.cpp" line="48"/>
+        <location filename="../app/cli/demo_command.cpp" line="42"/>
         <source>this database has no accounts yet: the demo runs as &apos;demo&apos; without --user</source>
         <translation>this database has no accounts yet: the demo runs as &apos;demo&apos; without --user</translation>
     </message>
@@ -4507,8 +4470,8 @@ period. Runs until SIGINT/SIGTERM or --duration-s.</translation>
     </message>
     <message>
         <location filename="../app/cli/drives_command.cpp" line="103"/>
-        <location filename="../app/cli/session_command.cpp" line="56"/>
-        <location filename="../app/cli/simulate_command.cpp" line="87"/>
+        <location filename="../app/cli/session_command.cpp" line="57"/>
+        <location filename="../app/cli/simulate_command.cpp" line="89"/>
         <source>Device configuration file (JSON).</source>
         <translation>Device configuration file (JSON).</translation>
     </message>
@@ -4534,8 +4497,8 @@ period. Runs until SIGINT/SIGTERM or --duration-s.</translation>
     </message>
     <message>
         <location filename="../app/cli/drives_command.cpp" line="120"/>
-        <source>Step on the SYNC clock: one period per SYNC while SYNCs arrive (heartbeats, transitions and --fail times then follow the master&apos;s cycles: for `ulel session run --backend can --sync-clock-drives`).</source>
-        <translation>Step on the SYNC clock: one period per SYNC while SYNCs arrive (heartbeats, transitions and --fail times then follow the master&apos;s cycles: for `ulel session run --backend can --sync-clock-drives`).</translation>
+        <source>Step on the SYNC clock: one period per SYNC while SYNCs arrive (heartbeats, transitions and --fail times then follow the master&apos;s cycles: for `ulel session run --backend canopen --sync-clock-drives`).</source>
+        <translation>Step on the SYNC clock: one period per SYNC while SYNCs arrive (heartbeats, transitions and --fail times then follow the master&apos;s cycles: for `ulel session run --backend canopen --sync-clock-drives`).</translation>
     </message>
     <message>
         <location filename="../app/cli/drives_command.cpp" line="125"/>
@@ -4566,14 +4529,12 @@ period. Runs until SIGINT/SIGTERM or --duration-s.</translation>
     </message>
     <message>
         <location filename="../app/cli/drives_command.cpp" line="157"/>
-        <location filename="../app/cli/simulate_command.cpp" line="111"/>
-        <location filename="../app/session/session_setup.cpp" line="208"/>
+        <location filename="../app/cli/simulate_command.cpp" line="113"/>
         <source>--subject: %1</source>
         <translation>--subject: %1</translation>
     </message>
     <message>
         <location filename="../app/cli/drives_command.cpp" line="162"/>
-        <location filename="../app/session/session_setup.cpp" line="215"/>
         <source>--spasticity must be a positive gain in N·m·s/rad</source>
         <translation>--spasticity must be a positive gain in N·m·s/rad</translation>
     </message>
@@ -4671,43 +4632,43 @@ thesis&apos;s numbers: E1 (Table 3.1, adaptive control), E2 (Table 4.1, AITSMC),
         <translation>cannot create plot directory &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/cli/gui_command.cpp" line="29"/>
+        <location filename="../app/cli/gui_command.cpp" line="28"/>
         <source>The therapist&apos;s station: log in, patients, protocols, sessions with live plots and the emergency stop
 (F12), progress review and PDF reports. Needs a display (or QT_QPA_PLATFORM=offscreen).</source>
         <translation>The therapist&apos;s station: log in, patients, protocols, sessions with live plots and the emergency stop
 (F12), progress review and PDF reports. Needs a display (or QT_QPA_PLATFORM=offscreen).</translation>
     </message>
     <message>
-        <location filename="../app/cli/gui_command.cpp" line="34"/>
+        <location filename="../app/cli/gui_command.cpp" line="33"/>
         <source>Offscreen tour for documentation: in a scratch database of its own (demo clinic, accounts with
 random passwords) shoot every screen as DIR/&lt;screen&gt;.png, run one session, write the PDF report.</source>
         <translation>Offscreen tour for documentation: in a scratch database of its own (demo clinic, accounts with
 random passwords) shoot every screen as DIR/&lt;screen&gt;.png, run one session, write the PDF report.</translation>
     </message>
     <message>
-        <location filename="../app/cli/gui_command.cpp" line="39"/>
+        <location filename="../app/cli/gui_command.cpp" line="38"/>
         <source>On a new database, add the demo clinic first (patients, the example protocols, past sessions).
 Without a display, run the headless demo session instead (ulel demo).</source>
         <translation>On a new database, add the demo clinic first (patients, the example protocols, past sessions).
 Without a display, run the headless demo session instead (ulel demo).</translation>
     </message>
     <message>
-        <location filename="../app/cli/gui_command.cpp" line="46"/>
+        <location filename="../app/cli/gui_command.cpp" line="45"/>
         <source>no display: set DISPLAY (or WAYLAND_DISPLAY), or QT_QPA_PLATFORM=offscreen</source>
         <translation>no display: set DISPLAY (or WAYLAND_DISPLAY), or QT_QPA_PLATFORM=offscreen</translation>
     </message>
     <message>
-        <location filename="../app/cli/gui_command.cpp" line="47"/>
+        <location filename="../app/cli/gui_command.cpp" line="46"/>
         <source>ulel gui: no display; running the demo session headless instead (ulel demo)</source>
         <translation>ulel gui: no display; running the demo session headless instead (ulel demo)</translation>
     </message>
     <message>
-        <location filename="../app/cli/gui_command.cpp" line="55"/>
+        <location filename="../app/cli/gui_command.cpp" line="56"/>
         <source>--tour uses a scratch database of its own: leave out --db</source>
         <translation>--tour uses a scratch database of its own: leave out --db</translation>
     </message>
     <message>
-        <location filename="../app/cli/gui_command.cpp" line="64"/>
+        <location filename="../app/main.cpp" line="83"/>
         <source>ulel gui: added the demo clinic (%1 patients, %2 protocols, %3 sessions)</source>
         <translation>ulel gui: added the demo clinic (%1 patients, %2 protocols, %3 sessions)</translation>
     </message>
@@ -4932,7 +4893,7 @@ Prints chi-hat, the relative torque error ||tau - W chi-hat|| / ||tau|| and each
     </message>
     <message>
         <location filename="../app/cli/identify_command.cpp" line="31"/>
-        <location filename="../app/cli/patient_command.cpp" line="153"/>
+        <location filename="../app/cli/patient_command.cpp" line="146"/>
         <source>Print JSON.</source>
         <translation>Print JSON.</translation>
     </message>
@@ -4943,8 +4904,8 @@ Prints chi-hat, the relative torque error ||tau - W chi-hat|| / ||tau|| and each
     </message>
     <message>
         <location filename="../app/cli/identify_command.cpp" line="48"/>
-        <location filename="../app/cli/session_command.cpp" line="92"/>
-        <location filename="../app/cli/simulate_command.cpp" line="106"/>
+        <location filename="../app/cli/session_command.cpp" line="93"/>
+        <location filename="../app/cli/simulate_command.cpp" line="108"/>
         <source>--seed must not be negative</source>
         <translation>--seed must not be negative</translation>
     </message>
@@ -5023,17 +4984,17 @@ relative torque error ||tau - W chi-hat|| / ||tau|| = %1 % (with the true chi: %
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="57"/>
+        <location filename="../app/cli/login_option.cpp" line="55"/>
         <source>Password for %1: </source>
         <translation>Password for %1: </translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="67"/>
+        <location filename="../app/cli/login_option.cpp" line="81"/>
         <source>Log in as this account (required once the database has accounts).</source>
         <translation>Log in as this account (required once the database has accounts).</translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="68"/>
+        <location filename="../app/cli/login_option.cpp" line="82"/>
         <source>Read the password from standard input (first line).</source>
         <translation>Read the password from standard input (first line).</translation>
     </message>
@@ -5072,47 +5033,47 @@ reported separately and not included in M or tau. Angles in rad.</translation>
         <translation>Device configuration file (JSON); default: built-in chi_nom and geometry.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="39"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="37"/>
         <source>Archive a patient: hidden from &apos;ulel patient list&apos; (see --archived), no new session can be
 started, and every recorded session stays in the reports. Nothing is deleted.</source>
         <translation>Archive a patient: hidden from &apos;ulel patient list&apos; (see --archived), no new session can be
 started, and every recorded session stays in the reports. Nothing is deleted.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="41"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="39"/>
         <source>Restore an archived patient: listed again, and sessions can be run.</source>
         <translation>Restore an archived patient: listed again, and sessions can be run.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="42"/>
-        <location filename="../app/cli/patient_command.cpp" line="152"/>
-        <location filename="../app/cli/report_command.cpp" line="194"/>
-        <location filename="../app/cli/session_command.cpp" line="31"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="40"/>
+        <location filename="../app/cli/patient_command.cpp" line="145"/>
+        <location filename="../app/cli/report_command.cpp" line="178"/>
+        <location filename="../app/cli/session_command.cpp" line="32"/>
         <source>Patient identifier.</source>
         <translation>Patient identifier.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="44"/>
-        <location filename="../app/cli/patient_changes_command.cpp" line="74"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="42"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="69"/>
         <source>--patient is required</source>
         <translation>--patient is required</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="58"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="53"/>
         <source>archived patient %1 (restore with &apos;ulel patient restore --patient %1&apos;)
 </source>
         <translation>archived patient %1 (restore with &apos;ulel patient restore --patient %1&apos;)
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="59"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="54"/>
         <source>restored patient %1
 </source>
         <translation>restored patient %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="68"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="63"/>
         <source>Edit a patient: the options given replace the stored values, the others stay. The new
 values are checked as &apos;ulel patient add&apos; checks them; on any error nothing changes.
 Ranges are prescribed per joint in degrees.</source>
@@ -5121,137 +5082,137 @@ values are checked as &apos;ulel patient add&apos; checks them; on any error not
 Ranges are prescribed per joint in degrees.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="71"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="66"/>
         <source>Identifier of the patient to edit.</source>
         <translation>Identifier of the patient to edit.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="76"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="71"/>
         <source>nothing to change: give at least one field option (see &apos;ulel patient edit --help&apos;)</source>
         <translation>nothing to change: give at least one field option (see &apos;ulel patient edit --help&apos;)</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="98"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="92"/>
         <source>patient %1: nothing changed
 </source>
         <translation>patient %1: nothing changed
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="99"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="93"/>
         <source>edited patient %1: %2
 </source>
         <translation>edited patient %1: %2
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="33"/>
+        <location filename="../app/cli/patient_command.cpp" line="29"/>
         <source>  born          %1
 </source>
         <translation>  born          %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="34"/>
+        <location filename="../app/cli/patient_command.cpp" line="30"/>
         <source>  sex           %1
 </source>
         <translation>  sex           %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="35"/>
+        <location filename="../app/cli/patient_command.cpp" line="31"/>
         <source>  height        %1 m
 </source>
         <translation>  height        %1 m
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="36"/>
+        <location filename="../app/cli/patient_command.cpp" line="32"/>
         <source>  mass          %1 kg
 </source>
         <translation>  mass          %1 kg
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="37"/>
+        <location filename="../app/cli/patient_command.cpp" line="33"/>
         <source>  affected side %1
 </source>
         <translation>  affected side %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="41"/>
+        <location filename="../app/cli/patient_command.cpp" line="37"/>
         <source>  %1 range %2° to %3°
 </source>
         <translation>  %1 range %2° to %3°
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="46"/>
+        <location filename="../app/cli/patient_command.cpp" line="42"/>
         <source>  spasm sensitivity %1 (thresholds shoulder/elbow/wrist %2/%3/%4 N·m)
 </source>
         <translation>  spasm sensitivity %1 (thresholds shoulder/elbow/wrist %2/%3/%4 N·m)
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="49"/>
+        <location filename="../app/cli/patient_command.cpp" line="45"/>
         <source>  notes         %1
 </source>
         <translation>  notes         %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="51"/>
+        <location filename="../app/cli/patient_command.cpp" line="47"/>
         <source>  archived      since %1 (no new session; its sessions stay in the reports)
 </source>
         <translation>  archived      since %1 (no new session; its sessions stay in the reports)
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="58"/>
+        <location filename="../app/cli/patient_command.cpp" line="54"/>
         <source>Add a patient. Ranges are prescribed per joint in degrees.</source>
         <translation>Add a patient. Ranges are prescribed per joint in degrees.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="64"/>
-        <location filename="../app/cli/patient_command.cpp" line="156"/>
-        <location filename="../app/cli/protocol_command.cpp" line="191"/>
-        <location filename="../app/cli/protocol_command.cpp" line="204"/>
+        <location filename="../app/cli/patient_command.cpp" line="60"/>
+        <location filename="../app/cli/patient_command.cpp" line="149"/>
+        <location filename="../app/cli/protocol_command.cpp" line="185"/>
+        <location filename="../app/cli/protocol_command.cpp" line="197"/>
         <source>--id is required</source>
         <translation>--id is required</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="65"/>
+        <location filename="../app/cli/patient_command.cpp" line="61"/>
         <source>--name is required</source>
         <translation>--name is required</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="78"/>
+        <location filename="../app/cli/patient_command.cpp" line="73"/>
         <source>added patient %1
 </source>
         <translation>added patient %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="101"/>
+        <location filename="../app/cli/patient_command.cpp" line="96"/>
         <source>%1  %2  last session %3, %4 completed, RTE%5%6
 </source>
         <translation>%1  %2  last session %3, %4 completed, RTE%5%6
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="104"/>
+        <location filename="../app/cli/patient_command.cpp" line="99"/>
         <source>never</source>
         <comment>no session yet</comment>
         <translation>never</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="106"/>
+        <location filename="../app/cli/patient_command.cpp" line="101"/>
         <source>  (archived)</source>
         <translation>  (archived)</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="111"/>
+        <location filename="../app/cli/patient_command.cpp" line="106"/>
         <source>List the patients (archived ones only with --archived or --all): identifier, name, the date of the last
 session, the sessions completed, and per joint the trend of the RTE over the last two completed
 sessions: ↓ lower (the arm followed the prescribed motion more closely), ↑ higher, → within 5 %,
@@ -5262,46 +5223,46 @@ sessions: ↓ lower (the arm followed the prescribed motion more closely), ↑ h
 – not known.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="119"/>
+        <location filename="../app/cli/patient_command.cpp" line="114"/>
         <source>Print JSON: a list of patient records (&quot;id&quot;, ...) with &quot;archived&quot;, &quot;last_session_at&quot;, &quot;sessions_completed&quot; and &quot;rte_trend&quot; (per joint: &quot;last_percent&quot;, &quot;previous_percent&quot;, &quot;trend&quot;: down, steady, up or unknown).</source>
         <translation>Print JSON: a list of patient records (&quot;id&quot;, ...) with &quot;archived&quot;, &quot;last_session_at&quot;, &quot;sessions_completed&quot; and &quot;rte_trend&quot; (per joint: &quot;last_percent&quot;, &quot;previous_percent&quot;, &quot;trend&quot;: down, steady, up or unknown).</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="122"/>
+        <location filename="../app/cli/patient_command.cpp" line="117"/>
         <source>List the archived patients only.</source>
         <translation>List the archived patients only.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="123"/>
+        <location filename="../app/cli/patient_command.cpp" line="118"/>
         <source>List active and archived patients.</source>
         <translation>List active and archived patients.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="127"/>
+        <location filename="../app/cli/patient_command.cpp" line="122"/>
         <source>--archived and --all exclude each other</source>
         <translation>--archived and --all exclude each other</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="140"/>
+        <location filename="../app/cli/patient_command.cpp" line="134"/>
         <source>no archived patients
 </source>
         <translation>no archived patients
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="141"/>
+        <location filename="../app/cli/patient_command.cpp" line="134"/>
         <source>no patients
 </source>
         <translation>no patients
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="149"/>
+        <location filename="../app/cli/patient_command.cpp" line="142"/>
         <source>Show one patient.</source>
         <translation>Show one patient.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="174"/>
+        <location filename="../app/cli/patient_command.cpp" line="167"/>
         <source>usage: ulel patient add|edit|archive|restore|list|show [options] (see &apos;ulel patient add --help&apos;)</source>
         <translation>usage: ulel patient add|edit|archive|restore|list|show [options] (see &apos;ulel patient add --help&apos;)</translation>
     </message>
@@ -5386,209 +5347,209 @@ sessions: ↓ lower (the arm followed the prescribed motion more closely), ↑ h
         <translation>--spasm-sensitivity must be low, medium or high, not &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="46"/>
+        <location filename="../app/cli/protocol_command.cpp" line="43"/>
         <source>  %1, %2 repetition(s) x %3 set(s), rest %4 s, controller %5, observer %6
 </source>
         <translation>  %1, %2 repetition(s) x %3 set(s), rest %4 s, controller %5, observer %6
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="47"/>
+        <location filename="../app/cli/protocol_command.cpp" line="44"/>
         <source>sequential</source>
         <translation>sequential</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="47"/>
+        <location filename="../app/cli/protocol_command.cpp" line="44"/>
         <source>simultaneous</source>
         <translation>simultaneous</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="53"/>
+        <location filename="../app/cli/protocol_command.cpp" line="50"/>
         <source>  %1 %2° to %3°, %4
 </source>
         <translation>  %1 %2° to %3°, %4
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="57"/>
+        <location filename="../app/cli/protocol_command.cpp" line="54"/>
         <source>period %1 s</source>
         <translation>period %1 s</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="58"/>
+        <location filename="../app/cli/protocol_command.cpp" line="55"/>
         <source>peak speed %1°/s</source>
         <translation>peak speed %1°/s</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="74"/>
+        <location filename="../app/cli/protocol_command.cpp" line="71"/>
         <source>Prescribe a passive flexion/extension protocol. Angles in degrees.</source>
         <translation>Prescribe a passive flexion/extension protocol. Angles in degrees.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="75"/>
+        <location filename="../app/cli/protocol_command.cpp" line="72"/>
         <source>Protocol identifier (unique).</source>
         <translation>Protocol identifier (unique).</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="76"/>
+        <location filename="../app/cli/protocol_command.cpp" line="73"/>
         <source>Title.</source>
         <translation>Title.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="78"/>
+        <location filename="../app/cli/protocol_command.cpp" line="75"/>
         <source>A moving joint, repeatable: NAME:MIN_DEG:MAX_DEG:PERIOD_S (NAME shoulder, elbow or wrist).</source>
         <translation>A moving joint, repeatable: NAME:MIN_DEG:MAX_DEG:PERIOD_S (NAME shoulder, elbow or wrist).</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="80"/>
+        <location filename="../app/cli/protocol_command.cpp" line="77"/>
         <source>sequential (one joint at a time, in the --joint order) or simultaneous.</source>
         <translation>sequential (one joint at a time, in the --joint order) or simultaneous.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="82"/>
+        <location filename="../app/cli/protocol_command.cpp" line="79"/>
         <source>Cycles per joint per set.</source>
         <translation>Cycles per joint per set.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="83"/>
+        <location filename="../app/cli/protocol_command.cpp" line="80"/>
         <source>Sets.</source>
         <translation>Sets.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="84"/>
+        <location filename="../app/cli/protocol_command.cpp" line="81"/>
         <source>Rest between sets, s.</source>
         <translation>Rest between sets, s.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="85"/>
+        <location filename="../app/cli/protocol_command.cpp" line="82"/>
         <source>Start at this fraction of the range and widen over 3 cycles.</source>
         <translation>Start at this fraction of the range and widen over 3 cycles.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="87"/>
+        <location filename="../app/cli/protocol_command.cpp" line="84"/>
         <source>Controller: %1.</source>
         <translation>Controller: %1.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="91"/>
+        <location filename="../app/cli/protocol_command.cpp" line="88"/>
         <source>Observer: %1 (none: the device&apos;s default).</source>
         <translation>Observer: %1 (none: the device&apos;s default).</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="94"/>
+        <location filename="../app/cli/protocol_command.cpp" line="91"/>
         <source>Pose to rest in before and after, degrees: shoulder,elbow,wrist.</source>
         <translation>Pose to rest in before and after, degrees: shoulder,elbow,wrist.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="95"/>
+        <location filename="../app/cli/protocol_command.cpp" line="92"/>
         <source>Free text.</source>
         <translation>Free text.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="98"/>
+        <location filename="../app/cli/protocol_command.cpp" line="95"/>
         <source>--id and --name are required</source>
         <translation>--id and --name are required</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="100"/>
+        <location filename="../app/cli/protocol_command.cpp" line="97"/>
         <source>at least one --joint NAME:MIN_DEG:MAX_DEG:PERIOD_S is required</source>
         <translation>at least one --joint NAME:MIN_DEG:MAX_DEG:PERIOD_S is required</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="109"/>
+        <location filename="../app/cli/protocol_command.cpp" line="106"/>
         <source>--order expects sequential or simultaneous</source>
         <translation>--order expects sequential or simultaneous</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="113"/>
+        <location filename="../app/cli/protocol_command.cpp" line="110"/>
         <source>--joint expects NAME:MIN_DEG:MAX_DEG:PERIOD_S, got &apos;%1&apos;</source>
         <translation>--joint expects NAME:MIN_DEG:MAX_DEG:PERIOD_S, got &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="117"/>
+        <location filename="../app/cli/protocol_command.cpp" line="114"/>
         <source>--joint: unknown joint &apos;%1&apos; (shoulder, elbow or wrist)</source>
         <translation>--joint: unknown joint &apos;%1&apos; (shoulder, elbow or wrist)</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="123"/>
+        <location filename="../app/cli/protocol_command.cpp" line="120"/>
         <source>--joint: %1 given twice</source>
         <translation>--joint: %1 given twice</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="138"/>
+        <location filename="../app/cli/protocol_command.cpp" line="134"/>
         <source>added protocol %1
 </source>
         <translation>added protocol %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="145"/>
+        <location filename="../app/cli/protocol_command.cpp" line="141"/>
         <source>Import a protocol file (JSON, format ulel-protocol version 1; see protocols/README.md).</source>
         <translation>Import a protocol file (JSON, format ulel-protocol version 1; see protocols/README.md).</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="146"/>
+        <location filename="../app/cli/protocol_command.cpp" line="142"/>
         <source>The protocol file.</source>
         <translation>The protocol file.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="149"/>
+        <location filename="../app/cli/protocol_command.cpp" line="145"/>
         <source>expected exactly one protocol file</source>
         <translation>expected exactly one protocol file</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="159"/>
+        <location filename="../app/cli/protocol_command.cpp" line="154"/>
         <source>imported protocol %1
 </source>
         <translation>imported protocol %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="165"/>
+        <location filename="../app/cli/protocol_command.cpp" line="160"/>
         <source>List the stored protocols.</source>
         <translation>List the stored protocols.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="166"/>
+        <location filename="../app/cli/protocol_command.cpp" line="161"/>
         <source>Print JSON: a list of objects with &quot;id&quot;, &quot;name&quot;, &quot;created_at&quot;.</source>
         <translation>Print JSON: a list of objects with &quot;id&quot;, &quot;name&quot;, &quot;created_at&quot;.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="179"/>
+        <location filename="../app/cli/protocol_command.cpp" line="173"/>
         <source>no protocols
 </source>
         <translation>no protocols
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="188"/>
+        <location filename="../app/cli/protocol_command.cpp" line="182"/>
         <source>Show one protocol.</source>
         <translation>Show one protocol.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="189"/>
-        <location filename="../app/cli/protocol_command.cpp" line="201"/>
-        <location filename="../app/cli/session_command.cpp" line="32"/>
+        <location filename="../app/cli/protocol_command.cpp" line="183"/>
+        <location filename="../app/cli/protocol_command.cpp" line="194"/>
+        <location filename="../app/cli/session_command.cpp" line="33"/>
         <source>Protocol identifier.</source>
         <translation>Protocol identifier.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="200"/>
+        <location filename="../app/cli/protocol_command.cpp" line="193"/>
         <source>Export a protocol as a JSON file (to --out, or to standard output).</source>
         <translation>Export a protocol as a JSON file (to --out, or to standard output).</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="202"/>
+        <location filename="../app/cli/protocol_command.cpp" line="195"/>
         <source>Write to this file instead of standard output.</source>
         <translation>Write to this file instead of standard output.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="227"/>
+        <location filename="../app/cli/protocol_command.cpp" line="219"/>
         <source>usage: ulel protocol add|list|show|export|import [options]</source>
         <translation>usage: ulel protocol add|list|show|export|import [options]</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/cli/report_command.cpp" line="122"/>
+        <location filename="../app/cli/report_command.cpp" line="106"/>
         <source>Progress report — %1 (%2), %n session(s)
 </source>
         <translation>
@@ -5599,7 +5560,7 @@ sessions: ↓ lower (the arm followed the prescribed motion more closely), ↑ h
         </translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="125"/>
+        <location filename="../app/cli/report_command.cpp" line="109"/>
         <source>
 session %1  %2  %3  %4 s  %5  (%6 samples)  run by %7
 </source>
@@ -5608,27 +5569,27 @@ session %1  %2  %3  %4 s  %5  (%6 samples)  run by %7
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="135"/>
+        <location filename="../app/cli/report_command.cpp" line="119"/>
         <location filename="../app/cli/session_run.cpp" line="48"/>
         <source>joint</source>
         <translation>joint</translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="152"/>
+        <location filename="../app/cli/report_command.cpp" line="136"/>
         <source>  %1 k, b withheld: %2
 </source>
         <translation>  %1 k, b withheld: %2
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="161"/>
+        <location filename="../app/cli/report_command.cpp" line="145"/>
         <source>  note by %1: %2
 </source>
         <translation>  note by %1: %2
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="166"/>
+        <location filename="../app/cli/report_command.cpp" line="150"/>
         <source>
 Trend across sessions (least-squares slope per session; first → last):
 </source>
@@ -5637,12 +5598,12 @@ Trend across sessions (least-squares slope per session; first → last):
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="171"/>
+        <location filename="../app/cli/report_command.cpp" line="155"/>
         <source>%1 %2 → %3 (slope %4)</source>
         <translation>%1 %2 → %3 (slope %4)</translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="188"/>
+        <location filename="../app/cli/report_command.cpp" line="172"/>
         <source>A patient&apos;s progress: per session the date, protocol, duration, status, RTE and MCV, interaction-torque
 peak and RMS, passive stiffness and viscosity per joint, its safety events (trips, spasms, alarms) in the
 reader&apos;s language; and the trend across sessions.</source>
@@ -5651,126 +5612,126 @@ peak and RMS, passive stiffness and viscosity per joint, its safety events (trip
 reader&apos;s language; and the trend across sessions.</translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="195"/>
+        <location filename="../app/cli/report_command.cpp" line="179"/>
         <source>Print JSON: {&quot;patient&quot;: {...}, &quot;sessions&quot;: [...], &quot;trend&quot;: {...}}.</source>
         <translation>Print JSON: {&quot;patient&quot;: {...}, &quot;sessions&quot;: [...], &quot;trend&quot;: {...}}.</translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="196"/>
+        <location filename="../app/cli/report_command.cpp" line="180"/>
         <source>Write the PDF report (the GUI&apos;s export) to FILE instead of printing.</source>
         <translation>Write the PDF report (the GUI&apos;s export) to FILE instead of printing.</translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="200"/>
-        <location filename="../app/cli/therapist_command.cpp" line="23"/>
+        <location filename="../app/cli/report_command.cpp" line="184"/>
+        <location filename="../app/cli/therapist_command.cpp" line="22"/>
         <source>--%1 is required</source>
         <translation>--%1 is required</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="25"/>
+        <location filename="../app/cli/session_command.cpp" line="26"/>
         <source>Run one therapy session for a patient with a stored protocol on the simulated robot (or the real one:
---backend can), and record it.
+--backend canopen), and record it.
 Lockstep by default (as fast as the CPU allows, deterministic); --realtime paces it at 1 kHz wall clock.</source>
         <translation>Run one therapy session for a patient with a stored protocol on the simulated robot (or the real one:
---backend can), and record it.
+--backend canopen), and record it.
 Lockstep by default (as fast as the CPU allows, deterministic); --realtime paces it at 1 kHz wall clock.</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="36"/>
+        <location filename="../app/cli/session_command.cpp" line="37"/>
         <source>Robot backend: %1 (simulated robot) or %2 (the real robot over CAN).</source>
         <translation>Robot backend: %1 (simulated robot) or %2 (the real robot over CAN).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="40"/>
+        <location filename="../app/cli/session_command.cpp" line="41"/>
         <source>Simulated arm: none, A, B or H,M (default: the patient&apos;s height and mass).</source>
         <translation>Simulated arm: none, A, B or H,M (default: the patient&apos;s height and mass).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="41"/>
+        <location filename="../app/cli/session_command.cpp" line="42"/>
         <source>Spastic stretch-reflex gain of the simulated arm, N·m·s/rad (above 0.3 rad/s).</source>
         <translation>Spastic stretch-reflex gain of the simulated arm, N·m·s/rad (above 0.3 rad/s).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="44"/>
+        <location filename="../app/cli/session_command.cpp" line="45"/>
         <source>Where the simulated arm starts, degrees (default: the protocol&apos;s rest pose).</source>
         <translation>Where the simulated arm starts, degrees (default: the protocol&apos;s rest pose).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="45"/>
+        <location filename="../app/cli/session_command.cpp" line="46"/>
         <source>Wall-clock 1 kHz (SCHED_FIFO and mlockall where permitted).</source>
         <translation>Wall-clock 1 kHz (SCHED_FIFO and mlockall where permitted).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="46"/>
+        <location filename="../app/cli/session_command.cpp" line="47"/>
         <source>Store every 1 kHz sample (default: every 10th, 100 Hz).</source>
         <translation>Store every 1 kHz sample (default: every 10th, 100 Hz).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="49"/>
+        <location filename="../app/cli/session_command.cpp" line="50"/>
         <source>Store samples as float64, bit-exact (default float32: ~1e-7 relative, finer than the encoders).</source>
         <translation>Store samples as float64, bit-exact (default float32: ~1e-7 relative, finer than the encoders).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="50"/>
+        <location filename="../app/cli/session_command.cpp" line="51"/>
         <source>Seed of the simulated plant.</source>
         <translation>Seed of the simulated plant.</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="53"/>
+        <location filename="../app/cli/session_command.cpp" line="54"/>
         <source>Simulate a spasm (repeatable, up to 8): AT_S:JOINT:TORQUE_NM[:DURATION_S], JOINT shoulder, elbow or wrist, duration 1 s by default; the torque opposes the joint&apos;s motion at onset.</source>
         <translation>Simulate a spasm (repeatable, up to 8): AT_S:JOINT:TORQUE_NM[:DURATION_S], JOINT shoulder, elbow or wrist, duration 1 s by default; the torque opposes the joint&apos;s motion at onset.</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="57"/>
+        <location filename="../app/cli/session_command.cpp" line="58"/>
         <source>Print the session&apos;s results as JSON.</source>
         <translation>Print the session&apos;s results as JSON.</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="61"/>
+        <location filename="../app/cli/session_command.cpp" line="62"/>
         <source>--patient and --protocol are required</source>
         <translation>--patient and --protocol are required</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="64"/>
+        <location filename="../app/cli/session_command.cpp" line="65"/>
         <source>unknown backend &apos;%1&apos; (valid: %2)</source>
         <translation>unknown backend &apos;%1&apos; (valid: %2)</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="88"/>
+        <location filename="../app/cli/session_command.cpp" line="89"/>
         <source>--spasm: %1</source>
         <translation>--spasm: %1</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="107"/>
+        <location filename="../app/cli/session_command.cpp" line="112"/>
         <source>Write the therapist&apos;s note on an ended session; the progress report prints it with the session.
 Writing again replaces the note shown; every version is kept (and audited).</source>
         <translation>Write the therapist&apos;s note on an ended session; the progress report prints it with the session.
 Writing again replaces the note shown; every version is kept (and audited).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="111"/>
+        <location filename="../app/cli/session_command.cpp" line="116"/>
         <source>Session id (as &apos;ulel report&apos; lists it).</source>
         <translation>Session id (as &apos;ulel report&apos; lists it).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="112"/>
+        <location filename="../app/cli/session_command.cpp" line="117"/>
         <source>The note (up to 4000 characters; \n for a line break).</source>
         <translation>The note (up to 4000 characters; \n for a line break).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="116"/>
+        <location filename="../app/cli/session_command.cpp" line="121"/>
         <source>--session and --text are required</source>
         <translation>--session and --text are required</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="132"/>
+        <location filename="../app/cli/session_command.cpp" line="137"/>
         <source>session %1: note %2 written
 </source>
         <translation>session %1: note %2 written
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="140"/>
+        <location filename="../app/cli/session_command.cpp" line="145"/>
         <source>usage: ulel session run|note [options] (see &apos;ulel session run --help&apos;)</source>
         <translation>usage: ulel session run|note [options] (see &apos;ulel session run --help&apos;)</translation>
     </message>
@@ -5815,27 +5776,27 @@ Writing again replaces the note shown; every version is kept (and audited).</tra
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="26"/>
+        <location filename="../app/cli/simulate_command.cpp" line="28"/>
         <source>RTE (%)</source>
         <translation>RTE (%)</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="27"/>
+        <location filename="../app/cli/simulate_command.cpp" line="29"/>
         <source>MCV (N·m)</source>
         <translation>MCV (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="28"/>
+        <location filename="../app/cli/simulate_command.cpp" line="30"/>
         <source>max |e| (°)</source>
         <translation>max |e| (°)</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="29"/>
+        <location filename="../app/cli/simulate_command.cpp" line="31"/>
         <source>RMS e (°)</source>
         <translation>RMS e (°)</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="39"/>
+        <location filename="../app/cli/simulate_command.cpp" line="41"/>
         <source>
 interaction-torque estimate vs the plant&apos;s true tau_h (N·m): RMS error / peak error
 </source>
@@ -5844,7 +5805,7 @@ interaction-torque estimate vs the plant&apos;s true tau_h (N·m): RMS error / p
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="53"/>
+        <location filename="../app/cli/simulate_command.cpp" line="55"/>
         <source>Run the simulated exoskeleton-plus-arm plant closed-loop in lockstep (1 ms control period,
 deterministic) and print per-joint tracking figures: RTE and MCV as thesis Table 4.1 defines
 them, over the metrics window.</source>
@@ -5853,136 +5814,136 @@ deterministic) and print per-joint tracking figures: RTE and MCV as thesis Table
 them, over the metrics window.</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="57"/>
+        <location filename="../app/cli/simulate_command.cpp" line="59"/>
         <source>Simulated duration, s.</source>
         <translation>Simulated duration, s.</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="59"/>
+        <location filename="../app/cli/simulate_command.cpp" line="61"/>
         <source>Reference: thesis-4.29 (eq. 4.29, from q(0) = [0, 90°, 0]).</source>
         <translation>Reference: thesis-4.29 (eq. 4.29, from q(0) = [0, 90°, 0]).</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="64"/>
+        <location filename="../app/cli/simulate_command.cpp" line="66"/>
         <source>Controller:%1</source>
         <translation>Controller:%1</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="67"/>
+        <location filename="../app/cli/simulate_command.cpp" line="69"/>
         <source>Simulated arm: none, A (1.71 m, 74 kg), B (1.69 m, 70 kg) or H,M (m, kg).</source>
         <translation>Simulated arm: none, A (1.71 m, 74 kg), B (1.69 m, 70 kg) or H,M (m, kg).</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="68"/>
+        <location filename="../app/cli/simulate_command.cpp" line="70"/>
         <source>Random seed of the plant (noise, parameter perturbation).</source>
         <translation>Random seed of the plant (noise, parameter perturbation).</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="70"/>
+        <location filename="../app/cli/simulate_command.cpp" line="72"/>
         <source>Additive white noise on the measured positions at this SNR, dB (default: none).</source>
         <translation>Additive white noise on the measured positions at this SNR, dB (default: none).</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="72"/>
+        <location filename="../app/cli/simulate_command.cpp" line="74"/>
         <source>Relative 1-sigma perturbation of the plant&apos;s true parameters.</source>
         <translation>Relative 1-sigma perturbation of the plant&apos;s true parameters.</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="73"/>
+        <location filename="../app/cli/simulate_command.cpp" line="75"/>
         <source>Start of the metrics window, s.</source>
         <translation>Start of the metrics window, s.</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="74"/>
+        <location filename="../app/cli/simulate_command.cpp" line="76"/>
         <source>End of the metrics window, s (default: the end).</source>
         <translation>End of the metrics window, s (default: the end).</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="79"/>
+        <location filename="../app/cli/simulate_command.cpp" line="81"/>
         <source>Interaction-torque observer:%1</source>
         <translation>Interaction-torque observer:%1</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="81"/>
+        <location filename="../app/cli/simulate_command.cpp" line="83"/>
         <source>External torque on the joints: thesis-5.18 (eq. 5.18, from t = 5 s) or none.</source>
         <translation>External torque on the joints: thesis-5.18 (eq. 5.18, from t = 5 s) or none.</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="83"/>
+        <location filename="../app/cli/simulate_command.cpp" line="85"/>
         <source>Feed the observer&apos;s velocity estimate to the controller.</source>
         <translation>Feed the observer&apos;s velocity estimate to the controller.</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="85"/>
+        <location filename="../app/cli/simulate_command.cpp" line="87"/>
         <source>No command delay and no current-loop lag: the plant applies exactly the command (an
 idealisation, to show what the real actuator costs the observers).</source>
         <translation>No command delay and no current-loop lag: the plant applies exactly the command (an
 idealisation, to show what the real actuator costs the observers).</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="88"/>
+        <location filename="../app/cli/simulate_command.cpp" line="90"/>
         <source>Print JSON instead of a table.</source>
         <translation>Print JSON instead of a table.</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="101"/>
+        <location filename="../app/cli/simulate_command.cpp" line="103"/>
         <source>--duration must be in (0, 86400] s</source>
         <translation>--duration must be in (0, 86400] s</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="103"/>
+        <location filename="../app/cli/simulate_command.cpp" line="105"/>
         <source>unknown trajectory &apos;%1&apos; (valid: thesis-4.29)</source>
         <translation>unknown trajectory &apos;%1&apos; (valid: thesis-4.29)</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="116"/>
+        <location filename="../app/cli/simulate_command.cpp" line="118"/>
         <source>--perturbation must be in [0, 0.5]</source>
         <translation>--perturbation must be in [0, 0.5]</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="125"/>
+        <location filename="../app/cli/simulate_command.cpp" line="127"/>
         <source>unknown external torque &apos;%1&apos; (valid: thesis-5.18, none)</source>
         <translation>unknown external torque &apos;%1&apos; (valid: thesis-5.18, none)</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="133"/>
+        <location filename="../app/cli/simulate_command.cpp" line="135"/>
         <source>the metrics window must satisfy 0 &lt;= --metrics-from &lt; --metrics-to and start before the end</source>
         <translation>the metrics window must satisfy 0 &lt;= --metrics-from &lt; --metrics-to and start before the end</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="143"/>
+        <location filename="../app/cli/simulate_command.cpp" line="155"/>
         <source>--observer-velocity needs an --observer</source>
         <translation>--observer-velocity needs an --observer</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="172"/>
+        <location filename="../app/cli/simulate_command.cpp" line="184"/>
         <source>Simulated %1 s of %2 with controller %3, subject %4; metrics over %5–%6 s.</source>
         <translation>Simulated %1 s of %2 with controller %3, subject %4; metrics over %5–%6 s.</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="50"/>
+        <location filename="../app/cli/therapist_command.cpp" line="49"/>
         <source>system (no login)</source>
         <translation>system (no login)</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="51"/>
+        <location filename="../app/cli/therapist_command.cpp" line="50"/>
         <source>disabled</source>
         <comment>account status</comment>
         <translation>disabled</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="52"/>
+        <location filename="../app/cli/therapist_command.cpp" line="51"/>
         <source>locked until %1</source>
         <translation>locked until %1</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="53"/>
+        <location filename="../app/cli/therapist_command.cpp" line="52"/>
         <source>active</source>
         <comment>account status</comment>
         <translation>active</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="59"/>
+        <location filename="../app/cli/therapist_command.cpp" line="58"/>
         <source>Create an account. The first account of a database must be an admin and needs no login;
 afterwards only an admin (--user) creates accounts. The new password (at least 10 characters,
 not the username) is asked twice on the terminal, or read from the next line of standard input
@@ -5993,132 +5954,132 @@ not the username) is asked twice on the terminal, or read from the next line of 
 with --password-stdin (after the admin&apos;s own password), or from ULEL_NEW_PASSWORD.</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="63"/>
+        <location filename="../app/cli/therapist_command.cpp" line="62"/>
         <source>Login name: 1..64 of a-z 0-9 . _ -</source>
         <translation>Login name: 1..64 of a-z 0-9 . _ -</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="64"/>
+        <location filename="../app/cli/therapist_command.cpp" line="63"/>
         <source>Display name (default: the username).</source>
         <translation>Display name (default: the username).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="65"/>
+        <location filename="../app/cli/therapist_command.cpp" line="64"/>
         <source>therapist or admin.</source>
         <translation>therapist or admin.</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="70"/>
+        <location filename="../app/cli/therapist_command.cpp" line="69"/>
         <source>--role expects therapist or admin, got &apos;%1&apos;</source>
         <translation>--role expects therapist or admin, got &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="76"/>
-        <location filename="../app/cli/therapist_command.cpp" line="143"/>
+        <location filename="../app/cli/therapist_command.cpp" line="75"/>
+        <location filename="../app/cli/therapist_command.cpp" line="141"/>
         <source>New password for %1: </source>
         <translation>New password for %1: </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="79"/>
+        <location filename="../app/cli/therapist_command.cpp" line="77"/>
         <source>added admin %1
 </source>
         <translation>added admin %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="79"/>
+        <location filename="../app/cli/therapist_command.cpp" line="77"/>
         <source>added therapist %1
 </source>
         <translation>added therapist %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="85"/>
+        <location filename="../app/cli/therapist_command.cpp" line="83"/>
         <source>List the accounts (admins only).</source>
         <translation>List the accounts (admins only).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="86"/>
+        <location filename="../app/cli/therapist_command.cpp" line="84"/>
         <source>Print JSON: a list of objects with &quot;username&quot;, &quot;role&quot;, &quot;status&quot;, ...</source>
         <translation>Print JSON: a list of objects with &quot;username&quot;, &quot;role&quot;, &quot;status&quot;, ...</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="106"/>
+        <location filename="../app/cli/therapist_command.cpp" line="104"/>
         <source>no accounts
 </source>
         <translation>no accounts
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="118"/>
+        <location filename="../app/cli/therapist_command.cpp" line="116"/>
         <source>Re-enable an account and clear its lock (admins only).</source>
         <translation>Re-enable an account and clear its lock (admins only).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="119"/>
+        <location filename="../app/cli/therapist_command.cpp" line="117"/>
         <source>Disable an account (admins only).</source>
         <translation>Disable an account (admins only).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="120"/>
+        <location filename="../app/cli/therapist_command.cpp" line="118"/>
         <source>The account.</source>
         <translation>The account.</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="126"/>
+        <location filename="../app/cli/therapist_command.cpp" line="124"/>
         <source>enabled %1
 </source>
         <translation>enabled %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="126"/>
+        <location filename="../app/cli/therapist_command.cpp" line="124"/>
         <source>disabled %1
 </source>
         <translation>disabled %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="133"/>
+        <location filename="../app/cli/therapist_command.cpp" line="131"/>
         <source>Change your own password, or (admins) set another account&apos;s with --username. The new password
 is read like for &apos;therapist add&apos;.</source>
         <translation>Change your own password, or (admins) set another account&apos;s with --username. The new password
 is read like for &apos;therapist add&apos;.</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="135"/>
+        <location filename="../app/cli/therapist_command.cpp" line="133"/>
         <source>The account (default: --user).</source>
         <translation>The account (default: --user).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="139"/>
+        <location filename="../app/cli/therapist_command.cpp" line="137"/>
         <source>this database has no accounts yet</source>
         <translation>this database has no accounts yet</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="145"/>
+        <location filename="../app/cli/therapist_command.cpp" line="143"/>
         <source>password of %1 changed
 </source>
         <translation>password of %1 changed
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="152"/>
+        <location filename="../app/cli/therapist_command.cpp" line="150"/>
         <source>Show or (admins) set the lockout rule: lock an account after N wrong passwords for M minutes.</source>
         <translation>Show or (admins) set the lockout rule: lock an account after N wrong passwords for M minutes.</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="153"/>
+        <location filename="../app/cli/therapist_command.cpp" line="151"/>
         <source>Wrong passwords in a row that lock the account (1..100).</source>
         <translation>Wrong passwords in a row that lock the account (1..100).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="154"/>
+        <location filename="../app/cli/therapist_command.cpp" line="152"/>
         <source>How long the lock lasts (1..1440).</source>
         <translation>How long the lock lasts (1..1440).</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/cli/therapist_command.cpp" line="168"/>
+        <location filename="../app/cli/therapist_command.cpp" line="165"/>
         <source>lock after %n wrong passwords for %1 min
 </source>
         <translation>
@@ -6129,233 +6090,100 @@ is read like for &apos;therapist add&apos;.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="177"/>
+        <location filename="../app/cli/therapist_command.cpp" line="174"/>
         <source>usage: ulel therapist add|list|disable|enable|passwd|policy [options]</source>
         <translation>usage: ulel therapist add|list|disable|enable|passwd|policy [options]</translation>
     </message>
     <message>
-        <location filename="../app/session/session_recording.cpp" line="14"/>
-        <source>a recorded session needs a database file (the recorder opens a connection of its own)</source>
-        <translation>a recorded session needs a database file (the recorder opens a connection of its own)</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_service.cpp" line="57"/>
-        <source>a session cannot be recorded as starting in the future</source>
-        <translation>a session cannot be recorded as starting in the future</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_service.cpp" line="125"/>
-        <source>the session cannot be planned: %1</source>
-        <translation>the session cannot be planned: %1</translation>
-    </message>
-    <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="115"/>
-        <location filename="../app/session/session_service.cpp" line="136"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="100"/>
         <source>the real robot runs at the wall clock: a lockstep session over CAN needs drives that step per SYNC (`ulel drives simulate --sync-clock`)</source>
         <translation>the real robot runs at the wall clock: a lockstep session over CAN needs drives that step per SYNC (`ulel drives simulate --sync-clock`)</translation>
     </message>
     <message>
-        <location filename="../app/session/robot_referencing.cpp" line="36"/>
-        <source>the drives could not be referenced: %1</source>
-        <translation>the drives could not be referenced: %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/robot_referencing.cpp" line="44"/>
-        <source>the %1 drive (node %2) is not referenced (incremental encoder): place the exoskeleton at the device&apos;s reference pose and confirm it (`ulel hardware reference --confirm-pose`, or `session run --confirm-reference-pose`)</source>
-        <translation>the %1 drive (node %2) is not referenced (incremental encoder): place the exoskeleton at the device&apos;s reference pose and confirm it (`ulel hardware reference --confirm-pose`, or `session run --confirm-reference-pose`)</translation>
-    </message>
-    <message>
-        <location filename="../app/session/robot_referencing.cpp" line="23"/>
-        <source>the CAN configuration: %1</source>
-        <translation>the CAN configuration: %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/robot_referencing.cpp" line="25"/>
-        <source>the CAN bus %1: %2</source>
-        <translation>the CAN bus %1: %2</translation>
-    </message>
-    <message>
-        <location filename="../app/session/robot_referencing.cpp" line="29"/>
-        <source>the drives did not start up: %1</source>
-        <translation>the drives did not start up: %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_service.cpp" line="162"/>
-        <source>the drives did not switch on: %1</source>
-        <translation>the drives did not switch on: %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_service.cpp" line="171"/>
-        <source>the robot gave no healthy sample after switching on: %1</source>
-        <translation>the robot gave no healthy sample after switching on: %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_service.cpp" line="177"/>
-        <source>the CAN transport failed: %1</source>
-        <translation>the CAN transport failed: %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="83"/>
-        <source>the arm&apos;s start pose: %1 %2° is outside %3° to %4°, the range the session may use (the limit switches %5° to %6° less the safety margin, and the patient&apos;s prescribed range)</source>
-        <translation>the arm&apos;s start pose: %1 %2° is outside %3° to %4°, the range the session may use (the limit switches %5° to %6° less the safety margin, and the patient&apos;s prescribed range)</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="87"/>
-        <source>the arm&apos;s start pose: %1 %2° is outside %3° to %4°, the range the session may use (the limit switches %5° to %6° less the safety margin)</source>
-        <translation>the arm&apos;s start pose: %1 %2° is outside %3° to %4°, the range the session may use (the limit switches %5° to %6° less the safety margin)</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="101"/>
-        <source>patient %1 is archived (since %2): no session can be started; &apos;ulel patient restore --patient %1&apos; makes the patient active again</source>
-        <translation>patient %1 is archived (since %2): no session can be started; &apos;ulel patient restore --patient %1&apos; makes the patient active again</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="115"/>
-        <source>protocol &quot;%1&quot; is not acceptable for patient %2:%3</source>
-        <translation>protocol &quot;%1&quot; is not acceptable for patient %2:%3</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="128"/>
-        <source>patient %1 (%2 m, %3 kg) is outside what the simulated arm models (height 1.0 to 2.5 m, mass 20 to 250 kg); give --subject to simulate another arm</source>
-        <translation>patient %1 (%2 m, %3 kg) is outside what the simulated arm models (height 1.0 to 2.5 m, mass 20 to 250 kg); give --subject to simulate another arm</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="217"/>
-        <source>--spasticity needs a simulated arm (--subject, or the patient&apos;s height and mass)</source>
-        <translation>--spasticity needs a simulated arm (--subject, or the patient&apos;s height and mass)</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="232"/>
-        <source>--spasm needs a simulated arm (--subject, or the patient&apos;s height and mass)</source>
-        <translation>--spasm needs a simulated arm (--subject, or the patient&apos;s height and mass)</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="174"/>
-        <location filename="../app/session/session_setup.cpp" line="238"/>
-        <source>the session cannot be built: %1</source>
-        <translation>the session cannot be built: %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="146"/>
-        <source>the device&apos;s default_observer must name an observer, not &quot;none&quot;</source>
-        <translation>the device&apos;s default_observer must name an observer, not &quot;none&quot;</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="248"/>
-        <location filename="../app/session/session_setup.cpp" line="263"/>
-        <source>safety configuration: %1</source>
-        <translation>safety configuration: %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="180"/>
-        <source>protocol &quot;%1&quot; would last %2 s (%3 min) from this start pose, longer than the device&apos;s maximum session length of %4 s (%5 min)</source>
-        <translation>protocol &quot;%1&quot; would last %2 s (%3 min) from this start pose, longer than the device&apos;s maximum session length of %4 s (%5 min)</translation>
-    </message>
-    <message>
-        <location filename="../app/gui/shell/station_tour.cpp" line="57"/>
-        <source>cannot write &apos;%1&apos;</source>
-        <translation>cannot write &apos;%1&apos;</translation>
-    </message>
-    <message>
-        <location filename="../app/gui/shell/station_tour.cpp" line="80"/>
-        <source>cannot create &apos;%1&apos;</source>
-        <translation>cannot create &apos;%1&apos;</translation>
-    </message>
-    <message>
-        <location filename="../app/gui/shell/station_tour.cpp" line="84"/>
-        <source>no temporary directory for the tour&apos;s database</source>
-        <translation>no temporary directory for the tour&apos;s database</translation>
-    </message>
-    <message>
-        <location filename="../app/gui/shell/station_tour.cpp" line="130"/>
-        <source>the tour could not log in through the log-in screen</source>
-        <translation>the tour could not log in through the log-in screen</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/clinic_command.cpp" line="21"/>
+        <location filename="../app/cli/clinic_command.cpp" line="20"/>
         <source>no clinic set: reports are headed &quot;ULEL therapy station&quot; (an admin sets it with &apos;ulel clinic set --name NAME&apos;)
 </source>
         <translation>no clinic set: reports are headed &quot;ULEL therapy station&quot; (an admin sets it with &apos;ulel clinic set --name NAME&apos;)
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="25"/>
+        <location filename="../app/cli/clinic_command.cpp" line="24"/>
         <source>clinic: %1
 </source>
         <translation>clinic: %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="26"/>
+        <location filename="../app/cli/clinic_command.cpp" line="25"/>
         <source>contact: %1
 </source>
         <translation>contact: %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="31"/>
+        <location filename="../app/cli/clinic_command.cpp" line="30"/>
         <source>Show the clinic&apos;s name and contact line, as the reports&apos; header shows them.</source>
         <translation>Show the clinic&apos;s name and contact line, as the reports&apos; header shows them.</translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="43"/>
+        <location filename="../app/cli/clinic_command.cpp" line="40"/>
         <source>Set (admins) the clinic&apos;s name and contact line (address, phone) that head every progress report.
 An option left out keeps its stored value; --contact &quot;&quot; removes the contact line.</source>
         <translation>Set (admins) the clinic&apos;s name and contact line (address, phone) that head every progress report.
 An option left out keeps its stored value; --contact &quot;&quot; removes the contact line.</translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="45"/>
+        <location filename="../app/cli/clinic_command.cpp" line="42"/>
         <source>The clinic&apos;s name (one line, 1 to 120 characters).</source>
         <translation>The clinic&apos;s name (one line, 1 to 120 characters).</translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="46"/>
+        <location filename="../app/cli/clinic_command.cpp" line="43"/>
         <source>Address and phone (one line, up to 200 characters).</source>
         <translation>Address and phone (one line, up to 200 characters).</translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="49"/>
+        <location filename="../app/cli/clinic_command.cpp" line="46"/>
         <source>--name or --contact is required</source>
         <translation>--name or --contact is required</translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="70"/>
+        <location filename="../app/cli/clinic_command.cpp" line="66"/>
         <source>usage: ulel clinic show|set [options]</source>
         <translation>usage: ulel clinic show|set [options]</translation>
     </message>
     <message>
         <location filename="../app/cli/session_can_options.cpp" line="12"/>
-        <source>--backend can: the CAN interface (default: the device file&apos;s, else can0).</source>
-        <translation>--backend can: the CAN interface (default: the device file&apos;s, else can0).</translation>
+        <source>--backend canopen: the CAN interface (default: the device file&apos;s, else can0).</source>
+        <translation>--backend canopen: the CAN interface (default: the device file&apos;s, else can0).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_can_options.cpp" line="14"/>
-        <source>--backend can: device configuration file (JSON) with its &quot;can&quot; object.</source>
-        <translation>--backend can: device configuration file (JSON) with its &quot;can&quot; object.</translation>
+        <location filename="../app/cli/session_can_options.cpp" line="13"/>
+        <source>--backend canopen: device configuration file (JSON) with its &quot;can&quot; object.</source>
+        <translation>--backend canopen: device configuration file (JSON) with its &quot;can&quot; object.</translation>
     </message>
     <message>
         <location filename="../app/cli/session_can_options.cpp" line="16"/>
-        <source>--backend can: control period, 1, 2, 5 or 10 ms (default: the device file&apos;s, else 1).</source>
-        <translation>--backend can: control period, 1, 2, 5 or 10 ms (default: the device file&apos;s, else 1).</translation>
+        <source>--backend canopen: control period, 1, 2, 5 or 10 ms (default: the device file&apos;s, else 1).</source>
+        <translation>--backend canopen: control period, 1, 2, 5 or 10 ms (default: the device file&apos;s, else 1).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_can_options.cpp" line="18"/>
-        <source>--backend can: the exoskeleton is at the device&apos;s reference pose (can.joints[].reference_rad); reference the drives there before the session (needed once after the drives power up).</source>
-        <translation>--backend can: the exoskeleton is at the device&apos;s reference pose (can.joints[].reference_rad); reference the drives there before the session (needed once after the drives power up).</translation>
+        <location filename="../app/cli/session_can_options.cpp" line="20"/>
+        <source>--backend canopen: the exoskeleton is at the device&apos;s reference pose (can.joints[].reference_rad); reference the drives there before the session (needed once after the drives power up).</source>
+        <translation>--backend canopen: the exoskeleton is at the device&apos;s reference pose (can.joints[].reference_rad); reference the drives there before the session (needed once after the drives power up).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_can_options.cpp" line="22"/>
-        <source>--backend can: the drives are `ulel drives simulate --sync-clock`; run in lockstep with them.</source>
-        <translation>--backend can: the drives are `ulel drives simulate --sync-clock`; run in lockstep with them.</translation>
+        <location filename="../app/cli/session_can_options.cpp" line="24"/>
+        <source>--backend canopen: the drives are `ulel drives simulate --sync-clock`; run in lockstep with them.</source>
+        <translation>--backend canopen: the drives are `ulel drives simulate --sync-clock`; run in lockstep with them.</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_can_options.cpp" line="28"/>
-        <source>--%1 is an option of the simulated arm, not of --backend can</source>
-        <translation>--%1 is an option of the simulated arm, not of --backend can</translation>
+        <location filename="../app/cli/session_can_options.cpp" line="31"/>
+        <source>--%1 is an option of the simulated arm, not of --backend canopen</source>
+        <translation>--%1 is an option of the simulated arm, not of --backend canopen</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_can_options.cpp" line="32"/>
+        <location filename="../app/cli/session_can_options.cpp" line="35"/>
         <source>--config and --device-config: give one device configuration</source>
         <translation>--config and --device-config: give one device configuration</translation>
     </message>
@@ -6399,7 +6227,6 @@ unreferenced drives.</translation>
     </message>
     <message>
         <location filename="../app/cli/hardware_reference_command.cpp" line="50"/>
-        <location filename="../app/session/can_backend_choice.cpp" line="23"/>
         <source>--interface must name a CAN interface</source>
         <translation>--interface must name a CAN interface</translation>
     </message>
@@ -6419,11 +6246,6 @@ unreferenced drives.</translation>
         <location filename="../app/cli/hardware_reference_command.cpp" line="59"/>
         <source>not referenced</source>
         <translation>not referenced</translation>
-    </message>
-    <message>
-        <location filename="../app/session/can_backend_choice.cpp" line="28"/>
-        <source>--period-ms must be 1, 2, 5 or 10</source>
-        <translation>--period-ms must be 1, 2, 5 or 10</translation>
     </message>
 </context>
 <context>
@@ -6800,104 +6622,326 @@ unreferenced drives.</translation>
         <translation>arm</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="70"/>
+        <location filename="../app/text/event_text.cpp" line="69"/>
         <source>%1 → %2</source>
         <translation>%1 → %2</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="73"/>
+        <location filename="../app/text/event_text.cpp" line="72"/>
         <source>Command: %1</source>
         <translation>Command: %1</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="75"/>
+        <location filename="../app/text/event_text.cpp" line="74"/>
         <source>Command refused: %1 (%2)</source>
         <translation>Command refused: %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="78"/>
+        <location filename="../app/text/event_text.cpp" line="77"/>
         <source>Range of motion exceeded on the %1: %2° (limit %3°)</source>
         <translation>Range of motion exceeded on the %1: %2° (limit %3°)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="81"/>
+        <location filename="../app/text/event_text.cpp" line="80"/>
         <source>Speed limit exceeded on the %1: %2°/s (limit %3°/s)</source>
         <translation>Speed limit exceeded on the %1: %2°/s (limit %3°/s)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="84"/>
+        <location filename="../app/text/event_text.cpp" line="83"/>
         <source>Torque limit exceeded on the %1: %2 N·m (limit %3 N·m)</source>
         <translation>Torque limit exceeded on the %1: %2 N·m (limit %3 N·m)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="87"/>
+        <location filename="../app/text/event_text.cpp" line="86"/>
         <source>Tracking error too large on the %1: %2° (limit %3°)</source>
         <translation>Tracking error too large on the %1: %2° (limit %3°)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="90"/>
+        <location filename="../app/text/event_text.cpp" line="89"/>
         <source>Interaction torque too large on the %1: %2 N·m (limit %3 N·m)</source>
         <translation>Interaction torque too large on the %1: %2 N·m (limit %3 N·m)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="93"/>
+        <location filename="../app/text/event_text.cpp" line="92"/>
         <source>Control cycle late: %1 ms (limit %2 ms)</source>
         <translation>Control cycle late: %1 ms (limit %2 ms)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="96"/>
+        <location filename="../app/text/event_text.cpp" line="95"/>
         <source>Torque command limited on the %1 (limit %2 N·m)</source>
         <translation>Torque command limited on the %1 (limit %2 N·m)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="99"/>
+        <location filename="../app/text/event_text.cpp" line="98"/>
         <source>Spasm on the %1: %2 N·m (threshold %3 N·m)</source>
         <translation>Spasm on the %1: %2 N·m (threshold %3 N·m)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="102"/>
+        <location filename="../app/text/event_text.cpp" line="101"/>
         <source>; spasm limit reached, session stopped</source>
         <translation>; spasm limit reached, session stopped</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="105"/>
+        <location filename="../app/text/event_text.cpp" line="104"/>
         <source>Spasm on the %1 subsided (peak %2 N·m)</source>
         <translation>Spasm on the %1 subsided (peak %2 N·m)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="108"/>
+        <location filename="../app/text/event_text.cpp" line="107"/>
         <source>Spasm on the %1 did not subside: session stopped</source>
         <translation>Spasm on the %1 did not subside: session stopped</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="111"/>
+        <location filename="../app/text/event_text.cpp" line="110"/>
         <source>Pre-checks failed: the %1&apos;s position is not referenced (confirm the reference pose first)</source>
         <translation>Pre-checks failed: the %1&apos;s position is not referenced (confirm the reference pose first)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="116"/>
+        <location filename="../app/text/event_text.cpp" line="115"/>
         <source>Pre-checks failed: the %1 is %2° from the start position (tolerance %3°)</source>
         <translation>Pre-checks failed: the %1 is %2° from the start position (tolerance %3°)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="122"/>
+        <location filename="../app/text/event_text.cpp" line="121"/>
         <source>Drive fault on the %1 (error code 0x%2): safe stop</source>
         <translation>Drive fault on the %1 (error code 0x%2): safe stop</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="126"/>
+        <location filename="../app/text/event_text.cpp" line="125"/>
         <source>Brake of the %1 not released after %2 s: no torque applied, session stopped</source>
         <translation>Brake of the %1 not released after %2 s: no torque applied, session stopped</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="130"/>
+        <location filename="../app/text/event_text.cpp" line="129"/>
         <source>Brake of the %1 not engaged %2 s after the end: drives disabled anyway</source>
         <translation>Brake of the %1 not engaged %2 s after the end: drives disabled anyway</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="134"/>
+        <location filename="../app/text/event_text.cpp" line="133"/>
         <source>Maximum session length reached (%1 s): controlled stop</source>
         <translation>Maximum session length reached (%1 s): controlled stop</translation>
+    </message>
+</context>
+<context>
+    <name>ulel::session</name>
+    <message>
+        <location filename="../app/session/can_backend_choice.cpp" line="22"/>
+        <source>the CAN interface must be named</source>
+        <translation>the CAN interface must be named</translation>
+    </message>
+    <message>
+        <location filename="../app/session/can_backend_choice.cpp" line="28"/>
+        <source>the control period must be 1, 2, 5 or 10 ms</source>
+        <translation>the control period must be 1, 2, 5 or 10 ms</translation>
+    </message>
+    <message>
+        <location filename="../app/session/robot_referencing.cpp" line="24"/>
+        <source>the CAN configuration: %1</source>
+        <translation>the CAN configuration: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/robot_referencing.cpp" line="27"/>
+        <source>the CAN bus %1: %2</source>
+        <translation>the CAN bus %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/session/robot_referencing.cpp" line="31"/>
+        <source>the drives did not start up: %1</source>
+        <translation>the drives did not start up: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/robot_referencing.cpp" line="38"/>
+        <source>the drives could not be referenced: %1</source>
+        <translation>the drives could not be referenced: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/robot_referencing.cpp" line="47"/>
+        <source>the %1 drive (node %2) is not referenced (incremental encoder): place the exoskeleton at the device&apos;s reference pose and confirm it</source>
+        <translation>the %1 drive (node %2) is not referenced (incremental encoder): place the exoskeleton at the device&apos;s reference pose and confirm it</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_recording.cpp" line="16"/>
+        <source>a recorded session needs a database file (the recorder opens a connection of its own)</source>
+        <translation>a recorded session needs a database file (the recorder opens a connection of its own)</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_service.cpp" line="59"/>
+        <source>a session cannot be recorded as starting in the future</source>
+        <translation>a session cannot be recorded as starting in the future</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_service.cpp" line="131"/>
+        <source>the session cannot be planned: %1</source>
+        <translation>the session cannot be planned: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_service.cpp" line="143"/>
+        <source>the real robot runs at the wall clock: a lockstep session over CAN needs drives that step per SYNC (simulated drives on the SYNC clock)</source>
+        <translation>the real robot runs at the wall clock: a lockstep session over CAN needs drives that step per SYNC (simulated drives on the SYNC clock)</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_service.cpp" line="169"/>
+        <source>the drives did not switch on: %1</source>
+        <translation>the drives did not switch on: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_service.cpp" line="178"/>
+        <source>the robot gave no healthy sample after switching on: %1</source>
+        <translation>the robot gave no healthy sample after switching on: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_service.cpp" line="184"/>
+        <source>the CAN transport failed: %1</source>
+        <translation>the CAN transport failed: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="77"/>
+        <source>the arm&apos;s start pose: %1 %2° is outside %3° to %4°, the range the session may use (the limit switches %5° to %6° less the safety margin, and the patient&apos;s prescribed range)</source>
+        <translation>the arm&apos;s start pose: %1 %2° is outside %3° to %4°, the range the session may use (the limit switches %5° to %6° less the safety margin, and the patient&apos;s prescribed range)</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="81"/>
+        <source>the arm&apos;s start pose: %1 %2° is outside %3° to %4°, the range the session may use (the limit switches %5° to %6° less the safety margin)</source>
+        <translation>the arm&apos;s start pose: %1 %2° is outside %3° to %4°, the range the session may use (the limit switches %5° to %6° less the safety margin)</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="91"/>
+        <source>the session cannot be built: %1</source>
+        <translation>the session cannot be built: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="97"/>
+        <source>safety configuration: %1</source>
+        <translation>safety configuration: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="104"/>
+        <source>patient %1 is archived (since %2): no session can be started until the patient is restored</source>
+        <translation>patient %1 is archived (since %2): no session can be started until the patient is restored</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="119"/>
+        <source>protocol &quot;%1&quot; is not acceptable for patient %2:%3</source>
+        <translation>protocol &quot;%1&quot; is not acceptable for patient %2:%3</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="133"/>
+        <source>patient %1 (%2 m, %3 kg) is outside what the simulated arm models (height 1.0 to 2.5 m, mass 20 to 250 kg); choose another simulated arm</source>
+        <translation>patient %1 (%2 m, %3 kg) is outside what the simulated arm models (height 1.0 to 2.5 m, mass 20 to 250 kg); choose another simulated arm</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="152"/>
+        <source>the device&apos;s default_observer must name an observer, not &quot;none&quot;</source>
+        <translation>the device&apos;s default_observer must name an observer, not &quot;none&quot;</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="192"/>
+        <source>protocol &quot;%1&quot; would last %2 s (%3 min) from this start pose, longer than the device&apos;s maximum session length of %4 s (%5 min)</source>
+        <translation>protocol &quot;%1&quot; would last %2 s (%3 min) from this start pose, longer than the device&apos;s maximum session length of %4 s (%5 min)</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="221"/>
+        <source>the simulated arm: %1</source>
+        <translation>the simulated arm: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="230"/>
+        <source>the spasticity gain must be positive (N·m·s/rad)</source>
+        <translation>the spasticity gain must be positive (N·m·s/rad)</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="234"/>
+        <source>the spasticity gain needs a simulated arm (one chosen, or the patient&apos;s height and mass)</source>
+        <translation>the spasticity gain needs a simulated arm (one chosen, or the patient&apos;s height and mass)</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="251"/>
+        <source>spasms need a simulated arm (one chosen, or the patient&apos;s height and mass)</source>
+        <translation>spasms need a simulated arm (one chosen, or the patient&apos;s height and mass)</translation>
+    </message>
+</context>
+<context>
+    <name>ulel::storage</name>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="34"/>
+        <source>&apos;%1&apos; is not a ULEL database (it is not a database file at all); it was not modified</source>
+        <translation>&apos;%1&apos; is not a ULEL database (it is not a database file at all); it was not modified</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="39"/>
+        <source>database &apos;%1&apos; is damaged; restore it from a backup</source>
+        <translation>database &apos;%1&apos; is damaged; restore it from a backup</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="43"/>
+        <source>database &apos;%1&apos; is read-only; this command writes to it</source>
+        <translation>database &apos;%1&apos; is read-only; this command writes to it</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="48"/>
+        <source>cannot open database &apos;%1&apos; (check the path and its permissions)</source>
+        <translation>cannot open database &apos;%1&apos; (check the path and its permissions)</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="51"/>
+        <source>database &apos;%1&apos; is locked by another process; try again</source>
+        <translation>database &apos;%1&apos; is locked by another process; try again</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="54"/>
+        <source>database &apos;%1&apos;: the disk is full</source>
+        <translation>database &apos;%1&apos;: the disk is full</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="57"/>
+        <source>database &apos;%1&apos;: input/output error</source>
+        <translation>database &apos;%1&apos;: input/output error</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="60"/>
+        <source>database &apos;%1&apos; cannot be used: %2</source>
+        <translation>database &apos;%1&apos; cannot be used: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="97"/>
+        <source>&apos;%1&apos; is not a database file (it is not a regular file)</source>
+        <translation>&apos;%1&apos; is not a database file (it is not a regular file)</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="102"/>
+        <source>there is no database at &apos;%1&apos;</source>
+        <translation>there is no database at &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="118"/>
+        <source>database &apos;%1&apos; has schema version %2, older than version %3 of this build, and is read-only: it cannot be upgraded</source>
+        <translation>database &apos;%1&apos; has schema version %2, older than version %3 of this build, and is read-only: it cannot be upgraded</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="124"/>
+        <source>database &apos;%1&apos; is read-only, but it has accounts and every access to its clinical data is recorded in its audit trail; use a writable copy</source>
+        <translation>database &apos;%1&apos; is read-only, but it has accounts and every access to its clinical data is recorded in its audit trail; use a writable copy</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="133"/>
+        <location filename="../app/storage/station_database.cpp" line="144"/>
+        <source>database &apos;%1&apos; is read-only; this command writes to it (nothing was changed)</source>
+        <translation>database &apos;%1&apos; is read-only; this command writes to it (nothing was changed)</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="138"/>
+        <source>cannot create the directory of the database &apos;%1&apos;</source>
+        <translation>cannot create the directory of the database &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="162"/>
+        <source>database &apos;%1&apos; is damaged (integrity check: %2); no session is started on it. Restore it from a backup</source>
+        <translation>database &apos;%1&apos; is damaged (integrity check: %2); no session is started on it. Restore it from a backup</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="169"/>
+        <source>database &apos;%1&apos; is damaged (%2); no session is started on it. Restore it from a backup</source>
+        <translation>database &apos;%1&apos; is damaged (%2); no session is started on it. Restore it from a backup</translation>
     </message>
 </context>
 </TS>

@@ -54,22 +54,22 @@
         <translation>« %1 » est un compte de connexion</translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="53"/>
+        <location filename="../app/cli/login_option.cpp" line="51"/>
         <source>--password-stdin: no password on standard input</source>
         <translation>--password-stdin : aucun mot de passe sur l&apos;entrée standard</translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="59"/>
+        <location filename="../app/cli/login_option.cpp" line="57"/>
         <source>no password: run in a terminal, or give --password-stdin or ULEL_PASSWORD</source>
         <translation>aucun mot de passe : lancez la commande dans un terminal, ou donnez --password-stdin ou ULEL_PASSWORD</translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="85"/>
+        <location filename="../app/cli/login_option.cpp" line="66"/>
         <source>this database has no accounts yet: create the first admin with &apos;ulel therapist add --username NAME --role admin&apos;</source>
         <translation>cette base de données n&apos;a pas encore de compte : créez le premier administrateur avec « ulel therapist add --username NOM --role admin »</translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="90"/>
+        <location filename="../app/cli/login_option.cpp" line="71"/>
         <source>this database has accounts: --user NAME is required</source>
         <translation>cette base de données a des comptes : --user NOM est obligatoire</translation>
     </message>
@@ -140,203 +140,203 @@
 <context>
     <name>ProgressPdf</name>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="36"/>
+        <location filename="../app/report/progress_pdf.cpp" line="35"/>
         <source>female</source>
         <translation>femme</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="38"/>
+        <location filename="../app/report/progress_pdf.cpp" line="37"/>
         <source>male</source>
         <translation>homme</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="40"/>
+        <location filename="../app/report/progress_pdf.cpp" line="39"/>
         <source>other</source>
         <translation>autre</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="50"/>
+        <location filename="../app/report/progress_pdf.cpp" line="49"/>
         <source>left</source>
         <translation>gauche</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="52"/>
+        <location filename="../app/report/progress_pdf.cpp" line="51"/>
         <source>right</source>
         <translation>droit</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="54"/>
+        <location filename="../app/report/progress_pdf.cpp" line="53"/>
         <source>both</source>
         <translation>les deux</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="64"/>
+        <location filename="../app/report/progress_pdf.cpp" line="63"/>
         <source>low</source>
         <translation>faible</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="66"/>
+        <location filename="../app/report/progress_pdf.cpp" line="65"/>
         <source>medium</source>
         <translation>moyenne</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="68"/>
+        <location filename="../app/report/progress_pdf.cpp" line="67"/>
         <source>high</source>
         <translation>élevée</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="79"/>
+        <location filename="../app/report/progress_pdf.cpp" line="76"/>
         <source>ULEL therapy station</source>
         <translation>Poste de thérapie ULEL</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="149"/>
+        <location filename="../app/report/progress_pdf.cpp" line="146"/>
         <source>Progress report</source>
         <translation>Rapport de progression</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="151"/>
+        <location filename="../app/report/progress_pdf.cpp" line="148"/>
         <source>%1 · %2</source>
         <translation>%1 · %2</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="153"/>
+        <location filename="../app/report/progress_pdf.cpp" line="150"/>
         <source>Database: %1 · generated %2 by %3</source>
         <translation>Base de données : %1 · généré le %2 par %3</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="158"/>
+        <location filename="../app/report/progress_pdf.cpp" line="155"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="160"/>
+        <location filename="../app/report/progress_pdf.cpp" line="157"/>
         <source>Name</source>
         <translation>Nom</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="161"/>
+        <location filename="../app/report/progress_pdf.cpp" line="158"/>
         <source>Identifier</source>
         <translation>Identifiant</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="167"/>
+        <location filename="../app/report/progress_pdf.cpp" line="164"/>
         <source>Birth date</source>
         <translation>Date de naissance</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="168"/>
+        <location filename="../app/report/progress_pdf.cpp" line="165"/>
         <source>Sex</source>
         <translation>Sexe</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="169"/>
+        <location filename="../app/report/progress_pdf.cpp" line="166"/>
         <source>Affected side</source>
         <translation>Côté atteint</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="170"/>
+        <location filename="../app/report/progress_pdf.cpp" line="167"/>
         <source>Height / mass</source>
         <translation>Taille / masse</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="175"/>
+        <location filename="../app/report/progress_pdf.cpp" line="172"/>
         <source>%1 %2° to %3°</source>
         <translation>%1 de %2° à %3°</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="177"/>
+        <location filename="../app/report/progress_pdf.cpp" line="174"/>
         <source>%1 not prescribed</source>
         <translation>%1 non prescrit</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="179"/>
+        <location filename="../app/report/progress_pdf.cpp" line="176"/>
         <source>Prescribed range</source>
         <translation>Amplitude prescrite</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="181"/>
+        <location filename="../app/report/progress_pdf.cpp" line="178"/>
         <source>Spasm sensitivity</source>
         <translation>Sensibilité aux spasmes</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="183"/>
+        <location filename="../app/report/progress_pdf.cpp" line="180"/>
         <source>Archived</source>
         <translation>Archivé</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="190"/>
+        <location filename="../app/report/progress_pdf.cpp" line="187"/>
         <source>Sessions (%1)</source>
         <translation>Séances (%1)</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="192"/>
+        <location filename="../app/report/progress_pdf.cpp" line="189"/>
         <source>No session yet.</source>
         <translation>Aucune séance pour l’instant.</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="197"/>
-        <location filename="../app/report/progress_pdf.cpp" line="269"/>
+        <location filename="../app/report/progress_pdf.cpp" line="194"/>
+        <location filename="../app/report/progress_pdf.cpp" line="266"/>
         <source>Joint</source>
         <translation>Articulation</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="206"/>
+        <location filename="../app/report/progress_pdf.cpp" line="203"/>
         <source>therapist: %1</source>
         <translation>thérapeute : %1</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="210"/>
+        <location filename="../app/report/progress_pdf.cpp" line="207"/>
         <source>duration %1</source>
         <translation>durée %1</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="223"/>
+        <location filename="../app/report/progress_pdf.cpp" line="220"/>
         <source>Note by %1, %2:</source>
         <translation>Note de %1, %2 :</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="232"/>
+        <location filename="../app/report/progress_pdf.cpp" line="229"/>
         <source>RTE: relative tracking error; MCV: maximal control value |u|; τh: estimated interaction torque; k, b: identified passive stiffness and viscosity. “—”: not computed or withheld.</source>
         <translation>RTE : erreur de suivi relative ; MCV : valeur maximale de commande |u| ; τh : couple d’interaction estimé ; k, b : raideur et viscosité passives identifiées. « — » : non calculé ou non retenu.</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="308"/>
+        <location filename="../app/report/progress_pdf.cpp" line="305"/>
         <source>Therapist&apos;s notes (patient record)</source>
         <translation>Notes du thérapeute (dossier du patient)</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="246"/>
+        <location filename="../app/report/progress_pdf.cpp" line="243"/>
         <source>%1: k and b withheld (%2)</source>
         <translation>%1 : k et b non retenus (%2)</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="253"/>
+        <location filename="../app/report/progress_pdf.cpp" line="250"/>
         <source>t = %1 s: %2</source>
         <translation>t = %1 s : %2</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="263"/>
+        <location filename="../app/report/progress_pdf.cpp" line="260"/>
         <source>Safety events and withheld fits</source>
         <translation>Événements de sécurité et ajustements non retenus</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="267"/>
+        <location filename="../app/report/progress_pdf.cpp" line="264"/>
         <source>Trend across sessions</source>
         <translation>Tendance au fil des séances</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="277"/>
+        <location filename="../app/report/progress_pdf.cpp" line="274"/>
         <source>first → last (slope per session)</source>
         <translation>premier → dernier (pente par séance)</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="295"/>
+        <location filename="../app/report/progress_pdf.cpp" line="292"/>
         <source>Trend charts</source>
         <translation>Graphiques de tendance</translation>
     </message>
     <message>
-        <location filename="../app/report/progress_pdf.cpp" line="329"/>
+        <location filename="../app/report/progress_pdf.cpp" line="326"/>
         <source>Progress report — %1</source>
         <translation>Rapport de progression — %1</translation>
     </message>
@@ -402,12 +402,12 @@
 <context>
     <name>ReportPdf</name>
     <message>
-        <location filename="../app/cli/report_pdf.cpp" line="24"/>
+        <location filename="../app/cli/report_pdf.cpp" line="23"/>
         <source>setup mode</source>
         <translation>mode configuration</translation>
     </message>
     <message>
-        <location filename="../app/cli/report_pdf.cpp" line="33"/>
+        <location filename="../app/cli/report_pdf.cpp" line="32"/>
         <source>wrote the progress report of %1 (%2 session(s)) to %3</source>
         <translation>rapport de progression de %1 (%2 séance(s)) écrit dans %3</translation>
     </message>
@@ -524,618 +524,645 @@
     </message>
 </context>
 <context>
+    <name>StationTour</name>
+    <message>
+        <location filename="../app/gui/shell/station_tour.cpp" line="55"/>
+        <source>cannot write &apos;%1&apos;</source>
+        <translation>impossible d&apos;écrire « %1 »</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/shell/station_tour.cpp" line="79"/>
+        <source>cannot create &apos;%1&apos;</source>
+        <translation>impossible de créer « %1 »</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/shell/station_tour.cpp" line="83"/>
+        <source>no temporary directory for the tour&apos;s database</source>
+        <translation>aucun répertoire temporaire pour la base de données de la visite</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/shell/station_tour.cpp" line="128"/>
+        <source>the tour could not log in through the log-in screen</source>
+        <translation>la visite n&apos;a pas pu se connecter par l&apos;écran de connexion</translation>
+    </message>
+</context>
+<context>
     <name>error</name>
     <message>
-        <location filename="../app/text/error_text.cpp" line="22"/>
-        <source>protocol &quot;{protocol}&quot; refused: </source>
+        <location filename="../app/text/error_text.cpp" line="24"/>
+        <source>protocol.refused</source>
         <translation>protocole « {protocol} » refusé : </translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="24"/>
-        <source>{joint}: {quantity} {value_deg}° is below the device limit {limit_deg}° ({device_limit_deg}° + {margin_deg}° margin)</source>
+        <location filename="../app/text/error_text.cpp" line="25"/>
+        <source>protocol.range.below_device_limit</source>
         <translation>{joint} : {quantity} {value_deg}° est sous la limite de l&apos;appareil {limit_deg}° ({device_limit_deg}° + {margin_deg}° de marge)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="28"/>
-        <source>{joint}: {quantity} {value_deg}° is above the device limit {limit_deg}° ({device_limit_deg}° - {margin_deg}° margin)</source>
+        <location filename="../app/text/error_text.cpp" line="26"/>
+        <source>protocol.range.above_device_limit</source>
         <translation>{joint} : {quantity} {value_deg}° dépasse la limite de l&apos;appareil {limit_deg}° ({device_limit_deg}° - {margin_deg}° de marge)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="33"/>
-        <source>{joint}: {quantity} {value_deg}° is below the patient&apos;s prescribed minimum {limit_deg}°</source>
+        <location filename="../app/text/error_text.cpp" line="27"/>
+        <source>protocol.range.below_patient_minimum</source>
         <translation>{joint} : {quantity} {value_deg}° est sous le minimum prescrit au patient {limit_deg}°</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="37"/>
-        <source>{joint}: {quantity} {value_deg}° is above the patient&apos;s prescribed maximum {limit_deg}°</source>
+        <location filename="../app/text/error_text.cpp" line="28"/>
+        <source>protocol.range.above_patient_maximum</source>
         <translation>{joint} : {quantity} {value_deg}° dépasse le maximum prescrit au patient {limit_deg}°</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="40"/>
-        <source>{joint}: no admissible range is left (device range minus margin, intersected with the patient&apos;s range)</source>
+        <location filename="../app/text/error_text.cpp" line="29"/>
+        <source>protocol.range.none_admissible</source>
         <translation>{joint} : il ne reste aucune amplitude admissible (amplitude de l&apos;appareil moins la marge, intersectée avec celle du patient)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="45"/>
-        <source>{joint}: the patient&apos;s range must have finite bounds with minimum below maximum</source>
+        <location filename="../app/text/error_text.cpp" line="30"/>
+        <source>protocol.patient_range.invalid</source>
         <translation>{joint} : l&apos;amplitude du patient doit avoir des bornes finies, le minimum sous le maximum</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="47"/>
-        <source>the range margin must be a finite, non-negative angle</source>
+        <location filename="../app/text/error_text.cpp" line="31"/>
+        <source>protocol.limits.margin_invalid</source>
         <translation>la marge d&apos;amplitude doit être un angle fini et non négatif</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="49"/>
-        <source>the clinical speed cap must be a finite, positive speed</source>
+        <location filename="../app/text/error_text.cpp" line="32"/>
+        <source>protocol.limits.speed_cap_invalid</source>
         <translation>le plafond clinique de vitesse doit être une vitesse finie et positive</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="52"/>
-        <source>{joint}: {quantity} {value_degps}°/s exceeds the clinical cap {limit_degps}°/s</source>
+        <location filename="../app/text/error_text.cpp" line="33"/>
+        <source>protocol.speed.above_clinical_cap</source>
         <translation>{joint} : {quantity} {value_degps}°/s dépasse le plafond clinique {limit_degps}°/s</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="55"/>
-        <source>{joint}: {quantity} {value_degps}°/s exceeds the device nominal speed {limit_degps}°/s</source>
+        <location filename="../app/text/error_text.cpp" line="34"/>
+        <source>protocol.speed.above_device_nominal</source>
         <translation>{joint} : {quantity} {value_degps}°/s dépasse la vitesse nominale de l&apos;appareil {limit_degps}°/s</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="58"/>
-        <source>{joint}: minimum and maximum must be finite numbers</source>
+        <location filename="../app/text/error_text.cpp" line="35"/>
+        <source>protocol.motion.not_finite</source>
         <translation>{joint} : le minimum et le maximum doivent être des nombres finis</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="61"/>
-        <source>{joint}: amplitude is 0 (minimum = maximum = {value_deg}°) on a moving joint</source>
+        <location filename="../app/text/error_text.cpp" line="36"/>
+        <source>protocol.motion.zero_amplitude</source>
         <translation>{joint} : amplitude nulle (minimum = maximum = {value_deg}°) sur une articulation mobilisée</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="63"/>
-        <source>{joint}: maximum {max_deg}° is below minimum {min_deg}°</source>
+        <location filename="../app/text/error_text.cpp" line="37"/>
+        <source>protocol.motion.max_below_min</source>
         <translation>{joint} : le maximum {max_deg}° est sous le minimum {min_deg}°</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="65"/>
-        <source>{joint}: give exactly one of period_s and peak_speed_radps</source>
+        <location filename="../app/text/error_text.cpp" line="38"/>
+        <source>protocol.pace.exactly_one</source>
         <translation>{joint} : indiquez soit period_s, soit peak_speed_radps</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="67"/>
-        <source>{joint}: period must be a finite, positive duration (got {value_s} s)</source>
+        <location filename="../app/text/error_text.cpp" line="39"/>
+        <source>protocol.pace.period_invalid</source>
         <translation>{joint} : la période doit être une durée finie et positive (reçu {value_s} s)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="69"/>
-        <source>{joint}: peak speed must be finite and positive</source>
+        <location filename="../app/text/error_text.cpp" line="40"/>
+        <source>protocol.pace.peak_speed_invalid</source>
         <translation>{joint} : la vitesse de pointe doit être finie et positive</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="72"/>
-        <source>{joint}: period {value_s} s is longer than the limit of {limit_s} s per cycle</source>
+        <location filename="../app/text/error_text.cpp" line="41"/>
+        <source>protocol.pace.period_too_long</source>
         <translation>{joint} : la période de {value_s} s dépasse la limite de {limit_s} s par cycle</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="74"/>
-        <source>{joint}: peak speed {value_degps}°/s is too slow: one cycle would last {period_s} s, longer than the limit of {limit_s} s</source>
+        <location filename="../app/text/error_text.cpp" line="42"/>
+        <source>protocol.pace.peak_speed_too_slow</source>
         <translation>{joint} : la vitesse de pointe {value_degps}°/s est trop lente : un cycle durerait {period_s} s, plus que la limite de {limit_s} s</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="78"/>
-        <source>{ramp}: minimum duration must be finite and non-negative</source>
+        <location filename="../app/text/error_text.cpp" line="43"/>
+        <source>protocol.ramp.min_duration_invalid</source>
         <translation>{ramp} : la durée minimale doit être finie et non négative</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="81"/>
-        <source>{ramp}: minimum duration {value_s} s is longer than the limit of {limit_s} s</source>
+        <location filename="../app/text/error_text.cpp" line="44"/>
+        <source>protocol.ramp.min_duration_too_long</source>
         <translation>{ramp} : la durée minimale de {value_s} s dépasse la limite de {limit_s} s</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="83"/>
-        <source>{ramp}: acceleration limit must be finite and positive</source>
+        <location filename="../app/text/error_text.cpp" line="45"/>
+        <source>protocol.ramp.accel_invalid</source>
         <translation>{ramp} : l&apos;accélération limite doit être finie et positive</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="86"/>
-        <source>{ramp}: acceleration limit {value_degps2}°/s² is below the slowest allowed {limit_degps2}°/s²</source>
+        <location filename="../app/text/error_text.cpp" line="46"/>
+        <source>protocol.ramp.accel_too_low</source>
         <translation>{ramp} : l&apos;accélération limite {value_degps2}°/s² est sous le minimum autorisé de {limit_degps2}°/s²</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="89"/>
-        <source>{ramp}: speed limit must be finite and positive</source>
+        <location filename="../app/text/error_text.cpp" line="47"/>
+        <source>protocol.ramp.speed_invalid</source>
         <translation>{ramp} : la vitesse limite doit être finie et positive</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="91"/>
-        <source>{ramp}: speed limit {value_degps}°/s is below the slowest allowed {limit_degps}°/s</source>
+        <location filename="../app/text/error_text.cpp" line="48"/>
+        <source>protocol.ramp.speed_too_low</source>
         <translation>{ramp} : la vitesse limite {value_degps}°/s est sous le minimum autorisé de {limit_degps}°/s</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="95"/>
-        <source>the session would last at least {value_s} s, longer than the device&apos;s maximum session length of {limit_s} s (fewer repetitions or sets, shorter periods or rests)</source>
+        <location filename="../app/text/error_text.cpp" line="49"/>
+        <source>protocol.session.too_long</source>
         <translation>la séance durerait au moins {value_s} s, plus que la durée maximale de séance de l&apos;appareil, {limit_s} s (moins de répétitions ou de séries, des périodes ou des repos plus courts)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="98"/>
-        <source>order names an unknown joint</source>
+        <location filename="../app/text/error_text.cpp" line="50"/>
+        <source>protocol.order.unknown_joint</source>
         <translation>l&apos;ordre nomme une articulation inconnue</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="100"/>
-        <source>{joint}: listed in order but does not move</source>
+        <location filename="../app/text/error_text.cpp" line="51"/>
+        <source>protocol.order.not_moving</source>
         <translation>{joint} : figure dans l&apos;ordre mais n&apos;est pas mobilisée</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="101"/>
-        <source>{joint}: listed twice in order</source>
+        <location filename="../app/text/error_text.cpp" line="52"/>
+        <source>protocol.order.twice</source>
         <translation>{joint} : figure deux fois dans l&apos;ordre</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="102"/>
-        <source>{joint}: moves but is missing from order</source>
+        <location filename="../app/text/error_text.cpp" line="53"/>
+        <source>protocol.order.missing</source>
         <translation>{joint} : mobilisée mais absente de l&apos;ordre</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="104"/>
-        <source>progressive range: start fraction must be in (0, 1]</source>
+        <location filename="../app/text/error_text.cpp" line="54"/>
+        <source>protocol.progressive.fraction_invalid</source>
         <translation>amplitude progressive : la fraction de départ doit être dans ]0, 1]</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="106"/>
-        <source>progressive range: cycles must be between 1 and {max} (got {value})</source>
+        <location filename="../app/text/error_text.cpp" line="55"/>
+        <source>protocol.progressive.cycles_out_of_range</source>
         <translation>amplitude progressive : le nombre de cycles doit être entre 1 et {max} (reçu {value})</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="108"/>
-        <source>{joint}: rest pose must be a finite angle</source>
+        <location filename="../app/text/error_text.cpp" line="56"/>
+        <source>protocol.rest_pose.not_finite</source>
         <translation>{joint} : la position de repos doit être un angle fini</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="109"/>
-        <source>id must not be empty</source>
+        <location filename="../app/text/error_text.cpp" line="57"/>
+        <source>protocol.id.empty</source>
         <translation>l&apos;identifiant ne doit pas être vide</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="111"/>
-        <source>unknown controller &quot;{name}&quot; (known: {valid})</source>
+        <location filename="../app/text/error_text.cpp" line="58"/>
+        <source>protocol.controller.unknown</source>
         <translation>contrôleur inconnu « {name} » (connus : {valid})</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="113"/>
-        <source>unknown observer &quot;{name}&quot; (known: {valid})</source>
+        <location filename="../app/text/error_text.cpp" line="59"/>
+        <source>protocol.observer.unknown</source>
         <translation>observateur inconnu « {name} » (connus : {valid})</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="115"/>
-        <source>repetitions must be between 1 and {max} (got {value})</source>
+        <location filename="../app/text/error_text.cpp" line="60"/>
+        <source>protocol.repetitions.out_of_range</source>
         <translation>le nombre de répétitions doit être entre 1 et {max} (reçu {value})</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="117"/>
-        <source>sets must be between 1 and {max} (got {value})</source>
+        <location filename="../app/text/error_text.cpp" line="61"/>
+        <source>protocol.sets.out_of_range</source>
         <translation>le nombre de séries doit être entre 1 et {max} (reçu {value})</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="119"/>
-        <source>rest between sets must be a finite, non-negative duration</source>
+        <location filename="../app/text/error_text.cpp" line="62"/>
+        <source>protocol.rest.invalid</source>
         <translation>le repos entre les séries doit être une durée finie et non négative</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="121"/>
-        <source>rest between sets {value_s} s is longer than the limit of {limit_s} s</source>
+        <location filename="../app/text/error_text.cpp" line="63"/>
+        <source>protocol.rest.too_long</source>
         <translation>le repos de {value_s} s entre les séries dépasse la limite de {limit_s} s</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="123"/>
-        <source>no joint moves: prescribe at least one of shoulder, elbow, wrist</source>
+        <location filename="../app/text/error_text.cpp" line="64"/>
+        <source>protocol.joints.none_moves</source>
         <translation>aucune articulation n&apos;est mobilisée : prescrivez au moins l&apos;épaule, le coude ou le poignet</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="125"/>
-        <source>{joint}: the arm&apos;s start pose is not finite</source>
+        <location filename="../app/text/error_text.cpp" line="65"/>
+        <source>protocol.start_pose.not_finite</source>
         <translation>{joint} : la position de départ du bras n&apos;est pas finie</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="128"/>
-        <source>{joint}: the arm&apos;s start pose {value_deg}° is outside the device range {min_deg}° to {max_deg}°</source>
+        <location filename="../app/text/error_text.cpp" line="66"/>
+        <source>protocol.start_pose.outside_device_range</source>
         <translation>{joint} : la position de départ du bras {value_deg}° est hors de l&apos;amplitude de l&apos;appareil, {min_deg}° à {max_deg}°</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="132"/>
-        <source>malformed JSON: {detail}</source>
+        <location filename="../app/text/error_text.cpp" line="68"/>
+        <source>protocol.file.malformed_json</source>
         <translation>JSON mal formé : {detail}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="133"/>
-        <source>a protocol file must be a JSON object</source>
+        <location filename="../app/text/error_text.cpp" line="69"/>
+        <source>protocol.file.not_an_object</source>
         <translation>un fichier de protocole doit être un objet JSON</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="134"/>
-        <source>field &apos;{field}&apos; is missing</source>
+        <location filename="../app/text/error_text.cpp" line="70"/>
+        <source>protocol.file.field_missing</source>
         <translation>le champ « {field} » manque</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="135"/>
-        <source>field &apos;{field}&apos; must be {expected}</source>
+        <location filename="../app/text/error_text.cpp" line="71"/>
+        <source>protocol.file.field_type</source>
         <translation>le champ « {field} » doit être {expected}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="136"/>
-        <source>field &apos;{field}&apos; is out of range</source>
+        <location filename="../app/text/error_text.cpp" line="72"/>
+        <source>protocol.file.field_out_of_range</source>
         <translation>le champ « {field} » est hors limites</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="137"/>
-        <source>unknown field &apos;{field}&apos;</source>
+        <location filename="../app/text/error_text.cpp" line="73"/>
+        <source>protocol.file.unknown_field</source>
         <translation>champ inconnu « {field} »</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="139"/>
-        <source>field &apos;{field}&apos; conflicts with &apos;{other}&apos;: give it once</source>
+        <location filename="../app/text/error_text.cpp" line="74"/>
+        <source>protocol.file.field_conflict</source>
         <translation>le champ « {field} » est en conflit avec « {other} » : donnez-le une seule fois</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="141"/>
-        <source>field &apos;{field}&apos;: give either min/max or centre/amplitude, not both</source>
+        <location filename="../app/text/error_text.cpp" line="75"/>
+        <source>protocol.file.range_exclusive</source>
         <translation>champ « {field} » : donnez soit min/max, soit centre/amplitude, pas les deux</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="143"/>
-        <source>field &apos;{field}&apos;: give exactly one of period_s and peak_speed_radps/peak_speed_degps</source>
+        <location filename="../app/text/error_text.cpp" line="76"/>
+        <source>protocol.file.one_pace</source>
         <translation>champ « {field} » : donnez soit period_s, soit peak_speed_radps/peak_speed_degps</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="146"/>
-        <source>field &apos;{field}&apos; must hold 3 angles (shoulder, elbow, wrist)</source>
+        <location filename="../app/text/error_text.cpp" line="77"/>
+        <source>protocol.file.pose_size</source>
         <translation>le champ « {field} » doit contenir 3 angles (épaule, coude, poignet)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="149"/>
-        <source>field &apos;{field}&apos; must be &quot;{expected}&quot; (this is not a ULEL protocol file)</source>
+        <location filename="../app/text/error_text.cpp" line="78"/>
+        <source>protocol.file.format</source>
         <translation>le champ « {field} » doit valoir « {expected} » (ce n&apos;est pas un fichier de protocole ULEL)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="152"/>
-        <source>field &apos;{field}&apos; is {version}: unsupported (this build reads version {supported})</source>
+        <location filename="../app/text/error_text.cpp" line="79"/>
+        <source>protocol.file.version</source>
         <translation>le champ « {field} » vaut {version} : non pris en charge (cette version lit la version {supported})</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="155"/>
-        <source>field &apos;{field}&apos; must be &quot;sequential&quot; or &quot;simultaneous&quot; (got &quot;{value}&quot;)</source>
+        <location filename="../app/text/error_text.cpp" line="80"/>
+        <source>protocol.file.mode</source>
         <translation>le champ « {field} » doit valoir « sequential » ou « simultaneous » (reçu « {value} »)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="158"/>
-        <source>field &apos;{field}&apos; must list joint names &quot;shoulder&quot;, &quot;elbow&quot;, &quot;wrist&quot; (got {value})</source>
+        <location filename="../app/text/error_text.cpp" line="81"/>
+        <source>protocol.file.order_joint</source>
         <translation>le champ « {field} » doit lister des noms d&apos;articulation « shoulder », « elbow », « wrist » (reçu {value})</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="160"/>
-        <source>cannot open &apos;{path}&apos;: {reason}</source>
+        <location filename="../app/text/error_text.cpp" line="82"/>
+        <source>protocol.file.cannot_open</source>
         <translation>impossible d&apos;ouvrir « {path} » : {reason}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="161"/>
-        <source>cannot read &apos;{path}&apos;: {reason}</source>
+        <location filename="../app/text/error_text.cpp" line="83"/>
+        <source>protocol.file.cannot_read</source>
         <translation>impossible de lire « {path} » : {reason}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="162"/>
-        <source>cannot write &apos;{path}&apos;: {reason}</source>
+        <location filename="../app/text/error_text.cpp" line="84"/>
+        <source>protocol.file.cannot_write</source>
         <translation>impossible d&apos;écrire « {path} » : {reason}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="164"/>
-        <source>&apos;{path}&apos; is not a regular file ({kind}); refused</source>
+        <location filename="../app/text/error_text.cpp" line="85"/>
+        <source>protocol.file.not_regular</source>
         <translation>« {path} » n&apos;est pas un fichier ordinaire ({kind}) ; refusé</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="166"/>
-        <source>&apos;{path}&apos; is larger than the limit of {limit_bytes} bytes; refused</source>
+        <location filename="../app/text/error_text.cpp" line="86"/>
+        <source>protocol.file.too_large</source>
         <translation>« {path} » dépasse la limite de {limit_bytes} octets ; refusé</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="169"/>
-        <source>&apos;{path}&apos; is read-only; not replaced (make it writable first to overwrite it)</source>
+        <location filename="../app/text/error_text.cpp" line="87"/>
+        <source>protocol.file.read_only</source>
         <translation>« {path} » est en lecture seule ; non remplacé (rendez-le d&apos;abord accessible en écriture)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="170"/>
-        <source>&apos;{path}&apos; does not name a file</source>
+        <location filename="../app/text/error_text.cpp" line="88"/>
+        <source>protocol.file.not_a_file_name</source>
         <translation>« {path} » ne désigne pas un fichier</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="173"/>
-        <source>device configuration: malformed JSON: {detail}</source>
+        <location filename="../app/text/error_text.cpp" line="90"/>
+        <source>device_config.malformed_json</source>
         <translation>configuration de l&apos;appareil : JSON mal formé : {detail}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="175"/>
-        <source>the device configuration must be a JSON object</source>
+        <location filename="../app/text/error_text.cpp" line="91"/>
+        <source>device_config.not_an_object</source>
         <translation>la configuration de l&apos;appareil doit être un objet JSON</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="177"/>
-        <source>device configuration: unknown field &apos;{field}&apos;</source>
+        <location filename="../app/text/error_text.cpp" line="92"/>
+        <source>device_config.unknown_field</source>
         <translation>configuration de l&apos;appareil : champ inconnu « {field} »</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="179"/>
-        <source>device configuration: field &apos;{field}&apos; must be {expected}</source>
+        <location filename="../app/text/error_text.cpp" line="93"/>
+        <source>device_config.field_type</source>
         <translation>configuration de l&apos;appareil : le champ « {field} » doit être {expected}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="181"/>
-        <source>device configuration: field &apos;format&apos; must be &quot;{expected}&quot;</source>
+        <location filename="../app/text/error_text.cpp" line="94"/>
+        <source>device_config.format</source>
         <translation>configuration de l&apos;appareil : le champ « format » doit valoir « {expected} »</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="184"/>
-        <source>unsupported device configuration version {version} (this build reads version {supported})</source>
+        <location filename="../app/text/error_text.cpp" line="95"/>
+        <source>device_config.version</source>
         <translation>version de configuration de l&apos;appareil {version} non prise en charge (cette version lit la version {supported})</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="186"/>
-        <source>invalid device configuration: {problem}</source>
+        <location filename="../app/text/error_text.cpp" line="96"/>
+        <source>device_config.invalid</source>
         <translation>configuration de l&apos;appareil invalide : {problem}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="187"/>
-        <source>cannot read device configuration &apos;{path}&apos;</source>
+        <location filename="../app/text/error_text.cpp" line="97"/>
+        <source>device_config.cannot_read</source>
         <translation>impossible de lire la configuration de l&apos;appareil « {path} »</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="189"/>
-        <source>cannot write device configuration &apos;{path}&apos;</source>
+        <location filename="../app/text/error_text.cpp" line="98"/>
+        <source>device_config.cannot_write</source>
         <translation>impossible d&apos;écrire la configuration de l&apos;appareil « {path} »</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="191"/>
-        <source>no patient with id {id}</source>
+        <location filename="../app/text/error_text.cpp" line="100"/>
+        <source>database.not_found.patient</source>
         <translation>aucun patient d&apos;id {id}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="193"/>
-        <source>no patient with identifier &apos;{identifier}&apos;</source>
+        <location filename="../app/text/error_text.cpp" line="101"/>
+        <source>database.not_found.patient_identifier</source>
         <translation>aucun patient d&apos;identifiant « {identifier} »</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="194"/>
-        <source>no protocol with id &apos;{id}&apos;</source>
+        <location filename="../app/text/error_text.cpp" line="102"/>
+        <source>database.not_found.protocol</source>
         <translation>aucun protocole d&apos;identifiant « {id} »</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="195"/>
-        <source>no session with id {id}</source>
+        <location filename="../app/text/error_text.cpp" line="103"/>
+        <source>database.not_found.session</source>
         <translation>aucune séance d&apos;id {id}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="196"/>
-        <source>no therapist with id {id}</source>
+        <location filename="../app/text/error_text.cpp" line="104"/>
+        <source>database.not_found.therapist</source>
         <translation>aucun thérapeute d&apos;id {id}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="197"/>
-        <source>no therapist with username &apos;{username}&apos;</source>
+        <location filename="../app/text/error_text.cpp" line="105"/>
+        <source>database.not_found.username</source>
         <translation>aucun thérapeute de nom d&apos;utilisateur « {username} »</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="199"/>
-        <source>database &apos;{path}&apos; has schema version {version}, newer than version {supported} supported by this build; it was not modified (update the application)</source>
+        <location filename="../app/text/error_text.cpp" line="106"/>
+        <source>database.schema.newer</source>
         <translation>la base de données « {path} » a la version de schéma {version}, plus récente que la version {supported} que lit cette version ; elle n&apos;a pas été modifiée (mettez l&apos;application à jour)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="203"/>
-        <source>database &apos;{path}&apos; has an invalid negative schema version</source>
+        <location filename="../app/text/error_text.cpp" line="107"/>
+        <source>database.schema.negative</source>
         <translation>la base de données « {path} » a une version de schéma négative invalide</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="205"/>
-        <source>database &apos;{path}&apos; is not a ULEL database (its application_id is {application_id}); it was not modified</source>
+        <location filename="../app/text/error_text.cpp" line="108"/>
+        <source>database.foreign.application_id</source>
         <translation>« {path} » n&apos;est pas une base de données ULEL (son application_id est {application_id}) ; elle n&apos;a pas été modifiée</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="209"/>
-        <source>database &apos;{path}&apos; is not a ULEL database (it holds tables of another application); it was not modified</source>
+        <location filename="../app/text/error_text.cpp" line="109"/>
+        <source>database.foreign.tables</source>
         <translation>« {path} » n&apos;est pas une base de données ULEL (elle contient les tables d&apos;une autre application) ; elle n&apos;a pas été modifiée</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="213"/>
-        <source>schema migration {version} ({description}) failed: {message}</source>
+        <location filename="../app/text/error_text.cpp" line="110"/>
+        <source>database.migration.failed</source>
         <translation>la migration de schéma {version} ({description}) a échoué : {message}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="214"/>
-        <location filename="../app/text/error_text.cpp" line="215"/>
-        <source>database error: {message}</source>
+        <location filename="../app/text/error_text.cpp" line="111"/>
+        <source>database.failure</source>
         <translation>erreur de la base de données : {message}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="218"/>
-        <source>the clinic&apos;s name {problem} (one line of 1 to 120 characters)</source>
+        <location filename="../app/text/error_text.cpp" line="112"/>
+        <source>database.sqlite</source>
+        <translation>erreur de la base de données : {message}</translation>
+    </message>
+    <message>
+        <location filename="../app/text/error_text.cpp" line="114"/>
+        <source>clinic.name.invalid</source>
         <translation>le nom de l’établissement {problem} (une ligne de 1 à 120 caractères)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="221"/>
-        <source>the clinic&apos;s address and phone line {problem} (one line of up to 200 characters)</source>
+        <location filename="../app/text/error_text.cpp" line="115"/>
+        <source>clinic.contact.invalid</source>
         <translation>la ligne d’adresse et de téléphone de l’établissement {problem} (une ligne de 200 caractères au plus)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="223"/>
-        <source>the device configuration to approve {problem} (up to 1 MiB of JSON)</source>
+        <location filename="../app/text/error_text.cpp" line="116"/>
+        <source>device_config.document.invalid</source>
         <translation>la configuration de l’appareil à approuver {problem} (au plus 1 Mio de JSON)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="225"/>
-        <source>the session note {problem} (1 to 4000 characters of text)</source>
+        <location filename="../app/text/error_text.cpp" line="117"/>
+        <source>session.note.invalid</source>
         <translation>la note de séance {problem} (1 à 4000 caractères de texte)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="227"/>
-        <source>session {id} has not ended: write its note once it has</source>
+        <location filename="../app/text/error_text.cpp" line="118"/>
+        <source>session.note.running</source>
         <translation>la séance {id} n’est pas terminée : rédigez sa note une fois qu’elle l’est</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="230"/>
-        <source>patient identifier {problem} (an identifier is 1 to {max_characters} characters, without control or invisible characters or white space at either end)</source>
+        <location filename="../app/text/error_text.cpp" line="120"/>
+        <source>patient.identifier.invalid</source>
         <translation>identifiant de patient : {problem} (un identifiant compte de 1 à {max_characters} caractères, sans caractère de contrôle ou invisible ni espace au début ou à la fin)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="234"/>
-        <source>a patient with identifier &apos;{existing}&apos; already exists</source>
+        <location filename="../app/text/error_text.cpp" line="121"/>
+        <source>patient.identifier.duplicate</source>
         <translation>un patient d&apos;identifiant « {existing} » existe déjà</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="235"/>
-        <source>patient name must not be empty</source>
+        <location filename="../app/text/error_text.cpp" line="122"/>
+        <source>patient.name.empty</source>
         <translation>le nom du patient ne doit pas être vide</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="236"/>
-        <source>patient name is not valid UTF-8 text</source>
+        <location filename="../app/text/error_text.cpp" line="123"/>
+        <source>patient.name.not_utf8</source>
         <translation>le nom du patient n&apos;est pas un texte UTF-8 valide</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="239"/>
-        <source>patient birth date must be a date YYYY-MM-DD from 1900-01-01 on, got &apos;{value}&apos;</source>
+        <location filename="../app/text/error_text.cpp" line="124"/>
+        <source>patient.birth_date.invalid</source>
         <translation>la date de naissance du patient doit être une date AAAA-MM-JJ à partir du 1900-01-01, reçu « {value} »</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="241"/>
-        <source>patient birth date {value} is in the future (today is {today})</source>
+        <location filename="../app/text/error_text.cpp" line="125"/>
+        <source>patient.birth_date.future</source>
         <translation>la date de naissance du patient {value} est dans le futur (nous sommes le {today})</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="243"/>
-        <source>patient height must be a finite value in (0, {max_m}] m, got {value_m}</source>
+        <location filename="../app/text/error_text.cpp" line="126"/>
+        <source>patient.height.out_of_range</source>
         <translation>la taille du patient doit être une valeur finie dans ]0, {max_m}] m, reçu {value_m}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="246"/>
-        <source>patient mass must be a finite value in (0, {max_kg}] kg, got {value_kg}</source>
+        <location filename="../app/text/error_text.cpp" line="127"/>
+        <source>patient.mass.out_of_range</source>
         <translation>la masse du patient doit être une valeur finie dans ]0, {max_kg}] kg, reçu {value_kg}</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="248"/>
-        <source>patient {joint} prescribed range must be finite and within ±{bound_deg}°, got [{min_deg}°, {max_deg}°]</source>
+        <location filename="../app/text/error_text.cpp" line="128"/>
+        <source>patient.range.out_of_bounds</source>
         <translation>l&apos;amplitude prescrite du patient pour {joint} doit être finie et dans ±{bound_deg}°, reçu [{min_deg}°, {max_deg}°]</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="253"/>
-        <source>patient {joint} prescribed range: minimum {min_deg}° must be below maximum {max_deg}°</source>
+        <location filename="../app/text/error_text.cpp" line="129"/>
+        <source>patient.range.min_not_below_max</source>
         <translation>amplitude prescrite du patient pour {joint} : le minimum {min_deg}° doit être sous le maximum {max_deg}°</translation>
     </message>
 </context>
 <context>
     <name>error-word</name>
     <message>
-        <location filename="../app/text/error_text.cpp" line="264"/>
+        <location filename="../app/text/error_text.cpp" line="139"/>
         <source>minimum</source>
         <translation>le minimum</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="265"/>
+        <location filename="../app/text/error_text.cpp" line="140"/>
         <source>maximum</source>
         <translation>le maximum</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="266"/>
+        <location filename="../app/text/error_text.cpp" line="141"/>
         <source>rest pose</source>
         <translation>la position de repos</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="267"/>
+        <location filename="../app/text/error_text.cpp" line="142"/>
         <source>peak speed</source>
         <translation>la vitesse de pointe</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="268"/>
+        <location filename="../app/text/error_text.cpp" line="143"/>
         <source>ramp-in speed limit</source>
         <translation>la vitesse limite de la rampe d&apos;entrée</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="269"/>
+        <location filename="../app/text/error_text.cpp" line="144"/>
         <source>ramp-out speed limit</source>
         <translation>la vitesse limite de la rampe de sortie</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="270"/>
+        <location filename="../app/text/error_text.cpp" line="145"/>
         <source>ramp-in</source>
         <translation>rampe d&apos;entrée</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="271"/>
+        <location filename="../app/text/error_text.cpp" line="146"/>
         <source>ramp-out</source>
         <translation>rampe de sortie</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="272"/>
+        <location filename="../app/text/error_text.cpp" line="147"/>
         <source>a number</source>
         <translation>un nombre</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="273"/>
+        <location filename="../app/text/error_text.cpp" line="148"/>
         <source>numbers</source>
         <translation>des nombres</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="274"/>
+        <location filename="../app/text/error_text.cpp" line="149"/>
         <source>an integer</source>
         <translation>un entier</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="275"/>
+        <location filename="../app/text/error_text.cpp" line="150"/>
         <source>a string</source>
         <translation>une chaîne de caractères</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="276"/>
+        <location filename="../app/text/error_text.cpp" line="151"/>
         <source>an object</source>
         <translation>un objet</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="277"/>
+        <location filename="../app/text/error_text.cpp" line="152"/>
         <source>an array</source>
         <translation>un tableau</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="278"/>
+        <location filename="../app/text/error_text.cpp" line="153"/>
         <source>true or false</source>
         <translation>true ou false</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="280"/>
+        <location filename="../app/text/error_text.cpp" line="155"/>
         <source>an array of exactly 3 objects (shoulder, elbow, wrist)</source>
         <translation>un tableau d&apos;exactement 3 objets (épaule, coude, poignet)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="281"/>
+        <location filename="../app/text/error_text.cpp" line="156"/>
         <source>a string naming an observer</source>
         <translation>une chaîne nommant un observateur</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="283"/>
+        <location filename="../app/text/error_text.cpp" line="158"/>
         <source>is empty</source>
         <translation>est vide</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="284"/>
+        <location filename="../app/text/error_text.cpp" line="159"/>
         <source>is not valid UTF-8 text</source>
         <translation>n’est pas un texte UTF-8 valide</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="285"/>
+        <location filename="../app/text/error_text.cpp" line="160"/>
         <source>is too long</source>
         <translation>est trop long</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="287"/>
+        <location filename="../app/text/error_text.cpp" line="162"/>
         <source>contains a control character (a line break, a tab, ...)</source>
         <translation>contient un caractère de contrôle (saut de ligne, tabulation, ...)</translation>
     </message>
     <message>
-        <location filename="../app/text/error_text.cpp" line="288"/>
+        <location filename="../app/text/error_text.cpp" line="163"/>
         <source>begins or ends with white space</source>
         <translation>commence ou finit par une espace</translation>
     </message>
@@ -1143,22 +1170,22 @@
 <context>
     <name>joint</name>
     <message>
-        <location filename="../app/text/joint_text.cpp" line="12"/>
+        <location filename="../app/text/joint_text.cpp" line="13"/>
         <source>shoulder</source>
         <translation>épaule</translation>
     </message>
     <message>
-        <location filename="../app/text/joint_text.cpp" line="12"/>
+        <location filename="../app/text/joint_text.cpp" line="13"/>
         <source>elbow</source>
         <translation>coude</translation>
     </message>
     <message>
-        <location filename="../app/text/joint_text.cpp" line="12"/>
+        <location filename="../app/text/joint_text.cpp" line="13"/>
         <source>wrist</source>
         <translation>poignet</translation>
     </message>
     <message>
-        <location filename="../app/text/joint_text.cpp" line="18"/>
+        <location filename="../app/text/joint_text.cpp" line="19"/>
         <source>unknown joint</source>
         <translation>articulation inconnue</translation>
     </message>
@@ -1166,102 +1193,102 @@
 <context>
     <name>ulel</name>
     <message>
-        <location filename="../app/main.cpp" line="26"/>
+        <location filename="../app/main.cpp" line="35"/>
         <source>The therapist&apos;s station (Qt Widgets window).</source>
         <translation>Le poste du thérapeute (fenêtre Qt Widgets).</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="28"/>
+        <location filename="../app/main.cpp" line="37"/>
         <source>Evaluate the dynamic model (tau, M, C, G) at one state, as JSON.</source>
         <translation>Évaluer le modèle dynamique (tau, M, C, G) en un état, en JSON.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="31"/>
+        <location filename="../app/main.cpp" line="40"/>
         <source>Run the simulated plant closed-loop in lockstep and print tracking figures.</source>
         <translation>Simuler le système en boucle fermée, pas à pas, et afficher les indicateurs de suivi.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="35"/>
+        <location filename="../app/main.cpp" line="44"/>
         <source>Reproduce the thesis&apos;s experiments in simulation, beside the thesis&apos;s numbers.</source>
         <translation>Reproduire en simulation les expériences de la thèse, à côté de ses résultats.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="39"/>
+        <location filename="../app/main.cpp" line="48"/>
         <source>Identify the dynamic parameters on the simulated plant (online or least squares).</source>
         <translation>Identifier les paramètres dynamiques sur le système simulé (en ligne ou moindres carrés).</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="41"/>
+        <location filename="../app/main.cpp" line="50"/>
         <source>Add, edit, archive, restore, list and show patients.</source>
         <translation>Ajouter, modifier, archiver, restaurer, lister et afficher les patients.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="43"/>
+        <location filename="../app/main.cpp" line="52"/>
         <source>Prescribe, import, export, list and show exercise protocols.</source>
         <translation>Prescrire, importer, exporter, lister et afficher les protocoles d&apos;exercice.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="45"/>
+        <location filename="../app/main.cpp" line="54"/>
         <source>Run a therapy session and record it.</source>
         <translation>Mener une séance de rééducation et l&apos;enregistrer.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="47"/>
+        <location filename="../app/main.cpp" line="56"/>
         <source>Print a patient&apos;s progress report.</source>
         <translation>Afficher le bilan de progression d&apos;un patient.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="48"/>
+        <location filename="../app/main.cpp" line="57"/>
         <source>Simulate three CANopen EPOS4 drives on a CAN interface.</source>
         <translation>Simuler trois variateurs CANopen EPOS4 sur une interface CAN.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="50"/>
+        <location filename="../app/main.cpp" line="59"/>
         <source>Check the CANopen drives on a CAN interface, or reference them.</source>
         <translation>Vérifier les variateurs CANopen d&apos;une interface CAN, ou les référencer.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="53"/>
+        <location filename="../app/main.cpp" line="62"/>
         <source>Demo patient and protocol, one real-time simulated session, and the report.</source>
         <translation>Patient et protocole de démonstration, une séance simulée en temps réel, et le bilan.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="55"/>
+        <location filename="../app/main.cpp" line="64"/>
         <source>Accounts: add, list, disable, enable, passwd, policy.</source>
         <translation>Comptes : ajouter, lister, désactiver, réactiver, mot de passe, règle de verrouillage.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="57"/>
+        <location filename="../app/main.cpp" line="66"/>
         <source>The audit trail: list, export (CSV), verify (admins).</source>
         <translation>Journal d&apos;audit : lister, exporter (CSV), vérifier (administrateurs).</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="60"/>
+        <location filename="../app/main.cpp" line="69"/>
         <source>The clinic&apos;s name and contact line on the reports: show, set (admins).</source>
         <translation>Nom et coordonnées de l’établissement sur les rapports : show, set (administrateurs).</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="65"/>
+        <location filename="../app/main.cpp" line="105"/>
         <source>Usage: ulel &lt;command&gt; [options]</source>
         <translation>Utilisation : ulel &lt;commande&gt; [options]</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="66"/>
+        <location filename="../app/main.cpp" line="106"/>
         <source>The ULEL upper-limb exoskeleton therapy station.</source>
         <translation>Poste de rééducation avec l&apos;exosquelette de membre supérieur ULEL.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="67"/>
+        <location filename="../app/main.cpp" line="107"/>
         <source>Commands:</source>
         <translation>Commandes :</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="73"/>
+        <location filename="../app/main.cpp" line="113"/>
         <source>Run &apos;ulel &lt;command&gt; --help&apos; for a command&apos;s options.</source>
         <translation>« ulel &lt;commande&gt; --help » donne les options d&apos;une commande.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="151"/>
+        <location filename="../app/main.cpp" line="195"/>
         <source>ulel: unknown command &apos;%1&apos;</source>
         <translation>ulel : commande inconnue « %1 »</translation>
     </message>
@@ -1466,38 +1493,38 @@
 <context>
     <name>ulel::app::AuditPage</name>
     <message>
-        <location filename="../app/gui/shell/audit_page.cpp" line="77"/>
-        <location filename="../app/gui/shell/audit_page.cpp" line="82"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="76"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="81"/>
         <source>Audit trail</source>
         <translation>Journal d&apos;audit</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_page.cpp" line="83"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="82"/>
         <source>Refresh</source>
         <translation>Actualiser</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_page.cpp" line="84"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="83"/>
         <source>Verify the hash chain</source>
         <translation>Vérifier la chaîne de hachage</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_page.cpp" line="85"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="84"/>
         <source>Recomputes every row&apos;s hash, as `ulel audit verify` does.</source>
         <translation>Recalcule le hachage de chaque ligne, comme `ulel audit verify`.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_page.cpp" line="135"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="127"/>
         <source>audit trail intact: %1 entries, chain head %2</source>
         <translation>journal d&apos;audit intact : %1 entrées, tête de chaîne %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_page.cpp" line="140"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="132"/>
         <source>audit trail TAMPERED: %1 problem(s) in %2 entries</source>
         <translation>journal d&apos;audit FALSIFIÉ : %1 problème(s) dans %2 entrées</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_page.cpp" line="142"/>
+        <location filename="../app/gui/shell/audit_page.cpp" line="134"/>
         <source>%1 at row %2: %3</source>
         <translation>%1 à la ligne %2 : %3</translation>
     </message>
@@ -1505,37 +1532,37 @@
 <context>
     <name>ulel::app::DeviceConfigsModel</name>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="68"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="64"/>
         <source>Built-in default (model card)</source>
         <translation>Configuration intégrée par défaut (fiche du modèle)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="69"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="65"/>
         <source>Unreadable configuration: %1</source>
         <translation>Configuration illisible : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="70"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="66"/>
         <source>Custom configuration %1</source>
         <translation>Configuration personnalisée %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="86"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="82"/>
         <source>Configuration</source>
         <translation>Configuration</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="88"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="84"/>
         <source>Sessions</source>
         <translation>Séances</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="90"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="86"/>
         <source>First used (UTC)</source>
         <translation>Première utilisation (UTC)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="92"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="88"/>
         <source>Last used (UTC)</source>
         <translation>Dernière utilisation (UTC)</translation>
     </message>
@@ -1554,17 +1581,17 @@
         <translation>Lecture seule. Les séances utilisent la configuration intégrée par défaut (les valeurs de la fiche du modèle), sauf si un administrateur en lance une depuis un fichier (ulel session run --config FICHIER ; hardware/examples/device-config.json est la configuration par défaut écrite en clair). Chaque séance garde la configuration avec laquelle elle a été menée ; la liste montre chacune et le nombre de séances qui l&apos;ont utilisée.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_page.cpp" line="91"/>
+        <location filename="../app/gui/shell/device_configs_page.cpp" line="90"/>
         <source>Links: l1 %1 m, l2 %2 m, l3 %3 m, l4 %4 m, r3 %5 m. Gravity %6 m/s². Longest session %7 min. Default observer: %8. Reflected motor inertia in the nominal model: %9.</source>
         <translation>Segments : l1 %1 m, l2 %2 m, l3 %3 m, l4 %4 m, r3 %5 m. Gravité %6 m/s². Séance la plus longue %7 min. Observateur par défaut : %8. Inertie moteur ramenée dans le modèle nominal : %9.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_page.cpp" line="97"/>
+        <location filename="../app/gui/shell/device_configs_page.cpp" line="96"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_page.cpp" line="97"/>
+        <location filename="../app/gui/shell/device_configs_page.cpp" line="96"/>
         <source>no</source>
         <translation>non</translation>
     </message>
@@ -1572,37 +1599,37 @@
 <context>
     <name>ulel::app::DeviceJointsModel</name>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="143"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="139"/>
         <source>Joint</source>
         <translation>Articulation</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="145"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="141"/>
         <source>Limit low (°)</source>
         <translation>Butée basse (°)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="147"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="143"/>
         <source>Limit high (°)</source>
         <translation>Butée haute (°)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="149"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="145"/>
         <source>Nominal speed (°/s)</source>
         <translation>Vitesse nominale (°/s)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="151"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="147"/>
         <source>Nominal torque (N·m)</source>
         <translation>Couple nominal (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="153"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="149"/>
         <source>Peak torque (N·m)</source>
         <translation>Couple crête (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="155"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="151"/>
         <source>Transmission ratio</source>
         <translation>Rapport de transmission</translation>
     </message>
@@ -1654,70 +1681,70 @@
 <context>
     <name>ulel::app::LoginScreen</name>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="168"/>
-        <location filename="../app/gui/shell/login_screen.cpp" line="171"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="167"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="170"/>
         <source>Log in</source>
         <translation>Se connecter</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="169"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="168"/>
         <source>User name</source>
         <translation>Nom d&apos;utilisateur</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="170"/>
-        <location filename="../app/gui/shell/login_screen.cpp" line="179"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="169"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="178"/>
         <source>Password</source>
         <translation>Mot de passe</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="172"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="171"/>
         <source>Welcome: create the first administrator</source>
         <translation>Bienvenue : créez le premier administrateur</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="174"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="173"/>
         <source>This database has no account yet. The first account is an administrator: it creates the therapists&apos; accounts and sees the audit trail. The password needs at least 10 characters and must not be the user name.</source>
         <translation>Cette base de données n&apos;a encore aucun compte. Le premier compte est un administrateur : il crée les comptes des thérapeutes et consulte le journal d&apos;audit. Le mot de passe doit compter au moins 10 caractères et être différent du nom d&apos;utilisateur.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="177"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="176"/>
         <source>User name (a-z 0-9 . _ -)</source>
         <translation>Nom d&apos;utilisateur (a-z 0-9 . _ -)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="178"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="177"/>
         <source>Full name</source>
         <translation>Nom complet</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="180"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="179"/>
         <source>Password again</source>
         <translation>Mot de passe (à nouveau)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="181"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="180"/>
         <source>Also add the demo clinic (sample patients, example protocols, simulated sessions)</source>
         <translation>Ajouter aussi la clinique de démonstration (patients fictifs, protocoles d&apos;exemple, séances simulées)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="182"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="181"/>
         <source>For a first look at the station; not for a clinic&apos;s real database.</source>
         <translation>Pour découvrir le poste ; pas pour la vraie base de données d&apos;une clinique.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="183"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="182"/>
         <source>Create the administrator and log in</source>
         <translation>Créer l&apos;administrateur et se connecter</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="215"/>
-        <location filename="../app/gui/shell/login_screen.cpp" line="245"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="214"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="244"/>
         <source>Checking the password…</source>
         <translation>Vérification du mot de passe…</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/login_screen.cpp" line="245"/>
+        <location filename="../app/gui/shell/login_screen.cpp" line="244"/>
         <source>Creating the administrator and the demo clinic…</source>
         <translation>Création de l&apos;administrateur et de la clinique de démonstration…</translation>
     </message>
@@ -1769,229 +1796,229 @@
 <context>
     <name>ulel::app::PatientEditor</name>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="223"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="222"/>
         <source>Select a patient in the list, or press &quot;New patient&quot;.</source>
         <translation>Choisissez un patient dans la liste, ou appuyez sur « Nouveau patient ».</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="224"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="223"/>
         <source>&amp;ID</source>
         <translation>&amp;Identifiant</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="225"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="224"/>
         <source>e.g. hospital number; unique, not case-sensitive</source>
         <translation>p. ex. numéro hospitalier ; unique, sans distinction de casse</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="226"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="225"/>
         <source>&amp;Name</source>
         <translation>&amp;Nom</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="227"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="226"/>
         <source>&amp;Birth date</source>
         <translation>Date de &amp;naissance</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="228"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="227"/>
         <source>YYYY-MM-DD (optional)</source>
         <translation>AAAA-MM-JJ (facultatif)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="229"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="228"/>
         <source>Se&amp;x</source>
         <translation>Se&amp;xe</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="230"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="229"/>
         <source>unspecified</source>
         <translation>non précisé</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="230"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="229"/>
         <source>female</source>
         <translation>féminin</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="230"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="229"/>
         <source>male</source>
         <translation>masculin</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="230"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="229"/>
         <source>other</source>
         <translation>autre</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="232"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="231"/>
         <source>&amp;Height (m)</source>
         <translation>&amp;Taille (m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="233"/>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="235"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="232"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="234"/>
         <source>optional, e.g. %1</source>
         <translation>facultatif, p. ex. %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="234"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="233"/>
         <source>&amp;Mass (kg)</source>
         <translation>&amp;Masse (kg)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="236"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="235"/>
         <source>Affected si&amp;de</source>
         <translation>&amp;Côté atteint</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="237"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="236"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="237"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="236"/>
         <source>left</source>
         <translation>gauche</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="237"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="236"/>
         <source>right</source>
         <translation>droit</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="237"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="236"/>
         <source>both</source>
         <translation>les deux</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="240"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="239"/>
         <source>Prescribed range of motion, degrees (flexion positive; leave both empty for no prescription)</source>
         <translation>Amplitude de mouvement prescrite, en degrés (flexion positive ; laisser les deux vides pour aucune prescription)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="245"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="244"/>
         <source>%1 (°)</source>
         <translation>%1 (°)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="246"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="245"/>
         <source>to</source>
         <translation>à</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="247"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="246"/>
         <source>minimum</source>
         <translation>minimum</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="248"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="247"/>
         <source>maximum</source>
         <translation>maximum</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="249"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="248"/>
         <source>%1 minimum, degrees</source>
         <translation>%1 : minimum, en degrés</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="250"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="249"/>
         <source>%1 maximum, degrees</source>
         <translation>%1 : maximum, en degrés</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="252"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="251"/>
         <source>&amp;Spasm sensitivity</source>
         <translation>&amp;Sensibilité aux spasmes</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="253"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="252"/>
         <source>low</source>
         <translation>faible</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="253"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="252"/>
         <source>medium</source>
         <translation>moyenne</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="253"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="252"/>
         <source>high</source>
         <translation>élevée</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="256"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="255"/>
         <source>N&amp;otes</source>
         <translation>N&amp;otes</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="257"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="256"/>
         <source>Save</source>
         <translation>Enregistrer</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="258"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="257"/>
         <source>Discard changes</source>
         <translation>Annuler les modifications</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="259"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="258"/>
         <source>Archive</source>
         <translation>Archiver</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="261"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="260"/>
         <source>Hide the patient from the list and refuse new sessions; every recorded session stays in the reports. Nothing is deleted; Restore undoes it.</source>
         <translation>Masque le patient de la liste et refuse toute nouvelle séance ; chaque séance enregistrée reste dans les rapports. Rien n’est supprimé ; Restaurer annule l’archivage.</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="263"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="262"/>
         <source>Restore</source>
         <translation>Restaurer</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="264"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="263"/>
         <source>Make the archived patient active again</source>
         <translation>Rendre le patient archivé de nouveau actif</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="265"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="264"/>
         <source>New patient</source>
         <translation>Nouveau patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="266"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="265"/>
         <source>Patient %1</source>
         <translation>Patient %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="273"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="272"/>
         <source>A session pauses on a spasm above %1 / %2 / %3 N·m (shoulder / elbow / wrist).</source>
         <translation>Une séance se met en pause lors d’un spasme au-delà de %1 / %2 / %3 N·m (épaule / coude / poignet).</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="374"/>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="410"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="379"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="415"/>
         <source>&apos;%1&apos; is not a number</source>
         <translation>« %1 » n’est pas un nombre</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="403"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="408"/>
         <source>give both the minimum and the maximum, or leave both empty</source>
         <translation>indiquez le minimum et le maximum, ou laissez les deux vides</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="456"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="460"/>
         <source>Patient %1 created.</source>
         <translation>Patient %1 créé.</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="468"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="469"/>
         <source>Nothing changed.</source>
         <translation>Aucune modification.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/patients/patient_editor.cpp" line="469"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="470"/>
         <source>Saved (%n field(s) changed).</source>
         <translation>
             <numerusform>Enregistré (%n champ modifié).</numerusform>
@@ -1999,17 +2026,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="515"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="511"/>
         <source>Patient archived: no new session can be started; its sessions stay in the reports.</source>
         <translation>Patient archivé : aucune nouvelle séance ne peut être lancée ; ses séances restent dans les rapports.</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="516"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="512"/>
         <source>Patient restored.</source>
         <translation>Patient restauré.</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="527"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="523"/>
         <source>Archived since %1: no new session can be started; its sessions stay in the reports.</source>
         <translation>Archivé depuis le %1 : aucune nouvelle séance ne peut être lancée ; ses séances restent dans les rapports.</translation>
     </message>
@@ -2148,53 +2175,53 @@ terminées</translation>
 <context>
     <name>ulel::app::PatientsPage</name>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="161"/>
-        <location filename="../app/gui/patients/patients_page.cpp" line="164"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="159"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="162"/>
         <source>Patients</source>
         <translation>Patients</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="166"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="164"/>
         <source>Search by ID or name</source>
         <translation>Rechercher par identifiant ou par nom</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="167"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="165"/>
         <source>Search patients by ID or name</source>
         <translation>Rechercher des patients par identifiant ou par nom</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="168"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="166"/>
         <source>Show archived</source>
         <translation>Afficher les archivés</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="169"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="167"/>
         <source>Also list archived patients (marked &quot;archived&quot;)</source>
         <translation>Lister aussi les patients archivés (marqués « archivé »)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="170"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="168"/>
         <source>New patient</source>
         <translation>Nouveau patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="263"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="259"/>
         <source>the new patient</source>
         <translation>le nouveau patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="263"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="259"/>
         <source>the new patient %1</source>
         <translation>le nouveau patient %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="264"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="260"/>
         <source>the edits of patient %1</source>
         <translation>les modifications du patient %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/patients/patients_page.cpp" line="279"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="275"/>
         <source>%n patient(s)</source>
         <translation>
             <numerusform>%n patient</numerusform>
@@ -2202,12 +2229,12 @@ terminées</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="280"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="276"/>
         <source>Matching the search: %1 of %2</source>
         <translation>Correspondant à la recherche : %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="298"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="294"/>
         <source>Example patient</source>
         <translation>Patient exemple</translation>
     </message>
@@ -2515,199 +2542,199 @@ terminées</translation>
 <context>
     <name>ulel::app::ProtocolsPage</name>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="239"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="233"/>
         <source>Protocols</source>
         <translation>Protocoles</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="242"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="236"/>
         <source>New from template</source>
         <translation>Nouveau depuis un modèle</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="243"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="237"/>
         <source>A new protocol that starts as the selected template</source>
         <translation>Un nouveau protocole qui reprend le modèle sélectionné</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="244"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="238"/>
         <source>Duplicate</source>
         <translation>Dupliquer</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="245"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="239"/>
         <source>A new protocol that starts as the one shown (stored protocols are never changed)</source>
         <translation>Un nouveau protocole qui reprend celui affiché (les protocoles enregistrés ne sont jamais modifiés)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="246"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="240"/>
         <source>Import JSON…</source>
         <translation>Importer JSON…</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="247"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="241"/>
         <source>Export JSON…</source>
         <translation>Exporter JSON…</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="248"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="242"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="249"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="243"/>
         <source>Assign to patient</source>
         <translation>Attribuer au patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="250"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="244"/>
         <source>Unassign</source>
         <translation>Retirer</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="251"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="245"/>
         <source>Save protocol</source>
         <translation>Enregistrer le protocole</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="259"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="253"/>
         <source>Choose a template or a stored protocol.</source>
         <translation>Choisissez un modèle ou un protocole enregistré.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="262"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="256"/>
         <source>Template %1 (read-only): “New from template” makes a protocol of it.</source>
         <translation>Modèle %1 (lecture seule) : « Nouveau depuis un modèle » en fait un protocole.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="265"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="259"/>
         <source>Stored protocol %1 (read-only): “Duplicate” makes a changed copy.</source>
         <translation>Protocole enregistré %1 (lecture seule) : « Dupliquer » en fait une copie modifiable.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="268"/>
+        <location filename="../app/gui/protocols/protocols_page.cpp" line="262"/>
         <source>New protocol, not saved yet.</source>
         <translation>Nouveau protocole, pas encore enregistré.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="369"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="119"/>
         <source>%1 (copy)</source>
         <translation>%1 (copie)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="376"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="126"/>
         <source>Started from %1.</source>
         <translation>Créé à partir de %1.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="394"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="144"/>
         <source>a protocol with id &apos;%1&apos; already exists</source>
         <translation>un protocole d’identifiant « %1 » existe déjà</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="397"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="147"/>
         <source>the name must not be empty</source>
         <translation>le nom ne doit pas être vide</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="409"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="159"/>
         <source>Not saved: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="415"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="165"/>
         <source>Saved protocol %1.</source>
         <translation>Protocole %1 enregistré.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="430"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="180"/>
         <source>the new protocol %1</source>
         <translation>le nouveau protocole %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="439"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="189"/>
         <source>The new protocol was discarded.</source>
         <translation>Le nouveau protocole a été abandonné.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="453"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="12"/>
         <source>Import a protocol (JSON)</source>
         <translation>Importer un protocole (JSON)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="459"/>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="473"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="18"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="32"/>
         <source>Protocol files (*.json)</source>
         <translation>Fichiers de protocole (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="459"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="18"/>
         <source>All files (*)</source>
         <translation>Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="467"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="26"/>
         <source>Export the protocol (JSON)</source>
         <translation>Exporter le protocole (JSON)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="490"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="49"/>
         <source>Imported protocol %1 from %2.</source>
         <translation>Protocole %1 importé depuis %2.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="492"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="51"/>
         <source>Not imported: %1</source>
         <translation>Non importé : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="500"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="59"/>
         <source>Exported protocol %1 to %2.</source>
         <translation>Protocole %1 exporté vers %2.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="502"/>
+        <location filename="../app/gui/protocols/protocols_files.cpp" line="61"/>
         <source>Not exported: %1</source>
         <translation>Non exporté : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="511"/>
+        <location filename="../app/gui/protocols/protocols_assignment.cpp" line="17"/>
         <source>Assigned %1 to patient %2.</source>
         <translation>%1 attribué au patient %2.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="514"/>
+        <location filename="../app/gui/protocols/protocols_assignment.cpp" line="20"/>
         <source>Not assigned: %1</source>
         <translation>Non attribué : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="525"/>
+        <location filename="../app/gui/protocols/protocols_assignment.cpp" line="31"/>
         <source>Protocol %1 is no longer assigned.</source>
         <translation>Le protocole %1 n’est plus attribué.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="538"/>
+        <location filename="../app/gui/protocols/protocols_assignment.cpp" line="44"/>
         <source>No patient chosen (patients screen): protocols are checked against the device only.</source>
         <translation>Aucun patient choisi (écran des patients) : les protocoles sont vérifiés par rapport au dispositif seulement.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="547"/>
+        <location filename="../app/gui/protocols/protocols_assignment.cpp" line="53"/>
         <source>%1 %2° to %3°</source>
         <translation>%1 de %2° à %3°</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="550"/>
+        <location filename="../app/gui/protocols/protocols_assignment.cpp" line="56"/>
         <source>%1 (%2). Prescribed range: %3.</source>
         <translation>%1 (%2). Amplitude prescrite : %3.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="553"/>
+        <location filename="../app/gui/protocols/protocols_assignment.cpp" line="59"/>
         <source>none (device limits)</source>
         <translation>aucune (limites du dispositif)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="577"/>
-        <location filename="../app/gui/protocols/protocols_page.cpp" line="578"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="209"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="210"/>
         <source>Not while a session runs</source>
         <translation>Pas pendant une séance</translation>
     </message>
@@ -2715,171 +2742,171 @@ terminées</translation>
 <context>
     <name>ulel::app::ReviewPage</name>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="178"/>
+        <location filename="../app/gui/review/review_page.cpp" line="176"/>
         <source>Export the progress report as PDF</source>
         <translation>Exporter le rapport de progression en PDF</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="179"/>
+        <location filename="../app/gui/review/review_page.cpp" line="177"/>
         <source>PDF documents (*.pdf)</source>
         <translation>Documents PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="185"/>
+        <location filename="../app/gui/review/review_page.cpp" line="183"/>
         <source>Export the sessions table as CSV</source>
         <translation>Exporter le tableau des séances en CSV</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="185"/>
-        <location filename="../app/gui/review/review_page.cpp" line="191"/>
+        <location filename="../app/gui/review/review_page.cpp" line="183"/>
+        <location filename="../app/gui/review/review_page.cpp" line="189"/>
         <source>CSV files (*.csv)</source>
         <translation>Fichiers CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="190"/>
+        <location filename="../app/gui/review/review_page.cpp" line="188"/>
         <source>Export the session&apos;s series as CSV</source>
         <translation>Exporter les séries de la séance en CSV</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="209"/>
+        <location filename="../app/gui/review/review_page.cpp" line="207"/>
         <source>The report could not be read: %1</source>
         <translation>Le rapport n’a pas pu être lu : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="223"/>
+        <location filename="../app/gui/review/review_page.cpp" line="221"/>
         <source>The session could not be read: %1</source>
         <translation>La séance n’a pas pu être lue : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="238"/>
+        <location filename="../app/gui/review/review_page.cpp" line="236"/>
         <source>&amp;Patient:</source>
         <translation>&amp;Patient :</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="239"/>
+        <location filename="../app/gui/review/review_page.cpp" line="237"/>
         <source>The patient whose progress is shown (also the station&apos;s current patient).</source>
         <translation>Le patient dont la progression est affichée (aussi le patient courant du poste).</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="240"/>
+        <location filename="../app/gui/review/review_page.cpp" line="238"/>
         <source>Export PDF report…</source>
         <translation>Exporter le rapport PDF…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="241"/>
+        <location filename="../app/gui/review/review_page.cpp" line="239"/>
         <source>Export sessions CSV…</source>
         <translation>Exporter les séances en CSV…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="242"/>
+        <location filename="../app/gui/review/review_page.cpp" line="240"/>
         <source>Open session detail</source>
         <translation>Ouvrir le détail de la séance</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="243"/>
+        <location filename="../app/gui/review/review_page.cpp" line="241"/>
         <source>Trends</source>
         <translation>Tendances</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="244"/>
+        <location filename="../app/gui/review/review_page.cpp" line="242"/>
         <source>Sessions</source>
         <translation>Séances</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="245"/>
+        <location filename="../app/gui/review/review_page.cpp" line="243"/>
         <source>Session detail</source>
         <translation>Détail de la séance</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="246"/>
+        <location filename="../app/gui/review/review_page.cpp" line="244"/>
         <source>Therapist&apos;s notes</source>
         <translation>Notes du thérapeute</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="253"/>
+        <location filename="../app/gui/review/review_page.cpp" line="251"/>
         <source>No patient chosen.</source>
         <translation>Aucun patient choisi.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="272"/>
+        <location filename="../app/gui/review/review_page.cpp" line="270"/>
         <source>Log in to see progress reports.</source>
         <translation>Connectez-vous pour voir les rapports de progression.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="291"/>
+        <location filename="../app/gui/review/review_page.cpp" line="289"/>
         <source>The patients could not be read: %1</source>
         <translation>Les patients n’ont pas pu être lus : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="296"/>
+        <location filename="../app/gui/review/review_page.cpp" line="294"/>
         <source>(archived)</source>
         <translation>(archivé)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="311"/>
+        <location filename="../app/gui/review/review_page.cpp" line="309"/>
         <source>Reading the report…</source>
         <translation>Lecture du rapport…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="325"/>
+        <location filename="../app/gui/review/review_page.cpp" line="323"/>
         <source>Reading the session&apos;s series…</source>
         <translation>Lecture des séries de la séance…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="357"/>
+        <location filename="../app/gui/review/review_page.cpp" line="355"/>
         <source>setup mode</source>
         <translation>mode configuration</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="362"/>
+        <location filename="../app/gui/review/review_page.cpp" line="361"/>
         <source>Writing the PDF report…</source>
         <translation>Écriture du rapport PDF…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="399"/>
-        <location filename="../app/gui/review/review_page.cpp" line="422"/>
+        <location filename="../app/gui/review/review_page.cpp" line="398"/>
+        <location filename="../app/gui/review/review_page.cpp" line="421"/>
         <source>Writing the CSV file…</source>
         <translation>Écriture du fichier CSV…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="443"/>
+        <location filename="../app/gui/review/review_page.cpp" line="442"/>
         <source>Written: %1</source>
         <translation>Écrit : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="444"/>
+        <location filename="../app/gui/review/review_page.cpp" line="443"/>
         <source>Not exported: %1</source>
         <translation>Non exporté : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="458"/>
+        <location filename="../app/gui/review/review_page.cpp" line="455"/>
         <source>The export was not recorded in the audit trail: %1</source>
         <translation>L’export n’a pas été consigné dans le journal d’audit : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="489"/>
+        <location filename="../app/gui/review/review_page.cpp" line="486"/>
         <source>%1 — %2 (%3):
 %4</source>
         <translation>%1 — %2 (%3) :
 %4</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="495"/>
+        <location filename="../app/gui/review/review_page.cpp" line="492"/>
         <source>Session notes</source>
         <translation>Notes de séance</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="505"/>
+        <location filename="../app/gui/review/review_page.cpp" line="502"/>
         <source>no session yet</source>
         <translation>aucune séance pour l’instant</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="506"/>
+        <location filename="../app/gui/review/review_page.cpp" line="503"/>
         <source>last on %1</source>
         <translation>dernière le %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/review/review_page.cpp" line="508"/>
+        <location filename="../app/gui/review/review_page.cpp" line="505"/>
         <source>%1 (%2): %n session(s), %3</source>
         <translation>
             <numerusform>%1 (%2) : %n séance, %3</numerusform>
@@ -2887,17 +2914,17 @@ terminées</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="517"/>
+        <location filename="../app/gui/review/review_page.cpp" line="514"/>
         <source>Exports wait until the running session has ended.</source>
         <translation>Les exports attendent la fin de la séance en cours.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="519"/>
+        <location filename="../app/gui/review/review_page.cpp" line="516"/>
         <source>The clinic&apos;s progress report: patient, sessions, trends, notes.</source>
         <translation>Le rapport de progression du cabinet : patient, séances, tendances, notes.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="520"/>
+        <location filename="../app/gui/review/review_page.cpp" line="517"/>
         <source>One row per session, machine-readable.</source>
         <translation>Une ligne par séance, lisible par machine.</translation>
     </message>
@@ -2910,259 +2937,259 @@ terminées</translation>
 <context>
     <name>ulel::app::RobotPreCheck</name>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="25"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="24"/>
         <source>not ready to switch on</source>
         <translation>pas prêt à la mise sous tension</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="27"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="26"/>
         <source>switch on disabled</source>
         <translation>mise sous tension interdite</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="29"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="28"/>
         <source>ready to switch on</source>
         <translation>prêt à la mise sous tension</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="31"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="30"/>
         <source>switched on</source>
         <translation>sous tension</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="33"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="32"/>
         <source>operation enabled</source>
         <translation>fonctionnement activé</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="35"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="34"/>
         <source>quick stop active</source>
         <translation>arrêt rapide actif</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="37"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="36"/>
         <source>fault reaction active</source>
         <translation>réaction au défaut en cours</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="39"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="38"/>
         <source>fault</source>
         <translation>défaut</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="43"/>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="60"/>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="64"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="42"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="59"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="63"/>
         <source>unknown</source>
         <translation>inconnu</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="48"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="47"/>
         <source>unknown (heartbeat off)</source>
         <translation>inconnu (heartbeat désactivé)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="49"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="48"/>
         <source>unknown (no heartbeat)</source>
         <translation>inconnu (pas de heartbeat)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="52"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="51"/>
         <source>boot-up</source>
         <translation>démarrage</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="54"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="53"/>
         <source>stopped</source>
         <translation>arrêté</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="56"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="55"/>
         <source>operational</source>
         <translation>opérationnel</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="58"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="57"/>
         <source>pre-operational</source>
         <translation>pré-opérationnel</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="65"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="64"/>
         <source>PRESSED</source>
         <translation>ENFONCÉ</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="66"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="65"/>
         <source>released</source>
         <translation>relâché</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="72"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="71"/>
         <source>node %1 does not answer (%2)</source>
         <translation>le nœud %1 ne répond pas (%2)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="76"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="75"/>
         <source>not a CiA 402 drive (device type %1)</source>
         <translation>pas un variateur CiA 402 (type d’appareil %1)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="79"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="78"/>
         <source>its CiA 402 state cannot be read</source>
         <translation>son état CiA 402 est illisible</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="81"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="80"/>
         <source>the drive is in %1</source>
         <translation>le variateur est en état « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="84"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="83"/>
         <source>fault %1 %2</source>
         <translation>défaut %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="87"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="86"/>
         <source>a limit switch is pressed: move the joint off it</source>
         <translation>une fin de course est enfoncée : dégagez l’articulation</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="94"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="93"/>
         <source>Drive %1</source>
         <translation>Variateur %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="109"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="108"/>
         <source>No real robot on this station: sessions run on the simulated arm.</source>
         <translation>Pas de robot réel sur ce poste : les séances se déroulent sur le bras simulé.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="113"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="112"/>
         <source>CANopen drives on the device file&apos;s CAN interface</source>
         <translation>Variateurs CANopen sur l’interface CAN du fichier d’appareil</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="115"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="114"/>
         <source>CANopen drives on %1</source>
         <translation>Variateurs CANopen sur %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="118"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="117"/>
         <source>built-in device configuration</source>
         <translation>configuration d’appareil intégrée</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="119"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="118"/>
         <source>device file %1</source>
         <translation>fichier d’appareil %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="122"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="121"/>
         <source>the device file&apos;s period</source>
         <translation>période du fichier d’appareil</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="123"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="122"/>
         <source>%1 ms period</source>
         <translation>période de %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="131"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="130"/>
         <source>The CAN bus %1 does not open: %2. Check the interface (ip link) and the settings, then check again.</source>
         <translation>Le bus CAN %1 ne s’ouvre pas : %2. Vérifiez l’interface (ip link) et les paramètres, puis vérifiez à nouveau.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="137"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="136"/>
         <source>The bus cannot carry the session: %1</source>
         <translation>Le bus ne peut pas porter la séance : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="145"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="144"/>
         <source>%1: %2</source>
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="147"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="146"/>
         <source>bus load %1 % at %2 ms</source>
         <translation>charge du bus %1 % à %2 ms</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="152"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="151"/>
         <source>The robot is not ready (%1 of 3 drives found on %2): %3. Check the drives&apos; power, cabling and faults, then check again.</source>
         <translation>Le robot n’est pas prêt (%1 variateurs sur 3 trouvés sur %2) : %3. Vérifiez l’alimentation, le câblage et les défauts des variateurs, puis vérifiez à nouveau.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="158"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="157"/>
         <source>3 drives ready on %1, %2</source>
         <translation>3 variateurs prêts sur %1, %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="171"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="170"/>
         <source>node %1, %2</source>
         <translation>nœud %1, %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="174"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="173"/>
         <source>no device name</source>
         <translation>sans nom d’appareil</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="175"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="174"/>
         <source>identity: vendor %1, product %2, firmware %3, serial %4</source>
         <translation>identité : fabricant %1, produit %2, micrologiciel %3, numéro de série %4</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="178"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="177"/>
         <source>NMT %1; CiA 402: %2 (statusword %3)</source>
         <translation>NMT %1 ; CiA 402 : %2 (mot d’état %3)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="181"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="180"/>
         <source>limit switches: negative %1, positive %2; %3</source>
         <translation>fins de course : négative %1, positive %2 ; %3</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="184"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="183"/>
         <source>no fault</source>
         <translation>aucun défaut</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="188"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="187"/>
         <source>position referenced</source>
         <translation>position référencée</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="189"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="188"/>
         <source>position not referenced</source>
         <translation>position non référencée</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="190"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="189"/>
         <source>position referenced at the session&apos;s start (incremental encoder)</source>
         <translation>position référencée au début de la séance (codeur incrémental)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="210"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="209"/>
         <source>every drive is referenced since its power-on</source>
         <translation>chaque variateur est référencé depuis sa mise sous tension</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="213"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="210"/>
         <source>shoulder %1°, elbow %2°, wrist %3°</source>
         <translation>épaule %1°, coude %2°, poignet %3°</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="218"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="216"/>
         <source>%1 not referenced: referenced at Start at the confirmed reference pose (%2)</source>
         <translation>%1 non référencé(s) : référencé(s) au démarrage dans la pose de référence confirmée (%2)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="222"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="220"/>
         <source>%1 not referenced (incremental encoders): place the exoskeleton at its reference pose (%2) and confirm it above</source>
         <translation>%1 non référencé(s) (codeurs incrémentaux) : placez l’exosquelette dans sa pose de référence (%2) et confirmez-la ci-dessus</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/robot_precheck.cpp" line="233"/>
+        <location filename="../app/gui/session/robot_precheck.cpp" line="231"/>
         <source>Reading the drive…</source>
         <translation>Lecture du variateur…</translation>
     </message>
@@ -3203,142 +3230,142 @@ terminées</translation>
 <context>
     <name>ulel::app::SessionDetailView</name>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="242"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="241"/>
         <source>Safety trip</source>
         <translation>Déclenchement de sécurité</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="246"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="245"/>
         <source>Alarm</source>
         <translation>Alarme</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="250"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="249"/>
         <source>Command</source>
         <translation>Commande</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="253"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="252"/>
         <source>Phase</source>
         <translation>Phase</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="256"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="255"/>
         <source>Information</source>
         <translation>Information</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="274"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="273"/>
         <source>No timing statistics were stored for this session.</source>
         <translation>Aucune statistique de cadencement n’a été enregistrée pour cette séance.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="280"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="279"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="280"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="279"/>
         <source>no</source>
         <translation>non</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="282"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="281"/>
         <source>Cycle latency p50 / p99 / p99.9 / max: %1 / %2 / %3 / %4 µs</source>
         <translation>Latence de cycle p50 / p99 / p99,9 / max : %1 / %2 / %3 / %4 µs</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="285"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="284"/>
         <source>Compute time p50 / p99 / max: %1 / %2 / %3 µs</source>
         <translation>Temps de calcul p50 / p99 / max : %1 / %2 / %3 µs</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="288"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="287"/>
         <source>Cycles: %1; overruns: %2</source>
         <translation>Cycles : %1 ; dépassements : %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="290"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="289"/>
         <source>Dropped telemetry samples: %1; dropped events: %2</source>
         <translation>Échantillons de télémétrie perdus : %1 ; événements perdus : %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="293"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="292"/>
         <source>Real-time scheduling: %1; memory locked: %2</source>
         <translation>Ordonnancement temps réel : %1 ; mémoire verrouillée : %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="297"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="296"/>
         <source>Reset zoom</source>
         <translation>Réinitialiser le zoom</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="298"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="297"/>
         <source>Export series CSV…</source>
         <translation>Exporter les séries en CSV…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="299"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="298"/>
         <source>Drag a rectangle on a chart to zoom in; the time axis of the three charts follows.</source>
         <translation>Tracez un rectangle sur un graphique pour zoomer ; l’axe du temps des trois graphiques suit.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="300"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="299"/>
         <source>Events</source>
         <translation>Événements</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="301"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="300"/>
         <source>Timing</source>
         <translation>Cadencement</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="302"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="301"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="302"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="301"/>
         <source>Kind</source>
         <translation>Type</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="302"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="301"/>
         <source>Event</source>
         <translation>Événement</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="303"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="302"/>
         <source>Joint angle q (solid) and reference q_d (dashed), degrees</source>
         <translation>Angle articulaire q (trait plein) et consigne q_d (pointillés), degrés</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="304"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="303"/>
         <source>Torque command u (N·m)</source>
         <translation>Commande de couple u (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="304"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="303"/>
         <source>Estimated interaction torque τh (N·m)</source>
         <translation>Couple d’interaction estimé τh (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="309"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="308"/>
         <source>session time (s)</source>
         <translation>temps de séance (s)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="312"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="311"/>
         <source>%1 reference</source>
         <translation>%1 consigne</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="316"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="315"/>
         <source>No session chosen: double-click a session in the sessions table.</source>
         <translation>Aucune séance choisie : double-cliquez sur une séance dans le tableau des séances.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/session_detail_view.cpp" line="321"/>
+        <location filename="../app/gui/review/session_detail_view.cpp" line="320"/>
         <source>Session %1 — %2 — %3 — %4, %5 — %6 stored samples</source>
         <translation>Séance %1 — %2 — %3 — %4, %5 — %6 échantillons enregistrés</translation>
     </message>
@@ -3346,341 +3373,345 @@ terminées</translation>
 <context>
     <name>ulel::app::SessionPage</name>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="381"/>
+        <location filename="../app/gui/session/session_page.cpp" line="353"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="382"/>
+        <location filename="../app/gui/session/session_page.cpp" line="354"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="383"/>
+        <location filename="../app/gui/session/session_page.cpp" line="355"/>
         <source>Protocol</source>
         <translation>Protocole</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="384"/>
-        <location filename="../app/gui/session/session_page.cpp" line="650"/>
+        <location filename="../app/gui/session/session_page.cpp" line="356"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="109"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="385"/>
+        <location filename="../app/gui/session/session_page.cpp" line="357"/>
         <source>Simulated arm (training, demonstration)</source>
         <translation>Bras simulé (formation, démonstration)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="387"/>
-        <location filename="../app/gui/session/session_page.cpp" line="467"/>
+        <location filename="../app/gui/session/session_page.cpp" line="359"/>
+        <location filename="../app/gui/session/session_robot_panel.cpp" line="40"/>
         <source>The station&apos;s robot (CANopen drives)</source>
         <translation>Le robot du poste (variateurs CANopen)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="388"/>
+        <location filename="../app/gui/session/session_page.cpp" line="360"/>
         <source>An administrator sets the station&apos;s real robot in the settings.</source>
         <translation>Un administrateur définit le robot réel du poste dans les paramètres.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="389"/>
+        <location filename="../app/gui/session/session_page.cpp" line="361"/>
         <source>Real robot</source>
         <translation>Robot réel</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="391"/>
+        <location filename="../app/gui/session/session_page.cpp" line="363"/>
         <source>Set by an administrator in the settings.</source>
         <translation>Défini par un administrateur dans les paramètres.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="392"/>
+        <location filename="../app/gui/session/session_page.cpp" line="364"/>
         <source>Check the robot</source>
         <translation>Vérifier le robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="394"/>
+        <location filename="../app/gui/session/session_page.cpp" line="366"/>
         <source>Reads every drive (identity, NMT and CiA 402 state, limit switches, faults) without moving anything</source>
         <translation>Lit chaque variateur (identité, état NMT et CiA 402, fins de course, défauts) sans rien déplacer</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="395"/>
+        <location filename="../app/gui/session/session_page.cpp" line="367"/>
         <source>Checking the robot</source>
         <translation>Vérification du robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="396"/>
+        <location filename="../app/gui/session/session_page.cpp" line="368"/>
         <source>At the reference pose</source>
         <translation>Dans la pose de référence</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="398"/>
+        <location filename="../app/gui/session/session_page.cpp" line="370"/>
         <source>Tick when the exoskeleton stands at its reference pose: drives not yet referenced since their power-on are referenced there at Start (this session only)</source>
         <translation>Cochez quand l’exosquelette est dans sa pose de référence : les variateurs non référencés depuis leur mise sous tension y sont référencés au démarrage (pour cette séance seulement)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="400"/>
+        <location filename="../app/gui/session/session_page.cpp" line="372"/>
         <source>Simulated arm</source>
         <translation>Bras simulé</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="401"/>
+        <location filename="../app/gui/session/session_page.cpp" line="373"/>
         <source>The patient&apos;s height and mass</source>
         <translation>Taille et masse du patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="402"/>
+        <location filename="../app/gui/session/session_page.cpp" line="374"/>
         <source>A</source>
         <translation>A</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="403"/>
+        <location filename="../app/gui/session/session_page.cpp" line="375"/>
         <source>B</source>
         <translation>B</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="404"/>
+        <location filename="../app/gui/session/session_page.cpp" line="376"/>
         <source>No arm</source>
         <translation>Sans bras</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="406"/>
+        <location filename="../app/gui/session/session_page.cpp" line="378"/>
         <source>A or B (the thesis&apos;s subjects), the patient&apos;s height and mass, no arm, or height,mass such as 1.75,70</source>
         <translation>A ou B (les sujets de la thèse), la taille et la masse du patient, sans bras, ou taille,masse comme 1.75,70</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="408"/>
+        <location filename="../app/gui/session/session_page.cpp" line="380"/>
         <source>Spasticity (N·m·s/rad)</source>
         <translation>Spasticité (N·m·s/rad)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="409"/>
+        <location filename="../app/gui/session/session_page.cpp" line="381"/>
         <source>Stretch-reflex gain of the simulated arm above 0.3 rad/s; 0: none</source>
         <translation>Gain du réflexe d’étirement du bras simulé au-delà de 0,3 rad/s ; 0 : aucun</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="410"/>
+        <location filename="../app/gui/session/session_page.cpp" line="382"/>
         <source>Simulated spasms</source>
         <translation>Spasmes simulés</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="411"/>
+        <location filename="../app/gui/session/session_page.cpp" line="383"/>
         <source>e.g. 12:elbow:4 (s:joint:N·m[:s])</source>
         <translation>p. ex. 12:elbow:4 (s:articulation:N·m[:s])</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="413"/>
+        <location filename="../app/gui/session/session_page.cpp" line="385"/>
         <source>Spasms the simulated arm makes, separated by spaces: time s, joint, torque N·m, optionally duration s</source>
         <translation>Spasmes du bras simulé, séparés par des espaces : instant s, articulation, couple N·m, durée s facultative</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="415"/>
+        <location filename="../app/gui/session/session_page.cpp" line="387"/>
         <source>Pre-check</source>
         <translation>Vérifications préalables</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="416"/>
+        <location filename="../app/gui/session/session_page.cpp" line="388"/>
         <source>Start</source>
         <translation>Démarrer</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="417"/>
+        <location filename="../app/gui/session/session_page.cpp" line="389"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="418"/>
+        <location filename="../app/gui/session/session_page.cpp" line="390"/>
         <source>Resume</source>
         <translation>Reprendre</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="419"/>
+        <location filename="../app/gui/session/session_page.cpp" line="391"/>
         <source>Stop</source>
         <translation>Arrêter</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="420"/>
+        <location filename="../app/gui/session/session_page.cpp" line="392"/>
         <source>Controlled stop: the arm returns to the rest pose, then the brakes engage</source>
         <translation>Arrêt contrôlé : le bras revient en position de repos, puis les freins s’engagent</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="421"/>
+        <location filename="../app/gui/session/session_page.cpp" line="393"/>
         <source>EMERGENCY STOP (F12)</source>
         <translation>ARRÊT D’URGENCE (F12)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="422"/>
+        <location filename="../app/gui/session/session_page.cpp" line="394"/>
         <source>Zero torque and brakes at once, then the session stops. Shortcut: F12.</source>
         <translation>Couple nul et freins immédiatement, puis la séance s’arrête. Raccourci : F12.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="423"/>
+        <location filename="../app/gui/session/session_page.cpp" line="395"/>
         <source>Emergency stop</source>
         <translation>Arrêt d’urgence</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="424"/>
+        <location filename="../app/gui/session/session_page.cpp" line="396"/>
         <source>Alarms</source>
         <translation>Alarmes</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="425"/>
+        <location filename="../app/gui/session/session_page.cpp" line="397"/>
         <source>Acknowledge</source>
         <translation>Acquitter</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="426"/>
+        <location filename="../app/gui/session/session_page.cpp" line="398"/>
         <source>Acknowledge all</source>
         <translation>Tout acquitter</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="427"/>
+        <location filename="../app/gui/session/session_page.cpp" line="399"/>
         <source>Timing</source>
         <translation>Temps réel</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="428"/>
+        <location filename="../app/gui/session/session_page.cpp" line="400"/>
         <source>Outcome</source>
         <translation>Résultat</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="429"/>
+        <location filename="../app/gui/session/session_page.cpp" line="401"/>
         <source>Therapist&apos;s &amp;note on this session (in the progress report):</source>
         <translation>&amp;Note du thérapeute sur cette séance (dans le rapport de progression) :</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="430"/>
+        <location filename="../app/gui/session/session_page.cpp" line="402"/>
         <source>How the patient tolerated the exercise, pain, fatigue, what to change next time…</source>
         <translation>Tolérance de l’exercice, douleur, fatigue, ce qu’il faut changer la prochaine fois…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="431"/>
+        <location filename="../app/gui/session/session_page.cpp" line="403"/>
         <source>Save note</source>
         <translation>Enregistrer la note</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="432"/>
+        <location filename="../app/gui/session/session_page.cpp" line="404"/>
         <source>RTE (%)</source>
         <translation>RTE (%)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="432"/>
+        <location filename="../app/gui/session/session_page.cpp" line="404"/>
         <source>MCV (N·m)</source>
         <translation>MCV (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="432"/>
+        <location filename="../app/gui/session/session_page.cpp" line="404"/>
         <source>τh RMS (N·m)</source>
         <translation>τh RMS (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="432"/>
+        <location filename="../app/gui/session/session_page.cpp" line="404"/>
         <source>τh peak (N·m)</source>
         <translation>τh crête (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="537"/>
+        <location filename="../app/gui/session/session_setup_form.cpp" line="37"/>
         <source>The patients and protocols could not be read: %1</source>
         <translation>Impossible de lire les patients et les protocoles : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="590"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="49"/>
         <source>The station&apos;s robot settings: %1</source>
         <translation>Les paramètres du robot du poste : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="596"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="55"/>
         <source>Referencing</source>
         <translation>Référencement</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="609"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="68"/>
         <source>Simulated spasms: %1</source>
         <translation>Spasmes simulés : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="614"/>
-        <location filename="../app/gui/session/session_page.cpp" line="627"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="73"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="86"/>
         <source>Checking the database…</source>
         <translation>Vérification de la base de données…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="647"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="106"/>
         <source>Access</source>
         <translation>Accès</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="648"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="107"/>
         <source>Range</source>
         <translation>Amplitude</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="649"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="108"/>
         <source>Duration</source>
         <translation>Durée</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="654"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="112"/>
         <source>Database</source>
         <translation>Base de données</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="656"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="114"/>
         <source>OK</source>
         <translation>OK</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="657"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="115"/>
         <source>NOT READY</source>
         <translation>PAS PRÊT</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="658"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="116"/>
         <source>checking</source>
         <translation>vérification</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="660"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="118"/>
         <source>%1 — %2: %3</source>
         <translation>%1 — %2 : %3</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="660"/>
+        <location filename="../app/gui/session/session_precheck_panel.cpp" line="118"/>
         <source>…</source>
         <translation>…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="679"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="62"/>
         <source>The pre-check has not passed: the session cannot start.</source>
         <translation>Les vérifications préalables ont échoué : la séance ne peut pas démarrer.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="693"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="78"/>
         <source>Starting the robot: the drives are switched on with their brakes on; nothing moves yet.</source>
         <translation>Démarrage du robot : les variateurs sont mis sous tension, freins serrés ; rien ne bouge encore.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="714"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="79"/>
+        <source>Preparing the session…</source>
+        <translation>Préparation de la séance…</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="116"/>
         <source>The session was not started: the therapist logged off while the robot started up.</source>
         <translation>La séance n’a pas été démarrée : le thérapeute s’est déconnecté pendant le démarrage du robot.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="766"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="96"/>
         <source>The robot is not ready: %1</source>
         <translation>Le robot n’est pas prêt : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="768"/>
-        <location filename="../app/gui/session/session_page.cpp" line="770"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="106"/>
         <source>The session could not be prepared: %1</source>
         <translation>La séance n’a pas pu être préparée : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="770"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="150"/>
         <source>unknown error</source>
         <translation>erreur inconnue</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/session/session_page.cpp" line="863"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="216"/>
         <source>The display missed %n telemetry samples</source>
         <translation>
             <numerusform>L’affichage a manqué %n échantillon de télémétrie</numerusform>
@@ -3688,92 +3719,102 @@ terminées</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="879"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="237"/>
+        <source>Stopping the robot…</source>
+        <translation>Arrêt du robot…</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="238"/>
+        <source>Saving the session…</source>
+        <translation>Enregistrement de la séance…</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="256"/>
         <source>The end of the session could not be stored: %1. The next start of the station marks it interrupted.</source>
         <translation>La fin de la séance n’a pas pu être enregistrée : %1. Le prochain démarrage de la station la marquera interrompue.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="901"/>
+        <location filename="../app/gui/session/session_outcome_view.cpp" line="32"/>
         <source>Completed</source>
         <translation>Terminée</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="904"/>
+        <location filename="../app/gui/session/session_outcome_view.cpp" line="35"/>
         <source>Stopped</source>
         <translation>Arrêtée</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="907"/>
+        <location filename="../app/gui/session/session_outcome_view.cpp" line="38"/>
         <source>Faulted</source>
         <translation>En défaut</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="925"/>
+        <location filename="../app/gui/session/session_outcome_view.cpp" line="56"/>
         <source>Session %1: %2 after %3 s.</source>
         <translation>Séance %1 : %2 après %3 s.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="926"/>
+        <location filename="../app/gui/session/session_outcome_view.cpp" line="57"/>
         <source>Reason: %1</source>
         <translation>Motif : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="954"/>
+        <location filename="../app/gui/session/session_outcome_view.cpp" line="85"/>
         <source>Saved at %1.</source>
         <translation>Enregistrée à %1.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="967"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="274"/>
         <source>The pre-check has not passed</source>
         <translation>Les vérifications préalables ont échoué</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="986"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="296"/>
         <source>Phase: %1</source>
         <translation>Phase : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="990"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="300"/>
         <source>Set %1 of %2, repetition %3 of %4 (%5)</source>
         <translation>Série %1 sur %2, répétition %3 sur %4 (%5)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="996"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="306"/>
         <source>Set %1 of %2, repetition %3 of %4</source>
         <translation>Série %1 sur %2, répétition %3 sur %4</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="998"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="308"/>
         <source>Set %1 of %2: rest</source>
         <translation>Série %1 sur %2 : repos</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1000"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="310"/>
         <source>Sets: %1, repetitions: %2</source>
         <translation>Séries : %1, répétitions : %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1002"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="312"/>
         <source>Time left: about %1 (min:s)</source>
         <translation>Temps restant : environ %1 (min:s)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1004"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="314"/>
         <source>Phase: session over</source>
         <translation>Phase : séance terminée</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1004"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="314"/>
         <source>Phase: no session</source>
         <translation>Phase : aucune séance</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1006"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="316"/>
         <source>Planned: %1 (min:s)</source>
         <translation>Prévu : %1 (min:s)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/session/session_page.cpp" line="1011"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="321"/>
         <source>%n alarm(s) waiting for acknowledgement</source>
         <translation>
             <numerusform>%n alarme en attente d’acquittement</numerusform>
@@ -3781,42 +3822,42 @@ terminées</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1012"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="322"/>
         <source>No alarm waiting</source>
         <translation>Aucune alarme en attente</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1018"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="328"/>
         <source>Display: %1 samples shown, %2 missed; events dropped: %3. Clock: %4.</source>
         <translation>Affichage : %1 échantillons affichés, %2 manqués ; événements perdus : %3. Horloge : %4.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1022"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="332"/>
         <source>real time (1 kHz)</source>
         <translation>temps réel (1 kHz)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1023"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="332"/>
         <source>lockstep (test)</source>
         <translation>pas à pas (test)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1026"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="335"/>
         <source>%1 cycles, %2 overruns; wake-up latency p99 %3 µs, max %4 µs; compute p50 %5 µs, max %6 µs; telemetry samples dropped: %7, events dropped: %8; display samples shown: %9.</source>
         <translation>%1 cycles, %2 dépassements ; latence de réveil p99 %3 µs, max %4 µs ; calcul p50 %5 µs, max %6 µs ; échantillons de télémétrie perdus : %7, événements perdus : %8 ; échantillons affichés : %9.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1036"/>
+        <location filename="../app/gui/session/session_run_controls.cpp" line="345"/>
         <source>No session yet.</source>
         <translation>Pas encore de séance.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.cpp" line="1096"/>
+        <location filename="../app/gui/session/session_page_tour.cpp" line="88"/>
         <source>Tolerated the exercise well; no pain reported. Slight fatigue in the last set.</source>
         <translation>Exercice bien toléré ; aucune douleur signalée. Légère fatigue lors de la dernière série.</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_page.hpp" line="67"/>
+        <location filename="../app/gui/session/session_page.hpp" line="78"/>
         <source>Run session</source>
         <translation>Séance</translation>
     </message>
@@ -3824,62 +3865,62 @@ terminées</translation>
 <context>
     <name>ulel::app::SessionPreCheck</name>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="37"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="31"/>
         <source>Not checked: see above</source>
         <translation>Non vérifié : voir ci-dessus</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="40"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="34"/>
         <source>Nobody is logged in</source>
         <translation>Personne n’est connecté</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="47"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="38"/>
         <source>%1 may run sessions</source>
         <translation>%1 peut conduire des séances</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="58"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="48"/>
         <source>Choose a patient</source>
         <translation>Choisissez un patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="60"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="49"/>
         <source>Choose a protocol</source>
         <translation>Choisissez un protocole</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="87"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="77"/>
         <source>Within the device&apos;s range and the range prescribed for %1</source>
         <translation>Dans l’amplitude de l’appareil et dans celle prescrite pour %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="105"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="91"/>
         <source>About %1 (min:s): ramp-in %2 s, exercise %3 s, ramp-out %4 s</source>
         <translation>Environ %1 (min:s) : approche %2 s, exercice %3 s, retour %4 s</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="123"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="111"/>
         <source>Checking the robot on %1…</source>
         <translation>Vérification du robot sur %1…</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="137"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="123"/>
         <source>Simulated arm ready (%1 m, %2 kg)</source>
         <translation>Bras simulé prêt (%1 m, %2 kg)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="140"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="126"/>
         <source>Simulated robot ready (no arm)</source>
         <translation>Robot simulé prêt (sans bras)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="164"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="155"/>
         <source>Database sound and writable</source>
         <translation>Base de données saine et accessible en écriture</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="165"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="156"/>
         <source>Database not usable: %1</source>
         <translation>Base de données inutilisable : %1</translation>
     </message>
@@ -3932,194 +3973,203 @@ terminées</translation>
 <context>
     <name>ulel::app::SettingsPage</name>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="155"/>
-        <location filename="../app/gui/shell/settings_page.cpp" line="158"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="156"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="159"/>
         <source>Settings</source>
         <translation>Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="159"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="160"/>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="160"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="161"/>
         <source>Automatic log-off after inactivity</source>
         <translation>Déconnexion automatique après inactivité</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="161"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="162"/>
         <source> min</source>
         <translation> min</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="162"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="163"/>
         <source>Recording rate of the stored series</source>
         <translation>Fréquence d&apos;enregistrement des séries stockées</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="163"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="164"/>
         <source>100 Hz (every 10th control cycle)</source>
         <translation>100 Hz (un cycle de commande sur 10)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="164"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="165"/>
         <source>1000 Hz (every control cycle, lossless)</source>
         <translation>1000 Hz (chaque cycle de commande, sans perte)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="165"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="166"/>
         <source>Units</source>
         <translation>Unités</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="167"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="168"/>
         <source>Angles in degrees (°), speeds in degrees per second (°/s), torques in N·m. Fixed: the station computes in SI units and always shows degrees.</source>
         <translation>Angles en degrés (°), vitesses en degrés par seconde (°/s), couples en N·m. Fixe : le poste calcule en unités SI et affiche toujours des degrés.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="170"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="171"/>
         <source>Changes apply at once and are kept for your user account on this computer. The log-off never happens while a session runs.</source>
         <translation>Les modifications s&apos;appliquent immédiatement et sont conservées pour votre compte utilisateur sur cet ordinateur. La déconnexion n&apos;a jamais lieu pendant une séance.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="172"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="173"/>
         <source>Clinic (the header of every progress report)</source>
         <translation>Établissement (l’en-tête de chaque rapport de progression)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="173"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="174"/>
         <source>Clinic name</source>
         <translation>Nom de l’établissement</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="174"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="175"/>
         <source>Address and phone</source>
         <translation>Adresse et téléphone</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="175"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="176"/>
         <source>e.g. Rehabilitation Centre Saint-Jacques</source>
         <translation>p. ex. Centre de rééducation Saint-Jacques</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="176"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="177"/>
         <source>one line, e.g. 12 rue des Lilas, Lyon · 04 72 00 00 00</source>
         <translation>une ligne, p. ex. 12 rue des Lilas, Lyon · 04 72 00 00 00</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="177"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="178"/>
         <source>Save clinic</source>
         <translation>Enregistrer l’établissement</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="179"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="180"/>
         <source>Kept in the station&apos;s database: the PDF reports of every user, and of &apos;ulel report --pdf&apos;, show it.</source>
         <translation>Conservé dans la base de données du poste : les rapports PDF de chaque utilisateur, et ceux de « ulel report --pdf », l’affichent.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="181"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="182"/>
         <source>Only an administrator can change the clinic.</source>
         <translation>Seul un administrateur peut modifier l’établissement.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="182"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="183"/>
         <source>Robot of this station</source>
         <translation>Robot de ce poste</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="183"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="184"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="184"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="185"/>
         <source>Simulated arm only (no real robot)</source>
         <translation>Bras simulé seulement (pas de robot réel)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="185"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="186"/>
         <source>CANopen drives on a CAN interface</source>
         <translation>Variateurs CANopen sur une interface CAN</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="186"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="187"/>
         <source>CAN interface</source>
         <translation>Interface CAN</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="187"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="188"/>
         <source>e.g. can0 (empty: the device file&apos;s, else can0)</source>
         <translation>p. ex. can0 (vide : celle du fichier d’appareil, sinon can0)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="188"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="189"/>
         <source>Device configuration file</source>
         <translation>Fichier de configuration d’appareil</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="189"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="190"/>
         <source>e.g. /etc/ulel/device-config.json (empty: the built-in default)</source>
         <translation>p. ex. /etc/ulel/device-config.json (vide : la configuration intégrée)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="190"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="191"/>
         <source>Control period</source>
         <translation>Période de commande</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="191"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="192"/>
         <source>The device file&apos;s (else 1 ms)</source>
         <translation>Celle du fichier d’appareil (sinon 1 ms)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="193"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="194"/>
         <source>%1 ms</source>
         <translation>%1 ms</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="194"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="195"/>
         <source>Save robot</source>
         <translation>Enregistrer le robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="196"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="197"/>
         <source>Not while a session runs.</source>
         <translation>Pas pendant une séance.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="198"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="199"/>
         <source>Checked as a session uses it, then kept on this computer. The Run-session screen offers it and checks the drives before every session.</source>
         <translation>Vérifié comme une séance l’utilise, puis conservé sur cet ordinateur. L’écran Séance le propose et vérifie les variateurs avant chaque séance.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="200"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="201"/>
         <source>Only an administrator can change the station&apos;s robot.</source>
         <translation>Seul un administrateur peut changer le robot du poste.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="262"/>
-        <location filename="../app/gui/shell/settings_page.cpp" line="266"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="263"/>
+        <source>Checking the device file and saving…</source>
+        <translation>Vérification du fichier d’appareil et enregistrement…</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/shell/settings_page.cpp" line="270"/>
         <source>Not saved: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="276"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="290"/>
+        <source>unexpected error</source>
+        <translation>erreur inattendue</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/shell/settings_page.cpp" line="302"/>
         <source>Saved: %1. The device file is approved: therapists may run sessions on it. After any change to the file, save it here again.</source>
         <translation>Enregistré : %1. Le fichier d’appareil est approuvé : les thérapeutes peuvent mener des séances avec lui. Après toute modification du fichier, enregistrez-le à nouveau ici.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="280"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="306"/>
         <source>Saved: %1.</source>
         <translation>Enregistré : %1.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="281"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="307"/>
         <source>Saved: sessions on this station run on the simulated arm only.</source>
         <translation>Enregistré : les séances de ce poste se déroulent sur le bras simulé seulement.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="311"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="344"/>
         <source>Saved: the reports are headed “%1”.</source>
         <translation>Enregistré : les rapports portent l’en-tête « %1 ».</translation>
     </message>
@@ -4150,69 +4200,69 @@ terminées</translation>
 <context>
     <name>ulel::cli</name>
     <message>
-        <location filename="../app/main.cpp" line="137"/>
-        <location filename="../app/main.cpp" line="141"/>
-        <location filename="../app/main.cpp" line="146"/>
+        <location filename="../app/main.cpp" line="181"/>
+        <location filename="../app/main.cpp" line="185"/>
+        <location filename="../app/main.cpp" line="190"/>
         <source>ulel %1: error: %2</source>
         <translation>ulel %1 : erreur : %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="61"/>
+        <location filename="../app/cli/audit_command.cpp" line="59"/>
         <source>List the audit trail, oldest first (admins only).</source>
         <translation>Liste le journal d&apos;audit, du plus ancien au plus récent (administrateurs uniquement).</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="62"/>
+        <location filename="../app/cli/audit_command.cpp" line="60"/>
         <source>Only entries at or after this UTC date or time (YYYY-MM-DD[THH:MM...]).</source>
         <translation>Seulement les entrées à partir de cette date ou heure UTC (AAAA-MM-JJ[THH:MM...]).</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="63"/>
-        <location filename="../app/cli/audit_command.cpp" line="95"/>
+        <location filename="../app/cli/audit_command.cpp" line="61"/>
+        <location filename="../app/cli/audit_command.cpp" line="92"/>
         <source>Only entries by this account.</source>
         <translation>Seulement les entrées de ce compte.</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="65"/>
+        <location filename="../app/cli/audit_command.cpp" line="63"/>
         <source>Print JSON: a list of objects with &quot;id&quot;, &quot;at&quot;, &quot;actor&quot;, &quot;action&quot;, &quot;subject&quot;, ...</source>
         <translation>Affiche du JSON : une liste d&apos;objets avec &quot;id&quot;, &quot;at&quot;, &quot;actor&quot;, &quot;action&quot;, &quot;subject&quot;, ...</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="76"/>
+        <location filename="../app/cli/audit_command.cpp" line="73"/>
         <source>no audit entries
 </source>
         <translation>aucune entrée d&apos;audit
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="91"/>
+        <location filename="../app/cli/audit_command.cpp" line="88"/>
         <source>Export the audit trail as CSV (admins only): id, at, actor, therapist_id, action, subject, details,
 prev_hash, hash. Prints the chain&apos;s head hash: keep it to check the trail later.</source>
         <translation>Exporte le journal d&apos;audit en CSV (administrateurs uniquement) : id, at, actor, therapist_id, action, subject, details,
 prev_hash, hash. Affiche l&apos;empreinte de tête de la chaîne : conservez-la pour vérifier le journal plus tard.</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="93"/>
+        <location filename="../app/cli/audit_command.cpp" line="90"/>
         <source>The CSV file to write.</source>
         <translation>Le fichier CSV à écrire.</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="94"/>
+        <location filename="../app/cli/audit_command.cpp" line="91"/>
         <source>Only entries at or after this UTC date or time.</source>
         <translation>Seulement les entrées à partir de cette date ou heure UTC.</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="97"/>
+        <location filename="../app/cli/audit_command.cpp" line="94"/>
         <source>--out FILE is required</source>
         <translation>--out FICHIER est obligatoire</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="116"/>
+        <location filename="../app/cli/audit_command.cpp" line="113"/>
         <source>cannot write &apos;%1&apos;: %2</source>
         <translation>impossible d&apos;écrire « %1 » : %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/cli/audit_command.cpp" line="122"/>
+        <location filename="../app/cli/audit_command.cpp" line="116"/>
         <source>exported %n entries to %1; chain head %2 (%3 entries)
 </source>
         <translation>
@@ -4223,14 +4273,14 @@ prev_hash, hash. Affiche l&apos;empreinte de tête de la chaîne : conservez-la 
         </translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="130"/>
+        <location filename="../app/cli/audit_command.cpp" line="124"/>
         <source>Recompute the audit trail&apos;s hash chain (admins only). Exit 0 if intact; 3 if rows were edited,
 inserted or deleted, each listed.</source>
         <translation>Recalcule la chaîne d&apos;empreintes du journal d&apos;audit (administrateurs uniquement). Code de sortie 0 s&apos;il est intact ; 3 si des lignes
 ont été modifiées, insérées ou supprimées, chacune listée.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/cli/audit_command.cpp" line="137"/>
+        <location filename="../app/cli/audit_command.cpp" line="130"/>
         <source>audit trail intact: %n entries, chain head %1
 </source>
         <translation>
@@ -4241,7 +4291,7 @@ ont été modifiées, insérées ou supprimées, chacune listée.</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/cli/audit_command.cpp" line="141"/>
+        <location filename="../app/cli/audit_command.cpp" line="134"/>
         <source>audit trail TAMPERED: %n problem(s) in %1 entries
 </source>
         <translation>
@@ -4252,14 +4302,14 @@ ont été modifiées, insérées ou supprimées, chacune listée.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="144"/>
+        <location filename="../app/cli/audit_command.cpp" line="137"/>
         <source>  %1 at row %2: %3
 </source>
         <translation>  %1 à la ligne %2 : %3
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="154"/>
+        <location filename="../app/cli/audit_command.cpp" line="147"/>
         <source>usage: ulel audit list|export|verify [options]</source>
         <translation>utilisation : ulel audit list|export|verify [options]</translation>
     </message>
@@ -4289,123 +4339,36 @@ ont été modifiées, insérées ou supprimées, chacune listée.</translation>
         <translation>--%1 attend trois nombres séparés par des virgules (épaule,coude,poignet), reçu « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/cli/controller_factory.cpp" line="32"/>
-        <location filename="../app/cli/controller_factory.cpp" line="48"/>
-        <source>unknown controller &apos;%1&apos; (valid: %2)</source>
-        <translation>contrôleur inconnu « %1 » (valides : %2)</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/controller_factory.cpp" line="58"/>
-        <source>unknown observer &apos;%1&apos; (valid: %2)</source>
-        <translation>observateur inconnu « %1 » (valides : %2)</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="38"/>
-        <source>&apos;%1&apos; is not a ULEL database (it is not a database file at all); it was not modified</source>
-        <translation>« %1 » n&apos;est pas une base de données ULEL (ce n&apos;est pas du tout un fichier de base de données) ; il n&apos;a pas été modifié</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="42"/>
-        <source>database &apos;%1&apos; is damaged; restore it from a backup</source>
-        <translation>la base de données « %1 » est endommagée ; restaurez-la depuis une sauvegarde</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="44"/>
-        <source>database &apos;%1&apos; is read-only; this command writes to it</source>
-        <translation>la base de données « %1 » est en lecture seule ; cette commande y écrit</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="47"/>
-        <source>cannot open database &apos;%1&apos; (check the path and its permissions)</source>
-        <translation>impossible d&apos;ouvrir la base de données « %1 » (vérifiez le chemin et ses droits d&apos;accès)</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="49"/>
-        <source>database &apos;%1&apos; is locked by another process; try again</source>
-        <translation>la base de données « %1 » est verrouillée par un autre processus ; réessayez</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="51"/>
-        <source>database &apos;%1&apos;: the disk is full</source>
-        <translation>base de données « %1 » : le disque est plein</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="53"/>
-        <source>database &apos;%1&apos;: input/output error</source>
-        <translation>base de données « %1 » : erreur d&apos;entrée/sortie</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="55"/>
-        <source>database &apos;%1&apos; cannot be used: %2</source>
-        <translation>la base de données « %1 » est inutilisable : %2</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="79"/>
+        <location filename="../app/cli/database_option.cpp" line="31"/>
         <source>ulel: session %1 was cut short and is now marked interrupted
 </source>
         <translation>ulel : la séance %1 a été interrompue et est désormais marquée comme interrompue
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/database_option.cpp" line="86"/>
+        <location filename="../app/cli/database_option.cpp" line="13"/>
         <source>Database file (default: %1).</source>
         <translation>Fichier de base de données (par défaut : %1).</translation>
     </message>
     <message>
-        <location filename="../app/cli/database_option.cpp" line="99"/>
-        <source>&apos;%1&apos; is not a database file (it is not a regular file)</source>
-        <translation>« %1 » n&apos;est pas un fichier de base de données (ce n&apos;est pas un fichier ordinaire)</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="104"/>
+        <location filename="../app/cli/database_option.cpp" line="23"/>
         <source>there is no database at &apos;%1&apos; (it is created by a command that adds data: %2)</source>
         <translation>il n&apos;y a pas de base de données à « %1 » (elle est créée par une commande qui ajoute des données : %2)</translation>
     </message>
     <message>
-        <location filename="../app/cli/database_option.cpp" line="120"/>
-        <source>database &apos;%1&apos; has schema version %2, older than version %3 of this build, and is read-only: it cannot be upgraded</source>
-        <translation>la base de données « %1 » a la version de schéma %2, antérieure à la version %3 de ce logiciel, et elle est en lecture seule : elle ne peut pas être mise à niveau</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="125"/>
-        <source>database &apos;%1&apos; is read-only, but it has accounts and every access to its clinical data is recorded in its audit trail; use a writable copy</source>
-        <translation>la base de données « %1 » est en lecture seule, mais elle a des comptes et chaque accès à ses données cliniques est consigné dans son journal d&apos;audit ; utilisez une copie modifiable</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="133"/>
-        <location filename="../app/cli/database_option.cpp" line="140"/>
-        <source>database &apos;%1&apos; is read-only; this command writes to it (nothing was changed)</source>
-        <translation>la base de données « %1 » est en lecture seule ; cette commande y écrit (rien n&apos;a été modifié)</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="136"/>
-        <source>cannot create the directory of the database &apos;%1&apos;</source>
-        <translation>impossible de créer le répertoire de la base de données « %1 »</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="151"/>
-        <source>database &apos;%1&apos; is damaged (integrity check: %2); no session is started on it. Restore it from a backup</source>
-        <translation>la base de données « %1 » est endommagée (contrôle d&apos;intégrité : %2) ; aucune séance n&apos;y est démarrée. Restaurez-la depuis une sauvegarde</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/database_option.cpp" line="157"/>
-        <source>database &apos;%1&apos; is damaged (%2); no session is started on it. Restore it from a backup</source>
-        <translation>la base de données « %1 » est endommagée (%2) ; aucune séance n&apos;y est démarrée. Restaurez-la depuis une sauvegarde</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/demo_command.cpp" line="30"/>
+        <location filename="../app/cli/demo_command.cpp" line="26"/>
         <source>Demo: create the patient DEMO-1 and the protocol demo-elbow if missing, run one simulated session
 (real-time paced unless --lockstep) and print the progress report.</source>
         <translation>Démonstration : crée le patient DEMO-1 et le protocole demo-elbow s&apos;ils manquent, exécute une séance simulée
 (au rythme réel sauf avec --lockstep) et affiche le rapport d&apos;évolution.</translation>
     </message>
     <message>
-        <location filename="../app/cli/demo_command.cpp" line="34"/>
+        <location filename="../app/cli/demo_command.cpp" line="30"/>
         <source>Run the session as fast as possible instead of in real time.</source>
         <translation>Exécute la séance aussi vite que possible au lieu du temps réel.</translation>
     </message>
     <message>
-        <location filename="../app/cli/demo_command.cpp" line="48"/>
+        <location filename="../app/cli/demo_command.cpp" line="42"/>
         <source>this database has no accounts yet: the demo runs as &apos;demo&apos; without --user</source>
         <translation>cette base de données n&apos;a pas encore de compte : la démonstration s&apos;exécute en tant que « demo » sans --user</translation>
     </message>
@@ -4507,8 +4470,8 @@ période. S&apos;exécute jusqu&apos;à SIGINT/SIGTERM ou --duration-s.</transla
     </message>
     <message>
         <location filename="../app/cli/drives_command.cpp" line="103"/>
-        <location filename="../app/cli/session_command.cpp" line="56"/>
-        <location filename="../app/cli/simulate_command.cpp" line="87"/>
+        <location filename="../app/cli/session_command.cpp" line="57"/>
+        <location filename="../app/cli/simulate_command.cpp" line="89"/>
         <source>Device configuration file (JSON).</source>
         <translation>Fichier de configuration de l&apos;appareil (JSON).</translation>
     </message>
@@ -4534,8 +4497,8 @@ période. S&apos;exécute jusqu&apos;à SIGINT/SIGTERM ou --duration-s.</transla
     </message>
     <message>
         <location filename="../app/cli/drives_command.cpp" line="120"/>
-        <source>Step on the SYNC clock: one period per SYNC while SYNCs arrive (heartbeats, transitions and --fail times then follow the master&apos;s cycles: for `ulel session run --backend can --sync-clock-drives`).</source>
-        <translation>Avancer à l&apos;horloge SYNC : une période par SYNC tant que des SYNC arrivent (les heartbeats, les transitions et les instants de --fail suivent alors les cycles du maître : pour `ulel session run --backend can --sync-clock-drives`).</translation>
+        <source>Step on the SYNC clock: one period per SYNC while SYNCs arrive (heartbeats, transitions and --fail times then follow the master&apos;s cycles: for `ulel session run --backend canopen --sync-clock-drives`).</source>
+        <translation>Avancer à l&apos;horloge SYNC : une période par SYNC tant que des SYNC arrivent (les heartbeats, les transitions et les instants de --fail suivent alors les cycles du maître : pour `ulel session run --backend canopen --sync-clock-drives`).</translation>
     </message>
     <message>
         <location filename="../app/cli/drives_command.cpp" line="125"/>
@@ -4566,14 +4529,12 @@ période. S&apos;exécute jusqu&apos;à SIGINT/SIGTERM ou --duration-s.</transla
     </message>
     <message>
         <location filename="../app/cli/drives_command.cpp" line="157"/>
-        <location filename="../app/cli/simulate_command.cpp" line="111"/>
-        <location filename="../app/session/session_setup.cpp" line="208"/>
+        <location filename="../app/cli/simulate_command.cpp" line="113"/>
         <source>--subject: %1</source>
         <translation>--subject : %1</translation>
     </message>
     <message>
         <location filename="../app/cli/drives_command.cpp" line="162"/>
-        <location filename="../app/session/session_setup.cpp" line="215"/>
         <source>--spasticity must be a positive gain in N·m·s/rad</source>
         <translation>--spasticity doit être un gain positif en N·m·s/rad</translation>
     </message>
@@ -4671,43 +4632,43 @@ valeurs de la thèse : E1 (tableau 3.1, commande adaptative), E2 (tableau 4.1, A
         <translation>impossible de créer le répertoire des graphiques « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/cli/gui_command.cpp" line="29"/>
+        <location filename="../app/cli/gui_command.cpp" line="28"/>
         <source>The therapist&apos;s station: log in, patients, protocols, sessions with live plots and the emergency stop
 (F12), progress review and PDF reports. Needs a display (or QT_QPA_PLATFORM=offscreen).</source>
         <translation>Le poste du kinésithérapeute : connexion, patients, protocoles, séances avec courbes en direct et arrêt d&apos;urgence
 (F12), suivi de l&apos;évolution et rapports PDF. Nécessite un affichage (ou QT_QPA_PLATFORM=offscreen).</translation>
     </message>
     <message>
-        <location filename="../app/cli/gui_command.cpp" line="34"/>
+        <location filename="../app/cli/gui_command.cpp" line="33"/>
         <source>Offscreen tour for documentation: in a scratch database of its own (demo clinic, accounts with
 random passwords) shoot every screen as DIR/&lt;screen&gt;.png, run one session, write the PDF report.</source>
         <translation>Visite hors écran pour la documentation : dans une base de données temporaire qui lui est propre (clinique de démonstration, comptes aux
 mots de passe aléatoires), capture chaque écran en DIR/&lt;écran&gt;.png, exécute une séance et écrit le rapport PDF.</translation>
     </message>
     <message>
-        <location filename="../app/cli/gui_command.cpp" line="39"/>
+        <location filename="../app/cli/gui_command.cpp" line="38"/>
         <source>On a new database, add the demo clinic first (patients, the example protocols, past sessions).
 Without a display, run the headless demo session instead (ulel demo).</source>
         <translation>Sur une nouvelle base de données, ajouter d&apos;abord la clinique de démonstration (patients, protocoles d&apos;exemple, séances passées).
 Sans affichage, exécuter plutôt la séance de démonstration sans interface (ulel demo).</translation>
     </message>
     <message>
-        <location filename="../app/cli/gui_command.cpp" line="46"/>
+        <location filename="../app/cli/gui_command.cpp" line="45"/>
         <source>no display: set DISPLAY (or WAYLAND_DISPLAY), or QT_QPA_PLATFORM=offscreen</source>
         <translation>aucun affichage : définissez DISPLAY (ou WAYLAND_DISPLAY), ou QT_QPA_PLATFORM=offscreen</translation>
     </message>
     <message>
-        <location filename="../app/cli/gui_command.cpp" line="47"/>
+        <location filename="../app/cli/gui_command.cpp" line="46"/>
         <source>ulel gui: no display; running the demo session headless instead (ulel demo)</source>
         <translation>ulel gui : aucun affichage ; la séance de démonstration s&apos;exécute sans interface (ulel demo)</translation>
     </message>
     <message>
-        <location filename="../app/cli/gui_command.cpp" line="55"/>
+        <location filename="../app/cli/gui_command.cpp" line="56"/>
         <source>--tour uses a scratch database of its own: leave out --db</source>
         <translation>--tour utilise une base de données temporaire qui lui est propre : retirez --db</translation>
     </message>
     <message>
-        <location filename="../app/cli/gui_command.cpp" line="64"/>
+        <location filename="../app/main.cpp" line="83"/>
         <source>ulel gui: added the demo clinic (%1 patients, %2 protocols, %3 sessions)</source>
         <translation>ulel gui : clinique de démonstration ajoutée (%1 patients, %2 protocoles, %3 séances)</translation>
     </message>
@@ -4932,7 +4893,7 @@ Affiche chi-hat, l&apos;erreur relative de couple ||tau - W chi-hat|| / ||tau|| 
     </message>
     <message>
         <location filename="../app/cli/identify_command.cpp" line="31"/>
-        <location filename="../app/cli/patient_command.cpp" line="153"/>
+        <location filename="../app/cli/patient_command.cpp" line="146"/>
         <source>Print JSON.</source>
         <translation>Affiche du JSON.</translation>
     </message>
@@ -4943,8 +4904,8 @@ Affiche chi-hat, l&apos;erreur relative de couple ||tau - W chi-hat|| / ||tau|| 
     </message>
     <message>
         <location filename="../app/cli/identify_command.cpp" line="48"/>
-        <location filename="../app/cli/session_command.cpp" line="92"/>
-        <location filename="../app/cli/simulate_command.cpp" line="106"/>
+        <location filename="../app/cli/session_command.cpp" line="93"/>
+        <location filename="../app/cli/simulate_command.cpp" line="108"/>
         <source>--seed must not be negative</source>
         <translation>--seed ne doit pas être négatif</translation>
     </message>
@@ -5023,17 +4984,17 @@ erreur relative de couple ||tau - W chi-hat|| / ||tau|| = %1 % (avec le vrai chi
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="57"/>
+        <location filename="../app/cli/login_option.cpp" line="55"/>
         <source>Password for %1: </source>
         <translation>Mot de passe de %1 : </translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="67"/>
+        <location filename="../app/cli/login_option.cpp" line="81"/>
         <source>Log in as this account (required once the database has accounts).</source>
         <translation>Se connecter avec ce compte (obligatoire dès que la base de données a des comptes).</translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="68"/>
+        <location filename="../app/cli/login_option.cpp" line="82"/>
         <source>Read the password from standard input (first line).</source>
         <translation>Lit le mot de passe sur l&apos;entrée standard (première ligne).</translation>
     </message>
@@ -5072,47 +5033,47 @@ donnée à part et n&apos;est incluse ni dans M ni dans tau. Angles en rad.</tra
         <translation>Fichier de configuration de l&apos;appareil (JSON) ; par défaut : chi_nom et géométrie intégrés.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="39"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="37"/>
         <source>Archive a patient: hidden from &apos;ulel patient list&apos; (see --archived), no new session can be
 started, and every recorded session stays in the reports. Nothing is deleted.</source>
         <translation>Archive un patient : masqué dans « ulel patient list » (voir --archived), aucune nouvelle séance ne peut être
 démarrée, et chaque séance enregistrée reste dans les rapports. Rien n&apos;est supprimé.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="41"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="39"/>
         <source>Restore an archived patient: listed again, and sessions can be run.</source>
         <translation>Restaure un patient archivé : de nouveau listé, et des séances peuvent être exécutées.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="42"/>
-        <location filename="../app/cli/patient_command.cpp" line="152"/>
-        <location filename="../app/cli/report_command.cpp" line="194"/>
-        <location filename="../app/cli/session_command.cpp" line="31"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="40"/>
+        <location filename="../app/cli/patient_command.cpp" line="145"/>
+        <location filename="../app/cli/report_command.cpp" line="178"/>
+        <location filename="../app/cli/session_command.cpp" line="32"/>
         <source>Patient identifier.</source>
         <translation>Identifiant du patient.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="44"/>
-        <location filename="../app/cli/patient_changes_command.cpp" line="74"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="42"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="69"/>
         <source>--patient is required</source>
         <translation>--patient est obligatoire</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="58"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="53"/>
         <source>archived patient %1 (restore with &apos;ulel patient restore --patient %1&apos;)
 </source>
         <translation>patient %1 archivé (restauration avec « ulel patient restore --patient %1 »)
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="59"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="54"/>
         <source>restored patient %1
 </source>
         <translation>patient %1 restauré
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="68"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="63"/>
         <source>Edit a patient: the options given replace the stored values, the others stay. The new
 values are checked as &apos;ulel patient add&apos; checks them; on any error nothing changes.
 Ranges are prescribed per joint in degrees.</source>
@@ -5121,137 +5082,137 @@ valeurs sont vérifiées comme « ulel patient add » les vérifie ; en cas d&ap
 Les amplitudes sont prescrites par articulation, en degrés.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="71"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="66"/>
         <source>Identifier of the patient to edit.</source>
         <translation>Identifiant du patient à modifier.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="76"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="71"/>
         <source>nothing to change: give at least one field option (see &apos;ulel patient edit --help&apos;)</source>
         <translation>rien à modifier : donnez au moins une option de champ (voir « ulel patient edit --help »)</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="98"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="92"/>
         <source>patient %1: nothing changed
 </source>
         <translation>patient %1 : rien n&apos;a changé
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_changes_command.cpp" line="99"/>
+        <location filename="../app/cli/patient_changes_command.cpp" line="93"/>
         <source>edited patient %1: %2
 </source>
         <translation>patient %1 modifié : %2
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="33"/>
+        <location filename="../app/cli/patient_command.cpp" line="29"/>
         <source>  born          %1
 </source>
         <translation>  naissance     %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="34"/>
+        <location filename="../app/cli/patient_command.cpp" line="30"/>
         <source>  sex           %1
 </source>
         <translation>  sexe          %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="35"/>
+        <location filename="../app/cli/patient_command.cpp" line="31"/>
         <source>  height        %1 m
 </source>
         <translation>  taille        %1 m
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="36"/>
+        <location filename="../app/cli/patient_command.cpp" line="32"/>
         <source>  mass          %1 kg
 </source>
         <translation>  masse         %1 kg
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="37"/>
+        <location filename="../app/cli/patient_command.cpp" line="33"/>
         <source>  affected side %1
 </source>
         <translation>  côté atteint  %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="41"/>
+        <location filename="../app/cli/patient_command.cpp" line="37"/>
         <source>  %1 range %2° to %3°
 </source>
         <translation>  amplitude %1 de %2° à %3°
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="46"/>
+        <location filename="../app/cli/patient_command.cpp" line="42"/>
         <source>  spasm sensitivity %1 (thresholds shoulder/elbow/wrist %2/%3/%4 N·m)
 </source>
         <translation>  sensibilité aux spasmes %1 (seuils épaule/coude/poignet %2/%3/%4 N·m)
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="49"/>
+        <location filename="../app/cli/patient_command.cpp" line="45"/>
         <source>  notes         %1
 </source>
         <translation>  notes         %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="51"/>
+        <location filename="../app/cli/patient_command.cpp" line="47"/>
         <source>  archived      since %1 (no new session; its sessions stay in the reports)
 </source>
         <translation>  archivé       depuis le %1 (aucune nouvelle séance ; ses séances restent dans les rapports)
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="58"/>
+        <location filename="../app/cli/patient_command.cpp" line="54"/>
         <source>Add a patient. Ranges are prescribed per joint in degrees.</source>
         <translation>Ajoute un patient. Les amplitudes sont prescrites par articulation, en degrés.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="64"/>
-        <location filename="../app/cli/patient_command.cpp" line="156"/>
-        <location filename="../app/cli/protocol_command.cpp" line="191"/>
-        <location filename="../app/cli/protocol_command.cpp" line="204"/>
+        <location filename="../app/cli/patient_command.cpp" line="60"/>
+        <location filename="../app/cli/patient_command.cpp" line="149"/>
+        <location filename="../app/cli/protocol_command.cpp" line="185"/>
+        <location filename="../app/cli/protocol_command.cpp" line="197"/>
         <source>--id is required</source>
         <translation>--id est obligatoire</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="65"/>
+        <location filename="../app/cli/patient_command.cpp" line="61"/>
         <source>--name is required</source>
         <translation>--name est obligatoire</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="78"/>
+        <location filename="../app/cli/patient_command.cpp" line="73"/>
         <source>added patient %1
 </source>
         <translation>patient %1 ajouté
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="101"/>
+        <location filename="../app/cli/patient_command.cpp" line="96"/>
         <source>%1  %2  last session %3, %4 completed, RTE%5%6
 </source>
         <translation>%1  %2  dernière séance : %3, %4 séance(s) terminée(s), RTE%5%6
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="104"/>
+        <location filename="../app/cli/patient_command.cpp" line="99"/>
         <source>never</source>
         <comment>no session yet</comment>
         <translation>jamais</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="106"/>
+        <location filename="../app/cli/patient_command.cpp" line="101"/>
         <source>  (archived)</source>
         <translation>  (archivé)</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="111"/>
+        <location filename="../app/cli/patient_command.cpp" line="106"/>
         <source>List the patients (archived ones only with --archived or --all): identifier, name, the date of the last
 session, the sessions completed, and per joint the trend of the RTE over the last two completed
 sessions: ↓ lower (the arm followed the prescribed motion more closely), ↑ higher, → within 5 %,
@@ -5262,46 +5223,46 @@ terminées : ↓ plus basse (le bras a suivi le mouvement prescrit de plus près
 – inconnue.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="119"/>
+        <location filename="../app/cli/patient_command.cpp" line="114"/>
         <source>Print JSON: a list of patient records (&quot;id&quot;, ...) with &quot;archived&quot;, &quot;last_session_at&quot;, &quot;sessions_completed&quot; and &quot;rte_trend&quot; (per joint: &quot;last_percent&quot;, &quot;previous_percent&quot;, &quot;trend&quot;: down, steady, up or unknown).</source>
         <translation>Affiche du JSON : une liste de fiches patient (&quot;id&quot;, ...) avec &quot;archived&quot;, &quot;last_session_at&quot;, &quot;sessions_completed&quot; et &quot;rte_trend&quot; (par articulation : &quot;last_percent&quot;, &quot;previous_percent&quot;, &quot;trend&quot; : down, steady, up ou unknown).</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="122"/>
+        <location filename="../app/cli/patient_command.cpp" line="117"/>
         <source>List the archived patients only.</source>
         <translation>Liste uniquement les patients archivés.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="123"/>
+        <location filename="../app/cli/patient_command.cpp" line="118"/>
         <source>List active and archived patients.</source>
         <translation>Liste les patients actifs et archivés.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="127"/>
+        <location filename="../app/cli/patient_command.cpp" line="122"/>
         <source>--archived and --all exclude each other</source>
         <translation>--archived et --all s&apos;excluent mutuellement</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="140"/>
+        <location filename="../app/cli/patient_command.cpp" line="134"/>
         <source>no archived patients
 </source>
         <translation>aucun patient archivé
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="141"/>
+        <location filename="../app/cli/patient_command.cpp" line="134"/>
         <source>no patients
 </source>
         <translation>aucun patient
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="149"/>
+        <location filename="../app/cli/patient_command.cpp" line="142"/>
         <source>Show one patient.</source>
         <translation>Affiche un patient.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="174"/>
+        <location filename="../app/cli/patient_command.cpp" line="167"/>
         <source>usage: ulel patient add|edit|archive|restore|list|show [options] (see &apos;ulel patient add --help&apos;)</source>
         <translation>utilisation : ulel patient add|edit|archive|restore|list|show [options] (voir « ulel patient add --help »)</translation>
     </message>
@@ -5386,209 +5347,209 @@ terminées : ↓ plus basse (le bras a suivi le mouvement prescrit de plus près
         <translation>--spasm-sensitivity doit valoir low, medium ou high, et non « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="46"/>
+        <location filename="../app/cli/protocol_command.cpp" line="43"/>
         <source>  %1, %2 repetition(s) x %3 set(s), rest %4 s, controller %5, observer %6
 </source>
         <translation>  %1, %2 répétition(s) x %3 série(s), repos %4 s, contrôleur %5, observateur %6
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="47"/>
+        <location filename="../app/cli/protocol_command.cpp" line="44"/>
         <source>sequential</source>
         <translation>séquentiel</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="47"/>
+        <location filename="../app/cli/protocol_command.cpp" line="44"/>
         <source>simultaneous</source>
         <translation>simultané</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="53"/>
+        <location filename="../app/cli/protocol_command.cpp" line="50"/>
         <source>  %1 %2° to %3°, %4
 </source>
         <translation>  %1 %2° à %3°, %4
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="57"/>
+        <location filename="../app/cli/protocol_command.cpp" line="54"/>
         <source>period %1 s</source>
         <translation>période %1 s</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="58"/>
+        <location filename="../app/cli/protocol_command.cpp" line="55"/>
         <source>peak speed %1°/s</source>
         <translation>vitesse maximale %1°/s</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="74"/>
+        <location filename="../app/cli/protocol_command.cpp" line="71"/>
         <source>Prescribe a passive flexion/extension protocol. Angles in degrees.</source>
         <translation>Prescrit un protocole de flexion/extension passive. Angles en degrés.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="75"/>
+        <location filename="../app/cli/protocol_command.cpp" line="72"/>
         <source>Protocol identifier (unique).</source>
         <translation>Identifiant du protocole (unique).</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="76"/>
+        <location filename="../app/cli/protocol_command.cpp" line="73"/>
         <source>Title.</source>
         <translation>Titre.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="78"/>
+        <location filename="../app/cli/protocol_command.cpp" line="75"/>
         <source>A moving joint, repeatable: NAME:MIN_DEG:MAX_DEG:PERIOD_S (NAME shoulder, elbow or wrist).</source>
         <translation>Une articulation mobilisée, répétable : NOM:MIN_DEG:MAX_DEG:PERIODE_S (NOM shoulder, elbow ou wrist).</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="80"/>
+        <location filename="../app/cli/protocol_command.cpp" line="77"/>
         <source>sequential (one joint at a time, in the --joint order) or simultaneous.</source>
         <translation>sequential (une articulation à la fois, dans l&apos;ordre des --joint) ou simultaneous.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="82"/>
+        <location filename="../app/cli/protocol_command.cpp" line="79"/>
         <source>Cycles per joint per set.</source>
         <translation>Cycles par articulation et par série.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="83"/>
+        <location filename="../app/cli/protocol_command.cpp" line="80"/>
         <source>Sets.</source>
         <translation>Séries.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="84"/>
+        <location filename="../app/cli/protocol_command.cpp" line="81"/>
         <source>Rest between sets, s.</source>
         <translation>Repos entre les séries, s.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="85"/>
+        <location filename="../app/cli/protocol_command.cpp" line="82"/>
         <source>Start at this fraction of the range and widen over 3 cycles.</source>
         <translation>Commence à cette fraction de l&apos;amplitude et l&apos;élargit sur 3 cycles.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="87"/>
+        <location filename="../app/cli/protocol_command.cpp" line="84"/>
         <source>Controller: %1.</source>
         <translation>Contrôleur : %1.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="91"/>
+        <location filename="../app/cli/protocol_command.cpp" line="88"/>
         <source>Observer: %1 (none: the device&apos;s default).</source>
         <translation>Observateur : %1 (none : celui de l&apos;appareil par défaut).</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="94"/>
+        <location filename="../app/cli/protocol_command.cpp" line="91"/>
         <source>Pose to rest in before and after, degrees: shoulder,elbow,wrist.</source>
         <translation>Position de repos avant et après, en degrés : épaule,coude,poignet.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="95"/>
+        <location filename="../app/cli/protocol_command.cpp" line="92"/>
         <source>Free text.</source>
         <translation>Texte libre.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="98"/>
+        <location filename="../app/cli/protocol_command.cpp" line="95"/>
         <source>--id and --name are required</source>
         <translation>--id et --name sont obligatoires</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="100"/>
+        <location filename="../app/cli/protocol_command.cpp" line="97"/>
         <source>at least one --joint NAME:MIN_DEG:MAX_DEG:PERIOD_S is required</source>
         <translation>au moins un --joint NOM:MIN_DEG:MAX_DEG:PERIODE_S est obligatoire</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="109"/>
+        <location filename="../app/cli/protocol_command.cpp" line="106"/>
         <source>--order expects sequential or simultaneous</source>
         <translation>--order attend sequential ou simultaneous</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="113"/>
+        <location filename="../app/cli/protocol_command.cpp" line="110"/>
         <source>--joint expects NAME:MIN_DEG:MAX_DEG:PERIOD_S, got &apos;%1&apos;</source>
         <translation>--joint attend NOM:MIN_DEG:MAX_DEG:PERIODE_S, reçu « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="117"/>
+        <location filename="../app/cli/protocol_command.cpp" line="114"/>
         <source>--joint: unknown joint &apos;%1&apos; (shoulder, elbow or wrist)</source>
         <translation>--joint : articulation inconnue « %1 » (shoulder, elbow ou wrist)</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="123"/>
+        <location filename="../app/cli/protocol_command.cpp" line="120"/>
         <source>--joint: %1 given twice</source>
         <translation>--joint : %1 donné deux fois</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="138"/>
+        <location filename="../app/cli/protocol_command.cpp" line="134"/>
         <source>added protocol %1
 </source>
         <translation>protocole %1 ajouté
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="145"/>
+        <location filename="../app/cli/protocol_command.cpp" line="141"/>
         <source>Import a protocol file (JSON, format ulel-protocol version 1; see protocols/README.md).</source>
         <translation>Importe un fichier de protocole (JSON, format ulel-protocol version 1 ; voir protocols/README.md).</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="146"/>
+        <location filename="../app/cli/protocol_command.cpp" line="142"/>
         <source>The protocol file.</source>
         <translation>Le fichier de protocole.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="149"/>
+        <location filename="../app/cli/protocol_command.cpp" line="145"/>
         <source>expected exactly one protocol file</source>
         <translation>un seul fichier de protocole attendu</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="159"/>
+        <location filename="../app/cli/protocol_command.cpp" line="154"/>
         <source>imported protocol %1
 </source>
         <translation>protocole %1 importé
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="165"/>
+        <location filename="../app/cli/protocol_command.cpp" line="160"/>
         <source>List the stored protocols.</source>
         <translation>Liste les protocoles enregistrés.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="166"/>
+        <location filename="../app/cli/protocol_command.cpp" line="161"/>
         <source>Print JSON: a list of objects with &quot;id&quot;, &quot;name&quot;, &quot;created_at&quot;.</source>
         <translation>Affiche du JSON : une liste d&apos;objets avec &quot;id&quot;, &quot;name&quot;, &quot;created_at&quot;.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="179"/>
+        <location filename="../app/cli/protocol_command.cpp" line="173"/>
         <source>no protocols
 </source>
         <translation>aucun protocole
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="188"/>
+        <location filename="../app/cli/protocol_command.cpp" line="182"/>
         <source>Show one protocol.</source>
         <translation>Affiche un protocole.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="189"/>
-        <location filename="../app/cli/protocol_command.cpp" line="201"/>
-        <location filename="../app/cli/session_command.cpp" line="32"/>
+        <location filename="../app/cli/protocol_command.cpp" line="183"/>
+        <location filename="../app/cli/protocol_command.cpp" line="194"/>
+        <location filename="../app/cli/session_command.cpp" line="33"/>
         <source>Protocol identifier.</source>
         <translation>Identifiant du protocole.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="200"/>
+        <location filename="../app/cli/protocol_command.cpp" line="193"/>
         <source>Export a protocol as a JSON file (to --out, or to standard output).</source>
         <translation>Exporte un protocole dans un fichier JSON (vers --out, ou vers la sortie standard).</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="202"/>
+        <location filename="../app/cli/protocol_command.cpp" line="195"/>
         <source>Write to this file instead of standard output.</source>
         <translation>Écrit dans ce fichier au lieu de la sortie standard.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="227"/>
+        <location filename="../app/cli/protocol_command.cpp" line="219"/>
         <source>usage: ulel protocol add|list|show|export|import [options]</source>
         <translation>utilisation : ulel protocol add|list|show|export|import [options]</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/cli/report_command.cpp" line="122"/>
+        <location filename="../app/cli/report_command.cpp" line="106"/>
         <source>Progress report — %1 (%2), %n session(s)
 </source>
         <translation>
@@ -5599,7 +5560,7 @@ terminées : ↓ plus basse (le bras a suivi le mouvement prescrit de plus près
         </translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="125"/>
+        <location filename="../app/cli/report_command.cpp" line="109"/>
         <source>
 session %1  %2  %3  %4 s  %5  (%6 samples)  run by %7
 </source>
@@ -5608,27 +5569,27 @@ séance %1  %2  %3  %4 s  %5  (%6 échantillons)  menée par %7
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="135"/>
+        <location filename="../app/cli/report_command.cpp" line="119"/>
         <location filename="../app/cli/session_run.cpp" line="48"/>
         <source>joint</source>
         <translation>articulation</translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="152"/>
+        <location filename="../app/cli/report_command.cpp" line="136"/>
         <source>  %1 k, b withheld: %2
 </source>
         <translation>  %1 k, b non retenus : %2
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="161"/>
+        <location filename="../app/cli/report_command.cpp" line="145"/>
         <source>  note by %1: %2
 </source>
         <translation>  note de %1 : %2
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="166"/>
+        <location filename="../app/cli/report_command.cpp" line="150"/>
         <source>
 Trend across sessions (least-squares slope per session; first → last):
 </source>
@@ -5637,12 +5598,12 @@ Trend across sessions (least-squares slope per session; first → last):
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="171"/>
+        <location filename="../app/cli/report_command.cpp" line="155"/>
         <source>%1 %2 → %3 (slope %4)</source>
         <translation>%1 %2 → %3 (pente %4)</translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="188"/>
+        <location filename="../app/cli/report_command.cpp" line="172"/>
         <source>A patient&apos;s progress: per session the date, protocol, duration, status, RTE and MCV, interaction-torque
 peak and RMS, passive stiffness and viscosity per joint, its safety events (trips, spasms, alarms) in the
 reader&apos;s language; and the trend across sessions.</source>
@@ -5651,126 +5612,126 @@ maximal et efficace, la raideur et la viscosité passives par articulation, ses 
 dans la langue du lecteur ; et l&apos;évolution au fil des séances.</translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="195"/>
+        <location filename="../app/cli/report_command.cpp" line="179"/>
         <source>Print JSON: {&quot;patient&quot;: {...}, &quot;sessions&quot;: [...], &quot;trend&quot;: {...}}.</source>
         <translation>Affiche du JSON : {&quot;patient&quot;: {...}, &quot;sessions&quot;: [...], &quot;trend&quot;: {...}}.</translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="196"/>
+        <location filename="../app/cli/report_command.cpp" line="180"/>
         <source>Write the PDF report (the GUI&apos;s export) to FILE instead of printing.</source>
         <translation>Écrire le rapport PDF (l&apos;export de l&apos;interface) dans FILE au lieu de l&apos;afficher.</translation>
     </message>
     <message>
-        <location filename="../app/cli/report_command.cpp" line="200"/>
-        <location filename="../app/cli/therapist_command.cpp" line="23"/>
+        <location filename="../app/cli/report_command.cpp" line="184"/>
+        <location filename="../app/cli/therapist_command.cpp" line="22"/>
         <source>--%1 is required</source>
         <translation>--%1 est obligatoire</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="25"/>
+        <location filename="../app/cli/session_command.cpp" line="26"/>
         <source>Run one therapy session for a patient with a stored protocol on the simulated robot (or the real one:
---backend can), and record it.
+--backend canopen), and record it.
 Lockstep by default (as fast as the CPU allows, deterministic); --realtime paces it at 1 kHz wall clock.</source>
         <translation>Exécute une séance de rééducation pour un patient avec un protocole enregistré sur le robot simulé (ou le robot réel :
---backend can), et l&apos;enregistre.
+--backend canopen), et l&apos;enregistre.
 Pas à pas par défaut (aussi vite que le processeur le permet, déterministe) ; --realtime la cadence à 1 kHz en temps réel.</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="36"/>
+        <location filename="../app/cli/session_command.cpp" line="37"/>
         <source>Robot backend: %1 (simulated robot) or %2 (the real robot over CAN).</source>
         <translation>Robot : %1 (robot simulé) ou %2 (le robot réel sur le bus CAN).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="40"/>
+        <location filename="../app/cli/session_command.cpp" line="41"/>
         <source>Simulated arm: none, A, B or H,M (default: the patient&apos;s height and mass).</source>
         <translation>Bras simulé : none, A, B ou H,M (par défaut : la taille et la masse du patient).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="41"/>
+        <location filename="../app/cli/session_command.cpp" line="42"/>
         <source>Spastic stretch-reflex gain of the simulated arm, N·m·s/rad (above 0.3 rad/s).</source>
         <translation>Gain du réflexe d&apos;étirement spastique du bras simulé, N·m·s/rad (au-dessus de 0,3 rad/s).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="44"/>
+        <location filename="../app/cli/session_command.cpp" line="45"/>
         <source>Where the simulated arm starts, degrees (default: the protocol&apos;s rest pose).</source>
         <translation>Position de départ du bras simulé, en degrés (par défaut : la position de repos du protocole).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="45"/>
+        <location filename="../app/cli/session_command.cpp" line="46"/>
         <source>Wall-clock 1 kHz (SCHED_FIFO and mlockall where permitted).</source>
         <translation>Temps réel à 1 kHz (SCHED_FIFO et mlockall si autorisés).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="46"/>
+        <location filename="../app/cli/session_command.cpp" line="47"/>
         <source>Store every 1 kHz sample (default: every 10th, 100 Hz).</source>
         <translation>Enregistre chaque échantillon à 1 kHz (par défaut : un sur 10, 100 Hz).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="49"/>
+        <location filename="../app/cli/session_command.cpp" line="50"/>
         <source>Store samples as float64, bit-exact (default float32: ~1e-7 relative, finer than the encoders).</source>
         <translation>Enregistre les échantillons en float64, à l&apos;identique (par défaut float32 : ~1e-7 en relatif, plus fin que les codeurs).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="50"/>
+        <location filename="../app/cli/session_command.cpp" line="51"/>
         <source>Seed of the simulated plant.</source>
         <translation>Graine du procédé simulé.</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="53"/>
+        <location filename="../app/cli/session_command.cpp" line="54"/>
         <source>Simulate a spasm (repeatable, up to 8): AT_S:JOINT:TORQUE_NM[:DURATION_S], JOINT shoulder, elbow or wrist, duration 1 s by default; the torque opposes the joint&apos;s motion at onset.</source>
         <translation>Simule un spasme (répétable, jusqu&apos;à 8) : AT_S:JOINT:TORQUE_NM[:DURATION_S], JOINT shoulder, elbow ou wrist, durée 1 s par défaut ; le couple s&apos;oppose au mouvement de l&apos;articulation à son début.</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="57"/>
+        <location filename="../app/cli/session_command.cpp" line="58"/>
         <source>Print the session&apos;s results as JSON.</source>
         <translation>Affiche les résultats de la séance en JSON.</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="61"/>
+        <location filename="../app/cli/session_command.cpp" line="62"/>
         <source>--patient and --protocol are required</source>
         <translation>--patient et --protocol sont obligatoires</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="64"/>
+        <location filename="../app/cli/session_command.cpp" line="65"/>
         <source>unknown backend &apos;%1&apos; (valid: %2)</source>
         <translation>robot inconnu « %1 » (valides : %2)</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="88"/>
+        <location filename="../app/cli/session_command.cpp" line="89"/>
         <source>--spasm: %1</source>
         <translation>--spasm : %1</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="107"/>
+        <location filename="../app/cli/session_command.cpp" line="112"/>
         <source>Write the therapist&apos;s note on an ended session; the progress report prints it with the session.
 Writing again replaces the note shown; every version is kept (and audited).</source>
         <translation>Rédige la note du thérapeute sur une séance terminée ; le rapport de progression l’imprime avec la séance.
 Une nouvelle note remplace celle affichée ; chaque version est conservée (et journalisée).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="111"/>
+        <location filename="../app/cli/session_command.cpp" line="116"/>
         <source>Session id (as &apos;ulel report&apos; lists it).</source>
         <translation>Identifiant de la séance (tel que « ulel report » le liste).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="112"/>
+        <location filename="../app/cli/session_command.cpp" line="117"/>
         <source>The note (up to 4000 characters; \n for a line break).</source>
         <translation>La note (4000 caractères au plus ; \n pour un saut de ligne).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="116"/>
+        <location filename="../app/cli/session_command.cpp" line="121"/>
         <source>--session and --text are required</source>
         <translation>--session et --text sont obligatoires</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="132"/>
+        <location filename="../app/cli/session_command.cpp" line="137"/>
         <source>session %1: note %2 written
 </source>
         <translation>séance %1 : note %2 enregistrée
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/session_command.cpp" line="140"/>
+        <location filename="../app/cli/session_command.cpp" line="145"/>
         <source>usage: ulel session run|note [options] (see &apos;ulel session run --help&apos;)</source>
         <translation>utilisation : ulel session run|note [options] (voir « ulel session run --help »)</translation>
     </message>
@@ -5815,27 +5776,27 @@ Une nouvelle note remplace celle affichée ; chaque version est conservée (et j
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="26"/>
+        <location filename="../app/cli/simulate_command.cpp" line="28"/>
         <source>RTE (%)</source>
         <translation>RTE (%)</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="27"/>
+        <location filename="../app/cli/simulate_command.cpp" line="29"/>
         <source>MCV (N·m)</source>
         <translation>MCV (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="28"/>
+        <location filename="../app/cli/simulate_command.cpp" line="30"/>
         <source>max |e| (°)</source>
         <translation>max |e| (°)</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="29"/>
+        <location filename="../app/cli/simulate_command.cpp" line="31"/>
         <source>RMS e (°)</source>
         <translation>RMS e (°)</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="39"/>
+        <location filename="../app/cli/simulate_command.cpp" line="41"/>
         <source>
 interaction-torque estimate vs the plant&apos;s true tau_h (N·m): RMS error / peak error
 </source>
@@ -5844,7 +5805,7 @@ estimation du couple d&apos;interaction face au vrai tau_h du procédé (N·m) :
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="53"/>
+        <location filename="../app/cli/simulate_command.cpp" line="55"/>
         <source>Run the simulated exoskeleton-plus-arm plant closed-loop in lockstep (1 ms control period,
 deterministic) and print per-joint tracking figures: RTE and MCV as thesis Table 4.1 defines
 them, over the metrics window.</source>
@@ -5853,136 +5814,136 @@ déterministe) et affiche les indicateurs de suivi par articulation : RTE et MCV
 les définit, sur la fenêtre de mesure.</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="57"/>
+        <location filename="../app/cli/simulate_command.cpp" line="59"/>
         <source>Simulated duration, s.</source>
         <translation>Durée simulée, s.</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="59"/>
+        <location filename="../app/cli/simulate_command.cpp" line="61"/>
         <source>Reference: thesis-4.29 (eq. 4.29, from q(0) = [0, 90°, 0]).</source>
         <translation>Référence : thesis-4.29 (éq. 4.29, depuis q(0) = [0, 90°, 0]).</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="64"/>
+        <location filename="../app/cli/simulate_command.cpp" line="66"/>
         <source>Controller:%1</source>
         <translation>Contrôleur :%1</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="67"/>
+        <location filename="../app/cli/simulate_command.cpp" line="69"/>
         <source>Simulated arm: none, A (1.71 m, 74 kg), B (1.69 m, 70 kg) or H,M (m, kg).</source>
         <translation>Bras simulé : none, A (1,71 m, 74 kg), B (1,69 m, 70 kg) ou H,M (m, kg).</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="68"/>
+        <location filename="../app/cli/simulate_command.cpp" line="70"/>
         <source>Random seed of the plant (noise, parameter perturbation).</source>
         <translation>Graine aléatoire du procédé (bruit, perturbation des paramètres).</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="70"/>
+        <location filename="../app/cli/simulate_command.cpp" line="72"/>
         <source>Additive white noise on the measured positions at this SNR, dB (default: none).</source>
         <translation>Bruit blanc additif sur les positions mesurées à ce RSB, dB (par défaut : aucun).</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="72"/>
+        <location filename="../app/cli/simulate_command.cpp" line="74"/>
         <source>Relative 1-sigma perturbation of the plant&apos;s true parameters.</source>
         <translation>Perturbation relative (1 sigma) des vrais paramètres du procédé.</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="73"/>
+        <location filename="../app/cli/simulate_command.cpp" line="75"/>
         <source>Start of the metrics window, s.</source>
         <translation>Début de la fenêtre de mesure, s.</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="74"/>
+        <location filename="../app/cli/simulate_command.cpp" line="76"/>
         <source>End of the metrics window, s (default: the end).</source>
         <translation>Fin de la fenêtre de mesure, s (par défaut : la fin).</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="79"/>
+        <location filename="../app/cli/simulate_command.cpp" line="81"/>
         <source>Interaction-torque observer:%1</source>
         <translation>Observateur du couple d&apos;interaction :%1</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="81"/>
+        <location filename="../app/cli/simulate_command.cpp" line="83"/>
         <source>External torque on the joints: thesis-5.18 (eq. 5.18, from t = 5 s) or none.</source>
         <translation>Couple externe sur les articulations : thesis-5.18 (éq. 5.18, à partir de t = 5 s) ou none.</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="83"/>
+        <location filename="../app/cli/simulate_command.cpp" line="85"/>
         <source>Feed the observer&apos;s velocity estimate to the controller.</source>
         <translation>Fournit au contrôleur la vitesse estimée par l&apos;observateur.</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="85"/>
+        <location filename="../app/cli/simulate_command.cpp" line="87"/>
         <source>No command delay and no current-loop lag: the plant applies exactly the command (an
 idealisation, to show what the real actuator costs the observers).</source>
         <translation>Ni retard de commande ni retard de la boucle de courant : le procédé applique exactement la commande (une
 idéalisation, pour montrer ce que l&apos;actionneur réel coûte aux observateurs).</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="88"/>
+        <location filename="../app/cli/simulate_command.cpp" line="90"/>
         <source>Print JSON instead of a table.</source>
         <translation>Affiche du JSON au lieu d&apos;un tableau.</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="101"/>
+        <location filename="../app/cli/simulate_command.cpp" line="103"/>
         <source>--duration must be in (0, 86400] s</source>
         <translation>--duration doit être dans (0, 86400] s</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="103"/>
+        <location filename="../app/cli/simulate_command.cpp" line="105"/>
         <source>unknown trajectory &apos;%1&apos; (valid: thesis-4.29)</source>
         <translation>trajectoire inconnue « %1 » (valide : thesis-4.29)</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="116"/>
+        <location filename="../app/cli/simulate_command.cpp" line="118"/>
         <source>--perturbation must be in [0, 0.5]</source>
         <translation>--perturbation doit être dans [0, 0.5]</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="125"/>
+        <location filename="../app/cli/simulate_command.cpp" line="127"/>
         <source>unknown external torque &apos;%1&apos; (valid: thesis-5.18, none)</source>
         <translation>couple externe inconnu « %1 » (valides : thesis-5.18, none)</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="133"/>
+        <location filename="../app/cli/simulate_command.cpp" line="135"/>
         <source>the metrics window must satisfy 0 &lt;= --metrics-from &lt; --metrics-to and start before the end</source>
         <translation>la fenêtre de mesure doit vérifier 0 &lt;= --metrics-from &lt; --metrics-to et commencer avant la fin</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="143"/>
+        <location filename="../app/cli/simulate_command.cpp" line="155"/>
         <source>--observer-velocity needs an --observer</source>
         <translation>--observer-velocity nécessite un --observer</translation>
     </message>
     <message>
-        <location filename="../app/cli/simulate_command.cpp" line="172"/>
+        <location filename="../app/cli/simulate_command.cpp" line="184"/>
         <source>Simulated %1 s of %2 with controller %3, subject %4; metrics over %5–%6 s.</source>
         <translation>%1 s simulées de %2 avec le contrôleur %3, sujet %4 ; indicateurs sur %5–%6 s.</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="50"/>
+        <location filename="../app/cli/therapist_command.cpp" line="49"/>
         <source>system (no login)</source>
         <translation>système (sans connexion)</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="51"/>
+        <location filename="../app/cli/therapist_command.cpp" line="50"/>
         <source>disabled</source>
         <comment>account status</comment>
         <translation>désactivé</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="52"/>
+        <location filename="../app/cli/therapist_command.cpp" line="51"/>
         <source>locked until %1</source>
         <translation>verrouillé jusqu&apos;au %1</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="53"/>
+        <location filename="../app/cli/therapist_command.cpp" line="52"/>
         <source>active</source>
         <comment>account status</comment>
         <translation>actif</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="59"/>
+        <location filename="../app/cli/therapist_command.cpp" line="58"/>
         <source>Create an account. The first account of a database must be an admin and needs no login;
 afterwards only an admin (--user) creates accounts. The new password (at least 10 characters,
 not the username) is asked twice on the terminal, or read from the next line of standard input
@@ -5993,132 +5954,132 @@ différent du nom d&apos;utilisateur) est demandé deux fois dans le terminal, o
 avec --password-stdin (après le mot de passe de l&apos;administrateur), ou dans ULEL_NEW_PASSWORD.</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="63"/>
+        <location filename="../app/cli/therapist_command.cpp" line="62"/>
         <source>Login name: 1..64 of a-z 0-9 . _ -</source>
         <translation>Nom de connexion : 1 à 64 caractères parmi a-z 0-9 . _ -</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="64"/>
+        <location filename="../app/cli/therapist_command.cpp" line="63"/>
         <source>Display name (default: the username).</source>
         <translation>Nom affiché (par défaut : le nom d&apos;utilisateur).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="65"/>
+        <location filename="../app/cli/therapist_command.cpp" line="64"/>
         <source>therapist or admin.</source>
         <translation>therapist ou admin.</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="70"/>
+        <location filename="../app/cli/therapist_command.cpp" line="69"/>
         <source>--role expects therapist or admin, got &apos;%1&apos;</source>
         <translation>--role attend therapist ou admin, reçu « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="76"/>
-        <location filename="../app/cli/therapist_command.cpp" line="143"/>
+        <location filename="../app/cli/therapist_command.cpp" line="75"/>
+        <location filename="../app/cli/therapist_command.cpp" line="141"/>
         <source>New password for %1: </source>
         <translation>Nouveau mot de passe de %1 : </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="79"/>
+        <location filename="../app/cli/therapist_command.cpp" line="77"/>
         <source>added admin %1
 </source>
         <translation>administrateur %1 ajouté
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="79"/>
+        <location filename="../app/cli/therapist_command.cpp" line="77"/>
         <source>added therapist %1
 </source>
         <translation>kinésithérapeute %1 ajouté
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="85"/>
+        <location filename="../app/cli/therapist_command.cpp" line="83"/>
         <source>List the accounts (admins only).</source>
         <translation>Liste les comptes (administrateurs uniquement).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="86"/>
+        <location filename="../app/cli/therapist_command.cpp" line="84"/>
         <source>Print JSON: a list of objects with &quot;username&quot;, &quot;role&quot;, &quot;status&quot;, ...</source>
         <translation>Affiche du JSON : une liste d&apos;objets avec &quot;username&quot;, &quot;role&quot;, &quot;status&quot;, ...</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="106"/>
+        <location filename="../app/cli/therapist_command.cpp" line="104"/>
         <source>no accounts
 </source>
         <translation>aucun compte
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="118"/>
+        <location filename="../app/cli/therapist_command.cpp" line="116"/>
         <source>Re-enable an account and clear its lock (admins only).</source>
         <translation>Réactive un compte et lève son verrouillage (administrateurs uniquement).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="119"/>
+        <location filename="../app/cli/therapist_command.cpp" line="117"/>
         <source>Disable an account (admins only).</source>
         <translation>Désactive un compte (administrateurs uniquement).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="120"/>
+        <location filename="../app/cli/therapist_command.cpp" line="118"/>
         <source>The account.</source>
         <translation>Le compte.</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="126"/>
+        <location filename="../app/cli/therapist_command.cpp" line="124"/>
         <source>enabled %1
 </source>
         <translation>%1 réactivé
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="126"/>
+        <location filename="../app/cli/therapist_command.cpp" line="124"/>
         <source>disabled %1
 </source>
         <translation>%1 désactivé
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="133"/>
+        <location filename="../app/cli/therapist_command.cpp" line="131"/>
         <source>Change your own password, or (admins) set another account&apos;s with --username. The new password
 is read like for &apos;therapist add&apos;.</source>
         <translation>Change votre propre mot de passe, ou (administrateurs) celui d&apos;un autre compte avec --username. Le nouveau mot de passe
 est lu comme pour « therapist add ».</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="135"/>
+        <location filename="../app/cli/therapist_command.cpp" line="133"/>
         <source>The account (default: --user).</source>
         <translation>Le compte (par défaut : --user).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="139"/>
+        <location filename="../app/cli/therapist_command.cpp" line="137"/>
         <source>this database has no accounts yet</source>
         <translation>cette base de données n&apos;a pas encore de compte</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="145"/>
+        <location filename="../app/cli/therapist_command.cpp" line="143"/>
         <source>password of %1 changed
 </source>
         <translation>mot de passe de %1 modifié
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="152"/>
+        <location filename="../app/cli/therapist_command.cpp" line="150"/>
         <source>Show or (admins) set the lockout rule: lock an account after N wrong passwords for M minutes.</source>
         <translation>Affiche ou (administrateurs) règle le verrouillage : verrouiller un compte après N mots de passe erronés pendant M minutes.</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="153"/>
+        <location filename="../app/cli/therapist_command.cpp" line="151"/>
         <source>Wrong passwords in a row that lock the account (1..100).</source>
         <translation>Mots de passe erronés consécutifs qui verrouillent le compte (1 à 100).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="154"/>
+        <location filename="../app/cli/therapist_command.cpp" line="152"/>
         <source>How long the lock lasts (1..1440).</source>
         <translation>Durée du verrouillage (1 à 1440).</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/cli/therapist_command.cpp" line="168"/>
+        <location filename="../app/cli/therapist_command.cpp" line="165"/>
         <source>lock after %n wrong passwords for %1 min
 </source>
         <translation>
@@ -6129,233 +6090,100 @@ est lu comme pour « therapist add ».</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="177"/>
+        <location filename="../app/cli/therapist_command.cpp" line="174"/>
         <source>usage: ulel therapist add|list|disable|enable|passwd|policy [options]</source>
         <translation>utilisation : ulel therapist add|list|disable|enable|passwd|policy [options]</translation>
     </message>
     <message>
-        <location filename="../app/session/session_recording.cpp" line="14"/>
-        <source>a recorded session needs a database file (the recorder opens a connection of its own)</source>
-        <translation>une séance enregistrée nécessite un fichier de base de données (l&apos;enregistreur ouvre sa propre connexion)</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_service.cpp" line="57"/>
-        <source>a session cannot be recorded as starting in the future</source>
-        <translation>une séance ne peut pas être enregistrée comme commençant dans le futur</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_service.cpp" line="125"/>
-        <source>the session cannot be planned: %1</source>
-        <translation>la séance ne peut pas être planifiée : %1</translation>
-    </message>
-    <message>
-        <location filename="../app/gui/session/session_precheck.cpp" line="115"/>
-        <location filename="../app/session/session_service.cpp" line="136"/>
+        <location filename="../app/gui/session/session_precheck.cpp" line="100"/>
         <source>the real robot runs at the wall clock: a lockstep session over CAN needs drives that step per SYNC (`ulel drives simulate --sync-clock`)</source>
         <translation>le robot réel fonctionne en temps réel : une séance en pas à pas sur le bus CAN nécessite des variateurs qui avancent à chaque SYNC (`ulel drives simulate --sync-clock`)</translation>
     </message>
     <message>
-        <location filename="../app/session/robot_referencing.cpp" line="36"/>
-        <source>the drives could not be referenced: %1</source>
-        <translation>les variateurs n&apos;ont pas pu être référencés : %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/robot_referencing.cpp" line="44"/>
-        <source>the %1 drive (node %2) is not referenced (incremental encoder): place the exoskeleton at the device&apos;s reference pose and confirm it (`ulel hardware reference --confirm-pose`, or `session run --confirm-reference-pose`)</source>
-        <translation>le variateur de l&apos;articulation %1 (nœud %2) n&apos;est pas référencé (codeur incrémental) : placez l&apos;exosquelette à la pose de référence du dispositif et confirmez-la (`ulel hardware reference --confirm-pose`, ou `session run --confirm-reference-pose`)</translation>
-    </message>
-    <message>
-        <location filename="../app/session/robot_referencing.cpp" line="23"/>
-        <source>the CAN configuration: %1</source>
-        <translation>la configuration CAN : %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/robot_referencing.cpp" line="25"/>
-        <source>the CAN bus %1: %2</source>
-        <translation>le bus CAN %1 : %2</translation>
-    </message>
-    <message>
-        <location filename="../app/session/robot_referencing.cpp" line="29"/>
-        <source>the drives did not start up: %1</source>
-        <translation>les variateurs n&apos;ont pas démarré : %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_service.cpp" line="162"/>
-        <source>the drives did not switch on: %1</source>
-        <translation>les variateurs ne se sont pas mis sous tension : %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_service.cpp" line="171"/>
-        <source>the robot gave no healthy sample after switching on: %1</source>
-        <translation>le robot n&apos;a donné aucune mesure saine après la mise sous tension : %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_service.cpp" line="177"/>
-        <source>the CAN transport failed: %1</source>
-        <translation>le transport CAN a échoué : %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="83"/>
-        <source>the arm&apos;s start pose: %1 %2° is outside %3° to %4°, the range the session may use (the limit switches %5° to %6° less the safety margin, and the patient&apos;s prescribed range)</source>
-        <translation>position de départ du bras : %1 %2° est hors de %3° à %4°, l&apos;amplitude que la séance peut utiliser (les fins de course %5° à %6° moins la marge de sécurité, et l&apos;amplitude prescrite au patient)</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="87"/>
-        <source>the arm&apos;s start pose: %1 %2° is outside %3° to %4°, the range the session may use (the limit switches %5° to %6° less the safety margin)</source>
-        <translation>position de départ du bras : %1 %2° est hors de %3° à %4°, l&apos;amplitude que la séance peut utiliser (les fins de course %5° à %6° moins la marge de sécurité)</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="101"/>
-        <source>patient %1 is archived (since %2): no session can be started; &apos;ulel patient restore --patient %1&apos; makes the patient active again</source>
-        <translation>le patient %1 est archivé (depuis le %2) : aucune séance ne peut être démarrée ; « ulel patient restore --patient %1 » rend le patient de nouveau actif</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="115"/>
-        <source>protocol &quot;%1&quot; is not acceptable for patient %2:%3</source>
-        <translation>le protocole « %1 » n&apos;est pas acceptable pour le patient %2 :%3</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="128"/>
-        <source>patient %1 (%2 m, %3 kg) is outside what the simulated arm models (height 1.0 to 2.5 m, mass 20 to 250 kg); give --subject to simulate another arm</source>
-        <translation>le patient %1 (%2 m, %3 kg) est hors de ce que le bras simulé modélise (taille de 1,0 à 2,5 m, masse de 20 à 250 kg) ; donnez --subject pour simuler un autre bras</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="217"/>
-        <source>--spasticity needs a simulated arm (--subject, or the patient&apos;s height and mass)</source>
-        <translation>--spasticity nécessite un bras simulé (--subject, ou la taille et la masse du patient)</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="232"/>
-        <source>--spasm needs a simulated arm (--subject, or the patient&apos;s height and mass)</source>
-        <translation>--spasm nécessite un bras simulé (--subject, ou la taille et la masse du patient)</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="174"/>
-        <location filename="../app/session/session_setup.cpp" line="238"/>
-        <source>the session cannot be built: %1</source>
-        <translation>la séance ne peut pas être construite : %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="146"/>
-        <source>the device&apos;s default_observer must name an observer, not &quot;none&quot;</source>
-        <translation>le default_observer de l&apos;appareil doit nommer un observateur, et non &quot;none&quot;</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="248"/>
-        <location filename="../app/session/session_setup.cpp" line="263"/>
-        <source>safety configuration: %1</source>
-        <translation>configuration de sécurité : %1</translation>
-    </message>
-    <message>
-        <location filename="../app/session/session_setup.cpp" line="180"/>
-        <source>protocol &quot;%1&quot; would last %2 s (%3 min) from this start pose, longer than the device&apos;s maximum session length of %4 s (%5 min)</source>
-        <translation>le protocole « %1 » durerait %2 s (%3 min) depuis cette position de départ, plus que la durée maximale de séance de l&apos;appareil, %4 s (%5 min)</translation>
-    </message>
-    <message>
-        <location filename="../app/gui/shell/station_tour.cpp" line="57"/>
-        <source>cannot write &apos;%1&apos;</source>
-        <translation>impossible d&apos;écrire « %1 »</translation>
-    </message>
-    <message>
-        <location filename="../app/gui/shell/station_tour.cpp" line="80"/>
-        <source>cannot create &apos;%1&apos;</source>
-        <translation>impossible de créer « %1 »</translation>
-    </message>
-    <message>
-        <location filename="../app/gui/shell/station_tour.cpp" line="84"/>
-        <source>no temporary directory for the tour&apos;s database</source>
-        <translation>aucun répertoire temporaire pour la base de données de la visite</translation>
-    </message>
-    <message>
-        <location filename="../app/gui/shell/station_tour.cpp" line="130"/>
-        <source>the tour could not log in through the log-in screen</source>
-        <translation>la visite n&apos;a pas pu se connecter par l&apos;écran de connexion</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/clinic_command.cpp" line="21"/>
+        <location filename="../app/cli/clinic_command.cpp" line="20"/>
         <source>no clinic set: reports are headed &quot;ULEL therapy station&quot; (an admin sets it with &apos;ulel clinic set --name NAME&apos;)
 </source>
         <translation>aucun établissement défini : les rapports portent l’en-tête « Poste de thérapie ULEL » (un administrateur le définit avec « ulel clinic set --name NOM »)
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="25"/>
+        <location filename="../app/cli/clinic_command.cpp" line="24"/>
         <source>clinic: %1
 </source>
         <translation>établissement : %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="26"/>
+        <location filename="../app/cli/clinic_command.cpp" line="25"/>
         <source>contact: %1
 </source>
         <translation>coordonnées : %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="31"/>
+        <location filename="../app/cli/clinic_command.cpp" line="30"/>
         <source>Show the clinic&apos;s name and contact line, as the reports&apos; header shows them.</source>
         <translation>Affiche le nom et les coordonnées de l’établissement, tels que l’en-tête des rapports les montre.</translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="43"/>
+        <location filename="../app/cli/clinic_command.cpp" line="40"/>
         <source>Set (admins) the clinic&apos;s name and contact line (address, phone) that head every progress report.
 An option left out keeps its stored value; --contact &quot;&quot; removes the contact line.</source>
         <translation>Définit (administrateurs) le nom et les coordonnées (adresse, téléphone) de l’établissement en tête de chaque rapport de progression.
 Une option omise garde sa valeur enregistrée ; --contact &quot;&quot; supprime la ligne de coordonnées.</translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="45"/>
+        <location filename="../app/cli/clinic_command.cpp" line="42"/>
         <source>The clinic&apos;s name (one line, 1 to 120 characters).</source>
         <translation>Le nom de l’établissement (une ligne, 1 à 120 caractères).</translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="46"/>
+        <location filename="../app/cli/clinic_command.cpp" line="43"/>
         <source>Address and phone (one line, up to 200 characters).</source>
         <translation>Adresse et téléphone (une ligne, 200 caractères au plus).</translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="49"/>
+        <location filename="../app/cli/clinic_command.cpp" line="46"/>
         <source>--name or --contact is required</source>
         <translation>--name ou --contact est obligatoire</translation>
     </message>
     <message>
-        <location filename="../app/cli/clinic_command.cpp" line="70"/>
+        <location filename="../app/cli/clinic_command.cpp" line="66"/>
         <source>usage: ulel clinic show|set [options]</source>
         <translation>utilisation : ulel clinic show|set [options]</translation>
     </message>
     <message>
         <location filename="../app/cli/session_can_options.cpp" line="12"/>
-        <source>--backend can: the CAN interface (default: the device file&apos;s, else can0).</source>
-        <translation>--backend can : l&apos;interface CAN (par défaut : celle du fichier de l&apos;appareil, sinon can0).</translation>
+        <source>--backend canopen: the CAN interface (default: the device file&apos;s, else can0).</source>
+        <translation>--backend canopen : l&apos;interface CAN (par défaut : celle du fichier de l&apos;appareil, sinon can0).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_can_options.cpp" line="14"/>
-        <source>--backend can: device configuration file (JSON) with its &quot;can&quot; object.</source>
-        <translation>--backend can : fichier de configuration de l&apos;appareil (JSON) avec son objet &quot;can&quot;.</translation>
+        <location filename="../app/cli/session_can_options.cpp" line="13"/>
+        <source>--backend canopen: device configuration file (JSON) with its &quot;can&quot; object.</source>
+        <translation>--backend canopen : fichier de configuration de l&apos;appareil (JSON) avec son objet &quot;can&quot;.</translation>
     </message>
     <message>
         <location filename="../app/cli/session_can_options.cpp" line="16"/>
-        <source>--backend can: control period, 1, 2, 5 or 10 ms (default: the device file&apos;s, else 1).</source>
-        <translation>--backend can : période de commande, 1, 2, 5 ou 10 ms (par défaut : celle du fichier de l&apos;appareil, sinon 1).</translation>
+        <source>--backend canopen: control period, 1, 2, 5 or 10 ms (default: the device file&apos;s, else 1).</source>
+        <translation>--backend canopen : période de commande, 1, 2, 5 ou 10 ms (par défaut : celle du fichier de l&apos;appareil, sinon 1).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_can_options.cpp" line="18"/>
-        <source>--backend can: the exoskeleton is at the device&apos;s reference pose (can.joints[].reference_rad); reference the drives there before the session (needed once after the drives power up).</source>
-        <translation>--backend can : l&apos;exosquelette est à la pose de référence du dispositif (can.joints[].reference_rad) ; y référencer les variateurs avant la séance (nécessaire une fois après la mise sous tension des variateurs).</translation>
+        <location filename="../app/cli/session_can_options.cpp" line="20"/>
+        <source>--backend canopen: the exoskeleton is at the device&apos;s reference pose (can.joints[].reference_rad); reference the drives there before the session (needed once after the drives power up).</source>
+        <translation>--backend canopen : l&apos;exosquelette est à la pose de référence du dispositif (can.joints[].reference_rad) ; y référencer les variateurs avant la séance (nécessaire une fois après la mise sous tension des variateurs).</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_can_options.cpp" line="22"/>
-        <source>--backend can: the drives are `ulel drives simulate --sync-clock`; run in lockstep with them.</source>
-        <translation>--backend can : les variateurs sont `ulel drives simulate --sync-clock` ; la séance avance pas à pas avec eux.</translation>
+        <location filename="../app/cli/session_can_options.cpp" line="24"/>
+        <source>--backend canopen: the drives are `ulel drives simulate --sync-clock`; run in lockstep with them.</source>
+        <translation>--backend canopen : les variateurs sont `ulel drives simulate --sync-clock` ; la séance avance pas à pas avec eux.</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_can_options.cpp" line="28"/>
-        <source>--%1 is an option of the simulated arm, not of --backend can</source>
-        <translation>--%1 est une option du bras simulé, pas de --backend can</translation>
+        <location filename="../app/cli/session_can_options.cpp" line="31"/>
+        <source>--%1 is an option of the simulated arm, not of --backend canopen</source>
+        <translation>--%1 est une option du bras simulé, pas de --backend canopen</translation>
     </message>
     <message>
-        <location filename="../app/cli/session_can_options.cpp" line="32"/>
+        <location filename="../app/cli/session_can_options.cpp" line="35"/>
         <source>--config and --device-config: give one device configuration</source>
         <translation>--config et --device-config : donnez une seule configuration de l&apos;appareil</translation>
     </message>
@@ -6399,7 +6227,6 @@ réinitialisation. Les séances sur CAN refusent des variateurs non référencé
     </message>
     <message>
         <location filename="../app/cli/hardware_reference_command.cpp" line="50"/>
-        <location filename="../app/session/can_backend_choice.cpp" line="23"/>
         <source>--interface must name a CAN interface</source>
         <translation>--interface doit nommer une interface CAN</translation>
     </message>
@@ -6419,11 +6246,6 @@ réinitialisation. Les séances sur CAN refusent des variateurs non référencé
         <location filename="../app/cli/hardware_reference_command.cpp" line="59"/>
         <source>not referenced</source>
         <translation>non référencé</translation>
-    </message>
-    <message>
-        <location filename="../app/session/can_backend_choice.cpp" line="28"/>
-        <source>--period-ms must be 1, 2, 5 or 10</source>
-        <translation>--period-ms doit valoir 1, 2, 5 ou 10</translation>
     </message>
 </context>
 <context>
@@ -6800,104 +6622,326 @@ réinitialisation. Les séances sur CAN refusent des variateurs non référencé
         <translation>bras</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="70"/>
+        <location filename="../app/text/event_text.cpp" line="69"/>
         <source>%1 → %2</source>
         <translation>%1 → %2</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="73"/>
+        <location filename="../app/text/event_text.cpp" line="72"/>
         <source>Command: %1</source>
         <translation>Commande : %1</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="75"/>
+        <location filename="../app/text/event_text.cpp" line="74"/>
         <source>Command refused: %1 (%2)</source>
         <translation>Commande refusée : %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="78"/>
+        <location filename="../app/text/event_text.cpp" line="77"/>
         <source>Range of motion exceeded on the %1: %2° (limit %3°)</source>
         <translation>Amplitude de mouvement dépassée (%1) : %2° (limite %3°)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="81"/>
+        <location filename="../app/text/event_text.cpp" line="80"/>
         <source>Speed limit exceeded on the %1: %2°/s (limit %3°/s)</source>
         <translation>Vitesse maximale dépassée (%1) : %2°/s (limite %3°/s)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="84"/>
+        <location filename="../app/text/event_text.cpp" line="83"/>
         <source>Torque limit exceeded on the %1: %2 N·m (limit %3 N·m)</source>
         <translation>Couple maximal dépassé (%1) : %2 N·m (limite %3 N·m)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="87"/>
+        <location filename="../app/text/event_text.cpp" line="86"/>
         <source>Tracking error too large on the %1: %2° (limit %3°)</source>
         <translation>Erreur de suivi trop grande (%1) : %2° (limite %3°)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="90"/>
+        <location filename="../app/text/event_text.cpp" line="89"/>
         <source>Interaction torque too large on the %1: %2 N·m (limit %3 N·m)</source>
         <translation>Couple d’interaction trop élevé (%1) : %2 N·m (limite %3 N·m)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="93"/>
+        <location filename="../app/text/event_text.cpp" line="92"/>
         <source>Control cycle late: %1 ms (limit %2 ms)</source>
         <translation>Cycle de commande en retard : %1 ms (limite %2 ms)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="96"/>
+        <location filename="../app/text/event_text.cpp" line="95"/>
         <source>Torque command limited on the %1 (limit %2 N·m)</source>
         <translation>Commande de couple limitée (%1) (limite %2 N·m)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="99"/>
+        <location filename="../app/text/event_text.cpp" line="98"/>
         <source>Spasm on the %1: %2 N·m (threshold %3 N·m)</source>
         <translation>Spasme (%1) : %2 N·m (seuil %3 N·m)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="102"/>
+        <location filename="../app/text/event_text.cpp" line="101"/>
         <source>; spasm limit reached, session stopped</source>
         <translation> ; nombre maximal de spasmes atteint, séance arrêtée</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="105"/>
+        <location filename="../app/text/event_text.cpp" line="104"/>
         <source>Spasm on the %1 subsided (peak %2 N·m)</source>
         <translation>Spasme (%1) apaisé (pic %2 N·m)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="108"/>
+        <location filename="../app/text/event_text.cpp" line="107"/>
         <source>Spasm on the %1 did not subside: session stopped</source>
         <translation>Spasme (%1) persistant : séance arrêtée</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="111"/>
+        <location filename="../app/text/event_text.cpp" line="110"/>
         <source>Pre-checks failed: the %1&apos;s position is not referenced (confirm the reference pose first)</source>
         <translation>Échec des vérifications préalables : la position de l&apos;articulation %1 n&apos;est pas référencée (confirmez d&apos;abord la pose de référence)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="116"/>
+        <location filename="../app/text/event_text.cpp" line="115"/>
         <source>Pre-checks failed: the %1 is %2° from the start position (tolerance %3°)</source>
         <translation>Échec des vérifications : %1 à %2° de la position de départ (tolérance %3°)</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="122"/>
+        <location filename="../app/text/event_text.cpp" line="121"/>
         <source>Drive fault on the %1 (error code 0x%2): safe stop</source>
         <translation>Défaut du variateur (%1, code d&apos;erreur 0x%2) : arrêt de sécurité</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="126"/>
+        <location filename="../app/text/event_text.cpp" line="125"/>
         <source>Brake of the %1 not released after %2 s: no torque applied, session stopped</source>
         <translation>Frein non desserré (%1) après %2 s : aucun couple appliqué, séance arrêtée</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="130"/>
+        <location filename="../app/text/event_text.cpp" line="129"/>
         <source>Brake of the %1 not engaged %2 s after the end: drives disabled anyway</source>
         <translation>Frein non serré (%1) %2 s après la fin : variateurs désactivés quand même</translation>
     </message>
     <message>
-        <location filename="../app/text/event_text.cpp" line="134"/>
+        <location filename="../app/text/event_text.cpp" line="133"/>
         <source>Maximum session length reached (%1 s): controlled stop</source>
         <translation>Durée maximale de séance atteinte (%1 s) : arrêt contrôlé</translation>
+    </message>
+</context>
+<context>
+    <name>ulel::session</name>
+    <message>
+        <location filename="../app/session/can_backend_choice.cpp" line="22"/>
+        <source>the CAN interface must be named</source>
+        <translation>l&apos;interface CAN doit être nommée</translation>
+    </message>
+    <message>
+        <location filename="../app/session/can_backend_choice.cpp" line="28"/>
+        <source>the control period must be 1, 2, 5 or 10 ms</source>
+        <translation>la période de commande doit valoir 1, 2, 5 ou 10 ms</translation>
+    </message>
+    <message>
+        <location filename="../app/session/robot_referencing.cpp" line="24"/>
+        <source>the CAN configuration: %1</source>
+        <translation>la configuration CAN : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/robot_referencing.cpp" line="27"/>
+        <source>the CAN bus %1: %2</source>
+        <translation>le bus CAN %1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../app/session/robot_referencing.cpp" line="31"/>
+        <source>the drives did not start up: %1</source>
+        <translation>les variateurs n&apos;ont pas démarré : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/robot_referencing.cpp" line="38"/>
+        <source>the drives could not be referenced: %1</source>
+        <translation>les variateurs n&apos;ont pas pu être référencés : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/robot_referencing.cpp" line="47"/>
+        <source>the %1 drive (node %2) is not referenced (incremental encoder): place the exoskeleton at the device&apos;s reference pose and confirm it</source>
+        <translation>le variateur de l&apos;articulation %1 (nœud %2) n&apos;est pas référencé (codeur incrémental) : placez l&apos;exosquelette à la pose de référence du dispositif et confirmez-la</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_recording.cpp" line="16"/>
+        <source>a recorded session needs a database file (the recorder opens a connection of its own)</source>
+        <translation>une séance enregistrée nécessite un fichier de base de données (l&apos;enregistreur ouvre sa propre connexion)</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_service.cpp" line="59"/>
+        <source>a session cannot be recorded as starting in the future</source>
+        <translation>une séance ne peut pas être enregistrée comme commençant dans le futur</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_service.cpp" line="131"/>
+        <source>the session cannot be planned: %1</source>
+        <translation>la séance ne peut pas être planifiée : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_service.cpp" line="143"/>
+        <source>the real robot runs at the wall clock: a lockstep session over CAN needs drives that step per SYNC (simulated drives on the SYNC clock)</source>
+        <translation>le robot réel fonctionne en temps réel : une séance en pas à pas sur le bus CAN nécessite des variateurs qui avancent à chaque SYNC (des variateurs simulés sur l&apos;horloge SYNC)</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_service.cpp" line="169"/>
+        <source>the drives did not switch on: %1</source>
+        <translation>les variateurs ne se sont pas mis sous tension : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_service.cpp" line="178"/>
+        <source>the robot gave no healthy sample after switching on: %1</source>
+        <translation>le robot n&apos;a donné aucune mesure saine après la mise sous tension : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_service.cpp" line="184"/>
+        <source>the CAN transport failed: %1</source>
+        <translation>le transport CAN a échoué : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="77"/>
+        <source>the arm&apos;s start pose: %1 %2° is outside %3° to %4°, the range the session may use (the limit switches %5° to %6° less the safety margin, and the patient&apos;s prescribed range)</source>
+        <translation>position de départ du bras : %1 %2° est hors de %3° à %4°, l&apos;amplitude que la séance peut utiliser (les fins de course %5° à %6° moins la marge de sécurité, et l&apos;amplitude prescrite au patient)</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="81"/>
+        <source>the arm&apos;s start pose: %1 %2° is outside %3° to %4°, the range the session may use (the limit switches %5° to %6° less the safety margin)</source>
+        <translation>position de départ du bras : %1 %2° est hors de %3° à %4°, l&apos;amplitude que la séance peut utiliser (les fins de course %5° à %6° moins la marge de sécurité)</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="91"/>
+        <source>the session cannot be built: %1</source>
+        <translation>la séance ne peut pas être construite : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="97"/>
+        <source>safety configuration: %1</source>
+        <translation>configuration de sécurité : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="104"/>
+        <source>patient %1 is archived (since %2): no session can be started until the patient is restored</source>
+        <translation>le patient %1 est archivé (depuis le %2) : aucune séance ne peut être démarrée tant que le patient n&apos;est pas restauré</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="119"/>
+        <source>protocol &quot;%1&quot; is not acceptable for patient %2:%3</source>
+        <translation>le protocole « %1 » n&apos;est pas acceptable pour le patient %2 :%3</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="133"/>
+        <source>patient %1 (%2 m, %3 kg) is outside what the simulated arm models (height 1.0 to 2.5 m, mass 20 to 250 kg); choose another simulated arm</source>
+        <translation>le patient %1 (%2 m, %3 kg) est hors de ce que le bras simulé modélise (taille de 1,0 à 2,5 m, masse de 20 à 250 kg) ; choisissez un autre bras simulé</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="152"/>
+        <source>the device&apos;s default_observer must name an observer, not &quot;none&quot;</source>
+        <translation>le default_observer de l&apos;appareil doit nommer un observateur, et non &quot;none&quot;</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="192"/>
+        <source>protocol &quot;%1&quot; would last %2 s (%3 min) from this start pose, longer than the device&apos;s maximum session length of %4 s (%5 min)</source>
+        <translation>le protocole « %1 » durerait %2 s (%3 min) depuis cette position de départ, plus que la durée maximale de séance de l&apos;appareil, %4 s (%5 min)</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="221"/>
+        <source>the simulated arm: %1</source>
+        <translation>le bras simulé : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="230"/>
+        <source>the spasticity gain must be positive (N·m·s/rad)</source>
+        <translation>le gain de spasticité doit être positif (N·m·s/rad)</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="234"/>
+        <source>the spasticity gain needs a simulated arm (one chosen, or the patient&apos;s height and mass)</source>
+        <translation>le gain de spasticité nécessite un bras simulé (un bras choisi, ou la taille et la masse du patient)</translation>
+    </message>
+    <message>
+        <location filename="../app/session/session_setup.cpp" line="251"/>
+        <source>spasms need a simulated arm (one chosen, or the patient&apos;s height and mass)</source>
+        <translation>les spasmes nécessitent un bras simulé (un bras choisi, ou la taille et la masse du patient)</translation>
+    </message>
+</context>
+<context>
+    <name>ulel::storage</name>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="34"/>
+        <source>&apos;%1&apos; is not a ULEL database (it is not a database file at all); it was not modified</source>
+        <translation>« %1 » n&apos;est pas une base de données ULEL (ce n&apos;est pas du tout un fichier de base de données) ; il n&apos;a pas été modifié</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="39"/>
+        <source>database &apos;%1&apos; is damaged; restore it from a backup</source>
+        <translation>la base de données « %1 » est endommagée ; restaurez-la depuis une sauvegarde</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="43"/>
+        <source>database &apos;%1&apos; is read-only; this command writes to it</source>
+        <translation>la base de données « %1 » est en lecture seule ; cette commande y écrit</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="48"/>
+        <source>cannot open database &apos;%1&apos; (check the path and its permissions)</source>
+        <translation>impossible d&apos;ouvrir la base de données « %1 » (vérifiez le chemin et ses droits d&apos;accès)</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="51"/>
+        <source>database &apos;%1&apos; is locked by another process; try again</source>
+        <translation>la base de données « %1 » est verrouillée par un autre processus ; réessayez</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="54"/>
+        <source>database &apos;%1&apos;: the disk is full</source>
+        <translation>base de données « %1 » : le disque est plein</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="57"/>
+        <source>database &apos;%1&apos;: input/output error</source>
+        <translation>base de données « %1 » : erreur d&apos;entrée/sortie</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="60"/>
+        <source>database &apos;%1&apos; cannot be used: %2</source>
+        <translation>la base de données « %1 » est inutilisable : %2</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="97"/>
+        <source>&apos;%1&apos; is not a database file (it is not a regular file)</source>
+        <translation>« %1 » n&apos;est pas un fichier de base de données (ce n&apos;est pas un fichier ordinaire)</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="102"/>
+        <source>there is no database at &apos;%1&apos;</source>
+        <translation>il n&apos;y a pas de base de données à « %1 »</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="118"/>
+        <source>database &apos;%1&apos; has schema version %2, older than version %3 of this build, and is read-only: it cannot be upgraded</source>
+        <translation>la base de données « %1 » a la version de schéma %2, antérieure à la version %3 de ce logiciel, et elle est en lecture seule : elle ne peut pas être mise à niveau</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="124"/>
+        <source>database &apos;%1&apos; is read-only, but it has accounts and every access to its clinical data is recorded in its audit trail; use a writable copy</source>
+        <translation>la base de données « %1 » est en lecture seule, mais elle a des comptes et chaque accès à ses données cliniques est consigné dans son journal d&apos;audit ; utilisez une copie modifiable</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="133"/>
+        <location filename="../app/storage/station_database.cpp" line="144"/>
+        <source>database &apos;%1&apos; is read-only; this command writes to it (nothing was changed)</source>
+        <translation>la base de données « %1 » est en lecture seule ; cette commande y écrit (rien n&apos;a été modifié)</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="138"/>
+        <source>cannot create the directory of the database &apos;%1&apos;</source>
+        <translation>impossible de créer le répertoire de la base de données « %1 »</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="162"/>
+        <source>database &apos;%1&apos; is damaged (integrity check: %2); no session is started on it. Restore it from a backup</source>
+        <translation>la base de données « %1 » est endommagée (contrôle d&apos;intégrité : %2) ; aucune séance n&apos;y est démarrée. Restaurez-la depuis une sauvegarde</translation>
+    </message>
+    <message>
+        <location filename="../app/storage/station_database.cpp" line="169"/>
+        <source>database &apos;%1&apos; is damaged (%2); no session is started on it. Restore it from a backup</source>
+        <translation>la base de données « %1 » est endommagée (%2) ; aucune séance n&apos;y est démarrée. Restaurez-la depuis une sauvegarde</translation>
     </message>
 </context>
 </TS>

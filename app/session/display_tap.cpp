@@ -1,9 +1,16 @@
 #include "session/display_tap.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 
 namespace ulel::app {
+
+std::uint64_t displayStrideFor(double period_s) noexcept {
+  if (!(period_s > 0.0)) return 1;
+  return static_cast<std::uint64_t>(std::max(1.0, std::round(1.0 / (kDisplayRate_Hz * period_s))));
+}
 
 DisplayTap::DisplayTap(session::SessionSink& inner, std::uint64_t cycle_stride)
     : inner_(inner),

@@ -26,6 +26,14 @@
 
 namespace ulel::app {
 
+/// The display's rate of session time, Hz: what a front end plots and counts.
+inline constexpr double kDisplayRate_Hz = 100.0;
+
+/// The cycle stride that gives kDisplayRate_Hz at a control period of period_s (10 at 1 ms, 5 at 2 ms,
+/// 2 at 5 ms, 1 at 10 ms; never below 1). The session service builds its DisplayTap with it, and a
+/// front end counts missed samples against SessionService::displayStride(), never against 1 ms.
+[[nodiscard]] std::uint64_t displayStrideFor(double period_s) noexcept;
+
 class DisplayTap final : public session::SessionSink {
  public:
   /// 40 s of 100 Hz display samples; 512 events.

@@ -113,8 +113,7 @@ SessionService::SessionService(database::Database& db, const Actor& actor, const
     passive_tap_ = std::make_unique<PassiveResistanceTap>(
         recording_->sink(), device.geometry, setup_.expected_arm_chi, setup_.fit_reference_rad,
         [this](const identify::PassiveResistanceAccumulator& acc) { storePassiveFits(acc); });
-    const auto stride = static_cast<std::uint64_t>(std::max(1.0, std::round(1.0 / (kDisplayRate_Hz * ec.period_s))));
-    display_ = std::make_unique<DisplayTap>(*passive_tap_, stride);
+    display_ = std::make_unique<DisplayTap>(*passive_tap_, displayStrideFor(ec.period_s));
     recorder_ = std::make_unique<session::Recorder>(*engine_, *display_);
   } catch (...) {
     keep_alive_.reset();      // the bus is this thread's again

@@ -132,9 +132,6 @@ struct SessionOutcome {
 
 class SessionService {
  public:
-  /// Display telemetry rate: every 10th cycle, 100 Hz of session time at 1 kHz.
-  static constexpr double kDisplayRate_Hz = 100.0;
-
   /// Validates and prepares as described above. db must be a file database; it and the
   /// service's other arguments need not outlive the constructor except db (used by finish()).
   SessionService(database::Database& db, const Actor& actor, const SessionRequest& request);

@@ -249,7 +249,7 @@ void BM_GuiRealTimeSessionMemory(benchmark::State& state) {
     state.counters["growth_after_warmup_MiB"] = rss_end - rss_warm;
     state.counters["growth_from_start_MiB"] = rss_end - rss_start;
     state.counters["samples_shown"] = static_cast<double>(shown);
-    state.counters["samples_of_session_time"] = std::floor(session_time_s * app::SessionService::kDisplayRate_Hz);
+    state.counters["samples_of_session_time"] = std::floor(session_time_s * app::kDisplayRate_Hz);
     state.counters["tap_dropped"] = static_cast<double>(tap_dropped);
     state.counters["tap_events_dropped"] = static_cast<double>(events_dropped);
     state.counters["plot_missed"] = static_cast<double>(plot_missed);

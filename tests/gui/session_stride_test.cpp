@@ -6,7 +6,10 @@
 #include <QPushButton>
 #include <QTest>
 
+#include <vector>
+
 #include "gui/session/live_plot.hpp"
+#include "session/display_tap.hpp"
 #include "session_robot_fixture.hpp"
 
 namespace ulel::app::testing {
@@ -33,6 +36,69 @@ TEST_F(SessionStrideTest, AtTwoMillisecondsTheDisplayUsesTheServicesStrideAndMis
   QTest::mouseClick(button("sessionEmergencyStop"), Qt::LeftButton);
   ASSERT_TRUE(waitForOutcome());
   EXPECT_EQ(page_->plot()->missedSamples(), 0u);
+}
+
+/// Takes everything and keeps nothing: the storage behind the display tap.
+class NullSink final : public session::SessionSink {
+ public:
+  void writeSamples(const session::TelemetrySample*, std::size_t) override {}
+  void writeEvent(const session::SessionEvent&) override {}
+  void commit() override {}
+  void finish(const session::SessionSummary&) override {}
+};
+
+/// Feeds `cycles` consecutive control cycles from first_cycle to the tap, as the recorder does.
+void feed(DisplayTap& tap, std::uint64_t first_cycle, std::uint64_t cycles, double period_s) {
+  std::vector<session::TelemetrySample> batch(1);
+  for (std::uint64_t c = first_cycle; c < first_cycle + cycles; ++c) {
+    batch[0].cycle = c;
+    batch[0].t_s = static_cast<double>(c) * period_s;
+    tap.writeSamples(batch.data(), batch.size());
+  }
+}
+
+// The display path at a 10 ms period, as the session service builds it (displayStrideFor) and as the page
+// counts (LivePlot::append with the service's stride): drained in time, nothing is counted missed; when
+// the page stops draining and the ring fills, exactly the samples the ring dropped are counted missed
+// (with the 1 kHz stride of 10 the page counted a tenth of them).
+TEST(SessionDisplayStride, AtTenMillisecondsTheMissedCountIsExactlyWhatAFullRingDropped) {
+  constexpr double kPeriod_s = 0.010;
+  EXPECT_EQ(displayStrideFor(0.001), 10u);
+  EXPECT_EQ(displayStrideFor(0.002), 5u);
+  EXPECT_EQ(displayStrideFor(0.005), 2u);
+  ASSERT_EQ(displayStrideFor(kPeriod_s), 1u);
+  NullSink storage;
+  DisplayTap tap(storage, displayStrideFor(kPeriod_s));
+  LivePlot plot;
+  std::vector<session::TelemetrySample> drained;
+  std::uint64_t cycle = 0;
+
+  // Drained every 100 cycles (1 s of session time): nothing dropped, nothing missed.
+  for (int frame = 0; frame < 20; ++frame, cycle += 100) {
+    feed(tap, cycle, 100, kPeriod_s);
+    drained.clear();
+    ASSERT_EQ(tap.drainTelemetry(drained), 100u);
+    plot.append(drained.data(), drained.size(), tap.cycleStride());
+  }
+  EXPECT_EQ(tap.droppedSamples(), 0u);
+  EXPECT_EQ(plot.missedSamples(), 0u);
+  EXPECT_EQ(plot.samplesShown(), 2000u);
+
+  // The page stalls for 60 s of session time: the ring (40 s at 100 Hz) fills and drops the rest.
+  feed(tap, cycle, 6000, kPeriod_s);
+  cycle += 6000;
+  const std::uint64_t dropped = tap.droppedSamples();
+  ASSERT_GT(dropped, 1000u);
+  drained.clear();
+  (void)tap.drainTelemetry(drained);
+  plot.append(drained.data(), drained.size(), tap.cycleStride());
+  // The next frame's samples come after the gap the dropped ones left.
+  feed(tap, cycle, 100, kPeriod_s);
+  drained.clear();
+  ASSERT_EQ(tap.drainTelemetry(drained), 100u);
+  plot.append(drained.data(), drained.size(), tap.cycleStride());
+  EXPECT_EQ(plot.missedSamples(), dropped);
+  EXPECT_EQ(plot.samplesShown() + plot.missedSamples(), 2000u + 6000u + 100u);
 }
 
 }  // namespace
