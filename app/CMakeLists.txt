@@ -38,6 +38,8 @@ file(GLOB_RECURSE gui_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/
 
 add_library(ulel_services STATIC ${services_sources} ${services_headers})
 add_library(ulel::services ALIAS ulel_services)
+# session/session_controller.hpp is a QObject (QtCore signals to the GUI): moc.
+set_target_properties(ulel_services PROPERTIES AUTOMOC ON)
 # Every app target includes from app/ ("session/…", "cli/…"); the architecture test holds who may include what.
 target_include_directories(ulel_services PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Core headers use names such as emit(): Qt code here spells Q_EMIT / Q_SIGNALS / Q_SLOTS.

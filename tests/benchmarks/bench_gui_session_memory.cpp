@@ -44,6 +44,7 @@
 #include "gui/session/session_page.hpp"
 #include "gui/station.hpp"
 #include "gui/station_window.hpp"
+#include "session/display_tap.hpp"
 #include "ulel/angles.hpp"
 #include "ulel/database/database.hpp"
 #include "ulel/database/patients.hpp"

@@ -16,7 +16,7 @@
 namespace ulel::app::testing {
 namespace {
 
-using hardware::canopen::Cia402State;
+using session::DriveState;
 using Stage = SessionController::Stage;
 
 class SessionFinishTest : public SessionRobotFixture {
@@ -94,7 +94,7 @@ TEST_F(SessionFinishTest, ARobotThatTakesTwoSecondsToStopKeepsTheEventLoopAnswer
   EXPECT_EQ(count("SELECT COUNT(*) FROM sessions WHERE backend = 'canopen'"), 1);
   for (int j = 0; j < kJoints; ++j) {
     EXPECT_TRUE(drives_->brakeEngaged(j)) << j;
-    EXPECT_NE(drives_->cia402State(j), Cia402State::OperationEnabled) << j;
+    EXPECT_NE(drives_->cia402State(j), DriveState::OperationEnabled) << j;
   }
 }
 
