@@ -43,9 +43,9 @@ TEST_F(CliSessionRequest, EachRefusalNamesTheOptionOfItsField) {
   expectRefused({"--subject", "Z"}, "ulel session: --subject: the simulated arm: ");
   expectRefused({"--subject", "none", "--spasm", "30:elbow:4"}, "ulel session: --spasm: spasms need a simulated arm");
   expectRefused({"--start-pose", "0,5,0"}, "ulel session: --start-pose: the arm's start pose: ");
-  expectRefused({"--backend", "can", "--period-ms", "3"},
+  expectRefused({"--backend", "canopen", "--period-ms", "3"},
                 "ulel session: --period-ms: the control period must be 1, 2, 5 or 10 ms");
-  expectRefused({"--backend", "can", "--interface", ""}, "ulel session: --interface: the CAN interface must be named");
+  expectRefused({"--backend", "canopen", "--interface", ""}, "ulel session: --interface: the CAN interface must be named");
   const auto unknown = ulel({"session", "run", "--patient", "P-404", "--protocol", "elbow-gentle-cpm"});
   EXPECT_EQ(unknown.exit_code, 2) << unknown.err;
   EXPECT_THAT(unknown.err, HasSubstr("ulel session: --patient: no patient with identifier 'P-404'"));
