@@ -11,19 +11,22 @@
 
 namespace ulel::app {
 
-std::vector<PatientChoice> patientChoices(database::Database& db) {
+std::vector<PatientChoice> patientChoices(database::Database& db, const Actor& actor) {
+  AccessControl(db).require(actor, Permission::RunSessions);
   std::vector<PatientChoice> out;
   for (const auto& p : patientRepository(db).list()) out.push_back({p.id, p.data.identifier, p.data.name});
   return out;
 }
 
-std::vector<ProtocolChoice> protocolChoices(database::Database& db) {
+std::vector<ProtocolChoice> protocolChoices(database::Database& db, const Actor& actor) {
+  AccessControl(db).require(actor, Permission::RunSessions);
   std::vector<ProtocolChoice> out;
   for (const auto& p : database::ProtocolStore(db).list()) out.push_back({p.id, p.name});
   return out;
 }
 
-std::optional<std::string> patientIdentifierOf(database::Database& db, std::int64_t patient_id) {
+std::optional<std::string> patientIdentifierOf(database::Database& db, const Actor& actor, std::int64_t patient_id) {
+  AccessControl(db).require(actor, Permission::RunSessions);
   try {
     return patientRepository(db).get(patient_id).data.identifier;
   } catch (const database::NotFoundError&) {
@@ -31,7 +34,8 @@ std::optional<std::string> patientIdentifierOf(database::Database& db, std::int6
   }
 }
 
-SessionRecord storedSession(database::Database& db, std::int64_t session_id) {
+SessionRecord storedSession(database::Database& db, const Actor& actor, std::int64_t session_id) {
+  AccessControl(db).require(actor, Permission::RunSessions);
   return database::SessionRepository(db).get(session_id);
 }
 

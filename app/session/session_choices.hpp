@@ -28,14 +28,16 @@ struct ProtocolChoice {
   std::string name;
 };
 
+// Each read is the session screen's: it throws AccessError / AccessDenied unless the actor may run sessions.
 /// The active patients, in the repository's order.
-[[nodiscard]] std::vector<PatientChoice> patientChoices(database::Database& db);
+[[nodiscard]] std::vector<PatientChoice> patientChoices(database::Database& db, const Actor& actor);
 /// The stored protocols, in the store's order.
-[[nodiscard]] std::vector<ProtocolChoice> protocolChoices(database::Database& db);
+[[nodiscard]] std::vector<ProtocolChoice> protocolChoices(database::Database& db, const Actor& actor);
 /// The identifier of the patient with this row id; nullopt if there is none (any more).
-[[nodiscard]] std::optional<std::string> patientIdentifierOf(database::Database& db, std::int64_t patient_id);
+[[nodiscard]] std::optional<std::string> patientIdentifierOf(database::Database& db, const Actor& actor,
+                                                             std::int64_t patient_id);
 /// The stored session (throws database::NotFoundError for an unknown id).
-[[nodiscard]] SessionRecord storedSession(database::Database& db, std::int64_t session_id);
+[[nodiscard]] SessionRecord storedSession(database::Database& db, const Actor& actor, std::int64_t session_id);
 
 /// The service's step 1 without a session (session_service.hpp): throws AccessError / AccessDenied unless
 /// the actor may run sessions, and use the request's device configuration.

@@ -22,3 +22,10 @@ add_test(NAME GuiXvfb.MainWindowAppearsWithNothingOnStderr
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_main_window_test.sh $<TARGET_FILE:ulel>)
 set_tests_properties(GuiXvfb.MainWindowAppearsWithNothingOnStderr PROPERTIES LABELS "gui;integration"
                                                                              TIMEOUT ${ULEL_TEST_TIMEOUT_S})
+# The responsiveness tests measure the GUI thread's longest gap between 10 ms timer ticks (< 100 ms, issue
+# 17): on the 2-core machine a second test beside them starves the thread of a core, so they run alone.
+foreach(t IN ITEMS SessionFinishTest.AFinishDuringATenSecondStorageStallKeepsTheEventLoopAnswering
+                   SessionFinishTest.ARobotThatTakesTwoSecondsToStopKeepsTheEventLoopAnsweringAndTheEmergencyStopLive
+                   ShellSettingsTest.SavingTheRobotRunsOffTheGuiThreadAndShowsItsResultAfterwards)
+  set_tests_properties(${t} PROPERTIES RUN_SERIAL TRUE)
+endforeach()

@@ -81,7 +81,7 @@ void SessionPage::saveNote() {
   try {
     (void)writeSessionNote(station().access(), station().database(), *station().actor(), outcome_->session_id,
                            note_->toPlainText().toStdString());
-    outcome_->record = storedSession(station().database(), outcome_->session_id);
+    outcome_->record = storedSession(station().database(), *station().actor(), outcome_->session_id);
     note_status_->setText(tr("Saved at %1.").arg(QLocale().toString(QTime::currentTime(), QLocale::ShortFormat)));
   } catch (const AccessError& e) {
     note_status_->setText(e.text());

@@ -25,12 +25,13 @@ void SessionPage::reloadChoices() {
   const QString protocol = protocol_->currentData().toString();
   patient_->clear();
   protocol_->clear();
+  if (!station().actor()) return;  // logged off: nothing to offer
   try {
-    for (const auto& p : patientChoices(station().database()))
+    for (const auto& p : patientChoices(station().database(), *station().actor()))
       patient_->addItem(
           QStringLiteral("%1 — %2").arg(QString::fromStdString(p.identifier), QString::fromStdString(p.name)),
           QVariant::fromValue<qlonglong>(p.id));
-    for (const auto& p : protocolChoices(station().database()))
+    for (const auto& p : protocolChoices(station().database(), *station().actor()))
       protocol_->addItem(QStringLiteral("%1 — %2").arg(QString::fromStdString(p.id), QString::fromStdString(p.name)),
                          QString::fromStdString(p.id));
   } catch (const std::exception& e) {
@@ -47,10 +48,11 @@ void SessionPage::reloadChoices() {
 SessionRequest SessionPage::request(QString* robot_error) const {
   SessionRequest r;
   const QVariant pid = patient_->currentData();
-  if (pid.isValid()) {
+  if (pid.isValid() && station().actor()) {
     try {
       // Gone since the list was read: none, and the pre-check says "choose a patient".
-      r.patient_identifier = patientIdentifierOf(station().database(), pid.toLongLong()).value_or(std::string());
+      r.patient_identifier =
+          patientIdentifierOf(station().database(), *station().actor(), pid.toLongLong()).value_or(std::string());
     } catch (const std::exception&) {
       // unreadable: the same
     }
