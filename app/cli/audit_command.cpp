@@ -64,21 +64,17 @@ int list(const QStringList& args) {
   parseArguments(p, QStringList{"ulel audit list"} + args);
   auto services = openServices(p, DatabaseAccess::Read);
   const auto rows = entries(services->audit(), authenticate(p, *services), filterOf(p));
-  if (p.isSet("json")) {
-    QJsonArray a;
-    for (const auto& e : rows) a.append(toJson(e));
-    printOut(QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Indented)));
-    return 0;
-  }
-  if (rows.empty()) printOut(Cli::tr("no audit entries\n"));
-  for (const auto& e : rows)
-    printOut(QStringLiteral("%1  %2  %3  %4  %5%6\n")
-                 .arg(e.id, 6)
-                 .arg(QString::fromStdString(e.at))
-                 .arg(e.actor ? actorText(e) : QStringLiteral("-"), -14)
-                 .arg(QString::fromStdString(e.action), -20)
-                 .arg(QString::fromStdString(e.subject))
-                 .arg(e.details.empty() ? QString() : QStringLiteral("  (%1)").arg(QString::fromStdString(e.details))));
+  printRows(
+      p.isSet("json"), rows, Cli::tr("no audit entries\n"), [](const AuditEntry& e) { return toJson(e); },
+      [](const AuditEntry& e) {
+        return QStringLiteral("%1  %2  %3  %4  %5%6\n")
+            .arg(e.id, 6)
+            .arg(QString::fromStdString(e.at))
+            .arg(e.actor ? actorText(e) : QStringLiteral("-"), -14)
+            .arg(QString::fromStdString(e.action), -20)
+            .arg(QString::fromStdString(e.subject))
+            .arg(e.details.empty() ? QString() : QStringLiteral("  (%1)").arg(QString::fromStdString(e.details)));
+      });
   return 0;
 }
 

@@ -114,6 +114,8 @@ void printOut(const QString& text) {
   std::fflush(stdout);
 }
 
+void printJson(const QJsonDocument& json) { printOut(QString::fromUtf8(json.toJson(QJsonDocument::Indented))); }
+
 void printErr(const QString& text) {
   const QByteArray bytes = text.toUtf8();
   std::fwrite(bytes.constData(), 1, static_cast<size_t>(bytes.size()), stderr);

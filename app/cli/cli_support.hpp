@@ -4,6 +4,7 @@
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QJsonObject>
 #include <QString>
 #include <QStringList>
@@ -80,5 +81,21 @@ int dispatchVerb(const QStringList& args, const char* usage, const char* what, s
 /// Writes text to stdout / stderr (UTF-8).
 void printOut(const QString& text);
 void printErr(const QString& text);
+/// Writes JSON to stdout, indented (every --json output).
+void printJson(const QJsonDocument& json);
+
+/// A list command's rows: with `json` (--json), an array of each row's to_json(row); otherwise
+/// each row's to_line(row), or `none` when there is no row.
+template <typename Rows, typename ToJson, typename ToLine>
+void printRows(bool json, const Rows& rows, const QString& none, ToJson to_json, ToLine to_line) {
+  if (json) {
+    QJsonArray a;
+    for (const auto& row : rows) a.append(to_json(row));
+    printJson(QJsonDocument(a));
+    return;
+  }
+  if (rows.empty()) printOut(none);
+  for (const auto& row : rows) printOut(to_line(row));
+}
 
 }  // namespace ulel::app

@@ -1,7 +1,10 @@
 // E3 of `ulel experiments thesis`: thesis §5.6, the interaction-torque observers.
 #include <QDir>
 #include <QJsonArray>
+#include <QStringList>
 #include <cmath>
+#include <initializer_list>
+#include <utility>
 
 #include "cli/cli_support.hpp"
 #include "cli/experiments_command.hpp"
@@ -22,6 +25,18 @@ QString keyFor(const std::string& label) {
   return k.replace(QLatin1Char('-'), QLatin1Char('_'));
 }
 
+/// `v` (N·m per joint) in percent of the run's interaction-torque amplitude.
+Vec3 percentOfAmplitude(const experiments::ThesisE3Result& r, const Vec3& v) {
+  return 100.0 * v.cwiseQuotient(r.tau_ext_amplitude_Nm);
+}
+
+/// A table's title, then its column headings, each padded to its width (negative: left-aligned).
+QString tableHead(const QString& title, std::initializer_list<std::pair<QString, int>> columns) {
+  QStringList headings;
+  for (const auto& [heading, width] : columns) headings << QStringLiteral("%1").arg(heading, width);
+  return title + QLatin1Char('\n') + headings.join(QLatin1Char(' ')) + QLatin1Char('\n');
+}
+
 QJsonObject scores(const experiments::ThesisE3Result& r) {
   QJsonObject o;
   for (const auto& s : r.observers) {
@@ -30,11 +45,9 @@ QJsonObject scores(const experiments::ThesisE3Result& r) {
     e["tau_peak_error_Nm"] = toJson(s.tau_peak_error_Nm);
     e["dq_rms_error_radps"] = toJson(s.dq_rms_error_radps);
     e["tau_increment_rms_Nm"] = toJson(s.tau_increment_rms_Nm);
-    e["tau_rms_error_percent_of_amplitude"] =
-        toJson(Vec3(100.0 * s.tau_rms_error_Nm.cwiseQuotient(r.tau_ext_amplitude_Nm)));
+    e["tau_rms_error_percent_of_amplitude"] = toJson(percentOfAmplitude(r, s.tau_rms_error_Nm));
     e["onset_peak_error_Nm"] = toJson(s.onset_peak_error_Nm);
-    e["onset_peak_error_percent_of_amplitude"] =
-        toJson(Vec3(100.0 * s.onset_peak_error_Nm.cwiseQuotient(r.tau_ext_amplitude_Nm)));
+    e["onset_peak_error_percent_of_amplitude"] = toJson(percentOfAmplitude(r, s.onset_peak_error_Nm));
     e["settle_time_1_percent_s"] = toJson(s.settle_time_s);  // null: never back under 1 %
     o[keyFor(s.label)] = e;
   }
@@ -42,13 +55,12 @@ QJsonObject scores(const experiments::ThesisE3Result& r) {
 }
 
 QString table(const experiments::ThesisE3Result& r, const QString& title) {
-  QString t = title + QStringLiteral("\n%1 %2 %3 %4\n")
-                          .arg(QStringLiteral("estimator"), -12)
-                          .arg(QStringLiteral("RMS error N·m (j1 j2 j3)"), 30)
-                          .arg(QStringLiteral("peak error N·m (j1 j2 j3)"), 30)
-                          .arg(QStringLiteral("RMS % of amplitude j1 j2"), 26);
+  QString t = tableHead(title, {{QStringLiteral("estimator"), -12},
+                                {QStringLiteral("RMS error N·m (j1 j2 j3)"), 30},
+                                {QStringLiteral("peak error N·m (j1 j2 j3)"), 30},
+                                {QStringLiteral("RMS % of amplitude j1 j2"), 26}});
   for (const auto& s : r.observers) {
-    const Vec3 pct = 100.0 * s.tau_rms_error_Nm.cwiseQuotient(r.tau_ext_amplitude_Nm);
+    const Vec3 pct = percentOfAmplitude(r, s.tau_rms_error_Nm);
     t += QStringLiteral("%1 %2 %3 %4   %5 %6 %7   %8 %9\n")
              .arg(keyFor(s.label), -12)
              .arg(s.tau_rms_error_Nm[0], 9, 'f', 4)
@@ -66,12 +78,11 @@ QString table(const experiments::ThesisE3Result& r, const QString& title) {
 QString settle(double s) { return std::isnan(s) ? QStringLiteral("never") : QString::number(s, 'f', 3); }
 
 QString transientTable(const experiments::ThesisE3Result& r, const QString& title, bool with_settle) {
-  QString t = title + QStringLiteral("\n%1 %2 %3\n")
-                          .arg(QStringLiteral("estimator"), -12)
-                          .arg(QStringLiteral("onset peak % of amplitude (j1 j2)"), 34)
-                          .arg(QStringLiteral("back under 1 % after (s, j1 j2)"), 32);
+  QString t = tableHead(title, {{QStringLiteral("estimator"), -12},
+                                {QStringLiteral("onset peak % of amplitude (j1 j2)"), 34},
+                                {QStringLiteral("back under 1 % after (s, j1 j2)"), 32}});
   for (const auto& s : r.observers) {
-    const Vec3 pct = 100.0 * s.onset_peak_error_Nm.cwiseQuotient(r.tau_ext_amplitude_Nm);
+    const Vec3 pct = percentOfAmplitude(r, s.onset_peak_error_Nm);
     t += QStringLiteral("%1 %2 %3 %4 %5\n")
              .arg(keyFor(s.label), -12)
              .arg(pct[0], 17, 'f', 2)

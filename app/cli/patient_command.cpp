@@ -125,15 +125,10 @@ int list(const QStringList& args) {
                                                      : PatientFilter::Active;
   auto services = openServices(p, DatabaseAccess::Read);
   const auto patients = services->patients().overview(authenticate(p, *services), filter);
-  if (p.isSet("json")) {
-    QJsonArray a;
-    for (const auto& o : patients) a.append(toJson(o));
-    printOut(QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Indented)));
-  } else {
-    if (patients.empty())
-      printOut(filter == PatientFilter::Archived ? Cli::tr("no archived patients\n") : Cli::tr("no patients\n"));
-    for (const auto& o : patients) printOut(listLine(o));
-  }
+  printRows(
+      p.isSet("json"), patients,
+      filter == PatientFilter::Archived ? Cli::tr("no archived patients\n") : Cli::tr("no patients\n"),
+      [](const PatientOverview& o) { return toJson(o); }, [](const PatientOverview& o) { return listLine(o); });
   return 0;
 }
 

@@ -24,16 +24,21 @@
 namespace ulel::app {
 namespace {
 
-/// Validates against the default device and stores (the GUI's rule too, ProtocolService::add, after
-/// ManageProtocols); nothing is written on error.
-void store(StationServices& services, const protocols::Prescription& pr, const Actor& actor, ProtocolOrigin origin) {
+/// Opens the database for writing, validates against the default device and stores as the
+/// command's actor (the GUI's rule too, ProtocolService::add, after ManageProtocols); nothing is
+/// written on error. Then prints `done` with the protocol's id for %1.
+int store(const QCommandLineParser& p, const protocols::Prescription& pr, ProtocolOrigin origin, const QString& done) {
+  auto services = openServices(p, DatabaseAccess::Write);
+  const Actor actor = authenticate(p, *services);
   try {
-    services.protocols().add(actor, pr, origin);
+    services->protocols().add(actor, pr, origin);
   } catch (const protocols::ProtocolError& e) {
     throw UsageError(e);
   } catch (const DatabaseError& e) {
     throw UsageError(e);
   }
+  printOut(done.arg(escapeForTerminal(pr.id)));
+  return 0;
 }
 
 QString summary(const protocols::Prescription& pr) {
@@ -129,10 +134,7 @@ int add(const QStringList& args) {
   pr.controller = p.value("controller").toStdString();
   pr.observer = p.value("observer").toStdString();
   pr.rest_pose_rad = parseVec3(p.value("rest-pose"), "rest-pose") * kRadPerDeg;
-  auto services = openServices(p, DatabaseAccess::Write);
-  store(*services, pr, authenticate(p, *services), ProtocolOrigin::Created);
-  printOut(Cli::tr("added protocol %1\n").arg(escapeForTerminal(pr.id)));
-  return 0;
+  return store(p, pr, ProtocolOrigin::Created, Cli::tr("added protocol %1\n"));
 }
 
 int import(const QStringList& args) {
@@ -149,10 +151,7 @@ int import(const QStringList& args) {
   } catch (const protocols::ProtocolError& e) {
     throw UsageError(e);
   }
-  auto services = openServices(p, DatabaseAccess::Write);
-  store(*services, pr, authenticate(p, *services), ProtocolOrigin::Imported);
-  printOut(Cli::tr("imported protocol %1\n").arg(escapeForTerminal(pr.id)));
-  return 0;
+  return store(p, pr, ProtocolOrigin::Imported, Cli::tr("imported protocol %1\n"));
 }
 
 int list(const QStringList& args) {
@@ -162,18 +161,16 @@ int list(const QStringList& args) {
   parseArguments(p, QStringList{"ulel protocol list"} + args);
   auto services = openServices(p, DatabaseAccess::Read);
   const auto stored = services->protocols().list(authenticate(p, *services));
-  if (p.isSet("json")) {
-    QJsonArray a;
-    for (const auto& s : stored)
-      a.append(QJsonObject{{"id", QString::fromStdString(s.id)},
+  printRows(
+      p.isSet("json"), stored, Cli::tr("no protocols\n"),
+      [](const auto& s) {
+        return QJsonObject{{"id", QString::fromStdString(s.id)},
                            {"name", QString::fromStdString(s.name)},
-                           {"created_at", QString::fromStdString(s.created_at)}});
-    printOut(QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Indented)));
-  } else {
-    if (stored.empty()) printOut(Cli::tr("no protocols\n"));
-    for (const auto& s : stored)
-      printOut(QStringLiteral("%1  %2\n").arg(escapeForTerminal(s.id), -32).arg(escapeForTerminal(s.name)));
-  }
+                           {"created_at", QString::fromStdString(s.created_at)}};
+      },
+      [](const auto& s) {
+        return QStringLiteral("%1  %2\n").arg(escapeForTerminal(s.id), -32).arg(escapeForTerminal(s.name));
+      });
   return 0;
 }
 

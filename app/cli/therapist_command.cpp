@@ -86,28 +86,26 @@ int list(const QStringList& args) {
   auto services = openServices(p, DatabaseAccess::Read);
   const Actor by = authenticate(p, *services);
   const auto accounts = services->accounts().list(by);
-  if (p.isSet("json")) {
-    QJsonArray a;
-    for (const auto& t : accounts)
-      a.append(QJsonObject{
-          {"username", QString::fromStdString(t.username)},
-          {"name", QString::fromStdString(t.display_name)},
-          {"role", QString::fromLatin1(database::toText(t.role))},
-          {"active", t.active},
-          {"can_login", t.can_login},
-          {"locked_until", t.locked_until ? QJsonValue(QString::fromStdString(*t.locked_until)) : QJsonValue()},
-          {"status", status(t)},
-          {"created_at", QString::fromStdString(t.created_at)}});
-    printOut(QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Indented)));
-    return 0;
-  }
-  if (accounts.empty()) printOut(Cli::tr("no accounts\n"));
-  for (const auto& t : accounts)
-    printOut(QStringLiteral("%1  %2  %3  %4\n")
-                 .arg(QString::fromStdString(t.username), -16)
-                 .arg(roleText(t.role), -9)
-                 .arg(statusText(t), -20)
-                 .arg(QString::fromStdString(t.display_name)));
+  printRows(
+      p.isSet("json"), accounts, Cli::tr("no accounts\n"),
+      [](const auto& t) {
+        return QJsonObject{
+            {"username", QString::fromStdString(t.username)},
+            {"name", QString::fromStdString(t.display_name)},
+            {"role", QString::fromLatin1(database::toText(t.role))},
+            {"active", t.active},
+            {"can_login", t.can_login},
+            {"locked_until", t.locked_until ? QJsonValue(QString::fromStdString(*t.locked_until)) : QJsonValue()},
+            {"status", status(t)},
+            {"created_at", QString::fromStdString(t.created_at)}};
+      },
+      [](const auto& t) {
+        return QStringLiteral("%1  %2  %3  %4\n")
+            .arg(QString::fromStdString(t.username), -16)
+            .arg(roleText(t.role), -9)
+            .arg(statusText(t), -20)
+            .arg(QString::fromStdString(t.display_name));
+      });
   return 0;
 }
 

@@ -12,7 +12,6 @@
 #include <QTest>
 
 #include "access/access_control.hpp"
-#include "patients/patient_identifier.hpp"
 #include "gui/shell/accounts_model.hpp"
 #include "gui/shell/accounts_page.hpp"
 #include "gui/shell/audit_model.hpp"
@@ -20,6 +19,7 @@
 #include "gui/shell/device_configs_model.hpp"
 #include "gui/shell/device_configs_page.hpp"
 #include "gui_fixture.hpp"
+#include "patients/patient_identifier.hpp"
 #include "ulel/database/audit.hpp"
 #include "ulel/database/database.hpp"
 #include "ulel/database/protocols_store.hpp"
@@ -67,8 +67,9 @@ class ShellAdminTest : public GuiTest {
   }
   void selectAccount(AccountsPage* page, const std::string& user) const {
     auto* table = find<QTableView>(QStringLiteral("accountsTable"));
-    for (int r = 0; r < page->model()->rowCount(); ++r)
-      if (page->model()->account(r)->username == user) table->selectRow(r);
+    const auto& accounts = page->model()->rows();
+    for (std::size_t r = 0; r < accounts.size(); ++r)
+      if (accounts[r].username == user) table->selectRow(static_cast<int>(r));
   }
   std::vector<database::AuditEntry> audit() const {
     database::Database db(databasePath().toStdString());
@@ -177,8 +178,8 @@ TEST_F(ShellAdminTest, TheAuditPageShowsTheTrailAndTheChainVerdict) {
   ASSERT_TRUE(window_->showPage(page));
   ASSERT_TRUE(waitFor([&] { return !page->busy(); }));
   const auto expected = audit();
-  ASSERT_EQ(page->model()->entries().size(), expected.size());
-  EXPECT_EQ(page->model()->entries().back().hash, expected.back().hash);
+  ASSERT_EQ(page->model()->rows().size(), expected.size());
+  EXPECT_EQ(page->model()->rows().back().hash, expected.back().hash);
   EXPECT_EQ(page->model()->data(page->model()->index(0, AuditModel::Action), Qt::DisplayRole).toString(),
             QString::fromStdString(expected.front().action));
   click("auditVerifyButton");
@@ -216,9 +217,9 @@ TEST_F(ShellAdminTest, TheDeviceConfigurationsPageShowsTheDefaultAndWhatSessions
   ASSERT_NE(page, nullptr);
   ASSERT_TRUE(window_->showPage(page));
   ASSERT_EQ(page->model()->rowCount(), 2);  // the default (used twice) and the custom one
-  EXPECT_TRUE(page->model()->use(0)->builtin_default);
-  EXPECT_EQ(page->model()->use(0)->sessions, 2);
-  EXPECT_EQ(page->model()->use(1)->sessions, 1);
+  EXPECT_TRUE(page->model()->rows().at(0).builtin_default);
+  EXPECT_EQ(page->model()->rows().at(0).sessions, 2);
+  EXPECT_EQ(page->model()->rows().at(1).sessions, 1);
   auto* joints = find<QTableView>(QStringLiteral("deviceJointTable"));
   ASSERT_NE(joints, nullptr);
   // The model card's elbow: 10° to 110° (thesis Table 2.1), shown in degrees.

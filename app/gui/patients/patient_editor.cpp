@@ -117,21 +117,23 @@ void PatientEditor::buildForm() {
     e->setObjectName(QString::fromLatin1(name));
     return e;
   };
-  identifier_ = lineEdit("identifierEdit");
-  addRow(identifier_label_, identifier_, PatientField::Identifier, QStringLiteral("identifierError"));
-  name_ = lineEdit("nameEdit");
-  addRow(name_label_, name_, PatientField::Name, QStringLiteral("nameError"));
-  birth_date_ = lineEdit("birthDateEdit");
-  addRow(birth_date_label_, birth_date_, PatientField::BirthDate, QStringLiteral("birthDateError"));
+  // A text field's row; `edit` is set before the row is made (addRow measures identifier_).
+  const auto lineRow = [&](QLineEdit*& edit, QLabel*& label, const char* name, PatientField which,
+                           const QString& error_name) {
+    edit = lineEdit(name);
+    addRow(label, edit, which, error_name);
+  };
+  lineRow(identifier_, identifier_label_, "identifierEdit", PatientField::Identifier,
+          QStringLiteral("identifierError"));
+  lineRow(name_, name_label_, "nameEdit", PatientField::Name, QStringLiteral("nameError"));
+  lineRow(birth_date_, birth_date_label_, "birthDateEdit", PatientField::BirthDate, QStringLiteral("birthDateError"));
   sex_ = new QComboBox(form_);
   sex_->setObjectName(QStringLiteral("sexCombo"));
   for (const auto s : {database::Sex::Unspecified, database::Sex::Female, database::Sex::Male, database::Sex::Other})
     sex_->addItem(QString(), static_cast<int>(s));
   addRow(sex_label_, sex_, std::nullopt, {});
-  height_ = lineEdit("heightEdit");
-  addRow(height_label_, height_, PatientField::Height, QStringLiteral("heightError"));
-  mass_ = lineEdit("massEdit");
-  addRow(mass_label_, mass_, PatientField::Mass, QStringLiteral("massError"));
+  lineRow(height_, height_label_, "heightEdit", PatientField::Height, QStringLiteral("heightError"));
+  lineRow(mass_, mass_label_, "massEdit", PatientField::Mass, QStringLiteral("massError"));
   side_ = new QComboBox(form_);
   side_->setObjectName(QStringLiteral("sideCombo"));
   for (const auto s : {database::AffectedSide::None, database::AffectedSide::Left, database::AffectedSide::Right,

@@ -116,15 +116,9 @@ QString trendText(RteTrend trend) {
 QIcon trendIcon(RteTrend trend) { return drawTrendIcon(trend, trendColour(trend)); }
 
 PatientTableModel::PatientTableModel(QObject* parent)
-    : QAbstractTableModel(parent),
+    : RowsTableModel(ColumnCount, parent),
       icons_{trendIcon(RteTrend::Unknown), trendIcon(RteTrend::Down), trendIcon(RteTrend::Steady),
              trendIcon(RteTrend::Up)} {}
-
-void PatientTableModel::setPatients(std::vector<PatientOverview> patients) {
-  beginResetModel();
-  rows_ = std::move(patients);
-  endResetModel();
-}
 
 std::optional<int> PatientTableModel::rowOf(std::int64_t id) const {
   for (std::size_t i = 0; i < rows_.size(); ++i)
@@ -142,12 +136,6 @@ RteTrend PatientTableModel::trend(int row, int joint, TrendMetric metric) const 
   const auto j = static_cast<std::size_t>(joint);
   return metric == TrendMetric::Rte ? o.rte.at(j).trend() : o.mcv.at(j).trend();
 }
-
-int PatientTableModel::rowCount(const QModelIndex& parent) const {
-  return parent.isValid() ? 0 : static_cast<int>(rows_.size());
-}
-
-int PatientTableModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : ColumnCount; }
 
 QVariant PatientTableModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() < 0 || index.row() >= rowCount()) return {};
@@ -255,11 +243,6 @@ QVariant PatientTableModel::headerData(int section, Qt::Orientation orientation,
     default:
       return {};
   }
-}
-
-void PatientTableModel::retranslate() {
-  Q_EMIT headerDataChanged(Qt::Horizontal, 0, ColumnCount - 1);
-  if (!rows_.empty()) Q_EMIT dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
 }
 
 }  // namespace ulel::app

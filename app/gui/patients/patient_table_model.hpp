@@ -9,7 +9,6 @@
 // Qt::DisplayRole joins them with a line break, with no arrow character (the icon is the arrow).
 // kSortRole gives each cell a value that sorts as the column means (ISO date, count, trend
 // order: the RTE's, then the MCV's), so a proxy sorts by any column.
-#include <QAbstractTableModel>
 #include <QColor>
 #include <QIcon>
 #include <array>
@@ -17,11 +16,12 @@
 #include <optional>
 #include <vector>
 
+#include "gui/rows_table_model.hpp"
 #include "patients/patient_service.hpp"
 
 namespace ulel::app {
 
-class PatientTableModel : public QAbstractTableModel {
+class PatientTableModel : public RowsTableModel<PatientOverview> {
   Q_OBJECT
  public:
   enum Column : int {
@@ -48,9 +48,8 @@ class PatientTableModel : public QAbstractTableModel {
 
   explicit PatientTableModel(QObject* parent = nullptr);
 
-  /// Replaces the rows (a reset: views keep no stale row).
-  void setPatients(std::vector<PatientOverview> patients);
-  [[nodiscard]] const std::vector<PatientOverview>& patients() const noexcept { return rows_; }
+  void setPatients(std::vector<PatientOverview> patients) { setRows(std::move(patients)); }
+  [[nodiscard]] const std::vector<PatientOverview>& patients() const noexcept { return rows(); }
   /// The row of patient `id`, or nullopt.
   [[nodiscard]] std::optional<int> rowOf(std::int64_t id) const;
   /// The joint (0 shoulder, 1 elbow, 2 wrist) of a trend column, or -1 for another column.
@@ -58,17 +57,11 @@ class PatientTableModel : public QAbstractTableModel {
   /// The trend of `metric` of `joint` in row `row`.
   [[nodiscard]] RteTrend trend(int row, int joint, TrendMetric metric) const;
 
-  [[nodiscard]] int rowCount(const QModelIndex& parent = {}) const override;
-  [[nodiscard]] int columnCount(const QModelIndex& parent = {}) const override;
   [[nodiscard]] QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
   [[nodiscard]] QVariant headerData(int section, Qt::Orientation orientation,
                                     int role = Qt::DisplayRole) const override;
 
-  /// The headers and cells are translated: views repaint after a language switch.
-  void retranslate();
-
  private:
-  std::vector<PatientOverview> rows_;
   std::array<QIcon, 4> icons_;  ///< trendIcon() of each RteTrend, in enum order
 };
 

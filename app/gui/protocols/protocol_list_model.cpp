@@ -10,7 +10,7 @@
 namespace ulel::app {
 
 ProtocolListModel::ProtocolListModel(std::vector<ProtocolTemplate> templates, QObject* parent)
-    : QAbstractTableModel(parent), templates_(std::move(templates)) {
+    : RowsTableModel(ColumnCount, parent), templates_(std::move(templates)) {
   rebuild({});
 }
 
@@ -47,12 +47,6 @@ int ProtocolListModel::rowOfStored(const QString& id) const {
     if (rows_[r].kind == Kind::Stored && rows_[r].id == id) return static_cast<int>(r);
   return -1;
 }
-
-int ProtocolListModel::rowCount(const QModelIndex& parent) const {
-  return parent.isValid() ? 0 : static_cast<int>(rows_.size());
-}
-
-int ProtocolListModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : ColumnCount; }
 
 QVariant ProtocolListModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= static_cast<int>(rows_.size())) return {};
@@ -93,11 +87,6 @@ QVariant ProtocolListModel::headerData(int section, Qt::Orientation orientation,
     default:
       return {};
   }
-}
-
-void ProtocolListModel::retranslate() {
-  Q_EMIT headerDataChanged(Qt::Horizontal, 0, ColumnCount - 1);
-  if (!rows_.empty()) Q_EMIT dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
 }
 
 }  // namespace ulel::app

@@ -2,11 +2,11 @@
 // The protocols screen's list: the templates (shipped examples, embedded) first, then every stored
 // protocol (database::ProtocolStore, read through ProtocolService with the actor's permission).
 // Columns: name, identifier, source (template, or the date it was stored).
-#include <QAbstractTableModel>
 #include <optional>
 #include <vector>
 
 #include "gui/protocols/protocol_templates.hpp"
+#include "gui/rows_table_model.hpp"
 #include "protocols/protocol_service.hpp"
 
 namespace ulel::app {
@@ -14,17 +14,21 @@ namespace ulel::app {
 class Actor;
 class ProtocolService;
 
-class ProtocolListModel : public QAbstractTableModel {
+enum class ProtocolListKind { Template, Stored };
+/// One row of the list.
+struct ProtocolListEntry {
+  ProtocolListKind kind = ProtocolListKind::Template;
+  QString id;
+  QString name;
+  QString created_at;  ///< stored protocols only (ISO-8601 UTC)
+};
+
+class ProtocolListModel : public RowsTableModel<ProtocolListEntry> {
   Q_OBJECT
  public:
   enum Column { Name = 0, Id, Source, ColumnCount };
-  enum class Kind { Template, Stored };
-  struct Entry {
-    Kind kind = Kind::Template;
-    QString id;
-    QString name;
-    QString created_at;  ///< stored protocols only (ISO-8601 UTC)
-  };
+  using Kind = ProtocolListKind;
+  using Entry = ProtocolListEntry;
 
   explicit ProtocolListModel(std::vector<ProtocolTemplate> templates, QObject* parent = nullptr);
 
@@ -40,20 +44,14 @@ class ProtocolListModel : public QAbstractTableModel {
   [[nodiscard]] int rowOfStored(const QString& id) const;
   [[nodiscard]] bool storedIdExists(const QString& id) const { return rowOfStored(id) >= 0; }
 
-  [[nodiscard]] int rowCount(const QModelIndex& parent = {}) const override;
-  [[nodiscard]] int columnCount(const QModelIndex& parent = {}) const override;
   [[nodiscard]] QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
   [[nodiscard]] QVariant headerData(int section, Qt::Orientation orientation,
                                     int role = Qt::DisplayRole) const override;
-
-  /// After a language switch: the headers and the "template" label.
-  void retranslate();
 
  private:
   void rebuild(const std::vector<database::StoredProtocol>& stored);
 
   std::vector<ProtocolTemplate> templates_;
-  std::vector<Entry> rows_;
 };
 
 }  // namespace ulel::app

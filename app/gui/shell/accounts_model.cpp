@@ -5,24 +5,8 @@
 
 namespace ulel::app {
 
-void AccountsModel::setAccounts(std::vector<database::Therapist> accounts) {
-  beginResetModel();
-  accounts_ = std::move(accounts);
-  endResetModel();
-}
-
-const database::Therapist* AccountsModel::account(int row) const {
-  return row >= 0 && row < static_cast<int>(accounts_.size()) ? &accounts_[static_cast<std::size_t>(row)] : nullptr;
-}
-
-int AccountsModel::rowCount(const QModelIndex& parent) const {
-  return parent.isValid() ? 0 : static_cast<int>(accounts_.size());
-}
-
-int AccountsModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : kColumns; }
-
 QVariant AccountsModel::data(const QModelIndex& index, int role) const {
-  const database::Therapist* t = account(index.row());
+  const database::Therapist* t = rowAt(index.row());
   if (t == nullptr) return {};
   if (role == Qt::DecorationRole && index.column() == Status) {
     // An icon beside the word: the status never rests on colour.
@@ -66,11 +50,6 @@ QVariant AccountsModel::headerData(int section, Qt::Orientation orientation, int
     default:
       return {};
   }
-}
-
-void AccountsModel::retranslate() {
-  Q_EMIT headerDataChanged(Qt::Horizontal, 0, kColumns - 1);
-  if (!accounts_.empty()) Q_EMIT dataChanged(index(0, 0), index(rowCount() - 1, kColumns - 1));
 }
 
 }  // namespace ulel::app

@@ -121,7 +121,7 @@ AccountsPage::AccountsPage(Station& station, QWidget* parent) : StationPage(stat
     reset_box_->setEnabled(!busy);
   });
   connect(&station, &Station::actorChanged, this, [this] {
-    if (!this->station().actor()) model_->setAccounts({});  // nothing stays on screen after a log-off
+    if (!this->station().actor()) model_->setRows({});  // nothing stays on screen after a log-off
   });
 }
 
@@ -162,19 +162,20 @@ void AccountsPage::refresh() {
   if (!actor) return;
   const QString selected = selectedUser();
   try {
-    model_->setAccounts(station().services().accounts().list(*actor));
+    model_->setRows(station().services().accounts().list(*actor));
     table_->resizeColumnsToContents();
-    for (int r = 0; r < model_->rowCount(); ++r)  // the same account stays selected
-      if (QString::fromStdString(model_->account(r)->username) == selected) table_->selectRow(r);
+    const auto& accounts = model_->rows();
+    for (std::size_t r = 0; r < accounts.size(); ++r)  // the same account stays selected
+      if (QString::fromStdString(accounts[r].username) == selected) table_->selectRow(static_cast<int>(r));
   } catch (...) {
-    model_->setAccounts({});
+    model_->setRows({});
     showMessage(ShellText::errorMessage(std::current_exception()), true);
   }
 }
 
 QString AccountsPage::selectedUser() const {
   const auto rows = table_->selectionModel()->selectedRows();
-  const database::Therapist* t = rows.isEmpty() ? nullptr : model_->account(rows.first().row());
+  const database::Therapist* t = rows.isEmpty() ? nullptr : model_->rowAt(rows.first().row());
   return t != nullptr ? QString::fromStdString(t->username) : QString();
 }
 

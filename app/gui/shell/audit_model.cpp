@@ -2,21 +2,10 @@
 
 namespace ulel::app {
 
-void AuditModel::setEntries(std::vector<AuditEntry> entries) {
-  beginResetModel();
-  entries_ = std::move(entries);
-  endResetModel();
-}
-
-int AuditModel::rowCount(const QModelIndex& parent) const {
-  return parent.isValid() ? 0 : static_cast<int>(entries_.size());
-}
-
-int AuditModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : kColumns; }
-
 QVariant AuditModel::data(const QModelIndex& index, int role) const {
-  if (!index.isValid() || index.row() >= rowCount()) return {};
-  const auto& e = entries_[static_cast<std::size_t>(index.row())];
+  const AuditEntry* row = rowAt(index.row());
+  if (row == nullptr) return {};
+  const AuditEntry& e = *row;
   if (role == Qt::TextAlignmentRole && index.column() == Id)
     return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
   if (role != Qt::DisplayRole && role != Qt::ToolTipRole) return {};
@@ -57,7 +46,5 @@ QVariant AuditModel::headerData(int section, Qt::Orientation orientation, int ro
       return {};
   }
 }
-
-void AuditModel::retranslate() { Q_EMIT headerDataChanged(Qt::Horizontal, 0, kColumns - 1); }
 
 }  // namespace ulel::app

@@ -67,7 +67,7 @@ AuditPage::AuditPage(Station& station, QWidget* parent) : StationPage(station, p
   });
   connect(&station, &Station::actorChanged, this, [this] {
     if (this->station().actor()) return;
-    model_->setEntries({});  // nothing stays on screen after a log-off
+    model_->setRows({});  // nothing stays on screen after a log-off
     verdict_->clear();
     verdict_icon_->setVisible(false);
   });
@@ -97,10 +97,10 @@ void AuditPage::reload() {
   worker_->run([by, rows](StationServices& services) { *rows = services.audit().list(by); },
                [this, rows](std::exception_ptr error) {
                  if (error) {
-                   model_->setEntries({});
+                   model_->setRows({});
                    verdict_->setText(ShellText::errorMessage(error));
                  } else {
-                   model_->setEntries(std::move(*rows));
+                   model_->setRows(std::move(*rows));
                    table_->resizeColumnsToContents();
                    table_->scrollToBottom();  // the newest rows
                  }

@@ -41,23 +41,8 @@ std::vector<DeviceConfigUse> deviceConfigUses(const std::vector<DeviceConfigSess
   return uses;
 }
 
-void DeviceConfigsModel::setUses(std::vector<DeviceConfigUse> uses) {
-  beginResetModel();
-  uses_ = std::move(uses);
-  endResetModel();
-}
-
-const DeviceConfigUse* DeviceConfigsModel::use(int row) const {
-  return row >= 0 && row < static_cast<int>(uses_.size()) ? &uses_[static_cast<std::size_t>(row)] : nullptr;
-}
-
-int DeviceConfigsModel::rowCount(const QModelIndex& parent) const {
-  return parent.isValid() ? 0 : static_cast<int>(uses_.size());
-}
-int DeviceConfigsModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : kColumns; }
-
 QVariant DeviceConfigsModel::data(const QModelIndex& index, int role) const {
-  const DeviceConfigUse* u = use(index.row());
+  const DeviceConfigUse* u = rowAt(index.row());
   if (u == nullptr || role != Qt::DisplayRole) return {};
   switch (index.column()) {
     case Name:
@@ -89,11 +74,6 @@ QVariant DeviceConfigsModel::headerData(int section, Qt::Orientation orientation
     default:
       return {};
   }
-}
-
-void DeviceConfigsModel::retranslate() {
-  Q_EMIT headerDataChanged(Qt::Horizontal, 0, kColumns - 1);
-  if (!uses_.empty()) Q_EMIT dataChanged(index(0, 0), index(rowCount() - 1, kColumns - 1));
 }
 
 void DeviceJointsModel::setConfig(std::optional<model::DeviceConfig> config) {

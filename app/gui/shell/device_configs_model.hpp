@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "devices/device_approval_service.hpp"
+#include "gui/rows_table_model.hpp"
 #include "ulel/model/device_config.hpp"
 
 namespace ulel::app {
@@ -29,21 +30,13 @@ struct DeviceConfigUse {
 /// default first (with the sessions that ran on it written out in full).
 [[nodiscard]] std::vector<DeviceConfigUse> deviceConfigUses(const std::vector<DeviceConfigSessions>& rows);
 
-class DeviceConfigsModel : public QAbstractTableModel {
+class DeviceConfigsModel : public RowsTableModel<DeviceConfigUse> {
   Q_OBJECT
  public:
   enum Column { Name, Sessions, FirstUsed, LastUsed, kColumns };
-  using QAbstractTableModel::QAbstractTableModel;
-  void setUses(std::vector<DeviceConfigUse> uses);
-  [[nodiscard]] const DeviceConfigUse* use(int row) const;
-  [[nodiscard]] int rowCount(const QModelIndex& parent = {}) const override;
-  [[nodiscard]] int columnCount(const QModelIndex& parent = {}) const override;
+  explicit DeviceConfigsModel(QObject* parent = nullptr) : RowsTableModel(kColumns, parent) {}
   [[nodiscard]] QVariant data(const QModelIndex& index, int role) const override;
   [[nodiscard]] QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
-  void retranslate();
-
- private:
-  std::vector<DeviceConfigUse> uses_;
 };
 
 class DeviceJointsModel : public QAbstractTableModel {

@@ -44,7 +44,7 @@ DeviceConfigsPage::DeviceConfigsPage(Station& station, QWidget* parent) : Statio
   layout->addWidget(message_);
   connect(list_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &DeviceConfigsPage::showSelected);
   connect(&station, &Station::actorChanged, this, [this] {
-    if (!this->station().actor()) model_->setUses({});
+    if (!this->station().actor()) model_->setRows({});
   });
 }
 
@@ -66,12 +66,12 @@ void DeviceConfigsPage::reload() {
   const auto& actor = station().actor();
   if (!actor) return;
   try {
-    model_->setUses(deviceConfigUses(station().services().devices().sessionsByConfig(*actor)));
+    model_->setRows(deviceConfigUses(station().services().devices().sessionsByConfig(*actor)));
     message_->setVisible(false);
     list_->resizeColumnsToContents();
     list_->selectRow(0);
   } catch (...) {
-    model_->setUses({});
+    model_->setRows({});
     message_->setText(ShellText::errorMessage(std::current_exception()));
     message_->setVisible(true);
   }
@@ -79,7 +79,7 @@ void DeviceConfigsPage::reload() {
 }
 
 void DeviceConfigsPage::showSelected() {
-  const DeviceConfigUse* u = model_->use(list_->currentIndex().row());
+  const DeviceConfigUse* u = model_->rowAt(list_->currentIndex().row());
   joints_->setConfig(u != nullptr ? u->config : std::nullopt);
   if (u == nullptr || !u->config) {
     details_->setText(u != nullptr ? u->problem : QString());

@@ -77,15 +77,8 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   clinic_contact_->setObjectName(QStringLiteral("clinicContactEdit"));
   clinic_contact_->setMinimumHeight(kControlHeight_px);
   clinic_contact_->setMaxLength(static_cast<int>(kMaxClinicContactCharacters) + 20);
-  clinic_save_ = new QPushButton(clinic_box_);
-  clinic_save_->setObjectName(QStringLiteral("clinicSaveButton"));
-  clinic_save_->setMinimumHeight(kControlHeight_px);
-  clinic_status_ = new QLabel(clinic_box_);
-  clinic_status_->setObjectName(QStringLiteral("clinicStatus"));
-  clinic_status_->setWordWrap(true);
-  auto* save_row = new QHBoxLayout();
-  save_row->addWidget(clinic_save_);
-  save_row->addWidget(clinic_status_, 1);
+  auto* save_row =
+      makeSaveRow(clinic_save_, clinic_box_, QStringLiteral("clinicSaveButton"), QStringLiteral("clinicStatus"));
   clinic_form->addRow(clinic_name_label_, clinic_name_);
   clinic_form->addRow(clinic_contact_label_, clinic_contact_);
   clinic_form->addRow(save_row);
@@ -113,16 +106,9 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   for (int ms : hardware::kCanPeriodsMs) robot_period_->addItem(QString(), ms);
   for (QWidget* w : std::initializer_list<QWidget*>{robot_kind_, robot_interface_, robot_device_, robot_period_})
     w->setMinimumHeight(kControlHeight_px);
-  robot_save_ = new QPushButton(robot_box_);
-  robot_save_->setObjectName(QStringLiteral("robotSaveButton"));
-  robot_save_->setMinimumHeight(kControlHeight_px);
+  auto* robot_save_row =
+      makeSaveRow(robot_save_, robot_box_, QStringLiteral("robotSaveButton"), QStringLiteral("robotStatus"));
   robot_worker_ = new StationWorker(station.databasePath(), PasswordCost::Interactive, this);
-  robot_status_ = new QLabel(robot_box_);
-  robot_status_->setObjectName(QStringLiteral("robotStatus"));
-  robot_status_->setWordWrap(true);
-  auto* robot_save_row = new QHBoxLayout();
-  robot_save_row->addWidget(robot_save_);
-  robot_save_row->addWidget(robot_status_, 1);
   robot_form_->addRow(robot_kind_label_, robot_kind_);
   robot_form_->addRow(robot_interface_label_, robot_interface_);
   robot_form_->addRow(robot_device_label_, robot_device_);
@@ -141,16 +127,30 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   connect(rate_, &QComboBox::currentIndexChanged, this, &SettingsPage::apply);
   connect(&station, &Station::settingsChanged, this, &SettingsPage::load);
   connect(&station, &Station::actorChanged, this, &SettingsPage::loadClinic);
-  connect(clinic_save_, &QPushButton::clicked, this, &SettingsPage::saveClinic);
+  connect(clinic_save_.button, &QPushButton::clicked, this, &SettingsPage::saveClinic);
   for (QLineEdit* e : {clinic_name_, clinic_contact_})
     connect(e, &QLineEdit::returnPressed, this, &SettingsPage::saveClinic);
   connect(robot_kind_, &QComboBox::currentIndexChanged, this, [this](int) { showRobotFields(); });
-  connect(robot_save_, &QPushButton::clicked, this, &SettingsPage::saveRobot);
+  connect(robot_save_.button, &QPushButton::clicked, this, &SettingsPage::saveRobot);
   connect(&station, &Station::actorChanged, this, &SettingsPage::loadRobot);
   connect(&station, &Station::activeSessionChanged, this, [this](bool) { loadRobot(); });
   load();
   loadClinic();
   loadRobot();
+}
+
+QHBoxLayout* SettingsPage::makeSaveRow(SaveRow& row, QWidget* box, const QString& button_name,
+                                       const QString& status_name) {
+  row.button = new QPushButton(box);
+  row.button->setObjectName(button_name);
+  row.button->setMinimumHeight(kControlHeight_px);
+  row.status = new QLabel(box);
+  row.status->setObjectName(status_name);
+  row.status->setWordWrap(true);
+  auto* layout = new QHBoxLayout();
+  layout->addWidget(row.button);
+  layout->addWidget(row.status, 1);
+  return layout;
 }
 
 QString SettingsPage::title() const { return tr("Settings"); }
@@ -175,11 +175,11 @@ void SettingsPage::retranslate() {
   clinic_contact_label_->setText(tr("Address and phone"));
   clinic_name_->setPlaceholderText(tr("e.g. Rehabilitation Centre Saint-Jacques"));
   clinic_contact_->setPlaceholderText(tr("one line, e.g. 12 rue des Lilas, Lyon · 04 72 00 00 00"));
-  clinic_save_->setText(tr("Save clinic"));
-  if (!clinic_status_error_)
-    clinic_status_->setText(mayEditClinic() ? tr("Kept in the station's database: the PDF reports of every user, "
-                                                 "and of 'ulel report --pdf', show it.")
-                                            : tr("Only an administrator can change the clinic."));
+  clinic_save_.button->setText(tr("Save clinic"));
+  if (!clinic_save_.error)
+    clinic_save_.status->setText(mayEditClinic() ? tr("Kept in the station's database: the PDF reports of every user, "
+                                                      "and of 'ulel report --pdf', show it.")
+                                                 : tr("Only an administrator can change the clinic."));
   robot_box_->setTitle(tr("Robot of this station"));
   robot_kind_label_->setText(tr("Robot"));
   robot_kind_->setItemText(0, tr("Simulated arm only (no real robot)"));
@@ -192,13 +192,13 @@ void SettingsPage::retranslate() {
   robot_period_->setItemText(0, tr("The device file's (else 1 ms)"));
   for (int i = 1; i < robot_period_->count(); ++i)
     robot_period_->setItemText(i, tr("%1 ms").arg(robot_period_->itemData(i).toInt()));
-  robot_save_->setText(tr("Save robot"));
-  if (!robot_status_error_) {
-    robot_status_->setText(station().activeSession() != nullptr ? tr("Not while a session runs.")
-                           : mayEditRobot()
-                               ? tr("Checked as a session uses it, then kept on this computer. The Run-session "
-                                    "screen offers it and checks the drives before every session.")
-                               : tr("Only an administrator can change the station's robot."));
+  robot_save_.button->setText(tr("Save robot"));
+  if (!robot_save_.error) {
+    robot_save_.status->setText(station().activeSession() != nullptr ? tr("Not while a session runs.")
+                                : mayEditRobot()
+                                    ? tr("Checked as a session uses it, then kept on this computer. The Run-session "
+                                         "screen offers it and checks the drives before every session.")
+                                    : tr("Only an administrator can change the station's robot."));
   }
 }
 
@@ -226,7 +226,7 @@ void SettingsPage::loadRobot() {
   robot_interface_->setText(r.interface);
   robot_device_->setText(r.device_config);
   robot_period_->setCurrentIndex(std::max(0, robot_period_->findData(r.period_ms)));
-  robot_status_error_ = false;
+  robot_save_.error = false;
   showRobotFields();
   retranslate();
 }
@@ -239,7 +239,7 @@ void SettingsPage::showRobotFields() {
   robot_period_->setEnabled(editable);
   for (QWidget* w : std::initializer_list<QWidget*>{robot_interface_, robot_device_, robot_period_})
     robot_form_->setRowVisible(w, can);
-  robot_save_->setEnabled(editable);
+  robot_save_.button->setEnabled(editable);
 }
 
 void SettingsPage::saveRobot() {
@@ -259,15 +259,15 @@ void SettingsPage::saveRobot() {
   // and the approval written on the worker (its own connection): the page answers meanwhile, its controls disabled.
   const Actor by = *station().actor();
   const CanBackendChoice choice = robotChoice(r);
-  robot_status_error_ = false;
-  robot_status_->setText(tr("Checking the device file and saving…"));
+  robot_save_.error = false;
+  robot_save_.status->setText(tr("Checking the device file and saving…"));
   robot_worker_->run(
       [by, choice](StationServices& services) { (void)services.devices().approveStationRobot(by, choice); },
       [this, r](std::exception_ptr error) {
         if (error) {
           showRobotFields();
-          robot_status_error_ = true;
-          robot_status_->setText(tr("Not saved: %1").arg(robotSaveError(error)));
+          robot_save_.error = true;
+          robot_save_.status->setText(tr("Not saved: %1").arg(robotSaveError(error)));
           return;
         }
         robotSaved(r);
@@ -295,16 +295,17 @@ void SettingsPage::robotSaved(const StationRobot& r) {
   StationSettings s = station().settings();
   s.robot = r;
   station().setSettings(s);
-  robot_status_error_ = false;
+  robot_save_.error = false;
   retranslate();
   showRobotFields();
   if (r.can && !r.device_config.isEmpty()) {
-    robot_status_->setText(tr("Saved: %1. The device file is approved: therapists may run sessions on it. After any "
-                              "change to the file, save it here again.")
-                               .arg(robotDescription(r)));
+    robot_save_.status->setText(
+        tr("Saved: %1. The device file is approved: therapists may run sessions on it. After any "
+           "change to the file, save it here again.")
+            .arg(robotDescription(r)));
   } else {
-    robot_status_->setText(r.can ? tr("Saved: %1.").arg(robotDescription(r))
-                                 : tr("Saved: sessions on this station run on the simulated arm only."));
+    robot_save_.status->setText(r.can ? tr("Saved: %1.").arg(robotDescription(r))
+                                      : tr("Saved: sessions on this station run on the simulated arm only."));
   }
 }
 
@@ -328,8 +329,8 @@ void SettingsPage::loadClinic() {
   const bool editable = mayEditClinic();
   clinic_name_->setReadOnly(!editable);
   clinic_contact_->setReadOnly(!editable);
-  clinic_save_->setEnabled(editable);
-  clinic_status_error_ = false;
+  clinic_save_.button->setEnabled(editable);
+  clinic_save_.error = false;
   retranslate();
 }
 
@@ -339,15 +340,15 @@ void SettingsPage::saveClinic() {
   const ClinicIdentity identity{clinic_name_->text().toStdString(), clinic_contact_->text().toStdString()};
   try {
     station().services().reports().setClinic(*actor, [&](ClinicIdentity& c) { c = identity; });
-    clinic_status_error_ = false;
+    clinic_save_.error = false;
     retranslate();
-    clinic_status_->setText(tr("Saved: the reports are headed “%1”.").arg(clinic_name_->text()));
+    clinic_save_.status->setText(tr("Saved: the reports are headed “%1”.").arg(clinic_name_->text()));
   } catch (const AccessError& e) {
-    clinic_status_error_ = true;
-    clinic_status_->setText(e.text());
+    clinic_save_.error = true;
+    clinic_save_.status->setText(e.text());
   } catch (const DatabaseError& e) {
-    clinic_status_error_ = true;
-    clinic_status_->setText(errorText(e));
+    clinic_save_.error = true;
+    clinic_save_.status->setText(errorText(e));
   }
 }
 

@@ -19,6 +19,7 @@
 class QComboBox;
 class QFormLayout;
 class QGroupBox;
+class QHBoxLayout;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -63,6 +64,16 @@ class SettingsPage : public StationPage {
   void showRobotFields();
   [[nodiscard]] bool mayEditRobot() const;
 
+  /// A box's Save button and the status line beside it (`error`: the line says why a save failed).
+  struct SaveRow {
+    QPushButton* button = nullptr;
+    QLabel* status = nullptr;
+    bool error = false;
+  };
+  /// Makes `row`'s button and status line in `box`, named `button_name` and `status_name`, and
+  /// returns their layout (the button, then the line taking the rest of the width).
+  static QHBoxLayout* makeSaveRow(SaveRow& row, QWidget* box, const QString& button_name, const QString& status_name);
+
   QLabel* heading_ = nullptr;
   QLabel* language_label_ = nullptr;
   QLabel* logoff_label_ = nullptr;
@@ -78,9 +89,7 @@ class SettingsPage : public StationPage {
   QLabel* clinic_contact_label_ = nullptr;
   QLineEdit* clinic_name_ = nullptr;
   QLineEdit* clinic_contact_ = nullptr;
-  QPushButton* clinic_save_ = nullptr;
-  QLabel* clinic_status_ = nullptr;
-  bool clinic_status_error_ = false;
+  SaveRow clinic_save_;
   QGroupBox* robot_box_ = nullptr;
   QLabel* robot_kind_label_ = nullptr;
   QLabel* robot_interface_label_ = nullptr;
@@ -90,10 +99,8 @@ class SettingsPage : public StationPage {
   QLineEdit* robot_interface_ = nullptr;
   QLineEdit* robot_device_ = nullptr;
   QComboBox* robot_period_ = nullptr;
-  QPushButton* robot_save_ = nullptr;
-  QLabel* robot_status_ = nullptr;
+  SaveRow robot_save_;
   QFormLayout* robot_form_ = nullptr;
-  bool robot_status_error_ = false;
   StationWorker* robot_worker_ = nullptr;
 };
 
