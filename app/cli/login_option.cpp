@@ -89,6 +89,13 @@ void addClinicalCommandOptions(QCommandLineParser& parser, const QString& descri
   addLoginOptions(parser);
 }
 
+void parseClinicalCommand(QCommandLineParser& parser, const char* command, const QStringList& args,
+                          const QString& description, std::initializer_list<QCommandLineOption> options) {
+  addClinicalCommandOptions(parser, description);
+  for (const QCommandLineOption& o : options) parser.addOption(o);
+  parseArguments(parser, QStringList{QString::fromLatin1(command)} + args);
+}
+
 void setProcessActor(const Actor& actor) { processActor() = actor; }
 
 Actor authenticate(const QCommandLineParser& p, database::Database& db) {

@@ -10,6 +10,8 @@
 // One login per process: `ulel demo` runs several commands under one authorization.
 #include <QCommandLineParser>
 #include <QString>
+#include <QStringList>
+#include <initializer_list>
 #include <string>
 
 #include "access/access_control.hpp"
@@ -26,6 +28,10 @@ void addLoginOptions(QCommandLineParser& parser);
 /// The options every command on clinical data shares: its description (UTF-8), --help, --db and
 /// the login options.
 void addClinicalCommandOptions(QCommandLineParser& parser, const QString& description);
+/// A clinical command's parse: addClinicalCommandOptions, then `options`, then parseArguments of
+/// `args` as `command` ("ulel protocol list").
+void parseClinicalCommand(QCommandLineParser& parser, const char* command, const QStringList& args,
+                          const QString& description, std::initializer_list<QCommandLineOption> options);
 
 /// The actor of this command on db (setup mode, or the account logged in with --user), without
 /// a permission check. Throws AccessError (exit 2): AuthenticationFailed with the one

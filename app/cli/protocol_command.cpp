@@ -156,9 +156,8 @@ int import(const QStringList& args) {
 
 int list(const QStringList& args) {
   QCommandLineParser p;
-  addClinicalCommandOptions(p, Cli::tr("List the stored protocols."));
-  p.addOption({"json", Cli::tr("Print JSON: a list of objects with \"id\", \"name\", \"created_at\".")});
-  parseArguments(p, QStringList{"ulel protocol list"} + args);
+  parseClinicalCommand(p, "ulel protocol list", args, Cli::tr("List the stored protocols."),
+                       {{"json", Cli::tr("Print JSON: a list of objects with \"id\", \"name\", \"created_at\".")}});
   auto services = openServices(p, DatabaseAccess::Read);
   const auto stored = services->protocols().list(authenticate(p, *services));
   printRows(
@@ -176,9 +175,8 @@ int list(const QStringList& args) {
 
 int show(const QStringList& args) {
   QCommandLineParser p;
-  addClinicalCommandOptions(p, Cli::tr("Show one protocol."));
-  p.addOption({"id", Cli::tr("Protocol identifier."), "ID"});
-  parseArguments(p, QStringList{"ulel protocol show"} + args);
+  parseClinicalCommand(p, "ulel protocol show", args, Cli::tr("Show one protocol."),
+                       {{"id", Cli::tr("Protocol identifier."), "ID"}});
   if (!p.isSet("id")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--id is required"));
   auto services = openServices(p, DatabaseAccess::Read);
   printOut(summary(loadStored(*services, authenticate(p, *services), p.value("id"))));
@@ -187,10 +185,10 @@ int show(const QStringList& args) {
 
 int exportProtocol(const QStringList& args) {
   QCommandLineParser p;
-  addClinicalCommandOptions(p, Cli::tr("Export a protocol as a JSON file (to --out, or to standard output)."));
-  p.addOption({"id", Cli::tr("Protocol identifier."), "ID"});
-  p.addOption({"out", Cli::tr("Write to this file instead of standard output."), "FILE"});
-  parseArguments(p, QStringList{"ulel protocol export"} + args);
+  parseClinicalCommand(p, "ulel protocol export", args,
+                       Cli::tr("Export a protocol as a JSON file (to --out, or to standard output)."),
+                       {{"id", Cli::tr("Protocol identifier."), "ID"},
+                        {"out", Cli::tr("Write to this file instead of standard output."), "FILE"}});
   if (!p.isSet("id")) throw UsageError(QT_TRANSLATE_NOOP("ulel::cli", "--id is required"));
   auto services = openServices(p, DatabaseAccess::Read);
   const Actor actor = authenticate(p, *services);

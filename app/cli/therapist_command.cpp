@@ -80,9 +80,9 @@ int add(const QStringList& args) {
 
 int list(const QStringList& args) {
   QCommandLineParser p;
-  addClinicalCommandOptions(p, Cli::tr("List the accounts (admins only)."));
-  p.addOption({"json", Cli::tr("Print JSON: a list of objects with \"username\", \"role\", \"status\", ...")});
-  parseArguments(p, QStringList{"ulel therapist list"} + args);
+  parseClinicalCommand(
+      p, "ulel therapist list", args, Cli::tr("List the accounts (admins only)."),
+      {{"json", Cli::tr("Print JSON: a list of objects with \"username\", \"role\", \"status\", ...")}});
   auto services = openServices(p, DatabaseAccess::Read);
   const Actor by = authenticate(p, *services);
   const auto accounts = services->accounts().list(by);

@@ -64,6 +64,12 @@ void UnsavedBanner::dismiss() {
   hide();
 }
 
+bool UnsavedEditsPage::requestLeave(std::function<void()> proceed) {
+  if (!hasUnsavedChanges()) return true;
+  unsaved_->ask(unsavedWhat(), std::move(proceed));
+  return false;
+}
+
 void UnsavedBanner::retranslate() {
   text_->setText(tr("Unsaved changes: %1. Save them, discard them, or keep editing?").arg(what_));
   save_button_->setText(tr("Save"));

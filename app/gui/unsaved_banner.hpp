@@ -7,6 +7,8 @@
 #include <QFrame>
 #include <functional>
 
+#include "gui/station_page.hpp"
+
 class QLabel;
 class QPushButton;
 
@@ -37,6 +39,21 @@ class UnsavedBanner : public QFrame {
   QPushButton* save_button_ = nullptr;
   QPushButton* discard_button_ = nullptr;
   QPushButton* cancel_button_ = nullptr;
+};
+
+/// A page whose unsaved edits an UnsavedBanner guards (the patients' and the protocols' forms):
+/// requestLeave() returns true when nothing would be lost, otherwise the banner asks about
+/// unsavedWhat() and `proceed` follows a save or a discard.
+class UnsavedEditsPage : public StationPage {
+ public:
+  using StationPage::StationPage;
+  bool requestLeave(std::function<void()> proceed) final;
+
+ protected:
+  /// What would be lost, for the banner ("the edits of patient P-1042").
+  [[nodiscard]] virtual QString unsavedWhat() const = 0;
+
+  UnsavedBanner* unsaved_ = nullptr;  ///< made by the page
 };
 
 }  // namespace ulel::app

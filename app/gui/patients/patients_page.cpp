@@ -29,7 +29,7 @@
 
 namespace ulel::app {
 
-PatientsPage::PatientsPage(Station& station, QWidget* parent) : StationPage(station, parent) {
+PatientsPage::PatientsPage(Station& station, QWidget* parent) : UnsavedEditsPage(station, parent) {
   setObjectName(QStringLiteral("patients"));
   auto* layout = new QVBoxLayout(this);
   unsaved_ = new UnsavedBanner([this] { return editor_->save(); }, [this] { editor_->discardChanges(); }, this);
@@ -247,12 +247,6 @@ void PatientsPage::onSelectionChanged() {
 }
 
 bool PatientsPage::hasUnsavedChanges() const { return editor_->hasUnsavedChanges(); }
-
-bool PatientsPage::requestLeave(std::function<void()> proceed) {
-  if (!editor_->hasUnsavedChanges()) return true;
-  unsaved_->ask(unsavedWhat(), std::move(proceed));
-  return false;
-}
 
 QString PatientsPage::unsavedWhat() const {
   const QString id = editor_->shownIdentifier();

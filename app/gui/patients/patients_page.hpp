@@ -12,6 +12,7 @@
 // patients take milliseconds.
 #include "gui/station.hpp"
 #include "gui/station_page.hpp"
+#include "gui/unsaved_banner.hpp"
 
 class QCheckBox;
 class QLabel;
@@ -27,9 +28,8 @@ class FieldMessage;
 class PatientEditor;
 class PatientFilterProxy;
 class PatientTableModel;
-class UnsavedBanner;
 
-class PatientsPage : public StationPage {
+class PatientsPage : public UnsavedEditsPage {
   Q_OBJECT
  public:
   explicit PatientsPage(Station& station, QWidget* parent = nullptr);
@@ -39,7 +39,6 @@ class PatientsPage : public StationPage {
   void activated() override;
   void tour(TourCamera& camera) override;
   [[nodiscard]] bool hasUnsavedChanges() const override;
-  bool requestLeave(std::function<void()> proceed) override;
 
   /// Re-reads the list from the database (keeps the selection where the patient is still listed).
   void refresh();
@@ -55,7 +54,7 @@ class PatientsPage : public StationPage {
   void onSelectionChanged();
   void updateCount();
   /// What the banner says would be lost.
-  [[nodiscard]] QString unsavedWhat() const;
+  [[nodiscard]] QString unsavedWhat() const override;
   /// At log-off with unsaved edits: they are discarded, and the audit trail says so.
   void discardAtLogOff(LogOffReason reason);
 
@@ -71,7 +70,6 @@ class PatientsPage : public StationPage {
   PatientTableModel* model_ = nullptr;
   PatientFilterProxy* proxy_ = nullptr;
   PatientEditor* editor_ = nullptr;
-  UnsavedBanner* unsaved_ = nullptr;
   bool selecting_ = false;  // a programmatic selection: do not reload the editor twice
 };
 

@@ -170,12 +170,6 @@ bool ProtocolsPage::hasUnsavedChanges() const {
   return draft_ == Draft::New && editor_->prescription() != draft_start_;
 }
 
-bool ProtocolsPage::requestLeave(std::function<void()> proceed) {
-  if (!hasUnsavedChanges()) return true;
-  unsaved_->ask(unsavedWhat(), std::move(proceed));
-  return false;
-}
-
 QString ProtocolsPage::unsavedWhat() const {
   return tr("the new protocol %1").arg(QString::fromStdString(editor_->prescription().id));
 }

@@ -42,7 +42,7 @@ QPushButton* button(const QString& name, QStyle::StandardPixmap icon, QWidget* p
 }  // namespace
 
 ProtocolsPage::ProtocolsPage(Station& station, QWidget* parent)
-    : StationPage(station, parent), service_(station.database(), station.access()) {
+    : UnsavedEditsPage(station, parent), service_(station.database(), station.access()) {
   setObjectName(QStringLiteral("protocols"));
   model_ = new ProtocolListModel(protocolTemplates(), this);
 

@@ -22,6 +22,7 @@
 
 #include "gui/station.hpp"
 #include "gui/station_page.hpp"
+#include "gui/unsaved_banner.hpp"
 #include "protocols/protocol_service.hpp"
 
 class QFileDialog;
@@ -39,9 +40,8 @@ namespace ulel::app {
 class ProtocolEditor;
 class ProtocolListModel;
 class ProtocolPreview;
-class UnsavedBanner;
 
-class ProtocolsPage : public StationPage {
+class ProtocolsPage : public UnsavedEditsPage {
   Q_OBJECT
  public:
   explicit ProtocolsPage(Station& station, QWidget* parent = nullptr);
@@ -53,7 +53,6 @@ class ProtocolsPage : public StationPage {
   void tour(TourCamera& camera) override;
   /// A new protocol that differs from what it started as, not saved yet.
   [[nodiscard]] bool hasUnsavedChanges() const override;
-  bool requestLeave(std::function<void()> proceed) override;
 
   [[nodiscard]] ProtocolEditor* editor() const noexcept { return editor_; }
   [[nodiscard]] ProtocolPreview* preview() const noexcept { return preview_; }
@@ -84,7 +83,7 @@ class ProtocolsPage : public StationPage {
   bool save();
   /// Drops the new protocol (the editor shows nothing until a row is chosen).
   void discardDraft();
-  [[nodiscard]] QString unsavedWhat() const;
+  [[nodiscard]] QString unsavedWhat() const override;
   void discardAtLogOff(LogOffReason reason);
   void openImportDialog();
   void openExportDialog();
@@ -121,7 +120,6 @@ class ProtocolsPage : public StationPage {
   ProtocolEditor* editor_ = nullptr;
   ProtocolPreview* preview_ = nullptr;
   QPointer<QFileDialog> dialog_;
-  UnsavedBanner* unsaved_ = nullptr;
   protocols::Prescription draft_start_;  ///< what the new protocol started as
   Draft draft_ = Draft::Nothing;
   QString draft_id_;  ///< the template's or stored protocol's id shown
