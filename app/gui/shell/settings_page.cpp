@@ -23,7 +23,12 @@ namespace ulel::app {
 
 namespace {
 constexpr int kControlHeight_px = 40;
+
+/// Sets the text of the label of `field`'s row in `form`.
+void setRowLabel(const QFormLayout* form, QWidget* field, const QString& text) {
+  if (auto* label = qobject_cast<QLabel*>(form->labelForField(field))) label->setText(text);
 }
+}  // namespace
 
 SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(station, parent) {
   setObjectName(QStringLiteral("settings"));
@@ -31,12 +36,8 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   heading_ = makePageHeading(this);
   auto* form_box = new QWidget(this);
   form_box->setMaximumWidth(900);  // readable line lengths on a wide screen
-  auto* form = new QFormLayout(form_box);
-  form->setContentsMargins(0, 0, 0, 0);
-  language_label_ = new QLabel(this);
-  logoff_label_ = new QLabel(this);
-  rate_label_ = new QLabel(this);
-  units_label_ = new QLabel(this);
+  form_ = new QFormLayout(form_box);
+  form_->setContentsMargins(0, 0, 0, 0);
   language_ = new QComboBox(this);
   language_->setObjectName(QStringLiteral("languageCombo"));
   language_->setMinimumHeight(kControlHeight_px);
@@ -55,10 +56,10 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   units_ = new QLabel(this);
   units_->setObjectName(QStringLiteral("unitsLabel"));
   units_->setWordWrap(true);
-  form->addRow(language_label_, language_);
-  form->addRow(logoff_label_, logoff_);
-  form->addRow(rate_label_, rate_);
-  form->addRow(units_label_, units_);
+  form_->addRow(new QLabel(form_box), language_);
+  form_->addRow(new QLabel(form_box), logoff_);
+  form_->addRow(new QLabel(form_box), rate_);
+  form_->addRow(new QLabel(form_box), units_);
   note_ = new QLabel(this);
   note_->setWordWrap(true);
 
@@ -66,9 +67,7 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   clinic_box_ = new QGroupBox(this);
   clinic_box_->setObjectName(QStringLiteral("clinicBox"));
   clinic_box_->setMaximumWidth(900);
-  auto* clinic_form = new QFormLayout(clinic_box_);
-  clinic_name_label_ = new QLabel(clinic_box_);
-  clinic_contact_label_ = new QLabel(clinic_box_);
+  clinic_form_ = new QFormLayout(clinic_box_);
   clinic_name_ = new QLineEdit(clinic_box_);
   clinic_name_->setObjectName(QStringLiteral("clinicNameEdit"));
   clinic_name_->setMinimumHeight(kControlHeight_px);
@@ -79,19 +78,15 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   clinic_contact_->setMaxLength(static_cast<int>(kMaxClinicContactCharacters) + 20);
   auto* save_row =
       makeSaveRow(clinic_save_, clinic_box_, QStringLiteral("clinicSaveButton"), QStringLiteral("clinicStatus"));
-  clinic_form->addRow(clinic_name_label_, clinic_name_);
-  clinic_form->addRow(clinic_contact_label_, clinic_contact_);
-  clinic_form->addRow(save_row);
+  clinic_form_->addRow(new QLabel(clinic_box_), clinic_name_);
+  clinic_form_->addRow(new QLabel(clinic_box_), clinic_contact_);
+  clinic_form_->addRow(save_row);
 
   // The station's robot: what the Run-session screen offers besides the simulated arm.
   robot_box_ = new QGroupBox(this);
   robot_box_->setObjectName(QStringLiteral("robotBox"));
   robot_box_->setMaximumWidth(900);
   robot_form_ = new QFormLayout(robot_box_);
-  robot_kind_label_ = new QLabel(robot_box_);
-  robot_interface_label_ = new QLabel(robot_box_);
-  robot_device_label_ = new QLabel(robot_box_);
-  robot_period_label_ = new QLabel(robot_box_);
   robot_kind_ = new QComboBox(robot_box_);
   robot_kind_->setObjectName(QStringLiteral("robotBackendCombo"));
   robot_kind_->addItem(QString(), QString::fromUtf8(session::toString(session::BackendKind::Sim)));
@@ -109,10 +104,10 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   auto* robot_save_row =
       makeSaveRow(robot_save_, robot_box_, QStringLiteral("robotSaveButton"), QStringLiteral("robotStatus"));
   robot_worker_ = new StationWorker(station.databasePath(), PasswordCost::Interactive, this);
-  robot_form_->addRow(robot_kind_label_, robot_kind_);
-  robot_form_->addRow(robot_interface_label_, robot_interface_);
-  robot_form_->addRow(robot_device_label_, robot_device_);
-  robot_form_->addRow(robot_period_label_, robot_period_);
+  robot_form_->addRow(new QLabel(robot_box_), robot_kind_);
+  robot_form_->addRow(new QLabel(robot_box_), robot_interface_);
+  robot_form_->addRow(new QLabel(robot_box_), robot_device_);
+  robot_form_->addRow(new QLabel(robot_box_), robot_period_);
   robot_form_->addRow(robot_save_row);
 
   layout->addWidget(heading_);
@@ -157,13 +152,13 @@ QString SettingsPage::title() const { return tr("Settings"); }
 
 void SettingsPage::retranslate() {
   heading_->setText(tr("Settings"));
-  language_label_->setText(tr("Language"));
-  logoff_label_->setText(tr("Automatic log-off after inactivity"));
+  setRowLabel(form_, language_, tr("Language"));
+  setRowLabel(form_, logoff_, tr("Automatic log-off after inactivity"));
   logoff_->setSuffix(tr(" min"));
-  rate_label_->setText(tr("Recording rate of the stored series"));
+  setRowLabel(form_, rate_, tr("Recording rate of the stored series"));
   rate_->setItemText(0, tr("100 Hz (every 10th control cycle)"));
   rate_->setItemText(1, tr("1000 Hz (every control cycle, lossless)"));
-  units_label_->setText(tr("Units"));
+  setRowLabel(form_, units_, tr("Units"));
   units_->setText(
       tr("Angles in degrees (°), speeds in degrees per second (°/s), torques in N·m. "
          "Fixed: the station computes in SI units and always shows degrees."));
@@ -171,8 +166,8 @@ void SettingsPage::retranslate() {
       tr("Changes apply at once and are kept for your user account on this computer. "
          "The log-off never happens while a session runs."));
   clinic_box_->setTitle(tr("Clinic (the header of every progress report)"));
-  clinic_name_label_->setText(tr("Clinic name"));
-  clinic_contact_label_->setText(tr("Address and phone"));
+  setRowLabel(clinic_form_, clinic_name_, tr("Clinic name"));
+  setRowLabel(clinic_form_, clinic_contact_, tr("Address and phone"));
   clinic_name_->setPlaceholderText(tr("e.g. Rehabilitation Centre Saint-Jacques"));
   clinic_contact_->setPlaceholderText(tr("one line, e.g. 12 rue des Lilas, Lyon · 04 72 00 00 00"));
   clinic_save_.button->setText(tr("Save clinic"));
@@ -181,14 +176,14 @@ void SettingsPage::retranslate() {
                                                       "and of 'ulel report --pdf', show it.")
                                                  : tr("Only an administrator can change the clinic."));
   robot_box_->setTitle(tr("Robot of this station"));
-  robot_kind_label_->setText(tr("Robot"));
+  setRowLabel(robot_form_, robot_kind_, tr("Robot"));
   robot_kind_->setItemText(0, tr("Simulated arm only (no real robot)"));
   robot_kind_->setItemText(1, tr("CANopen drives on a CAN interface"));
-  robot_interface_label_->setText(tr("CAN interface"));
+  setRowLabel(robot_form_, robot_interface_, tr("CAN interface"));
   robot_interface_->setPlaceholderText(tr("e.g. can0 (empty: the device file's, else can0)"));
-  robot_device_label_->setText(tr("Device configuration file"));
+  setRowLabel(robot_form_, robot_device_, tr("Device configuration file"));
   robot_device_->setPlaceholderText(tr("e.g. /etc/ulel/device-config.json (empty: the built-in default)"));
-  robot_period_label_->setText(tr("Control period"));
+  setRowLabel(robot_form_, robot_period_, tr("Control period"));
   robot_period_->setItemText(0, tr("The device file's (else 1 ms)"));
   for (int i = 1; i < robot_period_->count(); ++i)
     robot_period_->setItemText(i, tr("%1 ms").arg(robot_period_->itemData(i).toInt()));

@@ -75,26 +75,18 @@ class SettingsPage : public StationPage {
   static QHBoxLayout* makeSaveRow(SaveRow& row, QWidget* box, const QString& button_name, const QString& status_name);
 
   QLabel* heading_ = nullptr;
-  QLabel* language_label_ = nullptr;
-  QLabel* logoff_label_ = nullptr;
-  QLabel* rate_label_ = nullptr;
-  QLabel* units_label_ = nullptr;
+  QFormLayout* form_ = nullptr;  ///< language, log-off, rate, units
   QComboBox* language_ = nullptr;
   QSpinBox* logoff_ = nullptr;
   QComboBox* rate_ = nullptr;
   QLabel* units_ = nullptr;
   QLabel* note_ = nullptr;
   QGroupBox* clinic_box_ = nullptr;
-  QLabel* clinic_name_label_ = nullptr;
-  QLabel* clinic_contact_label_ = nullptr;
+  QFormLayout* clinic_form_ = nullptr;
   QLineEdit* clinic_name_ = nullptr;
   QLineEdit* clinic_contact_ = nullptr;
   SaveRow clinic_save_;
   QGroupBox* robot_box_ = nullptr;
-  QLabel* robot_kind_label_ = nullptr;
-  QLabel* robot_interface_label_ = nullptr;
-  QLabel* robot_device_label_ = nullptr;
-  QLabel* robot_period_label_ = nullptr;
   QComboBox* robot_kind_ = nullptr;
   QLineEdit* robot_interface_ = nullptr;
   QLineEdit* robot_device_ = nullptr;
