@@ -119,10 +119,7 @@ void PatientEditor::buildForm() {
   };
   // A text field's row; `edit` is set before the row is made (addRow measures identifier_).
   const auto lineRow = [&](QLineEdit*& edit, QLabel*& label, const char* name, PatientField which,
-                           const QString& error_name) {
-    edit = lineEdit(name);
-    addRow(label, edit, which, error_name);
-  };
+                           const QString& error_name) { addRow(label, edit = lineEdit(name), which, error_name); };
   lineRow(identifier_, identifier_label_, "identifierEdit", PatientField::Identifier,
           QStringLiteral("identifierError"));
   lineRow(name_, name_label_, "nameEdit", PatientField::Name, QStringLiteral("nameError"));
