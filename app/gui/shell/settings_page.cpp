@@ -23,7 +23,12 @@ namespace ulel::app {
 
 namespace {
 constexpr int kControlHeight_px = 40;
+
+/// Sets the text of the label of `field`'s row in `form`.
+void setRowLabel(const QFormLayout* form, QWidget* field, const QString& text) {
+  if (auto* label = qobject_cast<QLabel*>(form->labelForField(field))) label->setText(text);
 }
+}  // namespace
 
 SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(station, parent) {
   setObjectName(QStringLiteral("settings"));
@@ -31,12 +36,8 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   heading_ = makePageHeading(this);
   auto* form_box = new QWidget(this);
   form_box->setMaximumWidth(900);  // readable line lengths on a wide screen
-  auto* form = new QFormLayout(form_box);
-  form->setContentsMargins(0, 0, 0, 0);
-  language_label_ = new QLabel(this);
-  logoff_label_ = new QLabel(this);
-  rate_label_ = new QLabel(this);
-  units_label_ = new QLabel(this);
+  form_ = new QFormLayout(form_box);
+  form_->setContentsMargins(0, 0, 0, 0);
   language_ = new QComboBox(this);
   language_->setObjectName(QStringLiteral("languageCombo"));
   language_->setMinimumHeight(kControlHeight_px);
@@ -55,10 +56,10 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   units_ = new QLabel(this);
   units_->setObjectName(QStringLiteral("unitsLabel"));
   units_->setWordWrap(true);
-  form->addRow(language_label_, language_);
-  form->addRow(logoff_label_, logoff_);
-  form->addRow(rate_label_, rate_);
-  form->addRow(units_label_, units_);
+  form_->addRow(new QLabel(form_box), language_);
+  form_->addRow(new QLabel(form_box), logoff_);
+  form_->addRow(new QLabel(form_box), rate_);
+  form_->addRow(new QLabel(form_box), units_);
   note_ = new QLabel(this);
   note_->setWordWrap(true);
 
@@ -66,9 +67,7 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   clinic_box_ = new QGroupBox(this);
   clinic_box_->setObjectName(QStringLiteral("clinicBox"));
   clinic_box_->setMaximumWidth(900);
-  auto* clinic_form = new QFormLayout(clinic_box_);
-  clinic_name_label_ = new QLabel(clinic_box_);
-  clinic_contact_label_ = new QLabel(clinic_box_);
+  clinic_form_ = new QFormLayout(clinic_box_);
   clinic_name_ = new QLineEdit(clinic_box_);
   clinic_name_->setObjectName(QStringLiteral("clinicNameEdit"));
   clinic_name_->setMinimumHeight(kControlHeight_px);
@@ -77,28 +76,17 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   clinic_contact_->setObjectName(QStringLiteral("clinicContactEdit"));
   clinic_contact_->setMinimumHeight(kControlHeight_px);
   clinic_contact_->setMaxLength(static_cast<int>(kMaxClinicContactCharacters) + 20);
-  clinic_save_ = new QPushButton(clinic_box_);
-  clinic_save_->setObjectName(QStringLiteral("clinicSaveButton"));
-  clinic_save_->setMinimumHeight(kControlHeight_px);
-  clinic_status_ = new QLabel(clinic_box_);
-  clinic_status_->setObjectName(QStringLiteral("clinicStatus"));
-  clinic_status_->setWordWrap(true);
-  auto* save_row = new QHBoxLayout();
-  save_row->addWidget(clinic_save_);
-  save_row->addWidget(clinic_status_, 1);
-  clinic_form->addRow(clinic_name_label_, clinic_name_);
-  clinic_form->addRow(clinic_contact_label_, clinic_contact_);
-  clinic_form->addRow(save_row);
+  auto* save_row =
+      makeSaveRow(clinic_save_, clinic_box_, QStringLiteral("clinicSaveButton"), QStringLiteral("clinicStatus"));
+  clinic_form_->addRow(new QLabel(clinic_box_), clinic_name_);
+  clinic_form_->addRow(new QLabel(clinic_box_), clinic_contact_);
+  clinic_form_->addRow(save_row);
 
   // The station's robot: what the Run-session screen offers besides the simulated arm.
   robot_box_ = new QGroupBox(this);
   robot_box_->setObjectName(QStringLiteral("robotBox"));
   robot_box_->setMaximumWidth(900);
   robot_form_ = new QFormLayout(robot_box_);
-  robot_kind_label_ = new QLabel(robot_box_);
-  robot_interface_label_ = new QLabel(robot_box_);
-  robot_device_label_ = new QLabel(robot_box_);
-  robot_period_label_ = new QLabel(robot_box_);
   robot_kind_ = new QComboBox(robot_box_);
   robot_kind_->setObjectName(QStringLiteral("robotBackendCombo"));
   robot_kind_->addItem(QString(), QString::fromUtf8(session::toString(session::BackendKind::Sim)));
@@ -113,20 +101,13 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   for (int ms : hardware::kCanPeriodsMs) robot_period_->addItem(QString(), ms);
   for (QWidget* w : std::initializer_list<QWidget*>{robot_kind_, robot_interface_, robot_device_, robot_period_})
     w->setMinimumHeight(kControlHeight_px);
-  robot_save_ = new QPushButton(robot_box_);
-  robot_save_->setObjectName(QStringLiteral("robotSaveButton"));
-  robot_save_->setMinimumHeight(kControlHeight_px);
+  auto* robot_save_row =
+      makeSaveRow(robot_save_, robot_box_, QStringLiteral("robotSaveButton"), QStringLiteral("robotStatus"));
   robot_worker_ = new StationWorker(station.databasePath(), PasswordCost::Interactive, this);
-  robot_status_ = new QLabel(robot_box_);
-  robot_status_->setObjectName(QStringLiteral("robotStatus"));
-  robot_status_->setWordWrap(true);
-  auto* robot_save_row = new QHBoxLayout();
-  robot_save_row->addWidget(robot_save_);
-  robot_save_row->addWidget(robot_status_, 1);
-  robot_form_->addRow(robot_kind_label_, robot_kind_);
-  robot_form_->addRow(robot_interface_label_, robot_interface_);
-  robot_form_->addRow(robot_device_label_, robot_device_);
-  robot_form_->addRow(robot_period_label_, robot_period_);
+  robot_form_->addRow(new QLabel(robot_box_), robot_kind_);
+  robot_form_->addRow(new QLabel(robot_box_), robot_interface_);
+  robot_form_->addRow(new QLabel(robot_box_), robot_device_);
+  robot_form_->addRow(new QLabel(robot_box_), robot_period_);
   robot_form_->addRow(robot_save_row);
 
   layout->addWidget(heading_);
@@ -141,11 +122,11 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   connect(rate_, &QComboBox::currentIndexChanged, this, &SettingsPage::apply);
   connect(&station, &Station::settingsChanged, this, &SettingsPage::load);
   connect(&station, &Station::actorChanged, this, &SettingsPage::loadClinic);
-  connect(clinic_save_, &QPushButton::clicked, this, &SettingsPage::saveClinic);
+  connect(clinic_save_.button, &QPushButton::clicked, this, &SettingsPage::saveClinic);
   for (QLineEdit* e : {clinic_name_, clinic_contact_})
     connect(e, &QLineEdit::returnPressed, this, &SettingsPage::saveClinic);
   connect(robot_kind_, &QComboBox::currentIndexChanged, this, [this](int) { showRobotFields(); });
-  connect(robot_save_, &QPushButton::clicked, this, &SettingsPage::saveRobot);
+  connect(robot_save_.button, &QPushButton::clicked, this, &SettingsPage::saveRobot);
   connect(&station, &Station::actorChanged, this, &SettingsPage::loadRobot);
   connect(&station, &Station::activeSessionChanged, this, [this](bool) { loadRobot(); });
   load();
@@ -153,17 +134,31 @@ SettingsPage::SettingsPage(Station& station, QWidget* parent) : StationPage(stat
   loadRobot();
 }
 
+QHBoxLayout* SettingsPage::makeSaveRow(SaveRow& row, QWidget* box, const QString& button_name,
+                                       const QString& status_name) {
+  row.button = new QPushButton(box);
+  row.button->setObjectName(button_name);
+  row.button->setMinimumHeight(kControlHeight_px);
+  row.status = new QLabel(box);
+  row.status->setObjectName(status_name);
+  row.status->setWordWrap(true);
+  auto* layout = new QHBoxLayout();
+  layout->addWidget(row.button);
+  layout->addWidget(row.status, 1);
+  return layout;
+}
+
 QString SettingsPage::title() const { return tr("Settings"); }
 
 void SettingsPage::retranslate() {
   heading_->setText(tr("Settings"));
-  language_label_->setText(tr("Language"));
-  logoff_label_->setText(tr("Automatic log-off after inactivity"));
+  setRowLabel(form_, language_, tr("Language"));
+  setRowLabel(form_, logoff_, tr("Automatic log-off after inactivity"));
   logoff_->setSuffix(tr(" min"));
-  rate_label_->setText(tr("Recording rate of the stored series"));
+  setRowLabel(form_, rate_, tr("Recording rate of the stored series"));
   rate_->setItemText(0, tr("100 Hz (every 10th control cycle)"));
   rate_->setItemText(1, tr("1000 Hz (every control cycle, lossless)"));
-  units_label_->setText(tr("Units"));
+  setRowLabel(form_, units_, tr("Units"));
   units_->setText(
       tr("Angles in degrees (°), speeds in degrees per second (°/s), torques in N·m. "
          "Fixed: the station computes in SI units and always shows degrees."));
@@ -171,34 +166,34 @@ void SettingsPage::retranslate() {
       tr("Changes apply at once and are kept for your user account on this computer. "
          "The log-off never happens while a session runs."));
   clinic_box_->setTitle(tr("Clinic (the header of every progress report)"));
-  clinic_name_label_->setText(tr("Clinic name"));
-  clinic_contact_label_->setText(tr("Address and phone"));
+  setRowLabel(clinic_form_, clinic_name_, tr("Clinic name"));
+  setRowLabel(clinic_form_, clinic_contact_, tr("Address and phone"));
   clinic_name_->setPlaceholderText(tr("e.g. Rehabilitation Centre Saint-Jacques"));
   clinic_contact_->setPlaceholderText(tr("one line, e.g. 12 rue des Lilas, Lyon · 04 72 00 00 00"));
-  clinic_save_->setText(tr("Save clinic"));
-  if (!clinic_status_error_)
-    clinic_status_->setText(mayEditClinic() ? tr("Kept in the station's database: the PDF reports of every user, "
-                                                 "and of 'ulel report --pdf', show it.")
-                                            : tr("Only an administrator can change the clinic."));
+  clinic_save_.button->setText(tr("Save clinic"));
+  if (!clinic_save_.error)
+    clinic_save_.status->setText(mayEditClinic() ? tr("Kept in the station's database: the PDF reports of every user, "
+                                                      "and of 'ulel report --pdf', show it.")
+                                                 : tr("Only an administrator can change the clinic."));
   robot_box_->setTitle(tr("Robot of this station"));
-  robot_kind_label_->setText(tr("Robot"));
+  setRowLabel(robot_form_, robot_kind_, tr("Robot"));
   robot_kind_->setItemText(0, tr("Simulated arm only (no real robot)"));
   robot_kind_->setItemText(1, tr("CANopen drives on a CAN interface"));
-  robot_interface_label_->setText(tr("CAN interface"));
+  setRowLabel(robot_form_, robot_interface_, tr("CAN interface"));
   robot_interface_->setPlaceholderText(tr("e.g. can0 (empty: the device file's, else can0)"));
-  robot_device_label_->setText(tr("Device configuration file"));
+  setRowLabel(robot_form_, robot_device_, tr("Device configuration file"));
   robot_device_->setPlaceholderText(tr("e.g. /etc/ulel/device-config.json (empty: the built-in default)"));
-  robot_period_label_->setText(tr("Control period"));
+  setRowLabel(robot_form_, robot_period_, tr("Control period"));
   robot_period_->setItemText(0, tr("The device file's (else 1 ms)"));
   for (int i = 1; i < robot_period_->count(); ++i)
     robot_period_->setItemText(i, tr("%1 ms").arg(robot_period_->itemData(i).toInt()));
-  robot_save_->setText(tr("Save robot"));
-  if (!robot_status_error_) {
-    robot_status_->setText(station().activeSession() != nullptr ? tr("Not while a session runs.")
-                           : mayEditRobot()
-                               ? tr("Checked as a session uses it, then kept on this computer. The Run-session "
-                                    "screen offers it and checks the drives before every session.")
-                               : tr("Only an administrator can change the station's robot."));
+  robot_save_.button->setText(tr("Save robot"));
+  if (!robot_save_.error) {
+    robot_save_.status->setText(station().activeSession() != nullptr ? tr("Not while a session runs.")
+                                : mayEditRobot()
+                                    ? tr("Checked as a session uses it, then kept on this computer. The Run-session "
+                                         "screen offers it and checks the drives before every session.")
+                                    : tr("Only an administrator can change the station's robot."));
   }
 }
 
@@ -226,7 +221,7 @@ void SettingsPage::loadRobot() {
   robot_interface_->setText(r.interface);
   robot_device_->setText(r.device_config);
   robot_period_->setCurrentIndex(std::max(0, robot_period_->findData(r.period_ms)));
-  robot_status_error_ = false;
+  robot_save_.error = false;
   showRobotFields();
   retranslate();
 }
@@ -239,7 +234,7 @@ void SettingsPage::showRobotFields() {
   robot_period_->setEnabled(editable);
   for (QWidget* w : std::initializer_list<QWidget*>{robot_interface_, robot_device_, robot_period_})
     robot_form_->setRowVisible(w, can);
-  robot_save_->setEnabled(editable);
+  robot_save_.button->setEnabled(editable);
 }
 
 void SettingsPage::saveRobot() {
@@ -259,15 +254,15 @@ void SettingsPage::saveRobot() {
   // and the approval written on the worker (its own connection): the page answers meanwhile, its controls disabled.
   const Actor by = *station().actor();
   const CanBackendChoice choice = robotChoice(r);
-  robot_status_error_ = false;
-  robot_status_->setText(tr("Checking the device file and saving…"));
+  robot_save_.error = false;
+  robot_save_.status->setText(tr("Checking the device file and saving…"));
   robot_worker_->run(
       [by, choice](StationServices& services) { (void)services.devices().approveStationRobot(by, choice); },
       [this, r](std::exception_ptr error) {
         if (error) {
           showRobotFields();
-          robot_status_error_ = true;
-          robot_status_->setText(tr("Not saved: %1").arg(robotSaveError(error)));
+          robot_save_.error = true;
+          robot_save_.status->setText(tr("Not saved: %1").arg(robotSaveError(error)));
           return;
         }
         robotSaved(r);
@@ -295,16 +290,17 @@ void SettingsPage::robotSaved(const StationRobot& r) {
   StationSettings s = station().settings();
   s.robot = r;
   station().setSettings(s);
-  robot_status_error_ = false;
+  robot_save_.error = false;
   retranslate();
   showRobotFields();
   if (r.can && !r.device_config.isEmpty()) {
-    robot_status_->setText(tr("Saved: %1. The device file is approved: therapists may run sessions on it. After any "
-                              "change to the file, save it here again.")
-                               .arg(robotDescription(r)));
+    robot_save_.status->setText(
+        tr("Saved: %1. The device file is approved: therapists may run sessions on it. After any "
+           "change to the file, save it here again.")
+            .arg(robotDescription(r)));
   } else {
-    robot_status_->setText(r.can ? tr("Saved: %1.").arg(robotDescription(r))
-                                 : tr("Saved: sessions on this station run on the simulated arm only."));
+    robot_save_.status->setText(r.can ? tr("Saved: %1.").arg(robotDescription(r))
+                                      : tr("Saved: sessions on this station run on the simulated arm only."));
   }
 }
 
@@ -328,8 +324,8 @@ void SettingsPage::loadClinic() {
   const bool editable = mayEditClinic();
   clinic_name_->setReadOnly(!editable);
   clinic_contact_->setReadOnly(!editable);
-  clinic_save_->setEnabled(editable);
-  clinic_status_error_ = false;
+  clinic_save_.button->setEnabled(editable);
+  clinic_save_.error = false;
   retranslate();
 }
 
@@ -339,15 +335,15 @@ void SettingsPage::saveClinic() {
   const ClinicIdentity identity{clinic_name_->text().toStdString(), clinic_contact_->text().toStdString()};
   try {
     station().services().reports().setClinic(*actor, [&](ClinicIdentity& c) { c = identity; });
-    clinic_status_error_ = false;
+    clinic_save_.error = false;
     retranslate();
-    clinic_status_->setText(tr("Saved: the reports are headed “%1”.").arg(clinic_name_->text()));
+    clinic_save_.status->setText(tr("Saved: the reports are headed “%1”.").arg(clinic_name_->text()));
   } catch (const AccessError& e) {
-    clinic_status_error_ = true;
-    clinic_status_->setText(e.text());
+    clinic_save_.error = true;
+    clinic_save_.status->setText(e.text());
   } catch (const DatabaseError& e) {
-    clinic_status_error_ = true;
-    clinic_status_->setText(errorText(e));
+    clinic_save_.error = true;
+    clinic_save_.status->setText(errorText(e));
   }
 }
 
