@@ -1,5 +1,8 @@
 #include "gui/protocols/protocol_editor.hpp"
 
+// The editor's layout: the general, sets, rest-pose and ramp sections, the inputs' message lines,
+// enabling and translating them. The joints' rows and the order are in protocol_editor_joints.cpp, filling and
+// reading the inputs in protocol_editor_prescription.cpp, the validation issues in protocol_editor_issues.cpp.
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
@@ -9,13 +12,11 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QSpinBox>
-#include <QStyle>
 #include <QVBoxLayout>
-#include <algorithm>
 
+#include "gui/protocols/protocol_editor_parts.hpp"
 #include "gui/protocols/si_spin_box.hpp"
 #include "text/enum_text.hpp"
-#include "text/error_text.hpp"
 #include "text/joint_text.hpp"
 #include "ulel/angles.hpp"
 #include "ulel/control/controller_kind.hpp"
@@ -24,62 +25,25 @@
 namespace ulel::app {
 namespace {
 
-using protocols::Joint;
-
-constexpr double kShownMaxAngle_deg = 360.0;
-constexpr double kShownMaxSpeed_degps = 10000.0;
+using protocol_editor_parts::kShownMaxAngle_deg;
+using protocol_editor_parts::kShownMaxSpeed_degps;
+using protocol_editor_parts::newForm;
+using protocol_editor_parts::orderFrom;
+using protocol_editor_parts::orderText;
 
 QString capitalised(QString s) {
   if (!s.isEmpty()) s[0] = s[0].toUpper();
   return s;
 }
 
-/// A form that reflows: where a label and its field do not fit side by side, the field goes under its
-/// label (narrow windows, longer French labels), so nothing is clipped.
-QFormLayout* newForm(QWidget* box) {
+}  // namespace
+
+QFormLayout* protocol_editor_parts::newForm(QWidget* box) {
   auto* form = new QFormLayout(box);
   form->setRowWrapPolicy(QFormLayout::WrapLongRows);
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
   return form;
 }
-
-std::string jointField(int j, const char* leaf) {
-  return std::string("joints.") + protocols::jointName(j) + "." + leaf;
-}
-
-/// Every order of the moving joints (their permutations), in lexicographic order of the indices.
-std::vector<std::vector<Joint>> permutations(const std::vector<Joint>& moving) {
-  std::vector<std::vector<Joint>> out;
-  std::vector<int> idx;
-  for (Joint j : moving) idx.push_back(static_cast<int>(j));
-  std::sort(idx.begin(), idx.end());
-  do {
-    std::vector<Joint> o;
-    for (int i : idx) o.push_back(static_cast<Joint>(i));
-    out.push_back(o);
-  } while (std::next_permutation(idx.begin(), idx.end()));
-  return out;
-}
-
-QVariant orderData(const std::vector<Joint>& order) {
-  QVariantList l;
-  for (Joint j : order) l.append(static_cast<int>(j));
-  return l;
-}
-
-std::vector<Joint> orderFrom(const QVariant& v) {
-  std::vector<Joint> o;
-  for (const QVariant& x : v.toList()) o.push_back(static_cast<Joint>(x.toInt()));
-  return o;
-}
-
-QString orderText(const std::vector<Joint>& order) {
-  QStringList names;
-  for (Joint j : order) names << jointLabel(static_cast<int>(j));
-  return names.join(QStringLiteral(" → "));
-}
-
-}  // namespace
 
 ProtocolEditor::ProtocolEditor(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
@@ -191,50 +155,6 @@ QWidget* ProtocolEditor::buildGeneral() {
   return box;
 }
 
-QWidget* ProtocolEditor::buildJoint(int j) {
-  JointInputs& in = joints_[static_cast<size_t>(j)];
-  in.box = new QGroupBox(this);
-  in.box->setCheckable(true);
-  in.box->setObjectName(QStringLiteral("moves_") + jointKey(j));
-  auto* form = newForm(in.box);
-  const QString key = jointKey(j);
-  in.min = new SiSpinBox(kDegPerRad, 1, -kShownMaxAngle_deg, kShownMaxAngle_deg, in.box);
-  in.min->setObjectName(QStringLiteral("min_") + key);
-  in.min->setSuffix(QStringLiteral(" °"));
-  form->addRow(label(QT_TR_NOOP("Minimum")), withMessage(in.min, {jointField(j, "min_rad")}));
-  in.max = new SiSpinBox(kDegPerRad, 1, -kShownMaxAngle_deg, kShownMaxAngle_deg, in.box);
-  in.max->setObjectName(QStringLiteral("max_") + key);
-  in.max->setSuffix(QStringLiteral(" °"));
-  form->addRow(label(QT_TR_NOOP("Maximum")), withMessage(in.max, {jointField(j, "max_rad")}));
-  auto* pace = new QWidget(in.box);
-  pace->setObjectName(QStringLiteral("paceBox_") + key);
-  pace->setAttribute(Qt::WA_StyledBackground);
-  auto* h = new QHBoxLayout(pace);
-  h->setContentsMargins(0, 0, 0, 0);
-  in.pace = new QComboBox(pace);
-  in.pace->setObjectName(QStringLiteral("pace_") + key);
-  in.pace->addItem(QString(), QStringLiteral("period"));
-  in.pace->addItem(QString(), QStringLiteral("peak_speed"));
-  in.period = new SiSpinBox(1.0, 2, 0.0, 100000.0, pace);
-  in.period->setObjectName(QStringLiteral("period_") + key);
-  in.period->setSuffix(QStringLiteral(" s"));
-  in.peak = new SiSpinBox(kDegPerRad, 2, 0.0, kShownMaxSpeed_degps, pace);
-  in.peak->setObjectName(QStringLiteral("peak_") + key);
-  in.peak->setSuffix(QStringLiteral(" °/s"));
-  h->addWidget(in.pace);
-  h->addWidget(in.period, 1);
-  h->addWidget(in.peak, 1);
-  form->addRow(label(QT_TR_NOOP("Pace")),
-               withMessage(pace, {jointField(j, "period_s"), jointField(j, "peak_speed_radps")}));
-  connect(in.pace, &QComboBox::currentIndexChanged, this, [this] { updateEnabled(); });
-  connect(in.box, &QGroupBox::toggled, this, [this] {
-    if (filling_) return;
-    refillOrder(orderFrom(order_->currentData()));
-    emitChanged();
-  });
-  return in.box;
-}
-
 QWidget* ProtocolEditor::buildSets() {
   auto* box = new QGroupBox(this);
   sections_.push_back(box);
@@ -316,110 +236,6 @@ QWidget* ProtocolEditor::buildRamp(RampInputs& r, const std::string& name) {
   return r.box;
 }
 
-void ProtocolEditor::refillOrder(const std::vector<Joint>& keep) {
-  const bool was_filling = filling_;
-  filling_ = true;
-  std::vector<Joint> moving;
-  for (int j = 0; j < kJoints; ++j)
-    if (joints_[static_cast<size_t>(j)].box->isChecked()) moving.push_back(static_cast<Joint>(j));
-  order_->clear();
-  order_->addItem(tr("anatomical (shoulder, elbow, wrist)"), orderData({}));
-  if (!moving.empty())
-    for (const auto& o : permutations(moving)) order_->addItem(orderText(o), orderData(o));
-  int at = 0;
-  if (!keep.empty()) {
-    at = order_->findData(orderData(keep));
-    if (at < 0) {  // an order the moving joints do not make (validation says why): shown as it is
-      order_->addItem(orderText(keep), orderData(keep));
-      at = order_->count() - 1;
-    }
-  }
-  order_->setCurrentIndex(at);
-  filling_ = was_filling;
-}
-
-void ProtocolEditor::setPrescription(const protocols::Prescription& p) {
-  filling_ = true;
-  id_->setText(QString::fromStdString(p.id));
-  name_->setText(QString::fromStdString(p.name));
-  notes_->setPlainText(QString::fromStdString(p.notes));
-  mode_->setCurrentIndex(p.ordering == protocols::Ordering::Sequential ? 0 : 1);
-  const auto setCombo = [](QComboBox* c, const std::string& value) {
-    int i = c->findData(QString::fromStdString(value));
-    if (i < 0) {  // a name the tables do not know (validation says so): shown as it is
-      c->addItem(QString::fromStdString(value), QString::fromStdString(value));
-      i = c->count() - 1;
-    }
-    c->setCurrentIndex(i);
-  };
-  setCombo(controller_, p.controller);
-  setCombo(observer_, p.observer);
-  for (int j = 0; j < kJoints; ++j) {
-    JointInputs& in = joints_[static_cast<size_t>(j)];
-    const auto& m = p.joints[static_cast<size_t>(j)];
-    in.box->setChecked(m.has_value());
-    const protocols::JointMotion motion = m.value_or(protocols::JointMotion{});
-    in.min->setSi(m ? motion.min_rad : p.rest_pose_rad[j]);
-    in.max->setSi(m ? motion.max_rad : p.rest_pose_rad[j]);
-    in.pace->setCurrentIndex(motion.peak_speed_radps && !motion.period_s ? 1 : 0);
-    in.period->setSi(motion.period_s.value_or(10.0));
-    in.peak->setSi(motion.peak_speed_radps.value_or(degToRad(20.0)));
-  }
-  refillOrder(p.order);
-  repetitions_->setValue(p.repetitions);
-  sets_->setValue(p.sets);
-  rest_->setSi(p.rest_between_sets_s);
-  progressive_->setChecked(p.progressive.has_value());
-  const protocols::ProgressiveRange pr = p.progressive.value_or(protocols::ProgressiveRange{});
-  start_fraction_->setSi(pr.start_fraction);
-  cycles_->setValue(pr.cycles);
-  for (int j = 0; j < kJoints; ++j) rest_pose_[static_cast<size_t>(j)]->setSi(p.rest_pose_rad[j]);
-  for (auto* r : {&ramp_in_, &ramp_out_}) {
-    const protocols::RampLimits& l = r == &ramp_in_ ? p.ramp_in : p.ramp_out;
-    r->min_duration->setSi(l.min_duration_s);
-    r->max_speed->setSi(l.max_speed_radps);
-    r->max_accel->setSi(l.max_accel_radps2);
-  }
-  filling_ = false;
-  updateEnabled();
-  Q_EMIT changed();
-}
-
-protocols::Prescription ProtocolEditor::prescription() const {
-  protocols::Prescription p;
-  p.id = id_->text().trimmed().toStdString();
-  p.name = name_->text().trimmed().toStdString();
-  p.notes = notes_->toPlainText().toStdString();
-  p.ordering = mode_->currentIndex() == 0 ? protocols::Ordering::Sequential : protocols::Ordering::Simultaneous;
-  if (p.ordering == protocols::Ordering::Sequential) p.order = orderFrom(order_->currentData());
-  p.controller = controller_->currentData().toString().toStdString();
-  p.observer = observer_->currentData().toString().toStdString();
-  for (int j = 0; j < kJoints; ++j) {
-    const JointInputs& in = joints_[static_cast<size_t>(j)];
-    if (!in.box->isChecked()) continue;
-    protocols::JointMotion m;
-    m.min_rad = in.min->si();
-    m.max_rad = in.max->si();
-    if (in.pace->currentIndex() == 0)
-      m.period_s = in.period->si();
-    else
-      m.peak_speed_radps = in.peak->si();
-    p.joints[static_cast<size_t>(j)] = m;
-  }
-  p.repetitions = repetitions_->value();
-  p.sets = sets_->value();
-  p.rest_between_sets_s = rest_->si();
-  if (progressive_->isChecked()) p.progressive = protocols::ProgressiveRange{start_fraction_->si(), cycles_->value()};
-  for (int j = 0; j < kJoints; ++j) p.rest_pose_rad[j] = rest_pose_[static_cast<size_t>(j)]->si();
-  for (const auto* r : {&ramp_in_, &ramp_out_}) {
-    protocols::RampLimits& l = r == &ramp_in_ ? p.ramp_in : p.ramp_out;
-    l.min_duration_s = r->min_duration->si();
-    l.max_speed_radps = r->max_speed->si();
-    l.max_accel_radps2 = r->max_accel->si();
-  }
-  return p;
-}
-
 void ProtocolEditor::setEditable(bool editable) {
   editable_ = editable;
   updateEnabled();
@@ -442,70 +258,6 @@ void ProtocolEditor::updateEnabled() {
 
 void ProtocolEditor::emitChanged() {
   if (!filling_) Q_EMIT changed();
-}
-
-void ProtocolEditor::showIssues(const std::vector<protocols::ValidationIssue>& refusals,
-                                const std::vector<protocols::ValidationIssue>& warnings) {
-  std::map<std::string, QStringList> refused, warned;
-  QStringList general;
-  const auto sort = [&](const std::vector<protocols::ValidationIssue>& issues, std::map<std::string, QStringList>& into,
-                        const QString& general_prefix) {
-    for (const auto& i : issues) {
-      const QString text = errorText(i.code, i.params, i.message);
-      if (fields_.count(i.field))
-        into[i.field] << text;
-      else
-        general << general_prefix + text;
-    }
-  };
-  sort(refusals, refused, tr("Refused: "));
-  sort(warnings, warned, tr("For this patient: "));
-  std::vector<QStringList> lines(field_uis_.size());
-  std::vector<bool> is_refused(field_uis_.size(), false);
-  for (const auto& [name, texts] : refused) {
-    const size_t k = fields_.at(name);
-    is_refused[k] = true;
-    for (const QString& t : texts) lines[k] << t;
-  }
-  for (const auto& [name, texts] : warned)
-    for (const QString& t : texts) lines[fields_.at(name)] << tr("For this patient: %1").arg(t);
-  for (size_t k = 0; k < field_uis_.size(); ++k) {
-    const Field& f = field_uis_[k];
-    QWidget* line = f.message->parentWidget();
-    if (lines[k].isEmpty()) {
-      f.message->clear();
-      line->hide();
-      f.input->setStyleSheet(QString());
-      f.input->setToolTip(QString());
-      continue;
-    }
-    const QString text = lines[k].join(QLatin1Char('\n'));
-    f.message->setText(text);
-    f.message->setStyleSheet(is_refused[k] ? QStringLiteral("color: #b00020;") : QStringLiteral("color: #8a5300;"));
-    const int px = style()->pixelMetric(QStyle::PM_SmallIconSize);
-    line->findChild<QLabel*>(QStringLiteral("icon"))
-        ->setPixmap(style()
-                        ->standardIcon(is_refused[k] ? QStyle::SP_MessageBoxCritical : QStyle::SP_MessageBoxWarning)
-                        .pixmap(px, px));
-    line->show();
-    // Only the input's own frame: a selector, so the mark does not spread to the input's children.
-    f.input->setStyleSheet(
-        QStringLiteral("#%1 { border: 2px solid %2; }")
-            .arg(f.input->objectName(), is_refused[k] ? QStringLiteral("#b00020") : QStringLiteral("#c77700")));
-    f.input->setToolTip(text);
-  }
-  general_issues_->setText(general.join(QLatin1Char('\n')));
-  general_issues_->setVisible(!general.isEmpty());
-}
-
-QString ProtocolEditor::issueText(const std::string& field) const {
-  const auto it = fields_.find(field);
-  return it == fields_.end() ? QString() : field_uis_[it->second].message->text();
-}
-
-QWidget* ProtocolEditor::input(const std::string& field) const {
-  const auto it = fields_.find(field);
-  return it == fields_.end() ? nullptr : field_uis_[it->second].input;
 }
 
 void ProtocolEditor::retranslate() {

@@ -1,9 +1,9 @@
 #include "gui/review/review_page.hpp"
 
+// The page's layout, its patient picker and the report's and session's loading; the exports are in
+// review_page_export.cpp, the notes and the summary in review_page_notes.cpp, the tour in review_page_tour.cpp.
 #include <QComboBox>
-#include <QDir>
-#include <QEventLoop>
-#include <QFileDialog>
+#include <QDate>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -15,18 +15,13 @@
 #include <QStyle>
 #include <QTabWidget>
 #include <QTableView>
-#include <QTimer>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
-#include "gui/review/pdf_export_job.hpp"
 #include "gui/review/session_detail_view.hpp"
 #include "gui/review/sessions_table_model.hpp"
 #include "gui/review/trends_view.hpp"
 #include "gui/station.hpp"
-#include "report/csv_export.hpp"
-#include "report/export_file.hpp"
-#include "report/report_text.hpp"
 #include "text/error_text.hpp"
 #include "ulel/error.hpp"
 
@@ -42,18 +37,6 @@ QString whyFailed(const std::exception_ptr& e) {
     return QString::fromUtf8(x.what());
   }
   return {};
-}
-
-/// Processes events until `done` (the tour's own short waits; the work itself never blocks).
-void waitUntil(const std::function<bool()>& done, int timeout_ms = 60000) {
-  QEventLoop loop;
-  QTimer poll;
-  QObject::connect(&poll, &QTimer::timeout, &loop, [&] {
-    if (done()) loop.quit();
-  });
-  QTimer::singleShot(timeout_ms, &loop, &QEventLoop::quit);
-  poll.start(10);
-  if (!done()) loop.exec();
 }
 
 }  // namespace
@@ -325,137 +308,6 @@ void ReviewPage::openSession(std::int64_t session_id) {
       QtConcurrent::run(station().services().reports().sessionDetailLoader(*station().actor(), session_id)));
 }
 
-void ReviewPage::askForFile(const QString& object_name, const QString& caption, const QString& filter,
-                            const QString& suggested, void (ReviewPage::*then)(const QString&)) {
-  if (station().activeSession() != nullptr) return;  // no dialog may cover the e-stop
-  auto* dialog = new QFileDialog(this, caption, QDir::homePath(), filter);
-  dialog->setObjectName(object_name);
-  dialog->setOption(QFileDialog::DontUseNativeDialog);  // the same widgets everywhere (and in the tests)
-  dialog->setAcceptMode(QFileDialog::AcceptSave);
-  dialog->setFileMode(QFileDialog::AnyFile);
-  dialog->setDefaultSuffix(filter.contains(QLatin1String("pdf")) ? QStringLiteral("pdf") : QStringLiteral("csv"));
-  dialog->selectFile(suggested);
-  dialog->setAttribute(Qt::WA_DeleteOnClose);
-  connect(dialog, &QFileDialog::fileSelected, this, [this, then](const QString& file) { (this->*then)(file); });
-  // A session started meanwhile closes the dialog (nothing may cover the e-stop).
-  connect(&station(), &Station::activeSessionChanged, dialog, [dialog](bool running) {
-    if (running) dialog->reject();
-  });
-  dialog->open();
-}
-
-void ReviewPage::exportPdf(const QString& path) {
-  QString why;
-  if (!shown_ || exporting_ || !mayViewReports(&why)) {
-    if (!why.isEmpty()) showStatus(why, true);
-    return;
-  }
-  exporting_ = true;
-  const auto& actor = *station().actor();
-  const QString author = actor.account() ? QString::fromStdString(actor.account()->display_name) : tr("setup mode");
-  auto* job = new PdfExportJob(station().services().reports().reportLoader(actor, shown_->progress.patient.id), path,
-                               author, this);
-  progress_->setRange(0, PdfExportJob::totalSteps());
-  progress_->setValue(0);
-  progress_->setVisible(true);
-  showStatus(tr("Writing the PDF report…"), false);
-  connect(job, &PdfExportJob::progress, this, [this](int done, int total) {
-    progress_->setRange(0, total);
-    progress_->setValue(done);
-  });
-  connect(job, &PdfExportJob::finished, this,
-          [this, patient = shown_->progress.patient.data.identifier](bool ok, const QString& message, int sessions) {
-            if (ok)
-              audit(QStringLiteral("patient:%1").arg(QString::fromStdString(patient)),
-                    QStringLiteral("PDF, %1 session(s) to %2").arg(sessions).arg(message));
-            exportDone(ok, message);
-          });
-  updateActions();
-  job->start();
-}
-
-void ReviewPage::exportSessionsCsv(const QString& path) {
-  QString why;
-  if (!shown_ || exporting_ || !mayViewReports(&why)) {
-    if (!why.isEmpty()) showStatus(why, true);
-    return;
-  }
-  const auto& p = shown_->progress;
-  writeInBackground(path, report::sessionsCsv(p),
-                    QStringLiteral("patient:%1").arg(QString::fromStdString(p.patient.data.identifier)),
-                    QStringLiteral("CSV, %1 session(s) to %2").arg(p.sessions.size()).arg(path));
-}
-
-void ReviewPage::exportSeriesCsv(const QString& path) {
-  QString why;
-  if (!detail_->detail() || exporting_ || !mayViewReports(&why)) {
-    if (!why.isEmpty()) showStatus(why, true);
-    return;
-  }
-  const auto& d = *detail_->detail();
-  // Encoding a long session's series takes a while: on the worker too.
-  exporting_ = true;
-  setBusy(true, tr("Writing the CSV file…"));
-  updateActions();
-  const QString subject = QStringLiteral("session:%1").arg(d.record.id);
-  const QString details = QStringLiteral("series CSV, %1 samples to %2").arg(d.samples.size()).arg(path);
-  connect(&file_write_, &QFutureWatcher<QString>::finished, this, [this, subject, details, path] {
-    disconnect(&file_write_, &QFutureWatcher<QString>::finished, this, nullptr);
-    const QString error = file_write_.result();
-    if (error.isEmpty()) audit(subject, details);
-    exportDone(error.isEmpty(), error.isEmpty() ? path : error);
-  });
-  file_write_.setFuture(QtConcurrent::run([path, samples = d.samples] {
-    try {
-      report::writeExportFile(path, report::seriesCsv(samples));
-      return QString();
-    } catch (const report::ExportFileError& e) {
-      return e.message();
-    }
-  }));
-}
-
-void ReviewPage::writeInBackground(const QString& path, QByteArray bytes, const QString& audit_subject,
-                                   const QString& audit_details) {
-  exporting_ = true;
-  setBusy(true, tr("Writing the CSV file…"));
-  updateActions();
-  connect(&file_write_, &QFutureWatcher<QString>::finished, this, [this, path, audit_subject, audit_details] {
-    disconnect(&file_write_, &QFutureWatcher<QString>::finished, this, nullptr);
-    const QString error = file_write_.result();
-    if (error.isEmpty()) audit(audit_subject, audit_details);
-    exportDone(error.isEmpty(), error.isEmpty() ? path : error);
-  });
-  file_write_.setFuture(QtConcurrent::run([path, bytes = std::move(bytes)] {
-    try {
-      report::writeExportFile(path, bytes);
-      return QString();
-    } catch (const report::ExportFileError& e) {
-      return e.message();
-    }
-  }));
-}
-
-void ReviewPage::exportDone(bool ok, const QString& path_or_message) {
-  exporting_ = false;
-  setBusy(false);
-  showStatus(ok ? tr("Written: %1").arg(QDir::toNativeSeparators(path_or_message))
-                : tr("Not exported: %1").arg(path_or_message),
-             !ok);
-  updateActions();
-  Q_EMIT exportFinished(ok, path_or_message);
-}
-
-void ReviewPage::audit(const QString& subject, const QString& details) {
-  try {
-    const auto& actor = station().actor();
-    if (!actor) return;
-    station().services().reports().recordExport(*actor, subject.toStdString(), details.toStdString());
-  } catch (const std::exception& e) {
-    showStatus(tr("The export was not recorded in the audit trail: %1").arg(QString::fromUtf8(e.what())), true);
-  }
-}
-
 void ReviewPage::setBusy(bool busy, const QString& status) {
   if (busy) {
     progress_->setRange(0, 0);  // busy indicator
@@ -472,40 +324,6 @@ void ReviewPage::showStatus(const QString& text, bool error) {
   status_->setStyleSheet(error ? QStringLiteral("color: #b71c1c;") : QString());
 }
 
-void ReviewPage::showNotes() {
-  if (!shown_) {
-    notes_->clear();
-    return;
-  }
-  // The patient record's notes, then the sessions' notes, newest first (as the PDF has them).
-  const auto& progress = shown_->progress;
-  QString text = QString::fromStdString(progress.patient.data.notes);
-  QStringList sessions;
-  for (auto it = progress.sessions.rbegin(); it != progress.sessions.rend(); ++it)
-    if (it->note)
-      sessions << tr("%1 — %2 (%3):\n%4")
-                      .arg(report::formatDateTime(report::parseStoredTime(it->date)),
-                           QString::fromStdString(it->protocol_name),
-                           it->note->author ? QString::fromStdString(*it->note->author) : QStringLiteral("—"),
-                           QString::fromStdString(it->note->text));
-  if (!sessions.isEmpty())
-    text += (text.isEmpty() ? QString() : QStringLiteral("\n\n")) + tr("Session notes") + QStringLiteral("\n\n") +
-            sessions.join(QStringLiteral("\n\n"));
-  notes_->setPlainText(text);
-}
-
-void ReviewPage::showSummary() {
-  if (!shown_) return;
-  const auto& p = shown_->progress;
-  const QString last =
-      p.sessions.empty()
-          ? tr("no session yet")
-          : tr("last on %1").arg(report::formatDateTime(report::parseStoredTime(p.sessions.back().date)));
-  summary_->setText(
-      tr("%1 (%2): %n session(s), %3", nullptr, static_cast<int>(p.sessions.size()))
-          .arg(QString::fromStdString(p.patient.data.name), QString::fromStdString(p.patient.data.identifier), last));
-}
-
 void ReviewPage::updateActions() {
   const bool running = station().activeSession() != nullptr;
   const bool can_export = shown_.has_value() && !exporting_ && !running;
@@ -516,34 +334,6 @@ void ReviewPage::updateActions() {
                                   : tr("The clinic's progress report: patient, sessions, trends, notes."));
   export_csv_->setToolTip(running ? while_running : tr("One row per session, machine-readable."));
   open_session_->setEnabled(table_->currentIndex().isValid());
-}
-
-void ReviewPage::tour(TourCamera& camera) {
-  if (!shown_patient_ && patients_->count() > 0) {
-    const auto id = station().currentPatient() ? *station().currentPatient() : patients_->itemData(0).toLongLong();
-    showPatient(id);
-  }
-  waitUntil([this] { return !loading_; });
-  tabs_->setCurrentIndex(0);
-  camera.shoot(QStringLiteral("review-trends"));
-  tabs_->setCurrentIndex(1);
-  camera.shoot(QStringLiteral("review-sessions"));
-  if (shown_ && !shown_->progress.sessions.empty()) {
-    bool shown = false;
-    const auto c = connect(this, &ReviewPage::sessionDetailShown, this, [&shown] { shown = true; });
-    openSession(shown_->progress.sessions.back().session_id);
-    waitUntil([&shown] { return shown; });
-    disconnect(c);
-    camera.shoot(QStringLiteral("review-session-detail"));
-  }
-  if (shown_) {
-    bool done = false;
-    const auto c = connect(this, &ReviewPage::exportFinished, this, [&done] { done = true; });
-    exportPdf(QDir(camera.outputDirectory()).filePath(QStringLiteral("report.pdf")));
-    waitUntil([&done, this] { return done || !exporting_; });
-    disconnect(c);
-  }
-  tabs_->setCurrentIndex(0);
 }
 
 }  // namespace ulel::app
