@@ -45,7 +45,8 @@ TEST_F(CliSessionRequest, EachRefusalNamesTheOptionOfItsField) {
   expectRefused({"--start-pose", "0,5,0"}, "ulel session: --start-pose: the arm's start pose: ");
   expectRefused({"--backend", "canopen", "--period-ms", "3"},
                 "ulel session: --period-ms: the control period must be 1, 2, 5 or 10 ms");
-  expectRefused({"--backend", "canopen", "--interface", ""}, "ulel session: --interface: the CAN interface must be named");
+  expectRefused({"--backend", "canopen", "--interface", ""},
+                "ulel session: --interface: the CAN interface must be named");
   const auto unknown = ulel({"session", "run", "--patient", "P-404", "--protocol", "elbow-gentle-cpm"});
   EXPECT_EQ(unknown.exit_code, 2) << unknown.err;
   EXPECT_THAT(unknown.err, HasSubstr("ulel session: --patient: no patient with identifier 'P-404'"));

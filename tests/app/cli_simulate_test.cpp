@@ -66,7 +66,8 @@ TEST(CliSimulate, RefusesBadInputWithClearMessages) {
       {{"simulate", "--controller", "magic"}, "--controller: unknown controller \"magic\" (known: "},
       {{"simulate", "--trajectory", "circle"}, "unknown trajectory 'circle'"},
       {{"simulate", "--duration", "5", "--metrics-from", "6"}, "metrics window"},
-      {{"simulate", "--observer", "kalman"}, "--observer: unknown observer \"kalman\" (known: sm-momentum, ekf-sm-momentum"},
+      {{"simulate", "--observer", "kalman"},
+       "--observer: unknown observer \"kalman\" (known: sm-momentum, ekf-sm-momentum"},
   };
   for (const auto& [args, needle] : cases) {
     const auto r = runUlel(args);

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "patients/patient_identifier.hpp"
 #include "gui/patients/patient_editor.hpp"
+#include "patients/patient_identifier.hpp"
 #include "patients_test_support.hpp"
 #include "ulel/database/therapists.hpp"
 

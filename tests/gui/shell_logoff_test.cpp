@@ -4,9 +4,9 @@
 #include <QLineEdit>
 #include <QTest>
 
-#include "patients/patient_identifier.hpp"
 #include "gui/shell/inactivity_monitor.hpp"
 #include "gui_fixture.hpp"
+#include "patients/patient_identifier.hpp"
 #include "session/session_service.hpp"
 #include "ulel/database/patients.hpp"
 #include "ulel/database/protocols_store.hpp"
