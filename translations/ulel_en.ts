@@ -74,17 +74,17 @@
         <translation>this database has accounts: --user NAME is required</translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="107"/>
+        <location filename="../app/cli/login_option.cpp" line="114"/>
         <source>--password-stdin: no new password on standard input</source>
         <translation>--password-stdin: no new password on standard input</translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="113"/>
+        <location filename="../app/cli/login_option.cpp" line="120"/>
         <source>no new password: run in a terminal, or give --password-stdin or ULEL_NEW_PASSWORD</source>
         <translation>no new password: run in a terminal, or give --password-stdin or ULEL_NEW_PASSWORD</translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="117"/>
+        <location filename="../app/cli/login_option.cpp" line="124"/>
         <source>the two passwords differ; nothing was changed</source>
         <translation>the two passwords differ; nothing was changed</translation>
     </message>
@@ -1296,57 +1296,57 @@
 <context>
     <name>ulel::app::AccountsModel</name>
     <message>
-        <location filename="../app/gui/shell/accounts_model.cpp" line="40"/>
+        <location filename="../app/gui/shell/accounts_model.cpp" line="24"/>
         <source>administrator</source>
         <translation>administrator</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/accounts_model.cpp" line="40"/>
+        <location filename="../app/gui/shell/accounts_model.cpp" line="24"/>
         <source>therapist</source>
         <translation>therapist</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/accounts_model.cpp" line="42"/>
+        <location filename="../app/gui/shell/accounts_model.cpp" line="26"/>
         <source>system account (no log-in)</source>
         <translation>system account (no log-in)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/accounts_model.cpp" line="43"/>
+        <location filename="../app/gui/shell/accounts_model.cpp" line="27"/>
         <source>disabled</source>
         <translation>disabled</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/accounts_model.cpp" line="44"/>
+        <location filename="../app/gui/shell/accounts_model.cpp" line="28"/>
         <source>locked until %1</source>
         <translation>locked until %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/accounts_model.cpp" line="45"/>
+        <location filename="../app/gui/shell/accounts_model.cpp" line="29"/>
         <source>active</source>
         <translation>active</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/accounts_model.cpp" line="57"/>
+        <location filename="../app/gui/shell/accounts_model.cpp" line="41"/>
         <source>User name</source>
         <translation>User name</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/accounts_model.cpp" line="59"/>
+        <location filename="../app/gui/shell/accounts_model.cpp" line="43"/>
         <source>Name</source>
         <translation>Name</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/accounts_model.cpp" line="61"/>
+        <location filename="../app/gui/shell/accounts_model.cpp" line="45"/>
         <source>Role</source>
         <translation>Role</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/accounts_model.cpp" line="63"/>
+        <location filename="../app/gui/shell/accounts_model.cpp" line="47"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/accounts_model.cpp" line="65"/>
+        <location filename="../app/gui/shell/accounts_model.cpp" line="49"/>
         <source>Created (UTC)</source>
         <translation>Created (UTC)</translation>
     </message>
@@ -1431,28 +1431,28 @@
         <translation>Set the password</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/accounts_page.cpp" line="203"/>
+        <location filename="../app/gui/shell/accounts_page.cpp" line="204"/>
         <source>Account %1 created.</source>
         <translation>Account %1 created.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/accounts_page.cpp" line="215"/>
-        <location filename="../app/gui/shell/accounts_page.cpp" line="232"/>
+        <location filename="../app/gui/shell/accounts_page.cpp" line="216"/>
+        <location filename="../app/gui/shell/accounts_page.cpp" line="233"/>
         <source>Select an account in the list first.</source>
         <translation>Select an account in the list first.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/accounts_page.cpp" line="220"/>
+        <location filename="../app/gui/shell/accounts_page.cpp" line="221"/>
         <source>Account %1 enabled.</source>
         <translation>Account %1 enabled.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/accounts_page.cpp" line="220"/>
+        <location filename="../app/gui/shell/accounts_page.cpp" line="221"/>
         <source>Account %1 disabled.</source>
         <translation>Account %1 disabled.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/accounts_page.cpp" line="249"/>
+        <location filename="../app/gui/shell/accounts_page.cpp" line="250"/>
         <source>New password set for %1.</source>
         <translation>New password set for %1.</translation>
     </message>
@@ -1460,32 +1460,32 @@
 <context>
     <name>ulel::app::AuditModel</name>
     <message>
-        <location filename="../app/gui/shell/audit_model.cpp" line="45"/>
+        <location filename="../app/gui/shell/audit_model.cpp" line="34"/>
         <source>No.</source>
         <translation>No.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_model.cpp" line="47"/>
+        <location filename="../app/gui/shell/audit_model.cpp" line="36"/>
         <source>Time (UTC)</source>
         <translation>Time (UTC)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_model.cpp" line="49"/>
+        <location filename="../app/gui/shell/audit_model.cpp" line="38"/>
         <source>Account</source>
         <translation>Account</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_model.cpp" line="51"/>
+        <location filename="../app/gui/shell/audit_model.cpp" line="40"/>
         <source>Action</source>
         <translation>Action</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_model.cpp" line="53"/>
+        <location filename="../app/gui/shell/audit_model.cpp" line="42"/>
         <source>Subject</source>
         <translation>Subject</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/audit_model.cpp" line="55"/>
+        <location filename="../app/gui/shell/audit_model.cpp" line="44"/>
         <source>Details</source>
         <translation>Details</translation>
     </message>
@@ -1532,37 +1532,37 @@
 <context>
     <name>ulel::app::DeviceConfigsModel</name>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="64"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="49"/>
         <source>Built-in default (model card)</source>
         <translation>Built-in default (model card)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="65"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="50"/>
         <source>Unreadable configuration: %1</source>
         <translation>Unreadable configuration: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="66"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="51"/>
         <source>Custom configuration %1</source>
         <translation>Custom configuration %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="82"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="67"/>
         <source>Configuration</source>
         <translation>Configuration</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="84"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="69"/>
         <source>Sessions</source>
         <translation>Sessions</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="86"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="71"/>
         <source>First used (UTC)</source>
         <translation>First used (UTC)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="88"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="73"/>
         <source>Last used (UTC)</source>
         <translation>Last used (UTC)</translation>
     </message>
@@ -1599,37 +1599,37 @@
 <context>
     <name>ulel::app::DeviceJointsModel</name>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="139"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="119"/>
         <source>Joint</source>
         <translation>Joint</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="141"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="121"/>
         <source>Limit low (°)</source>
         <translation>Limit low (°)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="143"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="123"/>
         <source>Limit high (°)</source>
         <translation>Limit high (°)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="145"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="125"/>
         <source>Nominal speed (°/s)</source>
         <translation>Nominal speed (°/s)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="147"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="127"/>
         <source>Nominal torque (N·m)</source>
         <translation>Nominal torque (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="149"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="129"/>
         <source>Peak torque (N·m)</source>
         <translation>Peak torque (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/device_configs_model.cpp" line="151"/>
+        <location filename="../app/gui/shell/device_configs_model.cpp" line="131"/>
         <source>Transmission ratio</source>
         <translation>Transmission ratio</translation>
     </message>
@@ -1796,229 +1796,229 @@
 <context>
     <name>ulel::app::PatientEditor</name>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="222"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="63"/>
         <source>Select a patient in the list, or press &quot;New patient&quot;.</source>
         <translation>Select a patient in the list, or press &quot;New patient&quot;.</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="223"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="64"/>
         <source>&amp;ID</source>
         <translation>&amp;ID</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="224"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="65"/>
         <source>e.g. hospital number; unique, not case-sensitive</source>
         <translation>e.g. hospital number; unique, not case-sensitive</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="225"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="66"/>
         <source>&amp;Name</source>
         <translation>&amp;Name</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="226"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="67"/>
         <source>&amp;Birth date</source>
         <translation>&amp;Birth date</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="227"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="68"/>
         <source>YYYY-MM-DD (optional)</source>
         <translation>YYYY-MM-DD (optional)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="228"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="69"/>
         <source>Se&amp;x</source>
         <translation>Se&amp;x</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="229"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="70"/>
         <source>unspecified</source>
         <translation>unspecified</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="229"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="70"/>
         <source>female</source>
         <translation>female</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="229"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="70"/>
         <source>male</source>
         <translation>male</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="229"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="70"/>
         <source>other</source>
         <translation>other</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="231"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="72"/>
         <source>&amp;Height (m)</source>
         <translation>&amp;Height (m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="232"/>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="234"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="73"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="75"/>
         <source>optional, e.g. %1</source>
         <translation>optional, e.g. %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="233"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="74"/>
         <source>&amp;Mass (kg)</source>
         <translation>&amp;Mass (kg)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="235"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="76"/>
         <source>Affected si&amp;de</source>
         <translation>Affected si&amp;de</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="236"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="77"/>
         <source>none</source>
         <translation>none</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="236"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="77"/>
         <source>left</source>
         <translation>left</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="236"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="77"/>
         <source>right</source>
         <translation>right</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="236"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="77"/>
         <source>both</source>
         <translation>both</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="239"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="80"/>
         <source>Prescribed range of motion, degrees (flexion positive; leave both empty for no prescription)</source>
         <translation>Prescribed range of motion, degrees (flexion positive; leave both empty for no prescription)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="244"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="85"/>
         <source>%1 (°)</source>
         <translation>%1 (°)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="245"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="86"/>
         <source>to</source>
         <translation>to</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="246"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="87"/>
         <source>minimum</source>
         <translation>minimum</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="247"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="88"/>
         <source>maximum</source>
         <translation>maximum</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="248"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="89"/>
         <source>%1 minimum, degrees</source>
         <translation>%1 minimum, degrees</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="249"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="90"/>
         <source>%1 maximum, degrees</source>
         <translation>%1 maximum, degrees</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="251"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="92"/>
         <source>&amp;Spasm sensitivity</source>
         <translation>&amp;Spasm sensitivity</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="252"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="93"/>
         <source>low</source>
         <translation>low</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="252"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="93"/>
         <source>medium</source>
         <translation>medium</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="252"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="93"/>
         <source>high</source>
         <translation>high</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="255"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="96"/>
         <source>N&amp;otes</source>
         <translation>N&amp;otes</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="256"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="97"/>
         <source>Save</source>
         <translation>Save</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="257"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="98"/>
         <source>Discard changes</source>
         <translation>Discard changes</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="258"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="99"/>
         <source>Archive</source>
         <translation>Archive</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="260"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="101"/>
         <source>Hide the patient from the list and refuse new sessions; every recorded session stays in the reports. Nothing is deleted; Restore undoes it.</source>
         <translation>Hide the patient from the list and refuse new sessions; every recorded session stays in the reports. Nothing is deleted; Restore undoes it.</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="262"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="103"/>
         <source>Restore</source>
         <translation>Restore</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="263"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="104"/>
         <source>Make the archived patient active again</source>
         <translation>Make the archived patient active again</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="264"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="105"/>
         <source>New patient</source>
         <translation>New patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="265"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="106"/>
         <source>Patient %1</source>
         <translation>Patient %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="272"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="113"/>
         <source>A session pauses on a spasm above %1 / %2 / %3 N·m (shoulder / elbow / wrist).</source>
         <translation>A session pauses on a spasm above %1 / %2 / %3 N·m (shoulder / elbow / wrist).</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="379"/>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="415"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="220"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="256"/>
         <source>&apos;%1&apos; is not a number</source>
         <translation>&apos;%1&apos; is not a number</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="408"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="249"/>
         <source>give both the minimum and the maximum, or leave both empty</source>
         <translation>give both the minimum and the maximum, or leave both empty</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="460"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="301"/>
         <source>Patient %1 created.</source>
         <translation>Patient %1 created.</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="469"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="310"/>
         <source>Nothing changed.</source>
         <translation>Nothing changed.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/patients/patient_editor.cpp" line="470"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="311"/>
         <source>Saved (%n field(s) changed).</source>
         <translation>
             <numerusform>Saved (%n field changed).</numerusform>
@@ -2026,17 +2026,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="511"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="352"/>
         <source>Patient archived: no new session can be started; its sessions stay in the reports.</source>
         <translation>Patient archived: no new session can be started; its sessions stay in the reports.</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="512"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="353"/>
         <source>Patient restored.</source>
         <translation>Patient restored.</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_editor.cpp" line="523"/>
+        <location filename="../app/gui/patients/patient_editor.cpp" line="364"/>
         <source>Archived since %1: no new session can be started; its sessions stay in the reports.</source>
         <translation>Archived since %1: no new session can be started; its sessions stay in the reports.</translation>
     </message>
@@ -2090,82 +2090,82 @@
         <translation>n/a</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="164"/>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="173"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="152"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="161"/>
         <source>RTE %1</source>
         <translation>RTE %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="164"/>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="173"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="152"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="161"/>
         <source>MCV %1</source>
         <translation>MCV %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="166"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="154"/>
         <source>%1: RTE %2, MCV %3</source>
         <translation>%1: RTE %2, MCV %3</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="250"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="238"/>
         <source>Shoulder
 trends</source>
         <translation>Shoulder
 trends</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="252"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="240"/>
         <source>Elbow
 trends</source>
         <translation>Elbow
 trends</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="254"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="242"/>
         <source>Wrist
 trends</source>
         <translation>Wrist
 trends</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="197"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="185"/>
         <source>%1 (archived)</source>
         <translation>%1 (archived)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="231"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="219"/>
         <source>Sessions completed (stopped ones not counted)</source>
         <translation>Sessions completed (stopped ones not counted)</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="232"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="220"/>
         <source>Date of the last session, whatever its outcome</source>
         <translation>Date of the last session, whatever its outcome</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="234"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="222"/>
         <source>Trends of the %1 over the last two completed sessions. RTE (tracking error): lower is better, the arm followed the prescribed motion more closely. MCV (maximal control torque |u|): lower is better, the drive needed less torque to move the limb. The arrow shows the way the value went; steady: within 5 %; n/a: fewer than two completed sessions with the value.</source>
         <translation>Trends of the %1 over the last two completed sessions. RTE (tracking error): lower is better, the arm followed the prescribed motion more closely. MCV (maximal control torque |u|): lower is better, the drive needed less torque to move the limb. The arrow shows the way the value went; steady: within 5 %; n/a: fewer than two completed sessions with the value.</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="242"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="230"/>
         <source>ID</source>
         <translation>ID</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="244"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="232"/>
         <source>Name</source>
         <translation>Name</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="246"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="234"/>
         <source>Last
 session</source>
         <translation>Last
 session</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patient_table_model.cpp" line="248"/>
+        <location filename="../app/gui/patients/patient_table_model.cpp" line="236"/>
         <source>Sessions
 done</source>
         <translation>Sessions
@@ -2206,22 +2206,22 @@ done</translation>
         <translation>New patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="259"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="253"/>
         <source>the new patient</source>
         <translation>the new patient</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="259"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="253"/>
         <source>the new patient %1</source>
         <translation>the new patient %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="260"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="254"/>
         <source>the edits of patient %1</source>
         <translation>the edits of patient %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/patients/patients_page.cpp" line="275"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="269"/>
         <source>%n patient(s)</source>
         <translation>
             <numerusform>%n patient</numerusform>
@@ -2229,12 +2229,12 @@ done</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="276"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="270"/>
         <source>Matching the search: %1 of %2</source>
         <translation>Matching the search: %1 of %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/patients/patients_page.cpp" line="294"/>
+        <location filename="../app/gui/patients/patients_page.cpp" line="288"/>
         <source>Example patient</source>
         <translation>Example patient</translation>
     </message>
@@ -2242,218 +2242,218 @@ done</translation>
 <context>
     <name>ulel::app::ProtocolEditor</name>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="155"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="119"/>
         <source>Protocol</source>
         <translation>Protocol</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="159"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="123"/>
         <source>Identifier</source>
         <translation>Identifier</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="162"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="126"/>
         <source>Name</source>
         <translation>Name</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="166"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="130"/>
         <source>Notes</source>
         <translation>Notes</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="171"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="135"/>
         <source>Mode</source>
         <translation>Mode</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="174"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="138"/>
         <source>Order</source>
         <translation>Order</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="181"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="145"/>
         <source>Controller</source>
         <translation>Controller</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="186"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="150"/>
         <source>Observer</source>
         <translation>Observer</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="204"/>
+        <location filename="../app/gui/protocols/protocol_editor_joints.cpp" line="77"/>
         <source>Minimum</source>
         <translation>Minimum</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="208"/>
+        <location filename="../app/gui/protocols/protocol_editor_joints.cpp" line="81"/>
         <source>Maximum</source>
         <translation>Maximum</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="227"/>
+        <location filename="../app/gui/protocols/protocol_editor_joints.cpp" line="100"/>
         <source>Pace</source>
         <translation>Pace</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="241"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="161"/>
         <source>Sets and repetitions</source>
         <translation>Sets and repetitions</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="246"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="166"/>
         <source>Repetitions per joint and set</source>
         <translation>Repetitions per joint and set</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="250"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="170"/>
         <source>Sets</source>
         <translation>Sets</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="254"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="174"/>
         <source>Rest between sets</source>
         <translation>Rest between sets</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="258"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="178"/>
         <source>Progressive range (CPM)</source>
         <translation>Progressive range (CPM)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="264"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="184"/>
         <source>First excursion</source>
         <translation>First excursion</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="268"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="188"/>
         <source>Cycles to the full range</source>
         <translation>Cycles to the full range</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="277"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="197"/>
         <source>Rest pose</source>
         <translation>Rest pose</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="279"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="199"/>
         <source>The start and the end of the session; joints that do not move hold it.</source>
         <translation>The start and the end of the session; joints that do not move hold it.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="299"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="219"/>
         <source>Ramp-in</source>
         <translation>Ramp-in</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="299"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="219"/>
         <source>Ramp-out</source>
         <translation>Ramp-out</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="301"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="221"/>
         <source>From where the arm is to the start of the exercise.</source>
         <translation>From where the arm is to the start of the exercise.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="302"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="222"/>
         <source>From the end of the exercise to the rest pose.</source>
         <translation>From the end of the exercise to the rest pose.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="292"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="212"/>
         <source>Shoulder, elbow, wrist</source>
         <translation>Shoulder, elbow, wrist</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="307"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="227"/>
         <source>Shortest duration</source>
         <translation>Shortest duration</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="311"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="231"/>
         <source>Speed limit</source>
         <translation>Speed limit</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="315"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="235"/>
         <source>Acceleration limit</source>
         <translation>Acceleration limit</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="326"/>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="546"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="298"/>
+        <location filename="../app/gui/protocols/protocol_editor_joints.cpp" line="118"/>
         <source>anatomical (shoulder, elbow, wrist)</source>
         <translation>anatomical (shoulder, elbow, wrist)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="461"/>
+        <location filename="../app/gui/protocols/protocol_editor_issues.cpp" line="26"/>
         <source>Refused: </source>
         <translation>Refused: </translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="462"/>
+        <location filename="../app/gui/protocols/protocol_editor_issues.cpp" line="27"/>
         <source>For this patient: </source>
         <translation>For this patient: </translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="471"/>
+        <location filename="../app/gui/protocols/protocol_editor_issues.cpp" line="36"/>
         <source>For this patient: %1</source>
         <translation>For this patient: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="516"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="268"/>
         <source>%1 moves</source>
         <translation>%1 moves</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="517"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="269"/>
         <source>Unchecked: the joint does not move and holds its rest-pose angle</source>
         <translation>Unchecked: the joint does not move and holds its rest-pose angle</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="518"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="270"/>
         <source>period</source>
         <translation>period</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="519"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="271"/>
         <source>peak speed</source>
         <translation>peak speed</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="530"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="282"/>
         <source>Unknown name “%1”</source>
         <translation>Unknown name “%1”</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="531"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="283"/>
         <source>%1 (in a protocol file: “%2”)</source>
         <translation>%1 (in a protocol file: “%2”)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="539"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="291"/>
         <source>sequential</source>
         <translation>sequential</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="540"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="292"/>
         <source>simultaneous</source>
         <translation>simultaneous</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="541"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="293"/>
         <source>sequential (one joint at a time)</source>
         <translation>sequential (one joint at a time)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="542"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="294"/>
         <source>simultaneous (all moving joints together)</source>
         <translation>simultaneous (all moving joints together)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_editor.cpp" line="544"/>
+        <location filename="../app/gui/protocols/protocol_editor.cpp" line="296"/>
         <source>The first cycle&apos;s excursion, as a share of the prescribed one</source>
         <translation>The first cycle&apos;s excursion, as a share of the prescribed one</translation>
     </message>
@@ -2461,32 +2461,32 @@ done</translation>
 <context>
     <name>ulel::app::ProtocolListModel</name>
     <message>
-        <location filename="../app/gui/protocols/protocol_list_model.cpp" line="67"/>
+        <location filename="../app/gui/protocols/protocol_list_model.cpp" line="61"/>
         <source>template</source>
         <translation>template</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_list_model.cpp" line="79"/>
+        <location filename="../app/gui/protocols/protocol_list_model.cpp" line="73"/>
         <source>Shipped example: use it as the start of a new protocol</source>
         <translation>Shipped example: use it as the start of a new protocol</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_list_model.cpp" line="80"/>
+        <location filename="../app/gui/protocols/protocol_list_model.cpp" line="74"/>
         <source>Stored protocol %1</source>
         <translation>Stored protocol %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_list_model.cpp" line="88"/>
+        <location filename="../app/gui/protocols/protocol_list_model.cpp" line="82"/>
         <source>Protocol</source>
         <translation>Protocol</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_list_model.cpp" line="90"/>
+        <location filename="../app/gui/protocols/protocol_list_model.cpp" line="84"/>
         <source>Identifier</source>
         <translation>Identifier</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocol_list_model.cpp" line="92"/>
+        <location filename="../app/gui/protocols/protocol_list_model.cpp" line="86"/>
         <source>Stored</source>
         <translation>Stored</translation>
     </message>
@@ -2647,12 +2647,12 @@ done</translation>
         <translation>Saved protocol %1.</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_draft.cpp" line="180"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="174"/>
         <source>the new protocol %1</source>
         <translation>the new protocol %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_draft.cpp" line="189"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="183"/>
         <source>The new protocol was discarded.</source>
         <translation>The new protocol was discarded.</translation>
     </message>
@@ -2733,8 +2733,8 @@ done</translation>
         <translation>none (device limits)</translation>
     </message>
     <message>
-        <location filename="../app/gui/protocols/protocols_draft.cpp" line="209"/>
-        <location filename="../app/gui/protocols/protocols_draft.cpp" line="210"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="203"/>
+        <location filename="../app/gui/protocols/protocols_draft.cpp" line="204"/>
         <source>Not while a session runs</source>
         <translation>Not while a session runs</translation>
     </message>
@@ -2742,171 +2742,171 @@ done</translation>
 <context>
     <name>ulel::app::ReviewPage</name>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="176"/>
+        <location filename="../app/gui/review/review_page.cpp" line="159"/>
         <source>Export the progress report as PDF</source>
         <translation>Export the progress report as PDF</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="177"/>
+        <location filename="../app/gui/review/review_page.cpp" line="160"/>
         <source>PDF documents (*.pdf)</source>
         <translation>PDF documents (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="183"/>
+        <location filename="../app/gui/review/review_page.cpp" line="166"/>
         <source>Export the sessions table as CSV</source>
         <translation>Export the sessions table as CSV</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="183"/>
-        <location filename="../app/gui/review/review_page.cpp" line="189"/>
+        <location filename="../app/gui/review/review_page.cpp" line="166"/>
+        <location filename="../app/gui/review/review_page.cpp" line="172"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV files (*.csv)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="188"/>
+        <location filename="../app/gui/review/review_page.cpp" line="171"/>
         <source>Export the session&apos;s series as CSV</source>
         <translation>Export the session&apos;s series as CSV</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="207"/>
+        <location filename="../app/gui/review/review_page.cpp" line="190"/>
         <source>The report could not be read: %1</source>
         <translation>The report could not be read: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="221"/>
+        <location filename="../app/gui/review/review_page.cpp" line="204"/>
         <source>The session could not be read: %1</source>
         <translation>The session could not be read: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="236"/>
+        <location filename="../app/gui/review/review_page.cpp" line="219"/>
         <source>&amp;Patient:</source>
         <translation>&amp;Patient:</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="237"/>
+        <location filename="../app/gui/review/review_page.cpp" line="220"/>
         <source>The patient whose progress is shown (also the station&apos;s current patient).</source>
         <translation>The patient whose progress is shown (also the station&apos;s current patient).</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="238"/>
+        <location filename="../app/gui/review/review_page.cpp" line="221"/>
         <source>Export PDF report…</source>
         <translation>Export PDF report…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="239"/>
+        <location filename="../app/gui/review/review_page.cpp" line="222"/>
         <source>Export sessions CSV…</source>
         <translation>Export sessions CSV…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="240"/>
+        <location filename="../app/gui/review/review_page.cpp" line="223"/>
         <source>Open session detail</source>
         <translation>Open session detail</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="241"/>
+        <location filename="../app/gui/review/review_page.cpp" line="224"/>
         <source>Trends</source>
         <translation>Trends</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="242"/>
+        <location filename="../app/gui/review/review_page.cpp" line="225"/>
         <source>Sessions</source>
         <translation>Sessions</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="243"/>
+        <location filename="../app/gui/review/review_page.cpp" line="226"/>
         <source>Session detail</source>
         <translation>Session detail</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="244"/>
+        <location filename="../app/gui/review/review_page.cpp" line="227"/>
         <source>Therapist&apos;s notes</source>
         <translation>Therapist&apos;s notes</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="251"/>
+        <location filename="../app/gui/review/review_page.cpp" line="234"/>
         <source>No patient chosen.</source>
         <translation>No patient chosen.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="270"/>
+        <location filename="../app/gui/review/review_page.cpp" line="253"/>
         <source>Log in to see progress reports.</source>
         <translation>Log in to see progress reports.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="289"/>
+        <location filename="../app/gui/review/review_page.cpp" line="272"/>
         <source>The patients could not be read: %1</source>
         <translation>The patients could not be read: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="294"/>
+        <location filename="../app/gui/review/review_page.cpp" line="277"/>
         <source>(archived)</source>
         <translation>(archived)</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="309"/>
+        <location filename="../app/gui/review/review_page.cpp" line="292"/>
         <source>Reading the report…</source>
         <translation>Reading the report…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="323"/>
+        <location filename="../app/gui/review/review_page.cpp" line="306"/>
         <source>Reading the session&apos;s series…</source>
         <translation>Reading the session&apos;s series…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="355"/>
+        <location filename="../app/gui/review/review_page_export.cpp" line="45"/>
         <source>setup mode</source>
         <translation>setup mode</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="361"/>
+        <location filename="../app/gui/review/review_page_export.cpp" line="51"/>
         <source>Writing the PDF report…</source>
         <translation>Writing the PDF report…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="398"/>
-        <location filename="../app/gui/review/review_page.cpp" line="421"/>
+        <location filename="../app/gui/review/review_page_export.cpp" line="88"/>
+        <location filename="../app/gui/review/review_page_export.cpp" line="111"/>
         <source>Writing the CSV file…</source>
         <translation>Writing the CSV file…</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="442"/>
+        <location filename="../app/gui/review/review_page_export.cpp" line="132"/>
         <source>Written: %1</source>
         <translation>Written: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="443"/>
+        <location filename="../app/gui/review/review_page_export.cpp" line="133"/>
         <source>Not exported: %1</source>
         <translation>Not exported: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="455"/>
+        <location filename="../app/gui/review/review_page_export.cpp" line="145"/>
         <source>The export was not recorded in the audit trail: %1</source>
         <translation>The export was not recorded in the audit trail: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="486"/>
+        <location filename="../app/gui/review/review_page_notes.cpp" line="23"/>
         <source>%1 — %2 (%3):
 %4</source>
         <translation>%1 — %2 (%3):
 %4</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="492"/>
+        <location filename="../app/gui/review/review_page_notes.cpp" line="29"/>
         <source>Session notes</source>
         <translation>Session notes</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="502"/>
+        <location filename="../app/gui/review/review_page_notes.cpp" line="39"/>
         <source>no session yet</source>
         <translation>no session yet</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="503"/>
+        <location filename="../app/gui/review/review_page_notes.cpp" line="40"/>
         <source>last on %1</source>
         <translation>last on %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/gui/review/review_page.cpp" line="505"/>
+        <location filename="../app/gui/review/review_page_notes.cpp" line="42"/>
         <source>%1 (%2): %n session(s), %3</source>
         <translation>
             <numerusform>%1 (%2): %n session, %3</numerusform>
@@ -2914,17 +2914,17 @@ done</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="514"/>
+        <location filename="../app/gui/review/review_page.cpp" line="332"/>
         <source>Exports wait until the running session has ended.</source>
         <translation>Exports wait until the running session has ended.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="516"/>
+        <location filename="../app/gui/review/review_page.cpp" line="334"/>
         <source>The clinic&apos;s progress report: patient, sessions, trends, notes.</source>
         <translation>The clinic&apos;s progress report: patient, sessions, trends, notes.</translation>
     </message>
     <message>
-        <location filename="../app/gui/review/review_page.cpp" line="517"/>
+        <location filename="../app/gui/review/review_page.cpp" line="335"/>
         <source>One row per session, machine-readable.</source>
         <translation>One row per session, machine-readable.</translation>
     </message>
@@ -3605,7 +3605,7 @@ done</translation>
         <translation>τh peak (N·m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/session/session_setup_form.cpp" line="37"/>
+        <location filename="../app/gui/session/session_setup_form.cpp" line="38"/>
         <source>The patients and protocols could not be read: %1</source>
         <translation>The patients and protocols could not be read: %1</translation>
     </message>
@@ -3973,203 +3973,203 @@ done</translation>
 <context>
     <name>ulel::app::SettingsPage</name>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="156"/>
-        <location filename="../app/gui/shell/settings_page.cpp" line="159"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="151"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="154"/>
         <source>Settings</source>
         <translation>Settings</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="160"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="155"/>
         <source>Language</source>
         <translation>Language</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="161"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="156"/>
         <source>Automatic log-off after inactivity</source>
         <translation>Automatic log-off after inactivity</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="162"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="157"/>
         <source> min</source>
         <translation> min</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="163"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="158"/>
         <source>Recording rate of the stored series</source>
         <translation>Recording rate of the stored series</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="164"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="159"/>
         <source>100 Hz (every 10th control cycle)</source>
         <translation>100 Hz (every 10th control cycle)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="165"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="160"/>
         <source>1000 Hz (every control cycle, lossless)</source>
         <translation>1000 Hz (every control cycle, lossless)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="166"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="161"/>
         <source>Units</source>
         <translation>Units</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="168"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="163"/>
         <source>Angles in degrees (°), speeds in degrees per second (°/s), torques in N·m. Fixed: the station computes in SI units and always shows degrees.</source>
         <translation>Angles in degrees (°), speeds in degrees per second (°/s), torques in N·m. Fixed: the station computes in SI units and always shows degrees.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="171"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="166"/>
         <source>Changes apply at once and are kept for your user account on this computer. The log-off never happens while a session runs.</source>
         <translation>Changes apply at once and are kept for your user account on this computer. The log-off never happens while a session runs.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="173"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="168"/>
         <source>Clinic (the header of every progress report)</source>
         <translation>Clinic (the header of every progress report)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="174"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="169"/>
         <source>Clinic name</source>
         <translation>Clinic name</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="175"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="170"/>
         <source>Address and phone</source>
         <translation>Address and phone</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="176"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="171"/>
         <source>e.g. Rehabilitation Centre Saint-Jacques</source>
         <translation>e.g. Rehabilitation Centre Saint-Jacques</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="177"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="172"/>
         <source>one line, e.g. 12 rue des Lilas, Lyon · 04 72 00 00 00</source>
         <translation>one line, e.g. 12 rue des Lilas, Lyon · 04 72 00 00 00</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="178"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="173"/>
         <source>Save clinic</source>
         <translation>Save clinic</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="180"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="175"/>
         <source>Kept in the station&apos;s database: the PDF reports of every user, and of &apos;ulel report --pdf&apos;, show it.</source>
         <translation>Kept in the station&apos;s database: the PDF reports of every user, and of &apos;ulel report --pdf&apos;, show it.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="182"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="177"/>
         <source>Only an administrator can change the clinic.</source>
         <translation>Only an administrator can change the clinic.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="183"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="178"/>
         <source>Robot of this station</source>
         <translation>Robot of this station</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="184"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="179"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="185"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="180"/>
         <source>Simulated arm only (no real robot)</source>
         <translation>Simulated arm only (no real robot)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="186"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="181"/>
         <source>CANopen drives on a CAN interface</source>
         <translation>CANopen drives on a CAN interface</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="187"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="182"/>
         <source>CAN interface</source>
         <translation>CAN interface</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="188"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="183"/>
         <source>e.g. can0 (empty: the device file&apos;s, else can0)</source>
         <translation>e.g. can0 (empty: the device file&apos;s, else can0)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="189"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="184"/>
         <source>Device configuration file</source>
         <translation>Device configuration file</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="190"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="185"/>
         <source>e.g. /etc/ulel/device-config.json (empty: the built-in default)</source>
         <translation>e.g. /etc/ulel/device-config.json (empty: the built-in default)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="191"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="186"/>
         <source>Control period</source>
         <translation>Control period</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="192"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="187"/>
         <source>The device file&apos;s (else 1 ms)</source>
         <translation>The device file&apos;s (else 1 ms)</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="194"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="189"/>
         <source>%1 ms</source>
         <translation>%1 ms</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="195"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="190"/>
         <source>Save robot</source>
         <translation>Save robot</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="197"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="192"/>
         <source>Not while a session runs.</source>
         <translation>Not while a session runs.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="199"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="194"/>
         <source>Checked as a session uses it, then kept on this computer. The Run-session screen offers it and checks the drives before every session.</source>
         <translation>Checked as a session uses it, then kept on this computer. The Run-session screen offers it and checks the drives before every session.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="201"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="196"/>
         <source>Only an administrator can change the station&apos;s robot.</source>
         <translation>Only an administrator can change the station&apos;s robot.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="263"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="258"/>
         <source>Checking the device file and saving…</source>
         <translation>Checking the device file and saving…</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="270"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="265"/>
         <source>Not saved: %1</source>
         <translation>Not saved: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="290"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="285"/>
         <source>unexpected error</source>
         <translation>unexpected error</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="302"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="298"/>
         <source>Saved: %1. The device file is approved: therapists may run sessions on it. After any change to the file, save it here again.</source>
         <translation>Saved: %1. The device file is approved: therapists may run sessions on it. After any change to the file, save it here again.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="306"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="302"/>
         <source>Saved: %1.</source>
         <translation>Saved: %1.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="307"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="303"/>
         <source>Saved: sessions on this station run on the simulated arm only.</source>
         <translation>Saved: sessions on this station run on the simulated arm only.</translation>
     </message>
     <message>
-        <location filename="../app/gui/shell/settings_page.cpp" line="344"/>
+        <location filename="../app/gui/shell/settings_page.cpp" line="340"/>
         <source>Saved: the reports are headed “%1”.</source>
         <translation>Saved: the reports are headed “%1”.</translation>
     </message>
@@ -4177,22 +4177,22 @@ done</translation>
 <context>
     <name>ulel::app::UnsavedBanner</name>
     <message>
-        <location filename="../app/gui/unsaved_banner.cpp" line="68"/>
+        <location filename="../app/gui/unsaved_banner.cpp" line="74"/>
         <source>Unsaved changes: %1. Save them, discard them, or keep editing?</source>
         <translation>Unsaved changes: %1. Save them, discard them, or keep editing?</translation>
     </message>
     <message>
-        <location filename="../app/gui/unsaved_banner.cpp" line="69"/>
+        <location filename="../app/gui/unsaved_banner.cpp" line="75"/>
         <source>Save</source>
         <translation>Save</translation>
     </message>
     <message>
-        <location filename="../app/gui/unsaved_banner.cpp" line="70"/>
+        <location filename="../app/gui/unsaved_banner.cpp" line="76"/>
         <source>Discard</source>
         <translation>Discard</translation>
     </message>
     <message>
-        <location filename="../app/gui/unsaved_banner.cpp" line="71"/>
+        <location filename="../app/gui/unsaved_banner.cpp" line="77"/>
         <source>Keep editing</source>
         <translation>Keep editing</translation>
     </message>
@@ -4218,7 +4218,7 @@ done</translation>
     </message>
     <message>
         <location filename="../app/cli/audit_command.cpp" line="61"/>
-        <location filename="../app/cli/audit_command.cpp" line="92"/>
+        <location filename="../app/cli/audit_command.cpp" line="88"/>
         <source>Only entries by this account.</source>
         <translation>Only entries by this account.</translation>
     </message>
@@ -4228,41 +4228,41 @@ done</translation>
         <translation>Print JSON: a list of objects with &quot;id&quot;, &quot;at&quot;, &quot;actor&quot;, &quot;action&quot;, &quot;subject&quot;, ...</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="73"/>
+        <location filename="../app/cli/audit_command.cpp" line="68"/>
         <source>no audit entries
 </source>
         <translation>no audit entries
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="88"/>
+        <location filename="../app/cli/audit_command.cpp" line="84"/>
         <source>Export the audit trail as CSV (admins only): id, at, actor, therapist_id, action, subject, details,
 prev_hash, hash. Prints the chain&apos;s head hash: keep it to check the trail later.</source>
         <translation>Export the audit trail as CSV (admins only): id, at, actor, therapist_id, action, subject, details,
 prev_hash, hash. Prints the chain&apos;s head hash: keep it to check the trail later.</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="90"/>
+        <location filename="../app/cli/audit_command.cpp" line="86"/>
         <source>The CSV file to write.</source>
         <translation>The CSV file to write.</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="91"/>
+        <location filename="../app/cli/audit_command.cpp" line="87"/>
         <source>Only entries at or after this UTC date or time.</source>
         <translation>Only entries at or after this UTC date or time.</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="94"/>
+        <location filename="../app/cli/audit_command.cpp" line="90"/>
         <source>--out FILE is required</source>
         <translation>--out FILE is required</translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="113"/>
+        <location filename="../app/cli/audit_command.cpp" line="109"/>
         <source>cannot write &apos;%1&apos;: %2</source>
         <translation>cannot write &apos;%1&apos;: %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/cli/audit_command.cpp" line="116"/>
+        <location filename="../app/cli/audit_command.cpp" line="112"/>
         <source>exported %n entries to %1; chain head %2 (%3 entries)
 </source>
         <translation>
@@ -4273,14 +4273,14 @@ prev_hash, hash. Prints the chain&apos;s head hash: keep it to check the trail l
         </translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="124"/>
+        <location filename="../app/cli/audit_command.cpp" line="120"/>
         <source>Recompute the audit trail&apos;s hash chain (admins only). Exit 0 if intact; 3 if rows were edited,
 inserted or deleted, each listed.</source>
         <translation>Recompute the audit trail&apos;s hash chain (admins only). Exit 0 if intact; 3 if rows were edited,
 inserted or deleted, each listed.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/cli/audit_command.cpp" line="130"/>
+        <location filename="../app/cli/audit_command.cpp" line="126"/>
         <source>audit trail intact: %n entries, chain head %1
 </source>
         <translation>
@@ -4291,7 +4291,7 @@ inserted or deleted, each listed.</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/cli/audit_command.cpp" line="134"/>
+        <location filename="../app/cli/audit_command.cpp" line="130"/>
         <source>audit trail TAMPERED: %n problem(s) in %1 entries
 </source>
         <translation>
@@ -4302,14 +4302,14 @@ inserted or deleted, each listed.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="137"/>
+        <location filename="../app/cli/audit_command.cpp" line="133"/>
         <source>  %1 at row %2: %3
 </source>
         <translation>  %1 at row %2: %3
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/audit_command.cpp" line="147"/>
+        <location filename="../app/cli/audit_command.cpp" line="143"/>
         <source>usage: ulel audit list|export|verify [options]</source>
         <translation>usage: ulel audit list|export|verify [options]</translation>
     </message>
@@ -4893,7 +4893,7 @@ Prints chi-hat, the relative torque error ||tau - W chi-hat|| / ||tau|| and each
     </message>
     <message>
         <location filename="../app/cli/identify_command.cpp" line="31"/>
-        <location filename="../app/cli/patient_command.cpp" line="146"/>
+        <location filename="../app/cli/patient_command.cpp" line="141"/>
         <source>Print JSON.</source>
         <translation>Print JSON.</translation>
     </message>
@@ -4999,7 +4999,7 @@ relative torque error ||tau - W chi-hat|| / ||tau|| = %1 % (with the true chi: %
         <translation>Read the password from standard input (first line).</translation>
     </message>
     <message>
-        <location filename="../app/cli/login_option.cpp" line="115"/>
+        <location filename="../app/cli/login_option.cpp" line="122"/>
         <source>Repeat it: </source>
         <translation>Repeat it: </translation>
     </message>
@@ -5046,7 +5046,7 @@ started, and every recorded session stays in the reports. Nothing is deleted.</t
     </message>
     <message>
         <location filename="../app/cli/patient_changes_command.cpp" line="40"/>
-        <location filename="../app/cli/patient_command.cpp" line="145"/>
+        <location filename="../app/cli/patient_command.cpp" line="140"/>
         <location filename="../app/cli/report_command.cpp" line="178"/>
         <location filename="../app/cli/session_command.cpp" line="32"/>
         <source>Patient identifier.</source>
@@ -5175,9 +5175,9 @@ Ranges are prescribed per joint in degrees.</translation>
     </message>
     <message>
         <location filename="../app/cli/patient_command.cpp" line="60"/>
-        <location filename="../app/cli/patient_command.cpp" line="149"/>
-        <location filename="../app/cli/protocol_command.cpp" line="185"/>
-        <location filename="../app/cli/protocol_command.cpp" line="197"/>
+        <location filename="../app/cli/patient_command.cpp" line="144"/>
+        <location filename="../app/cli/protocol_command.cpp" line="180"/>
+        <location filename="../app/cli/protocol_command.cpp" line="192"/>
         <source>--id is required</source>
         <translation>--id is required</translation>
     </message>
@@ -5243,26 +5243,26 @@ sessions: ↓ lower (the arm followed the prescribed motion more closely), ↑ h
         <translation>--archived and --all exclude each other</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="134"/>
+        <location filename="../app/cli/patient_command.cpp" line="130"/>
         <source>no archived patients
 </source>
         <translation>no archived patients
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="134"/>
+        <location filename="../app/cli/patient_command.cpp" line="130"/>
         <source>no patients
 </source>
         <translation>no patients
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="142"/>
+        <location filename="../app/cli/patient_command.cpp" line="137"/>
         <source>Show one patient.</source>
         <translation>Show one patient.</translation>
     </message>
     <message>
-        <location filename="../app/cli/patient_command.cpp" line="167"/>
+        <location filename="../app/cli/patient_command.cpp" line="162"/>
         <source>usage: ulel patient add|edit|archive|restore|list|show [options] (see &apos;ulel patient add --help&apos;)</source>
         <translation>usage: ulel patient add|edit|archive|restore|list|show [options] (see &apos;ulel patient add --help&apos;)</translation>
     </message>
@@ -5347,153 +5347,153 @@ sessions: ↓ lower (the arm followed the prescribed motion more closely), ↑ h
         <translation>--spasm-sensitivity must be low, medium or high, not &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="43"/>
+        <location filename="../app/cli/protocol_command.cpp" line="48"/>
         <source>  %1, %2 repetition(s) x %3 set(s), rest %4 s, controller %5, observer %6
 </source>
         <translation>  %1, %2 repetition(s) x %3 set(s), rest %4 s, controller %5, observer %6
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="44"/>
+        <location filename="../app/cli/protocol_command.cpp" line="49"/>
         <source>sequential</source>
         <translation>sequential</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="44"/>
+        <location filename="../app/cli/protocol_command.cpp" line="49"/>
         <source>simultaneous</source>
         <translation>simultaneous</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="50"/>
+        <location filename="../app/cli/protocol_command.cpp" line="55"/>
         <source>  %1 %2° to %3°, %4
 </source>
         <translation>  %1 %2° to %3°, %4
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="54"/>
+        <location filename="../app/cli/protocol_command.cpp" line="59"/>
         <source>period %1 s</source>
         <translation>period %1 s</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="55"/>
+        <location filename="../app/cli/protocol_command.cpp" line="60"/>
         <source>peak speed %1°/s</source>
         <translation>peak speed %1°/s</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="71"/>
+        <location filename="../app/cli/protocol_command.cpp" line="76"/>
         <source>Prescribe a passive flexion/extension protocol. Angles in degrees.</source>
         <translation>Prescribe a passive flexion/extension protocol. Angles in degrees.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="72"/>
+        <location filename="../app/cli/protocol_command.cpp" line="77"/>
         <source>Protocol identifier (unique).</source>
         <translation>Protocol identifier (unique).</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="73"/>
+        <location filename="../app/cli/protocol_command.cpp" line="78"/>
         <source>Title.</source>
         <translation>Title.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="75"/>
+        <location filename="../app/cli/protocol_command.cpp" line="80"/>
         <source>A moving joint, repeatable: NAME:MIN_DEG:MAX_DEG:PERIOD_S (NAME shoulder, elbow or wrist).</source>
         <translation>A moving joint, repeatable: NAME:MIN_DEG:MAX_DEG:PERIOD_S (NAME shoulder, elbow or wrist).</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="77"/>
+        <location filename="../app/cli/protocol_command.cpp" line="82"/>
         <source>sequential (one joint at a time, in the --joint order) or simultaneous.</source>
         <translation>sequential (one joint at a time, in the --joint order) or simultaneous.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="79"/>
+        <location filename="../app/cli/protocol_command.cpp" line="84"/>
         <source>Cycles per joint per set.</source>
         <translation>Cycles per joint per set.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="80"/>
+        <location filename="../app/cli/protocol_command.cpp" line="85"/>
         <source>Sets.</source>
         <translation>Sets.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="81"/>
+        <location filename="../app/cli/protocol_command.cpp" line="86"/>
         <source>Rest between sets, s.</source>
         <translation>Rest between sets, s.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="82"/>
+        <location filename="../app/cli/protocol_command.cpp" line="87"/>
         <source>Start at this fraction of the range and widen over 3 cycles.</source>
         <translation>Start at this fraction of the range and widen over 3 cycles.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="84"/>
+        <location filename="../app/cli/protocol_command.cpp" line="89"/>
         <source>Controller: %1.</source>
         <translation>Controller: %1.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="88"/>
+        <location filename="../app/cli/protocol_command.cpp" line="93"/>
         <source>Observer: %1 (none: the device&apos;s default).</source>
         <translation>Observer: %1 (none: the device&apos;s default).</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="91"/>
+        <location filename="../app/cli/protocol_command.cpp" line="96"/>
         <source>Pose to rest in before and after, degrees: shoulder,elbow,wrist.</source>
         <translation>Pose to rest in before and after, degrees: shoulder,elbow,wrist.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="92"/>
+        <location filename="../app/cli/protocol_command.cpp" line="97"/>
         <source>Free text.</source>
         <translation>Free text.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="95"/>
+        <location filename="../app/cli/protocol_command.cpp" line="100"/>
         <source>--id and --name are required</source>
         <translation>--id and --name are required</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="97"/>
+        <location filename="../app/cli/protocol_command.cpp" line="102"/>
         <source>at least one --joint NAME:MIN_DEG:MAX_DEG:PERIOD_S is required</source>
         <translation>at least one --joint NAME:MIN_DEG:MAX_DEG:PERIOD_S is required</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="106"/>
+        <location filename="../app/cli/protocol_command.cpp" line="111"/>
         <source>--order expects sequential or simultaneous</source>
         <translation>--order expects sequential or simultaneous</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="110"/>
+        <location filename="../app/cli/protocol_command.cpp" line="115"/>
         <source>--joint expects NAME:MIN_DEG:MAX_DEG:PERIOD_S, got &apos;%1&apos;</source>
         <translation>--joint expects NAME:MIN_DEG:MAX_DEG:PERIOD_S, got &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="114"/>
+        <location filename="../app/cli/protocol_command.cpp" line="119"/>
         <source>--joint: unknown joint &apos;%1&apos; (shoulder, elbow or wrist)</source>
         <translation>--joint: unknown joint &apos;%1&apos; (shoulder, elbow or wrist)</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="120"/>
+        <location filename="../app/cli/protocol_command.cpp" line="125"/>
         <source>--joint: %1 given twice</source>
         <translation>--joint: %1 given twice</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="134"/>
+        <location filename="../app/cli/protocol_command.cpp" line="137"/>
         <source>added protocol %1
 </source>
         <translation>added protocol %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="141"/>
+        <location filename="../app/cli/protocol_command.cpp" line="143"/>
         <source>Import a protocol file (JSON, format ulel-protocol version 1; see protocols/README.md).</source>
         <translation>Import a protocol file (JSON, format ulel-protocol version 1; see protocols/README.md).</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="142"/>
+        <location filename="../app/cli/protocol_command.cpp" line="144"/>
         <source>The protocol file.</source>
         <translation>The protocol file.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="145"/>
+        <location filename="../app/cli/protocol_command.cpp" line="147"/>
         <source>expected exactly one protocol file</source>
         <translation>expected exactly one protocol file</translation>
     </message>
@@ -5505,46 +5505,46 @@ sessions: ↓ lower (the arm followed the prescribed motion more closely), ↑ h
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="160"/>
+        <location filename="../app/cli/protocol_command.cpp" line="159"/>
         <source>List the stored protocols.</source>
         <translation>List the stored protocols.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="161"/>
+        <location filename="../app/cli/protocol_command.cpp" line="160"/>
         <source>Print JSON: a list of objects with &quot;id&quot;, &quot;name&quot;, &quot;created_at&quot;.</source>
         <translation>Print JSON: a list of objects with &quot;id&quot;, &quot;name&quot;, &quot;created_at&quot;.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="173"/>
+        <location filename="../app/cli/protocol_command.cpp" line="164"/>
         <source>no protocols
 </source>
         <translation>no protocols
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="182"/>
+        <location filename="../app/cli/protocol_command.cpp" line="178"/>
         <source>Show one protocol.</source>
         <translation>Show one protocol.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="183"/>
-        <location filename="../app/cli/protocol_command.cpp" line="194"/>
+        <location filename="../app/cli/protocol_command.cpp" line="179"/>
+        <location filename="../app/cli/protocol_command.cpp" line="190"/>
         <location filename="../app/cli/session_command.cpp" line="33"/>
         <source>Protocol identifier.</source>
         <translation>Protocol identifier.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="193"/>
+        <location filename="../app/cli/protocol_command.cpp" line="189"/>
         <source>Export a protocol as a JSON file (to --out, or to standard output).</source>
         <translation>Export a protocol as a JSON file (to --out, or to standard output).</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="195"/>
+        <location filename="../app/cli/protocol_command.cpp" line="191"/>
         <source>Write to this file instead of standard output.</source>
         <translation>Write to this file instead of standard output.</translation>
     </message>
     <message>
-        <location filename="../app/cli/protocol_command.cpp" line="219"/>
+        <location filename="../app/cli/protocol_command.cpp" line="214"/>
         <source>usage: ulel protocol add|list|show|export|import [options]</source>
         <translation>usage: ulel protocol add|list|show|export|import [options]</translation>
     </message>
@@ -5975,7 +5975,7 @@ with --password-stdin (after the admin&apos;s own password), or from ULEL_NEW_PA
     </message>
     <message>
         <location filename="../app/cli/therapist_command.cpp" line="75"/>
-        <location filename="../app/cli/therapist_command.cpp" line="141"/>
+        <location filename="../app/cli/therapist_command.cpp" line="139"/>
         <source>New password for %1: </source>
         <translation>New password for %1: </translation>
     </message>
@@ -5994,92 +5994,92 @@ with --password-stdin (after the admin&apos;s own password), or from ULEL_NEW_PA
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="83"/>
+        <location filename="../app/cli/therapist_command.cpp" line="84"/>
         <source>List the accounts (admins only).</source>
         <translation>List the accounts (admins only).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="84"/>
+        <location filename="../app/cli/therapist_command.cpp" line="85"/>
         <source>Print JSON: a list of objects with &quot;username&quot;, &quot;role&quot;, &quot;status&quot;, ...</source>
         <translation>Print JSON: a list of objects with &quot;username&quot;, &quot;role&quot;, &quot;status&quot;, ...</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="104"/>
+        <location filename="../app/cli/therapist_command.cpp" line="90"/>
         <source>no accounts
 </source>
         <translation>no accounts
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="116"/>
+        <location filename="../app/cli/therapist_command.cpp" line="114"/>
         <source>Re-enable an account and clear its lock (admins only).</source>
         <translation>Re-enable an account and clear its lock (admins only).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="117"/>
+        <location filename="../app/cli/therapist_command.cpp" line="115"/>
         <source>Disable an account (admins only).</source>
         <translation>Disable an account (admins only).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="118"/>
+        <location filename="../app/cli/therapist_command.cpp" line="116"/>
         <source>The account.</source>
         <translation>The account.</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="124"/>
+        <location filename="../app/cli/therapist_command.cpp" line="122"/>
         <source>enabled %1
 </source>
         <translation>enabled %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="124"/>
+        <location filename="../app/cli/therapist_command.cpp" line="122"/>
         <source>disabled %1
 </source>
         <translation>disabled %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="131"/>
+        <location filename="../app/cli/therapist_command.cpp" line="129"/>
         <source>Change your own password, or (admins) set another account&apos;s with --username. The new password
 is read like for &apos;therapist add&apos;.</source>
         <translation>Change your own password, or (admins) set another account&apos;s with --username. The new password
 is read like for &apos;therapist add&apos;.</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="133"/>
+        <location filename="../app/cli/therapist_command.cpp" line="131"/>
         <source>The account (default: --user).</source>
         <translation>The account (default: --user).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="137"/>
+        <location filename="../app/cli/therapist_command.cpp" line="135"/>
         <source>this database has no accounts yet</source>
         <translation>this database has no accounts yet</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="143"/>
+        <location filename="../app/cli/therapist_command.cpp" line="141"/>
         <source>password of %1 changed
 </source>
         <translation>password of %1 changed
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="150"/>
+        <location filename="../app/cli/therapist_command.cpp" line="148"/>
         <source>Show or (admins) set the lockout rule: lock an account after N wrong passwords for M minutes.</source>
         <translation>Show or (admins) set the lockout rule: lock an account after N wrong passwords for M minutes.</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="151"/>
+        <location filename="../app/cli/therapist_command.cpp" line="149"/>
         <source>Wrong passwords in a row that lock the account (1..100).</source>
         <translation>Wrong passwords in a row that lock the account (1..100).</translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="152"/>
+        <location filename="../app/cli/therapist_command.cpp" line="150"/>
         <source>How long the lock lasts (1..1440).</source>
         <translation>How long the lock lasts (1..1440).</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/cli/therapist_command.cpp" line="165"/>
+        <location filename="../app/cli/therapist_command.cpp" line="163"/>
         <source>lock after %n wrong passwords for %1 min
 </source>
         <translation>
@@ -6090,7 +6090,7 @@ is read like for &apos;therapist add&apos;.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/cli/therapist_command.cpp" line="174"/>
+        <location filename="../app/cli/therapist_command.cpp" line="172"/>
         <source>usage: ulel therapist add|list|disable|enable|passwd|policy [options]</source>
         <translation>usage: ulel therapist add|list|disable|enable|passwd|policy [options]</translation>
     </message>
