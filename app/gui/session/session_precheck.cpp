@@ -79,7 +79,7 @@ PreCheck checkSessionRequest(database::Database& db, const std::optional<Actor>&
                            .arg(QString::fromStdString(patient.data.identifier)));
     }
   } catch (const std::exception&) {  // an unknown patient or protocol, a document that does not parse, a bad arm
-    c.range = failed(sessionErrorText(std::current_exception()));
+    c.range = failed(sessionErrorText(std::current_exception(), &c.field));
   }
   if (!setup) {
     c.duration = failed(not_checked);
@@ -111,7 +111,7 @@ PreCheck checkSessionRequest(database::Database& db, const std::optional<Actor>&
                    QCoreApplication::translate("ulel::app::SessionPreCheck", "Checking the robot on %1…")
                        .arg(QString::fromStdString(can->can.interface))};
     } catch (const std::exception&) {
-      c.backend = failed(sessionErrorText(std::current_exception()));
+      c.backend = failed(sessionErrorText(std::current_exception(), &c.field));
     }
     return c;
   }

@@ -50,6 +50,8 @@ struct PreCheck {
   /// The page adds the "Referencing" row after them (robot_precheck.hpp referenceItem).
   std::vector<PreCheckRow> drives;
   std::optional<double> duration_s;  ///< planned session length (s), when the range check passed
+  /// The request's field a failed row's refusal names (SessionRequestError::field()); None otherwise.
+  SessionField field = SessionField::None;
   [[nodiscard]] bool ready() const noexcept {
     for (const auto& d : drives)
       if (!d.item.passed()) return false;

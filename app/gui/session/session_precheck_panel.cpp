@@ -44,6 +44,7 @@ void SessionPage::runPreCheck() {
   QString robot_error;
   SessionRequest r = request(&robot_error);
   precheck_ = checkSessionRequest(station().database(), station().actor(), r);
+  markField(precheck_.field);
   if (robotChosen()) {
     if (!robot_error.isEmpty()) {
       precheck_.backend = {PreCheckItem::Status::Failed, tr("The station's robot settings: %1").arg(robot_error)};
